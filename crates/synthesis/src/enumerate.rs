@@ -50,7 +50,7 @@ impl Query {
         let limits = &self.limits;
         if limits.fingers.min() == 0 {
             return Err(Error::NoFingers {
-                what: "finger range starting at",
+                what: "finger count 0",
             });
         }
         self.space.check_contact_dof(self.contact_dofs.max())?;

@@ -41,9 +41,9 @@ pub enum Error {
         max: u32,
     },
     /// A hand with no fingers.
-    #[error("a hand needs at least one finger, got {what} 0")]
+    #[error("{what}: a hand needs at least one finger")]
     NoFingers {
-        /// Where the zero came from ("finger range", "joint list").
+        /// Where the zero came from ("finger count 0", "empty joint list").
         what: &'static str,
     },
     /// A number larger than the library is built to handle.

@@ -1,0 +1,165 @@
+//! The command line, parsed by clap into plain option structs (doc comments are the help).
+//! Values are checked here where a parser can check them; [`crate::commands`] builds the
+//! library queries from these and checks what needs more than one value.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use handsynth_synthesis::IntRange;
+
+/// Structural synthesis and workspace analysis of multi-fingered robot hands, after the report
+/// "Structural Synthesis and Geometry Analysis for Multi-Finger Hands" (NSC 89-2212-E-002-015,
+/// National Taiwan University, 2000).
+#[derive(Debug, Parser)]
+#[command(name = "handsynth", version, max_term_width = 100)]
+pub(crate) struct Cli {
+    /// Output format.
+    #[arg(long, global = true, value_enum, default_value_t = Format::Text)]
+    pub(crate) format: Format,
+    #[command(subcommand)]
+    pub(crate) command: Command,
+}
+
+/// How a command writes its answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum Format {
+    /// Aligned text for a terminal, laid out like the report's tables.
+    Text,
+    /// JSON, with the field names fixed in the design notes.
+    Json,
+    /// Comma-separated values with a header row.
+    Csv,
+    /// Markdown tables.
+    Md,
+    /// LaTeX `tabular` environments.
+    Tex,
+}
+
+#[derive(Debug, Subcommand)]
+pub(crate) enum Command {
+    /// The report's Table 1: the freedoms each contact leaves, in space and in the plane.
+    Contacts,
+    /// Grübler's mobility of one hand and every admissibility condition, with its numbers.
+    Mobility(MobilityArgs),
+    /// Enumerate every admissible hand structure. With no options: the report's Table 4.
+    Synthesize(SynthesizeArgs),
+    /// The report's Tables 2-4 beside the computed ones, with every difference.
+    PaperCheck,
+}
+
+/// Options shared by the commands that judge admissibility.
+#[derive(Debug, Clone, Args)]
+pub(crate) struct LimitArgs {
+    /// Admissible total mobility F: N or A..B (the report's Eq. 3: 3..6).
+    #[arg(long, value_name = "RANGE", default_value = "3..6", value_parser = parse_range, allow_hyphen_values = true)]
+    pub(crate) mobility: IntRange,
+    /// Admissible number of fingers n: N or A..B (the report's Eq. 4: 3..6).
+    #[arg(long, value_name = "RANGE", default_value = "3..6", value_parser = parse_range, allow_hyphen_values = true)]
+    pub(crate) fingers: IntRange,
+    /// Fewest joints a finger may have.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = parse_count, allow_hyphen_values = true)]
+    pub(crate) min_joints: u32,
+    /// Most joints a finger may have (no bound by default).
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    pub(crate) max_joints: Option<u32>,
+    /// Planar hand (λ = 3) instead of spatial (λ = 6).
+    #[arg(long)]
+    pub(crate) planar: bool,
+}
+
+#[derive(Debug, Args)]
+#[command(group = clap::ArgGroup::new("contact-kind").required(true).args(["contact_dof", "contact"]))]
+pub(crate) struct MobilityArgs {
+    /// Joints of each finger, comma-separated: 3,6,6.
+    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
+    pub(crate) joints: Vec<u32>,
+    /// Contact freedom f: one value for every finger, or one per finger (0,1,3).
+    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
+    pub(crate) contact_dof: Option<Vec<u32>>,
+    /// Contact type of every finger, by its Table 1 name (see `handsynth contacts`).
+    #[arg(long, value_name = "NAME")]
+    pub(crate) contact: Option<String>,
+    #[command(flatten)]
+    pub(crate) limits: LimitArgs,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct SynthesizeArgs {
+    /// Contact freedoms f to consider: N or A..B (default: every f of Table 1).
+    #[arg(long, value_name = "RANGE", value_parser = parse_range, allow_hyphen_values = true, conflicts_with = "contact")]
+    pub(crate) contact_dof: Option<IntRange>,
+    /// Only this contact type, by its Table 1 name (see `handsynth contacts`).
+    #[arg(long, value_name = "NAME")]
+    pub(crate) contact: Option<String>,
+    /// Let the fingers of one hand have different contacts (structures are multisets of
+    /// (contact DOF, joints) pairs).
+    #[arg(long)]
+    pub(crate) mixed: bool,
+    /// Count the structures of each (F, n, f) cell instead of listing them.
+    #[arg(long)]
+    pub(crate) count: bool,
+    /// State the closed form of the admissible set and its derivation, and check it live.
+    #[arg(long)]
+    pub(crate) explain: bool,
+    #[command(flatten)]
+    pub(crate) limits: LimitArgs,
+}
+
+/// `N` or `A..B` (also `A..=B`), non-negative integers, `A ≤ B`.
+pub(crate) fn parse_range(text: &str) -> Result<IntRange, String> {
+    let (a, b) = match text.split_once("..") {
+        Some((a, b)) => (a, b.strip_prefix('=').unwrap_or(b)),
+        None => (text, text),
+    };
+    let min = parse_count(a)?;
+    let max = parse_count(b)?;
+    IntRange::new("range", min, max)
+        .map_err(|_| format!("empty range {min}..{max}: expected A..B with A ≤ B"))
+}
+
+/// A non-negative integer.
+pub(crate) fn parse_count(text: &str) -> Result<u32, String> {
+    let t = text.trim();
+    if t.is_empty() {
+        return Err("expected a non-negative integer, got nothing".to_owned());
+    }
+    if t.starts_with('-') && t[1..].chars().all(|c| c.is_ascii_digit()) && t.len() > 1 {
+        return Err(format!("{t} is negative: expected a non-negative integer"));
+    }
+    t.parse::<u32>().map_err(|e| match e.kind() {
+        std::num::IntErrorKind::PosOverflow => {
+            format!("{t} is too large: expected at most {}", u32::MAX)
+        }
+        _ => format!("'{t}' is not a non-negative integer"),
+    })
+}
+
+/// Comma-separated non-negative integers, at least one.
+pub(crate) fn parse_list(text: &str) -> Result<Vec<u32>, String> {
+    if text.trim().is_empty() {
+        return Err("expected a comma-separated list of non-negative integers, got nothing".to_owned());
+    }
+    text.split(',').map(parse_count).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_parse_and_refuse_clearly() {
+        assert_eq!(parse_range("3..6").map(|r| (r.min(), r.max())), Ok((3, 6)));
+        assert_eq!(parse_range("4").map(|r| (r.min(), r.max())), Ok((4, 4)));
+        assert_eq!(parse_range("2..=5").map(|r| (r.min(), r.max())), Ok((2, 5)));
+        assert!(parse_range("6..3").unwrap_err().contains("empty range 6..3"));
+        assert!(parse_range("-1..3").unwrap_err().contains("-1 is negative"));
+        assert!(parse_range("x").unwrap_err().contains("'x' is not"));
+        assert!(parse_range("").unwrap_err().contains("got nothing"));
+        assert!(parse_range("3..").unwrap_err().contains("got nothing"));
+    }
+
+    #[test]
+    fn lists_parse_and_refuse_clearly() {
+        assert_eq!(parse_list("3,6,6"), Ok(vec![3, 6, 6]));
+        assert!(parse_list("3,,6").unwrap_err().contains("got nothing"));
+        assert!(parse_list("3,a").unwrap_err().contains("'a'"));
+    }
+}

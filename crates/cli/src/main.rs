@@ -1,0 +1,94 @@
+//! `handsynth`: structural synthesis and workspace analysis of multi-fingered hands.
+//!
+//! This crate is glue: it parses arguments ([`args`]), builds library queries, calls the
+//! library crates and formats what they return ([`output`]). Nothing here is needed by a
+//! library user.
+
+mod args;
+mod commands;
+mod output;
+
+use std::io::Write;
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use crate::args::Cli;
+
+/// A value the user gave that makes no sense: reported in one line, exit code 2.
+#[derive(Debug)]
+pub(crate) struct BadInput(pub(crate) String);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+/// `invalid value 'VALUE' for 'FLAG': WHY`, clap's wording, for values checked after parsing.
+pub(crate) fn bad_value(flag: &str, value: impl std::fmt::Display, why: impl std::fmt::Display) -> anyhow::Error {
+    BadInput(format!("invalid value '{value}' for '{flag}': {why}")).into()
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(err) => return clap_failure(&err),
+    };
+    let text = match commands::run(&cli) {
+        Ok(text) => text,
+        Err(err) => {
+            eprintln!("error: {}", one_line(&format!("{err:#}")));
+            let input = err.downcast_ref::<BadInput>().is_some()
+                || err.downcast_ref::<handsynth_synthesis::Error>().is_some();
+            return ExitCode::from(if input { 2 } else { 1 });
+        }
+    };
+    // The whole answer is built before anything is written: an error never leaves half an
+    // output behind. A closed pipe (`handsynth synthesize | head`) is not an error.
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: writing the output: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Help and version go to stdout with exit code 0; every other parse error becomes one line
+/// on stderr with exit code 2.
+fn clap_failure(err: &clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match err.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            print!("{}", err.render());
+            ExitCode::SUCCESS
+        }
+        _ => {
+            let rendered = err.render().to_string();
+            let message = rendered
+                .split("\nUsage:")
+                .next()
+                .unwrap_or(&rendered)
+                .trim_start_matches("error: ");
+            eprintln!("error: {}", one_line(message));
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Folds a message onto one line: its non-empty lines joined by spaces.
+fn one_line(message: &str) -> String {
+    message
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with("For more information"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
