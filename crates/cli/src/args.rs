@@ -70,10 +70,10 @@ pub(crate) struct LimitArgs {
 pub(crate) struct MobilityArgs {
     /// Joints of each finger, comma-separated: 3,6,6.
     #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
-    pub(crate) joints: Vec<u32>,
+    pub(crate) joints: ::std::vec::Vec<u32>,
     /// Contact freedom f: one value for every finger, or one per finger (0,1,3).
     #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
-    pub(crate) contact_dof: Option<Vec<u32>>,
+    pub(crate) contact_dof: Option<::std::vec::Vec<u32>>,
     /// Contact type of every finger, by its Table 1 name (see `handsynth contacts`).
     #[arg(long, value_name = "NAME")]
     pub(crate) contact: Option<String>,
@@ -135,7 +135,9 @@ pub(crate) fn parse_count(text: &str) -> Result<u32, String> {
 /// Comma-separated non-negative integers, at least one.
 pub(crate) fn parse_list(text: &str) -> Result<Vec<u32>, String> {
     if text.trim().is_empty() {
-        return Err("expected a comma-separated list of non-negative integers, got nothing".to_owned());
+        return Err(
+            "expected a comma-separated list of non-negative integers, got nothing".to_owned(),
+        );
     }
     text.split(',').map(parse_count).collect()
 }
@@ -149,17 +151,45 @@ mod tests {
         assert_eq!(parse_range("3..6").map(|r| (r.min(), r.max())), Ok((3, 6)));
         assert_eq!(parse_range("4").map(|r| (r.min(), r.max())), Ok((4, 4)));
         assert_eq!(parse_range("2..=5").map(|r| (r.min(), r.max())), Ok((2, 5)));
-        assert!(parse_range("6..3").unwrap_err().contains("empty range 6..3"));
-        assert!(parse_range("-1..3").unwrap_err().contains("-1 is negative"));
-        assert!(parse_range("x").unwrap_err().contains("'x' is not"));
-        assert!(parse_range("").unwrap_err().contains("got nothing"));
-        assert!(parse_range("3..").unwrap_err().contains("got nothing"));
+        assert!(
+            parse_range("6..3")
+                .expect_err("must be refused")
+                .contains("empty range 6..3")
+        );
+        assert!(
+            parse_range("-1..3")
+                .expect_err("must be refused")
+                .contains("-1 is negative")
+        );
+        assert!(
+            parse_range("x")
+                .expect_err("must be refused")
+                .contains("'x' is not")
+        );
+        assert!(
+            parse_range("")
+                .expect_err("must be refused")
+                .contains("got nothing")
+        );
+        assert!(
+            parse_range("3..")
+                .expect_err("must be refused")
+                .contains("got nothing")
+        );
     }
 
     #[test]
     fn lists_parse_and_refuse_clearly() {
         assert_eq!(parse_list("3,6,6"), Ok(vec![3, 6, 6]));
-        assert!(parse_list("3,,6").unwrap_err().contains("got nothing"));
-        assert!(parse_list("3,a").unwrap_err().contains("'a'"));
+        assert!(
+            parse_list("3,,6")
+                .expect_err("must be refused")
+                .contains("got nothing")
+        );
+        assert!(
+            parse_list("3,a")
+                .expect_err("must be refused")
+                .contains("'a'")
+        );
     }
 }

@@ -28,7 +28,11 @@ impl std::fmt::Display for BadInput {
 impl std::error::Error for BadInput {}
 
 /// `invalid value 'VALUE' for 'FLAG': WHY`, clap's wording, for values checked after parsing.
-pub(crate) fn bad_value(flag: &str, value: impl std::fmt::Display, why: impl std::fmt::Display) -> anyhow::Error {
+pub(crate) fn bad_value(
+    flag: &str,
+    value: impl std::fmt::Display,
+    why: impl std::fmt::Display,
+) -> anyhow::Error {
     BadInput(format!("invalid value '{value}' for '{flag}': {why}")).into()
 }
 
@@ -49,7 +53,10 @@ fn main() -> ExitCode {
     // The whole answer is built before anything is written: an error never leaves half an
     // output behind. A closed pipe (`handsynth synthesize | head`) is not an error.
     let mut stdout = std::io::stdout().lock();
-    match stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()) {
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(e) => {

@@ -70,8 +70,16 @@ impl Table {
         let escape = |c: &String| c.replace('|', "\\|");
         let mut out = format!(
             "| {} |\n|{}|\n",
-            self.headers.iter().map(escape).collect::<Vec<_>>().join(" | "),
-            self.headers.iter().map(|_| "---").collect::<Vec<_>>().join("|")
+            self.headers
+                .iter()
+                .map(escape)
+                .collect::<Vec<_>>()
+                .join(" | "),
+            self.headers
+                .iter()
+                .map(|_| "---")
+                .collect::<Vec<_>>()
+                .join("|")
         );
         for row in &self.rows {
             out.push_str(&format!(
@@ -84,7 +92,12 @@ impl Table {
 
     pub(crate) fn to_tex(&self) -> String {
         let row = |cells: &[String]| {
-            cells.iter().map(|c| tex_escape(c)).collect::<Vec<_>>().join(" & ") + " \\\\\n"
+            cells
+                .iter()
+                .map(|c| tex_escape(c))
+                .collect::<Vec<_>>()
+                .join(" & ")
+                + " \\\\\n"
         };
         let mut out = format!(
             "\\begin{{tabular}}{{{}}}\n\\hline\n",
@@ -135,20 +148,32 @@ pub(crate) fn json(value: &impl Serialize) -> anyhow::Result<String> {
 pub(crate) fn tuple(values: &[u32]) -> String {
     format!(
         "({})",
-        values.iter().map(u32::to_string).collect::<Vec<_>>().join(",")
+        values
+            .iter()
+            .map(u32::to_string)
+            .collect::<Vec<_>>()
+            .join(",")
     )
 }
 
 /// `3,6,6`.
 pub(crate) fn list(values: &[u32]) -> String {
-    values.iter().map(u32::to_string).collect::<Vec<_>>().join(",")
+    values
+        .iter()
+        .map(u32::to_string)
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// Writes `items` after `prefix`, separated by `sep`, wrapping at [`TEXT_WIDTH`] with
 /// continuation lines indented to the prefix's width (or by four spaces if the prefix is wide).
 pub(crate) fn wrap_after(prefix: &str, items: &[String], sep: &str) -> String {
     let prefix_width = prefix.chars().count();
-    let indent = if prefix_width > TEXT_WIDTH / 2 { 4 } else { prefix_width };
+    let indent = if prefix_width > TEXT_WIDTH / 2 {
+        4
+    } else {
+        prefix_width
+    };
     let mut out = String::from(prefix);
     let mut column = prefix_width;
     if prefix_width > TEXT_WIDTH / 2 && !items.is_empty() {
@@ -187,12 +212,21 @@ mod tests {
     fn wrapping_keeps_to_eighty_columns() {
         let items: Vec<String> = (0..30).map(|_| tuple(&[1, 2, 3, 3, 3, 3])).collect();
         let text = wrap_after(" 3  6  3  ", &items, ", ");
-        assert!(text.lines().all(|l| l.chars().count() <= TEXT_WIDTH), "{text}");
-        assert!(text.lines().skip(1).all(|l| l.starts_with("          (")), "{text}");
+        assert!(
+            text.lines().all(|l| l.chars().count() <= TEXT_WIDTH),
+            "{text}"
+        );
+        assert!(
+            text.lines().skip(1).all(|l| l.starts_with("          (")),
+            "{text}"
+        );
     }
 
     #[test]
     fn tex_escapes_specials() {
-        assert_eq!(tex_escape("a_b & 50% ≤ λ"), "a\\_b \\& 50\\% $\\le$ $\\lambda$");
+        assert_eq!(
+            tex_escape("a_b & 50% ≤ λ"),
+            "a\\_b \\& 50\\% $\\le$ $\\lambda$"
+        );
     }
 }

@@ -221,9 +221,7 @@ pub fn assess(space: Space, fingers: &[Finger], limits: &Limits) -> Assessment {
         checks.push(Check::new(
             Condition::Subchain { fingers: subset },
             Some(subchain_equation(size)),
-            format!(
-                "least mobile subchain of {size} fingers {{{names}}}: {prefix} ≥ F = {total}"
-            ),
+            format!("least mobile subchain of {size} fingers {{{names}}}: {prefix} ≥ F = {total}"),
             prefix,
             Some(total),
             None,
@@ -250,9 +248,10 @@ fn joint_range_check(fingers: &[Finger], limits: &Limits) -> Option<Check> {
     let max_text = limits
         .max_joints
         .map_or_else(String::new, |m| format!(" ≤ {m}"));
+    // A finger below the minimum is reported before one above the maximum, whatever the order.
     let (value, fingers) = if outside.is_empty() {
         (lowest, Vec::new())
-    } else if fingers[outside[0] - 1].joints < limits.min_joints {
+    } else if lowest < limits.min_joints {
         (lowest, outside)
     } else {
         (highest, outside)
@@ -383,7 +382,10 @@ mod tests {
             .iter()
             .find(|c| c.condition == Condition::ForceClosure)
             .expect("force closure is always checked");
-        assert_eq!((closure.value, closure.min, closure.holds), (3, Some(7), false));
+        assert_eq!(
+            (closure.value, closure.min, closure.holds),
+            (3, Some(7), false)
+        );
         assert_eq!(closure.equation, Some("5a"));
         let range = &a.checks[0];
         assert_eq!((range.value, range.holds), (6 + 3 - 3, true));
@@ -391,9 +393,18 @@ mod tests {
 
     #[test]
     fn least_proper_subchain_covers_the_three_cases() {
-        assert_eq!(least_proper_subchain_surplus([2, 1, 3].into_iter()), Some(1));
-        assert_eq!(least_proper_subchain_surplus([-2, 1, -3].into_iter()), Some(-5));
-        assert_eq!(least_proper_subchain_surplus([-2, -1, -3].into_iter()), Some(-5));
+        assert_eq!(
+            least_proper_subchain_surplus([2, 1, 3].into_iter()),
+            Some(1)
+        );
+        assert_eq!(
+            least_proper_subchain_surplus([-2, 1, -3].into_iter()),
+            Some(-5)
+        );
+        assert_eq!(
+            least_proper_subchain_surplus([-2, -1, -3].into_iter()),
+            Some(-5)
+        );
         assert_eq!(least_proper_subchain_surplus([-2].into_iter()), None);
     }
 }

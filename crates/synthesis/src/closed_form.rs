@@ -58,17 +58,24 @@ pub fn closed_form(query: &Query) -> Result<Vec<Structure>, Error> {
             };
             for letters in alphabets {
                 let mut chosen = Vec::with_capacity(n as usize);
-                multisets(&letters, 0, n as usize, deficit, &mut chosen, &mut |pairs| {
-                    let constraints: u32 = pairs.iter().map(|&(f, _)| lambda - f).sum();
-                    if constraints >= query.space.closure_constraints() {
-                        let mut fingers: Vec<Finger> = pairs
-                            .iter()
-                            .map(|&(f, e)| Finger::new(lambda - f - e, f))
-                            .collect();
-                        fingers.sort_unstable();
-                        out.push(Structure { mobility, fingers });
-                    }
-                });
+                multisets(
+                    &letters,
+                    0,
+                    n as usize,
+                    deficit,
+                    &mut chosen,
+                    &mut |pairs| {
+                        let constraints: u32 = pairs.iter().map(|&(f, _)| lambda - f).sum();
+                        if constraints >= query.space.closure_constraints() {
+                            let mut fingers: Vec<Finger> = pairs
+                                .iter()
+                                .map(|&(f, e)| Finger::new(lambda - f - e, f))
+                                .collect();
+                            fingers.sort_unstable();
+                            out.push(Structure { mobility, fingers });
+                        }
+                    },
+                );
             }
         }
     }

@@ -42,6 +42,14 @@ impl Space {
         }
     }
 
+    /// `"in space"` or `"in the plane"`, for messages.
+    pub const fn phrase(self) -> &'static str {
+        match self {
+            Space::Spatial => "in space",
+            Space::Planar => "in the plane",
+        }
+    }
+
     /// Checks that `dof` is a contact freedom some contact of Table 1 leaves in this space.
     pub fn check_contact_dof(self, dof: u32) -> Result<u32, Error> {
         if dof <= self.max_contact_dof() {
@@ -226,7 +234,12 @@ mod tests {
         for c in ContactType::ALL {
             assert_eq!(ContactType::from_name(c.name()), Ok(c));
         }
-        let err = ContactType::from_name("pointy").unwrap_err().to_string();
-        assert!(err.contains("'pointy'") && err.contains("point-friction"), "{err}");
+        let err = ContactType::from_name("pointy")
+            .expect_err("not a contact name")
+            .to_string();
+        assert!(
+            err.contains("'pointy'") && err.contains("point-friction"),
+            "{err}"
+        );
     }
 }

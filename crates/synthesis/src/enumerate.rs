@@ -1,8 +1,6 @@
 //! Enumeration of admissible structures: a depth-first search that prunes with necessary
 //! conditions and decides every leaf with [`is_admissible`], the same verdict `assess` gives.
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Serialize};
 
 use crate::Error;
@@ -17,8 +15,11 @@ pub const MAX_FINGERS: u32 = 1000;
 pub const MAX_MOBILITY: u32 = 10_000;
 /// The largest joint bound a query may give.
 pub const MAX_JOINTS: u32 = 10_000;
-/// Search nodes one query may visit before it is refused as too large (about a second's work).
-pub const NODE_BUDGET: u64 = 200_000_000;
+/// Search nodes one query may visit before it is refused as too large: about a second's work,
+/// twice what the largest query with `n ≤ 12` and `F ≤ 12` needs (20 million, mixed contacts).
+pub const NODE_BUDGET: u64 = 40_000_000;
+/// The most structures [`enumerate`] lists.
+pub const MAX_LISTED: usize = 1_000_000;
 
 /// What to synthesise: the design space and the contacts allowed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -120,34 +121,39 @@ pub struct SearchStats {
 }
 
 /// Calls `visit(F, fingers)` for every admissible structure of `query`, fingers in canonical
-/// order, without allocating per structure. Uniform queries are visited by `F`, `n`, `f`,
-/// then joints lexicographically; mixed ones by `F`, `n`, then the search's own order.
+/// order, without allocating per structure, in [`Structure::sort_key`] order: by `F`, `n`, the
+/// contacts, then the joints lexicographically.
 pub fn for_each_structure(
     query: &Query,
     mut visit: impl FnMut(u32, &[Finger]),
 ) -> Result<SearchStats, Error> {
     query.validate()?;
+    let capacity = query.limits.fingers.max() as usize;
     let mut search = Search {
         space: query.space,
         limits: query.limits,
         dofs: query.contact_dofs,
         fingers: 0,
         mobility: 0,
-        target: 0,
-        buffer: Vec::with_capacity(query.limits.fingers.max() as usize),
+        joint_total: 0,
+        contact_dofs: vec![0; capacity],
+        lo: vec![0; capacity + 1],
+        hi: vec![0; capacity + 1],
+        suffix_lo: vec![0; capacity + 1],
+        suffix_hi: vec![0; capacity + 1],
+        buffer: Vec::with_capacity(capacity),
         stats: SearchStats::default(),
     };
     for mobility in query.limits.mobility.iter() {
         for fingers in query.limits.fingers.iter() {
             search.mobility = mobility;
             search.fingers = fingers as usize;
-            search.target = mobility as i64 - query.space.lambda() as i64;
             if query.mixed {
-                search.descend(0, 0, &mut visit)?;
+                search.choose_contacts(0, 0, &mut visit)?;
             } else {
                 for f in query.contact_dofs.iter() {
                     search.dofs = IntRange::single(f);
-                    search.descend(0, 0, &mut visit)?;
+                    search.choose_contacts(0, 0, &mut visit)?;
                 }
             }
         }
@@ -155,34 +161,115 @@ pub fn for_each_structure(
     Ok(search.stats)
 }
 
+/// The search: first the contact freedom of each finger (ascending), then its joints
+/// (ascending among fingers of equal contact), within bounds that are necessary conditions.
+/// Every complete candidate is then decided by [`is_admissible`].
 struct Search {
     space: Space,
     limits: Limits,
     dofs: IntRange,
     fingers: usize,
     mobility: u32,
-    /// `F − λ`, what the surpluses `N_i − (λ − f_i)` must add up to (Eq. 2).
-    target: i64,
+    /// `Σ N_i` that Eq. 2 asks of the chosen contacts: `F − λ + Σ (λ − f_i)`.
+    joint_total: i64,
+    contact_dofs: Vec<u32>,
+    /// Bounds on each finger's joints, and their sums over the fingers from `k` on.
+    lo: Vec<i64>,
+    hi: Vec<i64>,
+    suffix_lo: Vec<i64>,
+    suffix_hi: Vec<i64>,
     buffer: Vec<Finger>,
     stats: SearchStats,
 }
 
 impl Search {
-    /// Extends the fingers in `buffer` (canonical order) whose surpluses add up to `surplus` and
-    /// whose contacts put `constraints` on the object.
-    fn descend(
-        &mut self,
-        surplus: i64,
-        constraints: i64,
-        visit: &mut impl FnMut(u32, &[Finger]),
-    ) -> Result<(), Error> {
+    fn visit_node(&mut self) -> Result<(), Error> {
         self.stats.nodes += 1;
         if self.stats.nodes > NODE_BUDGET {
             return Err(Error::SearchTooLarge {
                 budget: NODE_BUDGET,
             });
         }
-        if self.buffer.len() == self.fingers {
+        Ok(())
+    }
+
+    /// Chooses the contact freedom of finger `k`, the fingers before it putting `constraints`
+    /// on the object.
+    fn choose_contacts(
+        &mut self,
+        k: usize,
+        constraints: i64,
+        visit: &mut impl FnMut(u32, &[Finger]),
+    ) -> Result<(), Error> {
+        self.visit_node()?;
+        if k == self.fingers {
+            return self.start_joints(constraints, visit);
+        }
+        let lambda = self.space.lambda() as i64;
+        let first = if k == 0 {
+            self.dofs.min()
+        } else {
+            self.contact_dofs[k - 1]
+        };
+        for dof in first..=self.dofs.max() {
+            let c = lambda - dof as i64;
+            // Fingers from k on have f ≥ this f, so at most c constraints each: if even that
+            // cannot reach λ + 1 (force closure, Eq. 5a), no larger f can either.
+            if constraints + c * ((self.fingers - k) as i64)
+                < self.space.closure_constraints() as i64
+            {
+                break;
+            }
+            self.contact_dofs[k] = dof;
+            self.choose_contacts(k + 1, constraints + c, visit)?;
+        }
+        Ok(())
+    }
+
+    /// Sets each finger's joint bounds for the chosen contacts and, if the joint total
+    /// is within reach, chooses the joints.
+    fn start_joints(
+        &mut self,
+        constraints: i64,
+        visit: &mut impl FnMut(u32, &[Finger]),
+    ) -> Result<(), Error> {
+        let lambda = self.space.lambda() as i64;
+        let n = self.fingers;
+        self.joint_total = self.mobility as i64 - lambda + constraints;
+        for k in 0..n {
+            let c = lambda - self.contact_dofs[k] as i64;
+            let mut lo = self.limits.min_joints as i64;
+            let mut hi = self.limits.max_joints.map_or(i64::MAX / 4, i64::from);
+            if n >= 2 {
+                // Davies, finger k alone (Eq. 9): N ≥ F − f.
+                lo = lo.max(self.mobility as i64 - self.contact_dofs[k] as i64);
+                // Davies, every finger but k: N ≤ λ − f.
+                hi = hi.min(c);
+            }
+            self.lo[k] = lo;
+            self.hi[k] = hi;
+        }
+        self.suffix_lo[n] = 0;
+        self.suffix_hi[n] = 0;
+        for k in (0..n).rev() {
+            self.suffix_lo[k] = self.suffix_lo[k + 1].saturating_add(self.lo[k]);
+            self.suffix_hi[k] = self.suffix_hi[k + 1].saturating_add(self.hi[k]);
+        }
+        if self.suffix_lo[0] > self.joint_total || self.suffix_hi[0] < self.joint_total {
+            return Ok(());
+        }
+        self.choose_joints(0, 0, visit)
+    }
+
+    /// Chooses the joints of finger `k`, the fingers before it having `sum` joints.
+    fn choose_joints(
+        &mut self,
+        k: usize,
+        sum: i64,
+        visit: &mut impl FnMut(u32, &[Finger]),
+    ) -> Result<(), Error> {
+        self.visit_node()?;
+        if k == self.fingers {
             self.stats.leaves += 1;
             if is_admissible(self.space, &self.buffer, &self.limits) {
                 self.stats.structures += 1;
@@ -190,63 +277,58 @@ impl Search {
             }
             return Ok(());
         }
-        let lambda = self.space.lambda() as i64;
-        let later = (self.fingers - self.buffer.len() - 1) as i64;
-        let previous = self.buffer.last().copied();
-        let first_dof = previous.map_or(self.dofs.min(), |p| p.contact_dof);
-        for dof in first_dof..=self.dofs.max() {
-            let c = lambda - dof as i64;
-            // Later fingers have f ≥ this f, so at most c constraints each: if even that cannot
-            // reach λ + 1 (Eq. 5a), no larger f can either.
-            if constraints + c * (later + 1) < self.space.closure_constraints() as i64 {
-                break;
+        if sum + self.suffix_hi[k] == self.joint_total {
+            // Only one completion: every remaining finger at its upper bound, which depends on
+            // the contact alone and so keeps the canonical order. Skip the chain of nodes.
+            let start = self.buffer.len();
+            for i in k..self.fingers {
+                let joints = self.hi[i] as u32;
+                self.buffer.push(Finger::new(joints, self.contact_dofs[i]));
             }
-            let mut lo = self.limits.min_joints as i64;
-            let mut hi = self.limits.max_joints.map_or(i64::MAX, i64::from);
-            if let Some(p) = previous.filter(|p| p.contact_dof == dof) {
-                lo = lo.max(p.joints as i64);
+            self.stats.leaves += 1;
+            if is_admissible(self.space, &self.buffer, &self.limits) {
+                self.stats.structures += 1;
+                visit(self.mobility, &self.buffer);
             }
-            // Remaining fingers only lower the sum (next line), so this finger must bring the
-            // partial sum to at least the target.
-            lo = lo.max(self.target - surplus + c);
-            if self.fingers >= 2 {
-                // Davies, subchain of all fingers but this one: surplus ≤ 0 (N ≤ λ − f);
-                // Davies, this finger alone (Eq. 9): surplus ≥ F − λ.
-                hi = hi.min(c);
-                lo = lo.max(self.target + c);
-            }
-            // Later fingers each add at least `least` (their f is no smaller, so their
-            // λ − f no larger), so the sum must still be able to fall to the target.
-            let mut least = self.limits.min_joints as i64 - c;
-            if self.fingers >= 2 {
-                least = least.max(self.target);
-            }
-            for joints in lo.max(0)..=hi {
-                let s = joints - c;
-                if surplus + s + later * least > self.target {
-                    break;
-                }
-                self.buffer.push(Finger::new(joints as u32, dof));
-                let result = self.descend(surplus + s, constraints + c, visit);
-                self.buffer.pop();
-                result?;
-            }
+            self.buffer.truncate(start);
+            return Ok(());
+        }
+        let dof = self.contact_dofs[k];
+        let mut lo = self.lo[k];
+        if let Some(p) = self.buffer.last().filter(|p| p.contact_dof == dof) {
+            lo = lo.max(p.joints as i64); // canonical order: ascending within a contact
+        }
+        // The fingers after k must be able to make up the joint total.
+        let lo = lo.max(self.joint_total - sum - self.suffix_hi[k + 1]);
+        let hi = self.hi[k].min(self.joint_total - sum - self.suffix_lo[k + 1]);
+        for joints in lo.max(0)..=hi {
+            self.buffer.push(Finger::new(joints as u32, dof));
+            let result = self.choose_joints(k + 1, sum + joints, visit);
+            self.buffer.pop();
+            result?;
         }
         Ok(())
     }
 }
 
 /// Every admissible structure of `query`, sorted by mobility, finger count, contacts, joints.
+/// Refuses, rather than fill memory, a query with more than [`MAX_LISTED`] structures:
+/// [`count`] and [`for_each_structure`] have no such limit.
 pub fn enumerate(query: &Query) -> Result<Vec<Structure>, Error> {
     let mut out = Vec::new();
-    for_each_structure(query, |mobility, fingers| {
-        out.push(Structure {
-            mobility,
-            fingers: fingers.to_vec(),
-        });
+    let stats = for_each_structure(query, |mobility, fingers| {
+        if out.len() < MAX_LISTED {
+            out.push(Structure {
+                mobility,
+                fingers: fingers.to_vec(),
+            });
+        }
     })?;
-    if query.mixed {
-        out.sort_by_cached_key(Structure::sort_key);
+    if stats.structures > MAX_LISTED as u64 {
+        return Err(Error::TooManyStructures {
+            found: stats.structures,
+            limit: MAX_LISTED,
+        });
     }
     Ok(out)
 }
@@ -267,45 +349,59 @@ pub struct CellCount {
 /// Counts per cell. Uniform queries list every `(F, n, f)` cell that passes force closure
 /// (Eq. 5a), zeros included; mixed queries list the non-empty cells.
 pub fn count(query: &Query) -> Result<Vec<CellCount>, Error> {
-    let mut cells: BTreeMap<(u32, u32), BTreeMap<Vec<u32>, u64>> = BTreeMap::new();
-    if !query.mixed {
-        query.validate()?;
-        let lambda = query.space.lambda();
-        for mobility in query.limits.mobility.iter() {
-            for n in query.limits.fingers.iter() {
-                let row = cells.entry((mobility, n)).or_default();
-                for f in query.contact_dofs.iter() {
-                    if u64::from(n) * u64::from(lambda - f) >= query.space.closure_constraints().into()
-                    {
-                        row.insert(vec![f; n as usize], 0);
-                    }
+    let mut found: Vec<CellCount> = Vec::new();
+    for_each_structure(query, |mobility, fingers| {
+        // Structures arrive grouped by cell, so only the last cell can match.
+        let same_cell = found.last().is_some_and(|c| {
+            c.mobility == mobility
+                && c.fingers as usize == fingers.len()
+                && c.contact_dofs
+                    .iter()
+                    .zip(fingers)
+                    .all(|(&d, f)| d == f.contact_dof)
+        });
+        if same_cell {
+            if let Some(c) = found.last_mut() {
+                c.count += 1;
+            }
+        } else {
+            found.push(CellCount {
+                mobility,
+                fingers: fingers.len() as u32,
+                contact_dofs: fingers.iter().map(|f| f.contact_dof).collect(),
+                count: 1,
+            });
+        }
+    })?;
+    if query.mixed {
+        return Ok(found);
+    }
+    let mut found = found.into_iter().peekable();
+    let mut cells = Vec::new();
+    let closure = u64::from(query.space.closure_constraints());
+    for mobility in query.limits.mobility.iter() {
+        for n in query.limits.fingers.iter() {
+            for f in query.contact_dofs.iter() {
+                if u64::from(n) * u64::from(query.space.lambda() - f) < closure {
+                    continue;
                 }
+                let key = (mobility, n, f);
+                let count = match found.peek() {
+                    Some(c) if (c.mobility, c.fingers, c.contact_dofs[0]) == key => {
+                        found.next().map_or(0, |c| c.count)
+                    }
+                    _ => 0,
+                };
+                cells.push(CellCount {
+                    mobility,
+                    fingers: n,
+                    contact_dofs: vec![f; n as usize],
+                    count,
+                });
             }
         }
     }
-    let mut dofs = Vec::new();
-    for_each_structure(query, |mobility, fingers| {
-        dofs.clear();
-        dofs.extend(fingers.iter().map(|f| f.contact_dof));
-        let row = cells.entry((mobility, fingers.len() as u32)).or_default();
-        match row.get_mut(dofs.as_slice()) {
-            Some(count) => *count += 1,
-            None => {
-                row.insert(dofs.clone(), 1);
-            }
-        }
-    })?;
-    Ok(cells
-        .into_iter()
-        .flat_map(|((mobility, fingers), row)| {
-            row.into_iter().map(move |(contact_dofs, count)| CellCount {
-                mobility,
-                fingers,
-                contact_dofs,
-                count,
-            })
-        })
-        .collect())
+    Ok(cells)
 }
 
 #[cfg(test)]

@@ -23,7 +23,7 @@ pub enum Error {
         contact: ContactType,
     },
     /// A contact freedom that no contact of Table 1 leaves.
-    #[error("contact DOF {dof} is out of range: in {} a contact leaves 0..{} freedoms (Table 1)", .space.name(), .space.max_contact_dof())]
+    #[error("contact DOF {dof} is out of range: {} a contact leaves 0..{} freedoms (Table 1)", .space.phrase(), .space.max_contact_dof())]
     ContactDofOutOfRange {
         /// The contact freedom given.
         dof: u32,
@@ -57,15 +57,29 @@ pub enum Error {
         max: u64,
     },
     /// Per-finger lists of different lengths.
-    #[error("{joints} joint counts but {dofs} contact DOFs: give one contact DOF for all fingers or one per finger")]
+    #[error(
+        "{joints} joint counts but {dofs} contact DOFs: give one contact DOF for all fingers or one per finger"
+    )]
     LengthMismatch {
         /// Number of joint counts.
         joints: usize,
         /// Number of contact freedoms.
         dofs: usize,
     },
+    /// A listing that would hold too many structures.
+    #[error(
+        "the query has {found} structures, more than the {limit} a listing holds: count them instead, or narrow the finger, mobility or contact ranges"
+    )]
+    TooManyStructures {
+        /// How many structures the query has.
+        found: u64,
+        /// The most structures a listing holds.
+        limit: usize,
+    },
     /// A search that would take too long: the caller should narrow it.
-    #[error("the search would visit more than {budget} nodes; narrow the finger, mobility or contact ranges")]
+    #[error(
+        "the search would visit more than {budget} nodes; narrow the finger, mobility or contact ranges"
+    )]
     SearchTooLarge {
         /// The node budget that was exceeded.
         budget: u64,

@@ -43,7 +43,9 @@ pub use admissibility::{
 };
 pub use closed_form::{closed_form, explanation, uniform_cell_count};
 pub use contact::{ContactType, Space};
-pub use enumerate::{CellCount, Query, SearchStats, Structure, count, enumerate, for_each_structure};
+pub use enumerate::{
+    CellCount, Query, SearchStats, Structure, count, enumerate, for_each_structure,
+};
 pub use error::Error;
 pub use mobility::{Finger, mobility, uniform_joint_total};
 pub use range::IntRange;

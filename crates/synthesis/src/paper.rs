@@ -107,16 +107,58 @@ pub const TABLE_4: PaperTable = PaperTable {
         // with f = 4 (6 + 5 − 4·2), and n = 5 and 6 each have an f = 4 line with the same
         // pattern; read as the f = 4 row whose label was lost.
         cell(3, 4, 4, &[&[1, 1, 1, 2]]),
-        cell(3, 5, 0, &[&[3, 6, 6, 6, 6], &[4, 5, 6, 6, 6], &[5, 5, 5, 6, 6]]),
-        cell(3, 5, 1, &[&[2, 5, 5, 5, 5], &[3, 4, 5, 5, 5], &[4, 4, 4, 5, 5]]),
-        cell(3, 5, 2, &[&[1, 4, 4, 4, 4], &[2, 3, 4, 4, 4], &[3, 3, 3, 4, 4]]),
+        cell(
+            3,
+            5,
+            0,
+            &[&[3, 6, 6, 6, 6], &[4, 5, 6, 6, 6], &[5, 5, 5, 6, 6]],
+        ),
+        cell(
+            3,
+            5,
+            1,
+            &[&[2, 5, 5, 5, 5], &[3, 4, 5, 5, 5], &[4, 4, 4, 5, 5]],
+        ),
+        cell(
+            3,
+            5,
+            2,
+            &[&[1, 4, 4, 4, 4], &[2, 3, 4, 4, 4], &[3, 3, 3, 4, 4]],
+        ),
         cell(3, 5, 3, &[&[1, 2, 3, 3, 3], &[2, 2, 2, 3, 3]]),
         // Interpretation: printed with its label "4" in the finger-number column; it follows
         // n = 5's f = 3 row and has five entries, so it is n = 5, f = 4.
         cell(3, 5, 4, &[&[1, 1, 1, 2, 2]]),
-        cell(3, 6, 0, &[&[3, 6, 6, 6, 6, 6], &[4, 5, 6, 6, 6, 6], &[5, 5, 5, 6, 6, 6]]),
-        cell(3, 6, 1, &[&[2, 5, 5, 5, 5, 5], &[3, 4, 5, 5, 5, 5], &[4, 4, 4, 5, 5, 5]]),
-        cell(3, 6, 2, &[&[1, 4, 4, 4, 4, 4], &[2, 3, 4, 4, 4, 4], &[3, 3, 3, 4, 4, 4]]),
+        cell(
+            3,
+            6,
+            0,
+            &[
+                &[3, 6, 6, 6, 6, 6],
+                &[4, 5, 6, 6, 6, 6],
+                &[5, 5, 5, 6, 6, 6],
+            ],
+        ),
+        cell(
+            3,
+            6,
+            1,
+            &[
+                &[2, 5, 5, 5, 5, 5],
+                &[3, 4, 5, 5, 5, 5],
+                &[4, 4, 4, 5, 5, 5],
+            ],
+        ),
+        cell(
+            3,
+            6,
+            2,
+            &[
+                &[1, 4, 4, 4, 4, 4],
+                &[2, 3, 4, 4, 4, 4],
+                &[3, 3, 3, 4, 4, 4],
+            ],
+        ),
         cell(3, 6, 3, &[&[1, 2, 3, 3, 3, 3], &[2, 2, 2, 3, 3, 3]]),
         // Interpretation: as for n = 5, the label "4" sits in the finger-number column.
         cell(3, 6, 4, &[&[1, 1, 1, 2, 2, 2]]),
@@ -312,7 +354,10 @@ fn limits_of(table: &PaperTable) -> Limits {
 }
 
 fn uniform(joints: &[u32], contact_dof: u32) -> Vec<Finger> {
-    joints.iter().map(|&n| Finger::new(n, contact_dof)).collect()
+    joints
+        .iter()
+        .map(|&n| Finger::new(n, contact_dof))
+        .collect()
 }
 
 /// Checks one printed table against the enumeration over the part of the design space it covers.

@@ -33,14 +33,21 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
             r.geometry.to_owned(),
             if r.friction { "with" } else { "without" }.to_owned(),
             r.spatial_dof.to_string(),
-            r.planar_dof.map_or_else(|| "—".to_owned(), |d| d.to_string()),
+            r.planar_dof
+                .map_or_else(|| "—".to_owned(), |d| d.to_string()),
         ]);
     }
     Ok(match format {
         Format::Json => json(&serde_json::json!({ "contacts": rows }))?,
         Format::Csv => table.to_csv()?,
-        Format::Md => format!("## Table 1. Contact geometry and degree of freedom\n\n{}", table.to_markdown()),
-        Format::Tex => format!("% Table 1. Contact geometry and degree of freedom (handsynth)\n{}", table.to_tex()),
+        Format::Md => format!(
+            "## Table 1. Contact geometry and degree of freedom\n\n{}",
+            table.to_markdown()
+        ),
+        Format::Tex => format!(
+            "% Table 1. Contact geometry and degree of freedom (handsynth)\n{}",
+            table.to_tex()
+        ),
         Format::Text => format!(
             "Table 1. Contact geometry and the freedoms f it leaves between fingertip and object\n\
              (planar: — where the contact has no planar meaning; names are for --contact)\n\n{}",

@@ -32,12 +32,19 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         }
         (None, None) => unreachable!("clap requires --contact-dof or --contact"),
     };
-    for &d in &dofs {
-        space
-            .check_contact_dof(d)
-            .map_err(|e| bad_value("--contact-dof", list(&dofs), e))?;
+    if let Some(given) = &args.contact_dof {
+        for &d in given {
+            space
+                .check_contact_dof(d)
+                .map_err(|e| bad_value("--contact-dof", list(given), e))?;
+        }
     }
-    let fingers: Vec<Finger> = args.joints.iter().zip(&dofs).map(|(&j, &d)| Finger::new(j, d)).collect();
+    let fingers: Vec<Finger> = args
+        .joints
+        .iter()
+        .zip(&dofs)
+        .map(|(&j, &d)| Finger::new(j, d))
+        .collect();
     let assessment = assess(space, &fingers, &limits);
 
     #[derive(Serialize)]
@@ -71,14 +78,17 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
     let lambda = space.lambda() as i64;
     let joint_sum: i64 = args.joints.iter().map(|&j| j as i64).sum();
     let constraint_sum: i64 = fingers.iter().map(|f| f.constraints(space)).sum();
-    debug_assert_eq!(mobility(space, &fingers), lambda + joint_sum - constraint_sum);
+    debug_assert_eq!(
+        mobility(space, &fingers),
+        lambda + joint_sum - constraint_sum
+    );
     let verdict = if answer.admissible {
         "admissible".to_owned()
     } else {
         let failed: Vec<String> = answer
             .violations
             .iter()
-            .map(|c| format!("Eq. {}", c.equation.unwrap_or("joint range")))
+            .map(|c| violation_label(c))
             .collect();
         format!("NOT admissible: fails {}", failed.join(", "))
     };
@@ -95,7 +105,33 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         Format::Json => json(&answer)?,
         Format::Csv => table.to_csv()?,
         Format::Md => format!("{}\n{}", summary.replace('\n', "  \n"), table.to_markdown()),
-        Format::Tex => format!("% {}\n{}", summary.trim_end().replace('\n', "\n% "), table.to_tex()),
+        Format::Tex => format!(
+            "% {}\n{}",
+            summary.trim_end().replace('\n', "\n% "),
+            table.to_tex()
+        ),
         Format::Text => format!("{summary}\n{}", table.to_text()),
     })
+}
+
+/// `Eq. 9 (finger 1)`, `Eq. 6a (fingers 1, 2)`, `Eq. 5a`.
+fn violation_label(check: &handsynth_synthesis::Check) -> String {
+    use handsynth_synthesis::Condition;
+    let eq = check
+        .equation
+        .map_or_else(|| "the joint range".to_owned(), |e| format!("Eq. {e}"));
+    match &check.condition {
+        Condition::Subchain { fingers } | Condition::JointRange { fingers }
+            if !fingers.is_empty() =>
+        {
+            let names: Vec<String> = fingers.iter().map(usize::to_string).collect();
+            let noun = if fingers.len() == 1 {
+                "finger"
+            } else {
+                "fingers"
+            };
+            format!("{eq} ({noun} {})", names.join(", "))
+        }
+        _ => eq,
+    }
 }

@@ -21,14 +21,22 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
 }
 
 pub(crate) fn space(planar: bool) -> Space {
-    if planar { Space::Planar } else { Space::Spatial }
+    if planar {
+        Space::Planar
+    } else {
+        Space::Spatial
+    }
 }
 
 /// The limits of `--mobility`, `--fingers`, `--min-joints`, `--max-joints`, each checked with
 /// its flag named.
 pub(crate) fn limits(args: &LimitArgs) -> anyhow::Result<Limits> {
     if args.fingers.min() == 0 {
-        return Err(bad_value("--fingers", args.fingers, "a hand needs at least one finger"));
+        return Err(bad_value(
+            "--fingers",
+            args.fingers,
+            "a hand needs at least one finger",
+        ));
     }
     if args.fingers.max() > enumerate::MAX_FINGERS {
         return Err(bad_value(
@@ -44,7 +52,10 @@ pub(crate) fn limits(args: &LimitArgs) -> anyhow::Result<Limits> {
             format!("expected a mobility of at most {}", enumerate::MAX_MOBILITY),
         ));
     }
-    for (flag, value) in [("--min-joints", Some(args.min_joints)), ("--max-joints", args.max_joints)] {
+    for (flag, value) in [
+        ("--min-joints", Some(args.min_joints)),
+        ("--max-joints", args.max_joints),
+    ] {
         if let Some(v) = value.filter(|&v| v > enumerate::MAX_JOINTS) {
             return Err(bad_value(
                 flag,
@@ -72,7 +83,11 @@ pub(crate) fn limits(args: &LimitArgs) -> anyhow::Result<Limits> {
 pub(crate) fn contact_dof(name: &str, space: Space) -> anyhow::Result<u32> {
     let contact = ContactType::from_name(name).map_err(|e| bad_value("--contact", name, e))?;
     contact.dof(space).map_err(|e| {
-        let hint = if space == Space::Planar { " (drop --planar)" } else { "" };
+        let hint = if space == Space::Planar {
+            " (drop --planar)"
+        } else {
+            ""
+        };
         bad_value("--contact", name, format!("{e}{hint}"))
     })
 }

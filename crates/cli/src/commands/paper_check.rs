@@ -17,7 +17,10 @@ fn tuples(list: &[Vec<u32>]) -> Vec<String> {
 }
 
 fn cell_label(c: &CellComparison) -> String {
-    format!("{} {} {}", c.cell.mobility, c.cell.fingers, c.cell.contact_dof)
+    format!(
+        "{} {} {}",
+        c.cell.mobility, c.cell.fingers, c.cell.contact_dof
+    )
 }
 
 /// A table in the report's layout: `=` where the report and the computation agree, otherwise
@@ -30,13 +33,33 @@ fn table_text(t: &TableCheck) -> String {
     for c in &t.cells {
         let label = cell_label(c);
         if c.agrees() {
-            out.push_str(&wrap_after(&format!("  {label}  =  "), &tuples(&c.paper), ", "));
+            out.push_str(&wrap_after(
+                &format!("  {label}  =  "),
+                &tuples(&c.paper),
+                ", ",
+            ));
         } else {
             let none = || vec!["(none)".to_owned()];
-            let paper = if c.paper.is_empty() { none() } else { tuples(&c.paper) };
-            let computed = if c.computed.is_empty() { none() } else { tuples(&c.computed) };
-            out.push_str(&wrap_after(&format!("  {label}  ≠  report:   "), &paper, ", "));
-            out.push_str(&wrap_after(&format!("  {}     computed: ", " ".repeat(label.len())), &computed, ", "));
+            let paper = if c.paper.is_empty() {
+                none()
+            } else {
+                tuples(&c.paper)
+            };
+            let computed = if c.computed.is_empty() {
+                none()
+            } else {
+                tuples(&c.computed)
+            };
+            out.push_str(&wrap_after(
+                &format!("  {label}  ≠  report:   "),
+                &paper,
+                ", ",
+            ));
+            out.push_str(&wrap_after(
+                &format!("  {}     computed: ", " ".repeat(label.len())),
+                &computed,
+                ", ",
+            ));
         }
     }
     out
@@ -95,7 +118,14 @@ fn differences_table(check: &paper::PaperCheck) -> Table {
 }
 
 fn inconsistencies_table(check: &paper::PaperCheck) -> Table {
-    let mut table = Table::new(&["listed_in", "absent_from", "mobility", "fingers", "contact_dof", "joints"]);
+    let mut table = Table::new(&[
+        "listed_in",
+        "absent_from",
+        "mobility",
+        "fingers",
+        "contact_dof",
+        "joints",
+    ]);
     for i in &check.inconsistencies {
         table.push(vec![
             i.listed_in.to_string(),
@@ -137,9 +167,17 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
         Format::Md => {
             let mut out = String::from("# The report's tables against the computation\n\n");
             for t in &check.tables {
-                out.push_str(&format!("## Table {}. {}\n\n{}\n", t.table, t.title, comparison_table(t).to_markdown()));
+                out.push_str(&format!(
+                    "## Table {}. {}\n\n{}\n",
+                    t.table,
+                    t.title,
+                    comparison_table(t).to_markdown()
+                ));
             }
-            out.push_str(&format!("## Differences ({n_diff})\n\n{}\n", differences_table(&check).to_markdown()));
+            out.push_str(&format!(
+                "## Differences ({n_diff})\n\n{}\n",
+                differences_table(&check).to_markdown()
+            ));
             out.push_str(&format!(
                 "## The report's tables against each other ({})\n\n{}",
                 check.inconsistencies.len(),
@@ -150,10 +188,21 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
         Format::Tex => {
             let mut out = String::new();
             for t in &check.tables {
-                out.push_str(&format!("% Table {}. {}\n{}\n", t.table, t.title, comparison_table(t).to_tex()));
+                out.push_str(&format!(
+                    "% Table {}. {}\n{}\n",
+                    t.table,
+                    t.title,
+                    comparison_table(t).to_tex()
+                ));
             }
-            out.push_str(&format!("% Differences\n{}\n", differences_table(&check).to_tex()));
-            out.push_str(&format!("% The report's tables against each other\n{}", inconsistencies_table(&check).to_tex()));
+            out.push_str(&format!(
+                "% Differences\n{}\n",
+                differences_table(&check).to_tex()
+            ));
+            out.push_str(&format!(
+                "% The report's tables against each other\n{}",
+                inconsistencies_table(&check).to_tex()
+            ));
             out
         }
         Format::Text => {

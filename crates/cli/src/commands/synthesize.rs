@@ -46,7 +46,9 @@ fn group_structures(structures: &[Structure]) -> Vec<Group<Vec<u32>>> {
     for s in structures {
         let dofs = s.contact_dofs();
         match groups.last_mut() {
-            Some(g) if g.mobility == s.mobility && g.fingers == s.fingers.len() && g.dofs == dofs => {
+            Some(g)
+                if g.mobility == s.mobility && g.fingers == s.fingers.len() && g.dofs == dofs =>
+            {
                 g.items.push(s.joints());
             }
             _ => groups.push(Group {
@@ -62,26 +64,61 @@ fn group_structures(structures: &[Structure]) -> Vec<Group<Vec<u32>>> {
 
 /// How the contacts of a cell are shown: `f` for uniform contacts, the list for mixed ones.
 fn dof_label(dofs: &[u32], mixed: bool) -> String {
-    if mixed { list(dofs) } else { dofs.first().map_or_else(String::new, u32::to_string) }
+    if mixed {
+        list(dofs)
+    } else {
+        dofs.first().map_or_else(String::new, u32::to_string)
+    }
 }
 
 /// The report's layout: F and n printed where they change, then f, then the cell's items.
-fn grouped_text<T>(groups: &[Group<T>], mixed: bool, item: impl Fn(&T) -> String, heading: &str) -> String {
-    let wf = groups.iter().map(|g| g.mobility.to_string().len()).max().unwrap_or(1).max(1);
-    let wn = groups.iter().map(|g| g.fingers.to_string().len()).max().unwrap_or(1).max(1);
-    let wd = groups.iter().map(|g| dof_label(&g.dofs, mixed).len()).max().unwrap_or(1).max(1);
+fn grouped_text<T>(
+    groups: &[Group<T>],
+    mixed: bool,
+    item: impl Fn(&T) -> String,
+    heading: &str,
+) -> String {
+    let wf = groups
+        .iter()
+        .map(|g| g.mobility.to_string().len())
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let wn = groups
+        .iter()
+        .map(|g| g.fingers.to_string().len())
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let wd = groups
+        .iter()
+        .map(|g| dof_label(&g.dofs, mixed).len())
+        .max()
+        .unwrap_or(1)
+        .max(1);
     let f_head = if mixed { "f per finger" } else { "f" };
     let wd = wd.max(f_head.len());
     let mut out = format!(" {:>wf$}  {:>wn$}  {:<wd$}  {heading}\n", "F", "n", f_head);
     let mut last: Option<(u32, usize)> = None;
     for g in groups {
-        let f_col = if last.map(|l| l.0) == Some(g.mobility) { String::new() } else { g.mobility.to_string() };
-        let n_col = if last == Some((g.mobility, g.fingers)) { String::new() } else { g.fingers.to_string() };
+        let f_col = if last.map(|l| l.0) == Some(g.mobility) {
+            String::new()
+        } else {
+            g.mobility.to_string()
+        };
+        let n_col = if last == Some((g.mobility, g.fingers)) {
+            String::new()
+        } else {
+            g.fingers.to_string()
+        };
         if last.is_some() && last.map(|l| l.0) != Some(g.mobility) {
             out.push('\n');
         }
         last = Some((g.mobility, g.fingers));
-        let prefix = format!(" {f_col:>wf$}  {n_col:>wn$}  {:<wd$}  ", dof_label(&g.dofs, mixed));
+        let prefix = format!(
+            " {f_col:>wf$}  {n_col:>wn$}  {:<wd$}  ",
+            dof_label(&g.dofs, mixed)
+        );
         let items: Vec<String> = g.items.iter().map(&item).collect();
         out.push_str(&wrap_after(&prefix, &items, ", "));
     }
@@ -94,7 +131,11 @@ fn describe(query: &Query) -> String {
         Some(max) => format!("{} ≤ N_i ≤ {max}", l.min_joints),
         None => format!("N_i ≥ {}", l.min_joints),
     };
-    let contacts = if query.mixed { "mixed contacts" } else { "uniform contacts" };
+    let contacts = if query.mixed {
+        "mixed contacts"
+    } else {
+        "uniform contacts"
+    };
     let mut text = format!(
         "{}, {contacts}, F {}, n {}, f {}, {joints}",
         space_label(query.space),
@@ -200,12 +241,20 @@ fn listing(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::
                 g.mobility.to_string(),
                 g.fingers.to_string(),
                 dof_label(&g.dofs, query.mixed),
-                g.items.iter().map(|j| tuple(j)).collect::<Vec<_>>().join(", "),
+                g.items
+                    .iter()
+                    .map(|j| tuple(j))
+                    .collect::<Vec<_>>()
+                    .join(", "),
             ]);
         }
         t
     };
-    let summary = format!("{} structures in {} cells.\n", structures.len(), groups.len());
+    let summary = format!(
+        "{} structures in {} cells.\n",
+        structures.len(),
+        groups.len()
+    );
     Ok(match format {
         Format::Json => json(&serde_json::json!({
             "space": query.space.name(),
@@ -226,7 +275,10 @@ fn listing(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::
             cells_table().to_tex()
         ),
         Format::Text if structures.is_empty() => {
-            format!("Admissible structures: {}\n\nNo admissible structures.\n", describe(query))
+            format!(
+                "Admissible structures: {}\n\nNo admissible structures.\n",
+                describe(query)
+            )
         }
         Format::Text => {
             let heading = if query.mixed {
@@ -260,7 +312,11 @@ fn counts(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::R
         table.push(vec![
             r.mobility.to_string(),
             r.fingers.to_string(),
-            if query.mixed { list(r.contact_dof) } else { dof_label(r.contact_dof, false) },
+            if query.mixed {
+                list(r.contact_dof)
+            } else {
+                dof_label(r.contact_dof, false)
+            },
             r.count.to_string(),
         ]);
     }
