@@ -1,0 +1,271 @@
+//! Points, circles and how two circles meet.
+
+use serde::{Serialize, Serializer};
+
+use crate::tolerance::Tolerance;
+
+/// A point or vector of the plane.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Point {
+    /// Abscissa.
+    pub x: f64,
+    /// Ordinate.
+    pub y: f64,
+}
+
+impl Serialize for Point {
+    /// As `[x, y]`.
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        [self.x, self.y].serialize(s)
+    }
+}
+
+impl Point {
+    /// The point `(x, y)`.
+    pub const fn new(x: f64, y: f64) -> Point {
+        Point { x, y }
+    }
+
+    /// The unit vector at angle `theta` (radians, counter-clockwise from the x-axis).
+    pub fn unit(theta: f64) -> Point {
+        let (s, c) = theta.sin_cos();
+        Point::new(c, s)
+    }
+
+    /// Euclidean length.
+    pub fn norm(self) -> f64 {
+        self.x.hypot(self.y)
+    }
+
+    /// Distance to `other`.
+    pub fn distance(self, other: Point) -> f64 {
+        (self - other).norm()
+    }
+
+    /// Dot product.
+    pub fn dot(self, other: Point) -> f64 {
+        self.x * other.x + self.y * other.y
+    }
+
+    /// Angle of the vector, in `(−π, π]`.
+    pub fn angle(self) -> f64 {
+        self.y.atan2(self.x)
+    }
+
+    /// The vector turned a quarter turn counter-clockwise.
+    pub fn perp(self) -> Point {
+        Point::new(-self.y, self.x)
+    }
+
+    /// The vector turned counter-clockwise by `phi` radians.
+    pub fn rotated(self, phi: f64) -> Point {
+        let (s, c) = phi.sin_cos();
+        Point::new(c * self.x - s * self.y, s * self.x + c * self.y)
+    }
+
+    /// Whether both coordinates are finite.
+    pub fn is_finite(self) -> bool {
+        self.x.is_finite() && self.y.is_finite()
+    }
+}
+
+impl std::ops::Add for Point {
+    type Output = Point;
+    fn add(self, o: Point) -> Point {
+        Point::new(self.x + o.x, self.y + o.y)
+    }
+}
+
+impl std::ops::Sub for Point {
+    type Output = Point;
+    fn sub(self, o: Point) -> Point {
+        Point::new(self.x - o.x, self.y - o.y)
+    }
+}
+
+impl std::ops::Mul<f64> for Point {
+    type Output = Point;
+    fn mul(self, k: f64) -> Point {
+        Point::new(self.x * k, self.y * k)
+    }
+}
+
+impl std::ops::Neg for Point {
+    type Output = Point;
+    fn neg(self) -> Point {
+        Point::new(-self.x, -self.y)
+    }
+}
+
+/// A circle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Circle {
+    /// Centre.
+    pub center: Point,
+    /// Radius, non-negative.
+    pub radius: f64,
+}
+
+impl Circle {
+    /// The circle about `center` with `radius`.
+    pub const fn new(center: Point, radius: f64) -> Circle {
+        Circle { center, radius }
+    }
+
+    /// The point of the circle at angle `theta`.
+    pub fn point_at(&self, theta: f64) -> Point {
+        self.center + Point::unit(theta) * self.radius
+    }
+
+    /// The angle at which `p` (a point of the circle) sits.
+    pub fn angle_of(&self, p: Point) -> f64 {
+        (p - self.center).angle()
+    }
+}
+
+/// Which of two circles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Which {
+    /// The first.
+    First,
+    /// The second.
+    Second,
+}
+
+/// How two circles meet: the cases are outcomes, not errors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CircleIntersection {
+    /// Each lies outside the other; no common point.
+    Disjoint,
+    /// One lies strictly inside the other; no common point.
+    Contained {
+        /// The circle inside.
+        inner: Which,
+    },
+    /// One common point; `internal` when one circle lies inside the other.
+    Tangent {
+        /// The point of contact.
+        point: Point,
+        /// Whether the tangency is internal (one circle inside the other).
+        internal: bool,
+    },
+    /// Two crossing points, the first to the right of the line from the first centre to the
+    /// second, seen from the first centre.
+    TwoPoints([Point; 2]),
+    /// The same circle, within tolerance.
+    Coincident,
+}
+
+/// How circles `a` and `b` meet, deciding near-equalities with `tol`.
+pub fn intersect(a: &Circle, b: &Circle, tol: &Tolerance) -> CircleIntersection {
+    let delta = b.center - a.center;
+    let d = delta.norm();
+    let (ra, rb) = (a.radius, b.radius);
+    if d <= tol.length {
+        if tol.same_length(ra, rb) {
+            return CircleIntersection::Coincident;
+        }
+        // Concentric, different radii: the smaller is inside.
+        return CircleIntersection::Contained {
+            inner: if ra < rb { Which::First } else { Which::Second },
+        };
+    }
+    let u = delta * (1.0 / d);
+    if d > ra + rb + tol.length {
+        return CircleIntersection::Disjoint;
+    }
+    if d >= ra + rb - tol.length {
+        return CircleIntersection::Tangent {
+            point: a.center + u * (ra + (d - ra - rb) * ra / (ra + rb).max(tol.length)),
+            internal: false,
+        };
+    }
+    let gap = (ra - rb).abs();
+    if d < gap - tol.length {
+        return CircleIntersection::Contained {
+            inner: if ra < rb { Which::First } else { Which::Second },
+        };
+    }
+    if d <= gap + tol.length {
+        // Internal tangency: the point lies on the line of centres, beyond the smaller circle,
+        // seen from the larger centre.
+        let point = if ra >= rb {
+            a.center + u * ra
+        } else {
+            b.center - u * rb
+        };
+        return CircleIntersection::Tangent {
+            point,
+            internal: true,
+        };
+    }
+    let along = (d * d + ra * ra - rb * rb) / (2.0 * d);
+    let h = (ra * ra - along * along).max(0.0).sqrt();
+    let mid = a.center + u * along;
+    let across = u.perp() * h;
+    CircleIntersection::TwoPoints([mid - across, mid + across])
+}
+
+/// The angle `theta` brought into `[0, 2π)`.
+pub fn normalize_angle(theta: f64) -> f64 {
+    let t = theta.rem_euclid(std::f64::consts::TAU);
+    if t >= std::f64::consts::TAU { 0.0 } else { t }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tol() -> Tolerance {
+        Tolerance::for_scale(1.0)
+    }
+
+    #[test]
+    fn two_points_lie_on_both_circles() {
+        let a = Circle::new(Point::new(0.0, 0.0), 1.0);
+        let b = Circle::new(Point::new(1.0, 0.5), 0.8);
+        let CircleIntersection::TwoPoints(ps) = intersect(&a, &b, &tol()) else {
+            panic!("expected two points");
+        };
+        for p in ps {
+            assert!((p.distance(a.center) - a.radius).abs() < 1e-12);
+            assert!((p.distance(b.center) - b.radius).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn the_cases_are_told_apart() {
+        let o = Point::new(0.0, 0.0);
+        let c = |x: f64, r: f64| Circle::new(Point::new(x, 0.0), r);
+        let t = tol();
+        assert_eq!(
+            intersect(&c(0.0, 1.0), &c(3.0, 1.0), &t),
+            CircleIntersection::Disjoint
+        );
+        assert_eq!(
+            intersect(&c(0.0, 1.0), &c(0.1, 3.0), &t),
+            CircleIntersection::Contained {
+                inner: Which::First
+            }
+        );
+        assert_eq!(
+            intersect(&Circle::new(o, 1.0), &Circle::new(o, 1.0), &t),
+            CircleIntersection::Coincident
+        );
+        assert!(matches!(
+            intersect(&c(0.0, 1.0), &c(2.0, 1.0), &t),
+            CircleIntersection::Tangent { internal: false, point } if point.distance(Point::new(1.0, 0.0)) < 1e-12
+        ));
+        assert!(matches!(
+            intersect(&c(0.0, 2.0), &c(1.0, 1.0), &t),
+            CircleIntersection::Tangent { internal: true, point } if point.distance(Point::new(2.0, 0.0)) < 1e-12
+        ));
+        assert!(matches!(
+            intersect(&c(0.0, 1.0), &c(0.0, 2.0), &t),
+            CircleIntersection::Contained {
+                inner: Which::First
+            }
+        ));
+    }
+}

@@ -1,0 +1,430 @@
+//! Planar hands: fingers as revolute chains from base points, touching the object at fixed
+//! points of its frame (point contact with friction, a revolute pair, as in the report).
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::{Circle, Point};
+use crate::tolerance::Tolerance;
+
+/// Bad input for a hand: the field and what was expected.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum HandError {
+    /// A length that is negative, zero where it must be positive, or not finite.
+    #[error("{field} = {value}: expected a {expected} finite length")]
+    BadLength {
+        /// Which field, e.g. `finger 2 links[1]`.
+        field: String,
+        /// The value given.
+        value: f64,
+        /// `positive` or `non-negative`.
+        expected: &'static str,
+    },
+    /// A coordinate that is not finite.
+    #[error("{field} = {value}: expected a finite coordinate")]
+    BadCoordinate {
+        /// Which field.
+        field: String,
+        /// The value given.
+        value: f64,
+    },
+    /// A finger without links.
+    #[error("finger {finger} has no links: expected at least one link length")]
+    NoLinks {
+        /// The finger, 1-based.
+        finger: usize,
+    },
+    /// Fewer than two fingers.
+    #[error("a hand has {count} finger(s): expected at least 2")]
+    TooFewFingers {
+        /// How many were given.
+        count: usize,
+    },
+    /// An angle that is not finite.
+    #[error("{field} = {value}: expected a finite angle")]
+    BadAngle {
+        /// Which field.
+        field: String,
+        /// The value given.
+        value: f64,
+    },
+    /// A hand file that is not valid TOML or not of the expected shape.
+    #[error("line {line}, column {column}: {message}")]
+    Parse {
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A value of a hand file that is out of range.
+    #[error("line {line}: {source}")]
+    Invalid {
+        /// 1-based line of the offending value.
+        line: usize,
+        /// What is wrong with it.
+        source: Box<HandError>,
+    },
+}
+
+/// One finger: a revolute chain from `base`, touching the object at `contact`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanarFinger {
+    /// The proximal joint, `E_i`, in the hand frame.
+    pub base: Point2,
+    /// Link lengths `l_i1, l_i2, …`, proximal first.
+    pub links: Vec<f64>,
+    /// The contact point `p_i`: seen from the object's reference point `P`, in the object's
+    /// frame (at orientation φ = 0 it is also the hand frame's direction).
+    pub contact: Point2,
+}
+
+/// `[x, y]` as it appears in files and JSON.
+pub type Point2 = [f64; 2];
+
+fn pt(p: Point2) -> Point {
+    Point::new(p[0], p[1])
+}
+
+impl PlanarFinger {
+    /// The base point `E_i`.
+    pub fn base_point(&self) -> Point {
+        pt(self.base)
+    }
+
+    /// The contact vector `p_i`.
+    pub fn contact_vector(&self) -> Point {
+        pt(self.contact)
+    }
+
+    /// Outer reach radius: the sum of the links.
+    pub fn outer_radius(&self) -> f64 {
+        self.links.iter().sum()
+    }
+
+    /// Inner reach radius: `max(0, 2·max l − Σ l)` (for two links, `|l1 − l2|`).
+    pub fn inner_radius(&self) -> f64 {
+        let longest = self.links.iter().copied().fold(0.0, f64::max);
+        (2.0 * longest - self.outer_radius()).max(0.0)
+    }
+
+    /// Where `P` must be for the tip to reach the contact at orientation `phi`:
+    /// the centre `C_i = E_i − R(φ) p_i` of the finger's annulus of `P`.
+    pub fn annulus_center(&self, phi: f64) -> Point {
+        self.base_point() - self.contact_vector().rotated(phi)
+    }
+
+    /// The contact point `B_i = P + R(φ) p_i` in the hand frame.
+    pub fn tip_target(&self, object: Point, phi: f64) -> Point {
+        object + self.contact_vector().rotated(phi)
+    }
+}
+
+/// A planar hand: two or more fingers.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanarHand {
+    /// The fingers, in order.
+    #[serde(rename = "finger")]
+    pub fingers: Vec<PlanarFinger>,
+}
+
+/// The report's symmetric hand: base side `L`, equal links on every finger, an equilateral
+/// grasp triangle of circumradius `l3`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SymmetricHand {
+    /// `L`, the side of the base triangle.
+    pub base_side: f64,
+    /// `l1`, the proximal link of every finger.
+    pub l1: f64,
+    /// `l2`, the distal link of every finger.
+    pub l2: f64,
+    /// `l3`, the circumradius of the grasp triangle.
+    pub grasp_radius: f64,
+}
+
+impl SymmetricHand {
+    /// Checks the lengths: `L`, `l1`, `l2` positive, `l3` non-negative, all finite.
+    pub fn validate(&self) -> Result<(), HandError> {
+        positive("base side", self.base_side)?;
+        positive("l1", self.l1)?;
+        positive("l2", self.l2)?;
+        non_negative("grasp radius", self.grasp_radius)?;
+        Ok(())
+    }
+
+    /// The hand: `E_1 = (0, 0)`, `E_2 = (L, 0)`, `E_3 = (L/2, √3 L/2)`; at φ = 0 contact `i`
+    /// sits at `P − l3·u(θ_i)`, `θ_i` the direction from `E_i` to the base triangle's centre,
+    /// so that `C_i = E_i + l3·u(φ + θ_i)`: the report's coordinates of `C_1, C_2, C_3`.
+    pub fn hand(&self) -> Result<PlanarHand, HandError> {
+        self.validate()?;
+        let l = self.base_side;
+        let bases = [[0.0, 0.0], [l, 0.0], [l / 2.0, 3f64.sqrt() / 2.0 * l]];
+        let centre = Point::new(l / 2.0, l / (2.0 * 3f64.sqrt()));
+        let fingers = bases
+            .iter()
+            .map(|&b| {
+                let theta = (centre - pt(b)).angle();
+                let p = Point::unit(theta) * (-self.grasp_radius);
+                PlanarFinger {
+                    base: b,
+                    links: vec![self.l1, self.l2],
+                    contact: [p.x, p.y],
+                }
+            })
+            .collect();
+        Ok(PlanarHand { fingers })
+    }
+
+    /// The report's Eq. 20: the circumradius of `C_1C_2C_3`,
+    /// `√(l3² + L²/3 − (2/√3)·l3·L·cos φ)`.
+    pub fn centre_circumradius(&self, phi: f64) -> f64 {
+        let (l, l3) = (self.base_side, self.grasp_radius);
+        (l3 * l3 + l * l / 3.0 - 2.0 / 3f64.sqrt() * l3 * l * phi.cos())
+            .max(0.0)
+            .sqrt()
+    }
+}
+
+fn positive(field: &str, value: f64) -> Result<f64, HandError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(HandError::BadLength {
+            field: field.to_owned(),
+            value,
+            expected: "positive",
+        })
+    }
+}
+
+fn non_negative(field: &str, value: f64) -> Result<f64, HandError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(HandError::BadLength {
+            field: field.to_owned(),
+            value,
+            expected: "non-negative",
+        })
+    }
+}
+
+fn finite(field: &str, value: f64) -> Result<f64, HandError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(HandError::BadCoordinate {
+            field: field.to_owned(),
+            value,
+        })
+    }
+}
+
+impl PlanarHand {
+    /// Checks the hand: at least two fingers, each with at least one positive finite link, and
+    /// finite coordinates.
+    pub fn validate(&self) -> Result<(), HandError> {
+        if self.fingers.len() < 2 {
+            return Err(HandError::TooFewFingers {
+                count: self.fingers.len(),
+            });
+        }
+        for (i, f) in self.fingers.iter().enumerate() {
+            let n = i + 1;
+            if f.links.is_empty() {
+                return Err(HandError::NoLinks { finger: n });
+            }
+            for (k, &l) in f.links.iter().enumerate() {
+                positive(&format!("finger {n} links[{k}]"), l)?;
+            }
+            for (k, &v) in f.base.iter().enumerate() {
+                finite(&format!("finger {n} base[{k}]"), v)?;
+            }
+            for (k, &v) in f.contact.iter().enumerate() {
+                finite(&format!("finger {n} contact[{k}]"), v)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The hand's size: the largest base distance from the origin plus contact distance plus
+    /// reach. The [`Tolerance`] is scaled to it.
+    pub fn scale(&self) -> f64 {
+        self.fingers
+            .iter()
+            .map(|f| f.base_point().norm() + f.contact_vector().norm() + f.outer_radius())
+            .fold(0.0, f64::max)
+    }
+
+    /// The tolerance for this hand.
+    pub fn tolerance(&self) -> Tolerance {
+        Tolerance::for_scale(self.scale())
+    }
+
+    /// The annuli of `P` at orientation `phi`: per finger, its outer and inner circle.
+    pub fn annuli(&self, phi: f64) -> Vec<Annulus> {
+        self.fingers
+            .iter()
+            .map(|f| Annulus {
+                center: f.annulus_center(phi),
+                outer: f.outer_radius(),
+                inner: f.inner_radius(),
+            })
+            .collect()
+    }
+
+    /// Parses a hand file:
+    ///
+    /// ```toml
+    /// [[finger]]
+    /// base = [0.0, 0.0]      # E_i
+    /// links = [0.6, 0.4]     # l_i1, l_i2, ...
+    /// contact = [0.1, -0.2]  # p_i, seen from P in the object frame at phi = 0
+    /// ```
+    ///
+    /// Errors name the line and the field.
+    pub fn from_toml(text: &str) -> Result<PlanarHand, HandError> {
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct File {
+            finger: Vec<toml::Spanned<PlanarFinger>>,
+        }
+        let file: File = toml::from_str(text).map_err(|e| {
+            let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
+            HandError::Parse {
+                line,
+                column,
+                message: e.message().trim().to_owned(),
+            }
+        })?;
+        let hand = PlanarHand {
+            fingers: file.finger.iter().map(|f| f.get_ref().clone()).collect(),
+        };
+        if let Err(e) = hand.validate() {
+            // Point at the finger table the problem is in.
+            let line = match &e {
+                HandError::NoLinks { finger } => file.finger.get(finger - 1),
+                HandError::BadLength { field, .. } | HandError::BadCoordinate { field, .. } => {
+                    field
+                        .strip_prefix("finger ")
+                        .and_then(|rest| rest.split(' ').next())
+                        .and_then(|n| n.parse::<usize>().ok())
+                        .and_then(|n| file.finger.get(n - 1))
+                }
+                _ => None,
+            }
+            .map_or(1, |f| line_column(text, f.span().start).0);
+            return Err(HandError::Invalid {
+                line,
+                source: Box::new(e),
+            });
+        }
+        Ok(hand)
+    }
+}
+
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, column)
+}
+
+/// Where the object's reference point `P` may be for one finger: `inner ≤ |P − center| ≤ outer`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Annulus {
+    /// `C_i`.
+    pub center: Point,
+    /// The finger's full reach.
+    pub outer: f64,
+    /// The finger's least reach (0: no hole).
+    pub inner: f64,
+}
+
+impl Annulus {
+    /// The outer circle.
+    pub fn outer_circle(&self) -> Circle {
+        Circle::new(self.center, self.outer)
+    }
+
+    /// The inner circle.
+    pub fn inner_circle(&self) -> Circle {
+        Circle::new(self.center, self.inner)
+    }
+
+    /// Area `π(R² − r²)`.
+    pub fn area(&self) -> f64 {
+        std::f64::consts::PI * (self.outer * self.outer - self.inner * self.inner)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn symmetric_hand_reproduces_the_reports_centres() {
+        let h = SymmetricHand {
+            base_side: 1.3,
+            l1: 0.6,
+            l2: 0.4,
+            grasp_radius: 0.3,
+        };
+        let hand = h.hand().expect("valid");
+        let (l, l3) = (h.base_side, h.grasp_radius);
+        for phi in [0.0, 0.4, -1.2, 3.0] {
+            let pi6 = std::f64::consts::FRAC_PI_6;
+            let pi2 = std::f64::consts::FRAC_PI_2;
+            let report = [
+                Point::new(l3 * (phi + pi6).cos(), l3 * (phi + pi6).sin()),
+                Point::new(l - l3 * (phi - pi6).cos(), -l3 * (phi - pi6).sin()),
+                Point::new(
+                    l / 2.0 + l3 * (pi2 - phi).cos(),
+                    3f64.sqrt() / 2.0 * l - l3 * (pi2 - phi).sin(),
+                ),
+            ];
+            for (f, c) in hand.fingers.iter().zip(report) {
+                assert!(f.annulus_center(phi).distance(c) < 1e-12, "phi {phi}");
+            }
+            // Eq. 20: their circumradius.
+            let centres: Vec<Point> = hand.fingers.iter().map(|f| f.annulus_center(phi)).collect();
+            let o = Point::new(l / 2.0, l / (2.0 * 3f64.sqrt()));
+            for c in centres {
+                assert!((c.distance(o) - h.centre_circumradius(phi)).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn reach_radii() {
+        let f = PlanarFinger {
+            base: [0.0, 0.0],
+            links: vec![0.5, 2.0, 0.7],
+            contact: [0.0, 0.0],
+        };
+        assert!((f.outer_radius() - 3.2).abs() < 1e-15);
+        assert!((f.inner_radius() - 0.8).abs() < 1e-15);
+    }
+
+    #[test]
+    fn hand_files_parse_and_errors_name_line_and_field() {
+        let ok = "[[finger]]\nbase = [0.0, 0.0]\nlinks = [0.6, 0.4]\ncontact = [0.1, -0.2]\n\
+                  [[finger]]\nbase = [1.0, 0.0]\nlinks = [0.6, 0.4]\ncontact = [-0.1, -0.2]\n";
+        assert_eq!(PlanarHand::from_toml(ok).map(|h| h.fingers.len()), Ok(2));
+        let bad = ok.replace(
+            "links = [0.6, 0.4]\ncontact = [-0.1",
+            "links = [0.6, -0.4]\ncontact = [-0.1",
+        );
+        let e = PlanarHand::from_toml(&bad).expect_err("negative link");
+        assert_eq!(
+            e.to_string(),
+            "line 5: finger 2 links[1] = -0.4: expected a positive finite length"
+        );
+        let e = PlanarHand::from_toml("[[finger]]\nbase = [0.0, 0.0]\nlinks = 3\n")
+            .expect_err("not a list");
+        assert!(matches!(e, HandError::Parse { line: 3, .. }), "{e}");
+        let e = PlanarHand::from_toml(&ok[..ok.find("[[finger]]\nbase = [1.0").expect("two")])
+            .expect_err("one finger");
+        assert!(e.to_string().contains("expected at least 2"), "{e}");
+    }
+}

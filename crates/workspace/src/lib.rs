@@ -1,0 +1,38 @@
+//! Exact workspaces of planar multi-finger hands, after the workspace section of *Structural
+//! Synthesis and Geometry Analysis for Multi-Finger Hands* (NSC 89-2212-E-002-015, National
+//! Taiwan University, 2000) — "the report".
+//!
+//! A planar hand holds an object with frictional point contacts (revolute pairs). Finger `i`
+//! reaches an annulus about its base `E_i`; for the object at orientation φ its reference point
+//! `P` must lie in the annulus about `C_i = E_i − R(φ)p_i`, and the workspace is the
+//! intersection of those annuli: a region bounded by circular arcs, computed here exactly.
+//!
+//! # Map
+//!
+//! | task | items |
+//! |---|---|
+//! | tolerance policy (the only epsilons) | [`Tolerance`] |
+//! | points, circles, how two circles meet | [`Point`], [`Circle`], [`intersect`] → [`CircleIntersection`] |
+//! | regions bounded by arcs: boundary, area (Green), perimeter, bbox | [`trace`], [`Membership`], [`ArcRegion`], [`Arc`] |
+//! | hands: any, from TOML, or the report's symmetric one | [`PlanarHand`], [`PlanarFinger`], [`SymmetricHand`], [`Annulus`] |
+//! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
+//! | the constant-orientation workspace, with witness or reason | [`constant_orientation`] → [`Workspace`], [`Outcome`] |
+//! | the report's Eq. 19–25 and the exact answer for the symmetric hand | [`criteria`] |
+//! | bad input | [`HandError`] |
+
+pub mod criteria;
+pub mod geometry;
+pub mod hand;
+pub mod kinematics;
+pub mod region;
+pub mod tolerance;
+pub mod workspace;
+
+pub use geometry::{Circle, CircleIntersection, Point, Which, intersect};
+pub use hand::{Annulus, HandError, PlanarFinger, PlanarHand, SymmetricHand};
+pub use kinematics::{Configuration, forward, inverse};
+pub use region::{Arc, ArcRegion, Membership, Side, trace};
+pub use tolerance::Tolerance;
+pub use workspace::{
+    CircleKind, CircleRef, Outcome, RuledOut, Witness, Workspace, classify, constant_orientation,
+};

@@ -1,0 +1,284 @@
+//! The arc-region engine: a plane region bounded by circular arcs, traced exactly.
+//!
+//! Given candidate boundary circles and a membership predicate, [`trace`] splits every circle
+//! at its crossings with the others, keeps the pieces with the region on exactly one side,
+//! orients them with the region on their left (counter-clockwise where the region is inside the
+//! circle, clockwise where it is outside) and sums Green's theorem over them in closed form:
+//! for the arc of the circle about `(c_x, c_y)` of radius `r` from angle `a` to `b`,
+//!
+//! ```text
+//!     ½ ∮ (x dy − y dx) = ½ [ r²(b − a) + r c_x (sin b − sin a) − r c_y (cos b − cos a) ]
+//! ```
+//!
+//! No polygons and no grids; the only approximations are f64 arithmetic and the [`Tolerance`].
+
+use std::f64::consts::TAU;
+
+use serde::Serialize;
+
+use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
+use crate::tolerance::Tolerance;
+
+/// Which side of a circle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Side {
+    /// Inside the circle (towards its centre).
+    Inside,
+    /// Outside the circle.
+    Outside,
+}
+
+/// What the engine needs to know of a region.
+pub trait Membership {
+    /// Whether the region holds the points just to `side` of `point`, where `point` lies on
+    /// the candidate circles `on` (one circle, or several that coincide) and on no other.
+    fn contains_beside(&self, point: Point, on: &[usize], side: Side) -> bool;
+
+    /// Whether `point` lies in the closed region, within the tolerance.
+    fn contains(&self, point: Point) -> bool;
+}
+
+/// A piece of boundary: an arc of one candidate circle, oriented with the region on its left.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Arc {
+    /// The circle the arc lies on.
+    pub circle: Circle,
+    /// Index of that circle among the candidates.
+    pub index: usize,
+    /// Starting angle, radians, in `[0, 2π)`.
+    pub start: f64,
+    /// Signed sweep, radians: positive counter-clockwise (region inside the circle),
+    /// negative clockwise (region outside).
+    pub sweep: f64,
+}
+
+impl Arc {
+    /// Which side of its circle the region lies on.
+    pub fn region_side(&self) -> Side {
+        if self.sweep >= 0.0 {
+            Side::Inside
+        } else {
+            Side::Outside
+        }
+    }
+
+    /// The angle where the arc ends.
+    pub fn end(&self) -> f64 {
+        self.start + self.sweep
+    }
+
+    /// The point at fraction `t` ∈ [0, 1] along the arc.
+    pub fn point_at(&self, t: f64) -> Point {
+        self.circle.point_at(self.start + t * self.sweep)
+    }
+
+    /// Length of the arc.
+    pub fn length(&self) -> f64 {
+        self.circle.radius * self.sweep.abs()
+    }
+
+    /// Green's-theorem contribution `½ ∮ (x dy − y dx)`, coordinates taken from `origin`.
+    pub fn green_term(&self, origin: Point) -> f64 {
+        let c = self.circle.center - origin;
+        let r = self.circle.radius;
+        let (a, b) = (self.start, self.end());
+        0.5 * (r * r * self.sweep + r * c.x * (b.sin() - a.sin()) - r * c.y * (b.cos() - a.cos()))
+    }
+
+    /// The arc's bounding box `[min_x, min_y, max_x, max_y]`: its ends and the extreme points
+    /// of the circle (angles 0, π/2, π, 3π/2) that it passes.
+    pub fn bbox(&self) -> [f64; 4] {
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        let mut add = |p: Point| {
+            b[0] = b[0].min(p.x);
+            b[1] = b[1].min(p.y);
+            b[2] = b[2].max(p.x);
+            b[3] = b[3].max(p.y);
+        };
+        add(self.point_at(0.0));
+        add(self.point_at(1.0));
+        let (lo, hi) = if self.sweep >= 0.0 {
+            (self.start, self.end())
+        } else {
+            (self.end(), self.start)
+        };
+        for k in 0..4 {
+            let theta = k as f64 * TAU / 4.0;
+            // The extreme angle, shifted into [lo, lo + 2π).
+            let shifted = lo + normalize_angle(theta - lo);
+            if shifted <= hi {
+                add(self.circle.point_at(theta));
+            }
+        }
+        b
+    }
+}
+
+/// A traced region: its oriented boundary arcs and the measures they give.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ArcRegion {
+    /// The boundary, each arc with the region on its left.
+    pub arcs: Vec<Arc>,
+    /// Area by Green's theorem over the arcs.
+    pub area: f64,
+    /// Total length of the boundary.
+    pub perimeter: f64,
+    /// `[min_x, min_y, max_x, max_y]` of the boundary, if there is one.
+    pub bbox: Option<[f64; 4]>,
+    /// Every point where two candidate circles meet (crossings and tangencies): where a region
+    /// of zero area, if any, must be.
+    pub vertices: Vec<Point>,
+}
+
+/// Traces the region of `membership` whose boundary lies on `circles`.
+pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) -> ArcRegion {
+    let n = circles.len();
+    // Circles that coincide are one boundary curve: the first of each group stands for all.
+    let mut group_of: Vec<usize> = (0..n).collect();
+    for i in 0..n {
+        for j in 0..i {
+            if group_of[j] == j
+                && intersect(&circles[i], &circles[j], tol) == CircleIntersection::Coincident
+            {
+                group_of[i] = j;
+                break;
+            }
+        }
+    }
+
+    let mut vertices = Vec::new();
+    let mut splits: Vec<Vec<f64>> = vec![Vec::new(); n];
+    for i in (0..n).filter(|&i| group_of[i] == i) {
+        for j in (0..i).filter(|&j| group_of[j] == j) {
+            let (points, count) = match intersect(&circles[i], &circles[j], tol) {
+                CircleIntersection::TwoPoints(ps) => (ps, 2),
+                CircleIntersection::Tangent { point, .. } => ([point, point], 1),
+                _ => ([Point::default(); 2], 0),
+            };
+            for &p in &points[..count] {
+                vertices.push(p);
+                splits[i].push(normalize_angle(circles[i].angle_of(p)));
+                splits[j].push(normalize_angle(circles[j].angle_of(p)));
+            }
+        }
+    }
+
+    let origin = circles.first().map_or(Point::default(), |c| c.center);
+    let mut arcs = Vec::new();
+    for i in (0..n).filter(|&i| group_of[i] == i) {
+        let circle = circles[i];
+        if circle.radius <= tol.length {
+            continue;
+        }
+        let on: Vec<usize> = (0..n).filter(|&k| group_of[k] == i).collect();
+        let mut angles = std::mem::take(&mut splits[i]);
+        angles.sort_by(f64::total_cmp);
+        angles.dedup_by(|b, a| (*b - *a).abs() <= tol.angle);
+        if angles.len() > 1 && angles[0] + TAU - angles[angles.len() - 1] <= tol.angle {
+            angles.pop();
+        }
+        let pieces: Vec<(f64, f64)> = if angles.is_empty() {
+            vec![(0.0, TAU)]
+        } else {
+            (0..angles.len())
+                .map(|k| {
+                    let a = angles[k];
+                    let b = if k + 1 < angles.len() {
+                        angles[k + 1]
+                    } else {
+                        angles[0] + TAU
+                    };
+                    (a, b)
+                })
+                .collect()
+        };
+        for (a, b) in pieces {
+            let mid = circle.point_at(0.5 * (a + b));
+            let inside = membership.contains_beside(mid, &on, Side::Inside);
+            let outside = membership.contains_beside(mid, &on, Side::Outside);
+            let arc = match (inside, outside) {
+                (true, false) => Arc {
+                    circle,
+                    index: i,
+                    start: a,
+                    sweep: b - a,
+                },
+                (false, true) => Arc {
+                    circle,
+                    index: i,
+                    start: normalize_angle(b),
+                    sweep: a - b,
+                },
+                _ => continue,
+            };
+            arcs.push(arc);
+        }
+    }
+
+    let area: f64 = arcs.iter().map(|a| a.green_term(origin)).sum();
+    let perimeter = arcs.iter().map(Arc::length).sum();
+    let bbox = arcs.iter().map(Arc::bbox).reduce(|a, b| {
+        [
+            a[0].min(b[0]),
+            a[1].min(b[1]),
+            a[2].max(b[2]),
+            a[3].max(b[3]),
+        ]
+    });
+    ArcRegion {
+        arcs,
+        area: area.max(0.0),
+        perimeter,
+        bbox,
+        vertices,
+    }
+}
+
+/// A point strictly inside the region near the middle of its longest boundary arc: from the
+/// arc's midpoint, half way along the inward normal to the first candidate circle it meets.
+pub fn interior_point(
+    region: &ArcRegion,
+    circles: &[Circle],
+    membership: &impl Membership,
+    tol: &Tolerance,
+) -> Option<Point> {
+    let mut arcs: Vec<&Arc> = region.arcs.iter().collect();
+    arcs.sort_by(|a, b| b.length().total_cmp(&a.length()));
+    for arc in arcs {
+        let m = arc.point_at(0.5);
+        let outward = (m - arc.circle.center) * (1.0 / arc.circle.radius);
+        let inward = if arc.sweep >= 0.0 { -outward } else { outward };
+        let mut first = f64::INFINITY;
+        for c in circles {
+            // |m + t·n − c|² = r²  ⇔  t² + 2t n·(m − c) + |m − c|² − r² = 0.
+            let w = m - c.center;
+            let half_b = inward.dot(w);
+            let disc = half_b * half_b - (w.dot(w) - c.radius * c.radius);
+            if disc < 0.0 {
+                continue;
+            }
+            let root = disc.sqrt();
+            for t in [-half_b - root, -half_b + root] {
+                if t > 10.0 * tol.length {
+                    first = first.min(t);
+                }
+            }
+        }
+        let step = if first.is_finite() {
+            0.5 * first
+        } else {
+            arc.circle.radius
+        };
+        let p = m + inward * step;
+        if membership.contains(p) {
+            return Some(p);
+        }
+    }
+    None
+}

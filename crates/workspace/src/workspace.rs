@@ -1,0 +1,296 @@
+//! The constant-orientation workspace: where the object's reference point `P` can be while the
+//! object keeps orientation φ — the intersection of the fingers' annuli.
+
+use serde::Serialize;
+
+use crate::geometry::{Circle, Point};
+use crate::hand::{Annulus, HandError, PlanarHand};
+use crate::kinematics::{Configuration, inverse};
+use crate::region::{ArcRegion, Membership, Side, interior_point, trace};
+use crate::tolerance::Tolerance;
+
+/// Whether the workspace is empty, a single point, or a region with area.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outcome {
+    /// No position of `P` works.
+    Empty,
+    /// Not empty, but of zero area: the annuli only touch.
+    Point,
+    /// A region of positive area.
+    Region,
+}
+
+/// One of a finger's two circles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CircleKind {
+    /// The outer circle: the finger's full reach.
+    Outer,
+    /// The inner circle: the finger's least reach.
+    Inner,
+}
+
+/// A circle of the problem, named by finger (1-based) and kind.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct CircleRef {
+    /// The finger, 1-based.
+    pub finger: usize,
+    /// Outer or inner.
+    pub kind: CircleKind,
+}
+
+/// Candidate circle `index` of [`annuli_circles`]: finger `index / 2`, outer if even.
+pub fn circle_ref(index: usize) -> CircleRef {
+    CircleRef {
+        finger: index / 2 + 1,
+        kind: if index % 2 == 0 {
+            CircleKind::Outer
+        } else {
+            CircleKind::Inner
+        },
+    }
+}
+
+/// The candidate circles of an intersection of annuli: per finger, outer then inner.
+pub fn annuli_circles(annuli: &[Annulus]) -> Vec<Circle> {
+    annuli
+        .iter()
+        .flat_map(|a| [a.outer_circle(), a.inner_circle()])
+        .collect()
+}
+
+/// Membership in the intersection of annuli, for the engine.
+pub struct AnnuliMembership<'a> {
+    /// The annuli.
+    pub annuli: &'a [Annulus],
+    /// The tolerance.
+    pub tol: Tolerance,
+}
+
+impl Membership for AnnuliMembership<'_> {
+    fn contains_beside(&self, point: Point, on: &[usize], side: Side) -> bool {
+        self.annuli.iter().enumerate().all(|(k, a)| {
+            let d = point.distance(a.center);
+            let outer_ok = if on.contains(&(2 * k)) {
+                side == Side::Inside
+            } else {
+                d <= a.outer + self.tol.length
+            };
+            let inner_ok = if a.inner <= self.tol.length {
+                true
+            } else if on.contains(&(2 * k + 1)) {
+                side == Side::Outside
+            } else {
+                d >= a.inner - self.tol.length
+            };
+            outer_ok && inner_ok
+        })
+    }
+
+    fn contains(&self, point: Point) -> bool {
+        self.annuli.iter().all(|a| {
+            let d = point.distance(a.center);
+            d <= a.outer + self.tol.length && d >= a.inner - self.tol.length
+        })
+    }
+}
+
+/// A finger's reach of the witness: its contact point and both elbow modes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FingerPose {
+    /// The finger, 1-based.
+    pub finger: usize,
+    /// The contact point `B_i` the tip must reach.
+    pub tip: Point,
+    /// The two inverse-kinematics solutions (elbow modes).
+    pub configurations: [Configuration; 2],
+}
+
+/// A position of `P` in the workspace, with the finger configurations that hold it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Witness {
+    /// The position of `P`.
+    pub point: Point,
+    /// Each finger's pose.
+    pub fingers: Vec<FingerPose>,
+}
+
+/// Why a workspace is empty: the fewest fingers whose annuli already have no common point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RuledOut {
+    /// The fingers, 1-based.
+    pub fingers: Vec<usize>,
+    /// The circles that do it.
+    pub circles: Vec<CircleRef>,
+    /// In words.
+    pub reason: String,
+}
+
+/// The workspace at one orientation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Workspace {
+    /// The orientation φ, radians.
+    pub phi: f64,
+    /// Empty, point or region.
+    pub outcome: Outcome,
+    /// The region's boundary and measures (no arcs unless `outcome` is `Region`).
+    pub region: ArcRegion,
+    /// A position of `P` with the finger poses, unless empty.
+    pub witness: Option<Witness>,
+    /// Why it is empty, if it is.
+    pub ruled_out_by: Option<RuledOut>,
+    /// The fingers' annuli of `P` at φ.
+    pub annuli: Vec<Annulus>,
+    /// The tolerance used.
+    pub tolerance: Tolerance,
+}
+
+/// The outcome and a point of the intersection of `annuli`, if not empty.
+pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Option<Point>) {
+    let circles = annuli_circles(annuli);
+    let membership = AnnuliMembership { annuli, tol: *tol };
+    let region = trace(&circles, &membership, tol);
+    if region.area > tol.area {
+        if let Some(p) = interior_point(&region, &circles, &membership, tol) {
+            return (Outcome::Region, region, Some(p));
+        }
+    }
+    let touching = region
+        .vertices
+        .iter()
+        .copied()
+        .chain(region.arcs.iter().map(|a| a.point_at(0.5)))
+        .find(|&p| membership.contains(p));
+    let empty_region = ArcRegion {
+        arcs: Vec::new(),
+        area: 0.0,
+        perimeter: 0.0,
+        bbox: None,
+        vertices: region.vertices,
+    };
+    match touching {
+        Some(p) => (
+            Outcome::Point,
+            ArcRegion {
+                bbox: Some([p.x, p.y, p.x, p.y]),
+                ..empty_region
+            },
+            Some(p),
+        ),
+        None => (Outcome::Empty, empty_region, None),
+    }
+}
+
+/// The constant-orientation workspace of `hand` at orientation `phi` (radians).
+pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, HandError> {
+    hand.validate()?;
+    if !phi.is_finite() {
+        return Err(HandError::BadAngle {
+            field: "phi".to_owned(),
+            value: phi,
+        });
+    }
+    let tol = hand.tolerance();
+    let annuli = hand.annuli(phi);
+    let (outcome, region, point) = classify(&annuli, &tol);
+    let witness = point.and_then(|p| {
+        let fingers = hand
+            .fingers
+            .iter()
+            .enumerate()
+            .map(|(i, f)| {
+                let tip = f.tip_target(p, phi);
+                inverse(f, tip, &tol).map(|configurations| FingerPose {
+                    finger: i + 1,
+                    tip,
+                    configurations,
+                })
+            })
+            .collect::<Option<Vec<_>>>()?;
+        Some(Witness { point: p, fingers })
+    });
+    let ruled_out_by = (outcome == Outcome::Empty).then(|| ruled_out(&annuli, &tol));
+    Ok(Workspace {
+        phi,
+        outcome,
+        region,
+        witness,
+        ruled_out_by,
+        annuli,
+        tolerance: tol,
+    })
+}
+
+/// The fewest fingers whose annuli have no common point, and why.
+fn ruled_out(annuli: &[Annulus], tol: &Tolerance) -> RuledOut {
+    let n = annuli.len();
+    let all_circles = |fingers: &[usize]| {
+        fingers
+            .iter()
+            .flat_map(|&f| {
+                let mut v = vec![CircleRef {
+                    finger: f,
+                    kind: CircleKind::Outer,
+                }];
+                if annuli[f - 1].inner > tol.length {
+                    v.push(CircleRef {
+                        finger: f,
+                        kind: CircleKind::Inner,
+                    });
+                }
+                v
+            })
+            .collect::<Vec<_>>()
+    };
+    for i in 0..n {
+        for j in i + 1..n {
+            let (a, b) = (&annuli[i], &annuli[j]);
+            let d = a.center.distance(b.center);
+            let (fi, fj) = (i + 1, j + 1);
+            let outer = |f| CircleRef {
+                finger: f,
+                kind: CircleKind::Outer,
+            };
+            let inner = |f| CircleRef {
+                finger: f,
+                kind: CircleKind::Inner,
+            };
+            if d > a.outer + b.outer + tol.length {
+                return RuledOut {
+                    fingers: vec![fi, fj],
+                    circles: vec![outer(fi), outer(fj)],
+                    reason: format!(
+                        "the outer circles of fingers {fi} and {fj} are {d:.6} apart, more than the sum of their radii {:.6}",
+                        a.outer + b.outer
+                    ),
+                };
+            }
+            for (x, y, fx, fy) in [(a, b, fi, fj), (b, a, fj, fi)] {
+                if d + y.outer < x.inner - tol.length {
+                    return RuledOut {
+                        fingers: vec![fi, fj],
+                        circles: vec![inner(fx), outer(fy)],
+                        reason: format!(
+                            "finger {fy}'s outer circle lies inside finger {fx}'s inner circle: finger {fy} cannot reach far enough from finger {fx}'s centre"
+                        ),
+                    };
+                }
+            }
+            let (outcome, _, _) = classify(&[*a, *b], tol);
+            if outcome == Outcome::Empty {
+                return RuledOut {
+                    fingers: vec![fi, fj],
+                    circles: all_circles(&[fi, fj]),
+                    reason: format!("the annuli of fingers {fi} and {fj} have no common point"),
+                };
+            }
+        }
+    }
+    let all: Vec<usize> = (1..=n).collect();
+    RuledOut {
+        circles: all_circles(&all),
+        reason: format!("every two of the {n} annuli meet, but all {n} have no common point"),
+        fingers: all,
+    }
+}
