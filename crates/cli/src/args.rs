@@ -5,9 +5,10 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use handsynth_synthesis::IntRange;
 
-/// Structural synthesis and workspace analysis of multi-fingered robot hands, after the report
-/// "Structural Synthesis and Geometry Analysis for Multi-Finger Hands" (NSC 89-2212-E-002-015,
-/// National Taiwan University, 2000).
+/// Structural synthesis and workspace analysis of multi-fingered robot hands.
+///
+/// After the report "Structural Synthesis and Geometry Analysis for Multi-Finger Hands"
+/// (NSC 89-2212-E-002-015, National Taiwan University, 2000).
 #[derive(Debug, Parser)]
 #[command(name = "handsynth", version, max_term_width = 100)]
 pub(crate) struct Cli {
@@ -126,7 +127,7 @@ pub(crate) fn parse_count(text: &str) -> Result<u32, String> {
     }
     t.parse::<u32>().map_err(|e| match e.kind() {
         std::num::IntErrorKind::PosOverflow => {
-            format!("{t} is too large: expected at most {}", u32::MAX)
+            format!("{t} is too large for this tool")
         }
         _ => format!("'{t}' is not a non-negative integer"),
     })

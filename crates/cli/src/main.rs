@@ -66,28 +66,65 @@ fn main() -> ExitCode {
     }
 }
 
-/// Help and version go to stdout with exit code 0; every other parse error becomes one line
-/// on stderr with exit code 2.
+/// Help and version go to stdout with exit code 0 (a closed pipe is not an error); a missing
+/// subcommand prints the help to stderr with exit code 2; every other parse error becomes one
+/// line on stderr with exit code 2.
 fn clap_failure(err: &clap::Error) -> ExitCode {
     use clap::error::ErrorKind;
     match err.kind() {
-        ErrorKind::DisplayHelp
-        | ErrorKind::DisplayVersion
-        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
-            print!("{}", err.render());
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            let _ = write!(std::io::stdout(), "{}", err.render());
             ExitCode::SUCCESS
         }
-        _ => {
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = write!(std::io::stderr(), "{}", err.render());
+            ExitCode::from(2)
+        }
+        kind => {
             let rendered = err.render().to_string();
             let message = rendered
                 .split("\nUsage:")
                 .next()
                 .unwrap_or(&rendered)
                 .trim_start_matches("error: ");
-            eprintln!("error: {}", one_line(message));
+            let mut line = strip_value_names(&one_line(message));
+            if kind == ErrorKind::InvalidSubcommand {
+                let names: Vec<String> = <Cli as clap::CommandFactory>::command()
+                    .get_subcommands()
+                    .map(|c| c.get_name().to_owned())
+                    .collect();
+                line.push_str(&format!(": expected one of {}", names.join(", ")));
+            }
+            eprintln!("error: {line}");
             ExitCode::from(2)
         }
     }
+}
+
+/// `'--mobility <RANGE>'` → `'--mobility'`, so that every message names a flag the same way.
+fn strip_value_names(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find("'--") {
+        let (before, flag) = rest.split_at(start);
+        out.push_str(before);
+        match flag[1..].find('\'') {
+            Some(end) => {
+                let quoted = &flag[1..=end];
+                let name = quoted.split(" <").next().unwrap_or(quoted);
+                out.push('\'');
+                out.push_str(name);
+                out.push('\'');
+                rest = &flag[end + 2..];
+            }
+            None => {
+                out.push_str(flag);
+                rest = "";
+            }
+        }
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Folds a message onto one line: its non-empty lines joined by spaces.

@@ -139,6 +139,19 @@ pub(crate) fn tex_escape(text: &str) -> String {
     out
 }
 
+/// `text` as LaTeX comment lines (`% …`, a bare `%` for a blank line).
+pub(crate) fn tex_comment(text: &str) -> String {
+    text.lines()
+        .map(|l| {
+            if l.is_empty() {
+                "%\n".to_owned()
+            } else {
+                format!("% {l}\n")
+            }
+        })
+        .collect()
+}
+
 /// Pretty JSON with a final newline.
 pub(crate) fn json(value: &impl Serialize) -> anyhow::Result<String> {
     Ok(serde_json::to_string_pretty(value)? + "\n")

@@ -25,7 +25,9 @@ fn examples(lines: &[&str]) -> Vec<Example> {
             let command = lines.get(i + 1).copied().unwrap_or_default();
             let args = command
                 .strip_prefix("$ handsynth")
-                .unwrap_or_else(|| panic!("line {}: a console block starts with `$ handsynth`", i + 2))
+                .unwrap_or_else(|| {
+                    panic!("line {}: a console block starts with `$ handsynth`", i + 2)
+                })
                 .split_whitespace()
                 .map(str::to_owned)
                 .collect();
@@ -52,7 +54,10 @@ fn run(args: &[String]) -> String {
         .args(args)
         .output()
         .expect("the binary runs");
-    assert!(output.status.success(), "handsynth {args:?} failed: {output:?}");
+    assert!(
+        output.status.success(),
+        "handsynth {args:?} failed: {output:?}"
+    );
     String::from_utf8(output.stdout).expect("UTF-8 output")
 }
 
@@ -62,13 +67,20 @@ fn readme_examples_are_real_output() {
     let text = std::fs::read_to_string(&path).expect("README.md is readable");
     let lines: Vec<&str> = text.lines().collect();
     let examples = examples(&lines);
-    assert!(examples.len() >= 5, "README.md shows at least one example per command");
+    assert!(
+        examples.len() >= 5,
+        "README.md shows at least one example per command"
+    );
 
     if std::env::var_os("UPDATE_README").is_some() {
         let mut updated: Vec<String> = Vec::new();
         let mut copied = 0;
         for e in &examples {
-            updated.extend(lines[copied..e.output_start].iter().map(|l| (*l).to_owned()));
+            updated.extend(
+                lines[copied..e.output_start]
+                    .iter()
+                    .map(|l| (*l).to_owned()),
+            );
             updated.extend(run(&e.args).lines().map(str::to_owned));
             copied = e.output_end;
         }

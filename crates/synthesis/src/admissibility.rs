@@ -188,20 +188,20 @@ pub fn assess(space: Space, fingers: &[Finger], limits: &Limits) -> Assessment {
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by_key(|&i| (fingers[i].surplus(space), i));
     for (i, finger) in fingers.iter().enumerate() {
-        let sub = lambda + finger.surplus(space);
+        // Subchain of finger i alone: λ + N_i − (λ − f_i) ≥ F, written as Eq. 9: N_i ≥ F − f_i.
+        let bound = total - finger.contact_dof as i64;
         checks.push(Check::new(
             Condition::Subchain {
                 fingers: vec![i + 1],
             },
             Some(subchain_equation(1)),
             format!(
-                "finger {} alone: N = {} ≥ F − f = {}",
+                "finger {} alone: N = {} ≥ F − f = {bound}",
                 i + 1,
-                finger.joints,
-                total - finger.contact_dof as i64
+                finger.joints
             ),
-            sub,
-            Some(total),
+            finger.joints as i64,
+            Some(bound),
             None,
         ));
     }
@@ -221,7 +221,7 @@ pub fn assess(space: Space, fingers: &[Finger], limits: &Limits) -> Assessment {
         checks.push(Check::new(
             Condition::Subchain { fingers: subset },
             Some(subchain_equation(size)),
-            format!("least mobile subchain of {size} fingers {{{names}}}: {prefix} ≥ F = {total}"),
+            format!("least mobile subchain of {size}, fingers {{{names}}}: mobility {prefix} ≥ F = {total}"),
             prefix,
             Some(total),
             None,

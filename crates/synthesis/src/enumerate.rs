@@ -125,6 +125,15 @@ pub struct SearchStats {
 /// contacts, then the joints lexicographically.
 pub fn for_each_structure(
     query: &Query,
+    visit: impl FnMut(u32, &[Finger]),
+) -> Result<SearchStats, Error> {
+    for_each_structure_within(query, NODE_BUDGET, visit)
+}
+
+/// [`for_each_structure`] with a node budget of the caller's choosing.
+pub fn for_each_structure_within(
+    query: &Query,
+    budget: u64,
     mut visit: impl FnMut(u32, &[Finger]),
 ) -> Result<SearchStats, Error> {
     query.validate()?;
@@ -143,6 +152,7 @@ pub fn for_each_structure(
         suffix_hi: vec![0; capacity + 1],
         buffer: Vec::with_capacity(capacity),
         stats: SearchStats::default(),
+        budget,
     };
     for mobility in query.limits.mobility.iter() {
         for fingers in query.limits.fingers.iter() {
@@ -180,14 +190,15 @@ struct Search {
     suffix_hi: Vec<i64>,
     buffer: Vec<Finger>,
     stats: SearchStats,
+    budget: u64,
 }
 
 impl Search {
     fn visit_node(&mut self) -> Result<(), Error> {
         self.stats.nodes += 1;
-        if self.stats.nodes > NODE_BUDGET {
+        if self.stats.nodes > self.budget {
             return Err(Error::SearchTooLarge {
-                budget: NODE_BUDGET,
+                budget: self.budget,
             });
         }
         Ok(())
@@ -413,6 +424,21 @@ mod tests {
         let all = enumerate(&Query::report(Space::Spatial)).expect("valid query");
         let first: Vec<_> = all.iter().take(3).map(Structure::joints).collect();
         assert_eq!(first, [vec![3, 6, 6], vec![4, 5, 6], vec![5, 5, 5]]);
+    }
+
+    #[test]
+    fn a_search_over_its_node_budget_is_refused() {
+        let q = Query::report(Space::Spatial);
+        let full = for_each_structure(&q, |_, _| {}).expect("the report's query is small");
+        assert!(full.nodes > 100);
+        assert_eq!(
+            for_each_structure_within(&q, 100, |_, _| {}),
+            Err(Error::SearchTooLarge { budget: 100 })
+        );
+        assert_eq!(
+            for_each_structure_within(&q, full.nodes, |_, _| {}),
+            Ok(full)
+        );
     }
 
     #[test]

@@ -45,6 +45,7 @@ pub use closed_form::{closed_form, explanation, uniform_cell_count};
 pub use contact::{ContactType, Space};
 pub use enumerate::{
     CellCount, Query, SearchStats, Structure, count, enumerate, for_each_structure,
+    for_each_structure_within,
 };
 pub use error::Error;
 pub use mobility::{Finger, mobility, uniform_joint_total};

@@ -26,20 +26,25 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
             planar_dof: c.planar_dof(),
         })
         .collect();
-    let mut table = Table::new(&["contact", "geometry", "friction", "f (space)", "f (plane)"]);
-    for r in &rows {
-        table.push(vec![
-            r.name.to_owned(),
-            r.geometry.to_owned(),
-            if r.friction { "with" } else { "without" }.to_owned(),
-            r.spatial_dof.to_string(),
-            r.planar_dof
-                .map_or_else(|| "—".to_owned(), |d| d.to_string()),
-        ]);
-    }
+    // "—" marks a contact with no planar meaning for a reader; CSV leaves the cell empty.
+    let table_with = |none: &str| {
+        let mut table = Table::new(&["contact", "geometry", "friction", "f (space)", "f (plane)"]);
+        for r in &rows {
+            table.push(vec![
+                r.name.to_owned(),
+                r.geometry.to_owned(),
+                if r.friction { "with" } else { "without" }.to_owned(),
+                r.spatial_dof.to_string(),
+                r.planar_dof
+                    .map_or_else(|| none.to_owned(), |d| d.to_string()),
+            ]);
+        }
+        table
+    };
+    let table = table_with("—");
     Ok(match format {
         Format::Json => json(&serde_json::json!({ "contacts": rows }))?,
-        Format::Csv => table.to_csv()?,
+        Format::Csv => table_with("").to_csv()?,
         Format::Md => format!(
             "## Table 1. Contact geometry and degree of freedom\n\n{}",
             table.to_markdown()
@@ -49,8 +54,9 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
             table.to_tex()
         ),
         Format::Text => format!(
-            "Table 1. Contact geometry and the freedoms f it leaves between fingertip and object\n\
-             (planar: — where the contact has no planar meaning; names are for --contact)\n\n{}",
+            "Table 1. Contact geometry and the freedoms f it leaves between fingertip\n\
+             and object (planar: — where the contact has no planar meaning; the names\n\
+             are for --contact)\n\n{}",
             table.to_text()
         ),
     })

@@ -3,20 +3,30 @@
 use handsynth_synthesis::{Finger, assess, enumerate, mobility};
 use serde::Serialize;
 
-use super::{contact_dof, limits, space, space_label};
+use super::{contact_dof, limits, signed, space, space_label};
 use crate::args::{Format, MobilityArgs};
 use crate::bad_value;
-use crate::output::{Table, json, list, tuple};
+use crate::output::{Table, json, list, tex_comment, tuple, wrap_after};
 
 pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String> {
     let space = space(args.limits.planar);
     let limits = limits(&args.limits)?;
     let n = args.joints.len();
     if n > enumerate::MAX_FINGERS as usize {
+        return Err(crate::BadInput(format!(
+            "invalid value for '--joints': {n} joint counts, expected at most {} fingers",
+            enumerate::MAX_FINGERS
+        ))
+        .into());
+    }
+    if let Some(&j) = args.joints.iter().find(|&&j| j > enumerate::MAX_JOINTS) {
         return Err(bad_value(
             "--joints",
-            format!("a list of {n}"),
-            format!("expected at most {} fingers", enumerate::MAX_FINGERS),
+            list(&args.joints),
+            format!(
+                "{j} joints: expected at most {} a finger",
+                enumerate::MAX_JOINTS
+            ),
         ));
     }
     let dofs: Vec<u32> = match (&args.contact_dof, &args.contact) {
@@ -67,14 +77,6 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         contact_dof: &dofs,
     };
 
-    let mut table = Table::new(&["eq.", "condition", "holds"]);
-    for c in &assessment.checks {
-        table.push(vec![
-            c.equation.unwrap_or("—").to_owned(),
-            c.statement.clone(),
-            if c.holds { "yes" } else { "NO" }.to_owned(),
-        ]);
-    }
     let lambda = space.lambda() as i64;
     let joint_sum: i64 = args.joints.iter().map(|&j| j as i64).sum();
     let constraint_sum: i64 = fingers.iter().map(|f| f.constraints(space)).sum();
@@ -82,34 +84,62 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         mobility(space, &fingers),
         lambda + joint_sum - constraint_sum
     );
-    let verdict = if answer.admissible {
-        "admissible".to_owned()
+    let grubler = format!(
+        "F = λ + ΣN − Σ(λ − f) = {lambda} + {joint_sum} − {constraint_sum} = {}",
+        signed(assessment.mobility)
+    );
+
+    let mut table = Table::new(&["eq.", "condition", "holds"]);
+    let mut csv = Table::new(&["equation", "condition", "value", "min", "max", "holds"]);
+    csv.push(vec![
+        "2".to_owned(),
+        grubler.clone(),
+        assessment.mobility.to_string(),
+        String::new(),
+        String::new(),
+        String::new(),
+    ]);
+    let bound = |b: Option<i64>| b.map_or_else(String::new, |v| v.to_string());
+    for c in &assessment.checks {
+        let holds = if c.holds { "yes" } else { "NO" }.to_owned();
+        let eq = c.equation.unwrap_or("—").to_owned();
+        table.push(vec![eq.clone(), c.statement.clone(), holds.clone()]);
+        csv.push(vec![
+            eq,
+            c.statement.clone(),
+            c.value.to_string(),
+            bound(c.min),
+            bound(c.max),
+            holds,
+        ]);
+    }
+    let noun = if n == 1 { "finger" } else { "fingers" };
+    let parts = [
+        format!("joints {}", tuple(&args.joints)),
+        format!("contact DOF {}", tuple(&dofs)),
+        space_label(space),
+    ];
+    let mut summary = wrap_after(&format!("Hand: {n} {noun}, "), &parts, ", ");
+    summary.push_str(&format!("Mobility {grubler} (Grübler, Eq. 2)\n"));
+    if answer.admissible {
+        summary.push_str("Verdict: admissible\n");
     } else {
         let failed: Vec<String> = answer
             .violations
             .iter()
             .map(|c| violation_label(c))
             .collect();
-        format!("NOT admissible: fails {}", failed.join(", "))
-    };
-    let summary = format!(
-        "Hand: {n} fingers, joints {}, contact DOF {}, {}\n\
-         Mobility F = λ + ΣN − Σ(λ − f) = {lambda} + {joint_sum} − {constraint_sum} = {} (Grübler, Eq. 2)\n\
-         Verdict: {verdict}\n",
-        tuple(&args.joints),
-        tuple(&dofs),
-        space_label(space),
-        assessment.mobility,
-    );
+        summary.push_str(&wrap_after(
+            "Verdict: NOT admissible: fails ",
+            &failed,
+            ", ",
+        ));
+    }
     Ok(match format {
         Format::Json => json(&answer)?,
-        Format::Csv => table.to_csv()?,
+        Format::Csv => csv.to_csv()?,
         Format::Md => format!("{}\n{}", summary.replace('\n', "  \n"), table.to_markdown()),
-        Format::Tex => format!(
-            "% {}\n{}",
-            summary.trim_end().replace('\n', "\n% "),
-            table.to_tex()
-        ),
+        Format::Tex => format!("{}{}", tex_comment(&summary), table.to_tex()),
         Format::Text => format!("{summary}\n{}", table.to_text()),
     })
 }

@@ -83,13 +83,26 @@ pub(crate) fn limits(args: &LimitArgs) -> anyhow::Result<Limits> {
 pub(crate) fn contact_dof(name: &str, space: Space) -> anyhow::Result<u32> {
     let contact = ContactType::from_name(name).map_err(|e| bad_value("--contact", name, e))?;
     contact.dof(space).map_err(|e| {
-        let hint = if space == Space::Planar {
-            " (drop --planar)"
-        } else {
-            ""
-        };
-        bad_value("--contact", name, format!("{e}{hint}"))
+        let planar: Vec<&str> = ContactType::ALL
+            .iter()
+            .filter(|c| c.planar_dof().is_some())
+            .map(|c| c.name())
+            .collect();
+        bad_value(
+            "--contact",
+            name,
+            format!("{e}; drop --planar, or choose one of {}", planar.join(", ")),
+        )
     })
+}
+
+/// An integer with a true minus sign, as the rest of the text writes it.
+pub(crate) fn signed(value: i64) -> String {
+    if value < 0 {
+        format!("−{}", value.unsigned_abs())
+    } else {
+        value.to_string()
+    }
 }
 
 /// `spatial (λ = 6)`.

@@ -3,7 +3,7 @@
 use handsynth_synthesis::paper::{self, CellComparison, Difference, DifferenceKind, TableCheck};
 
 use crate::args::Format;
-use crate::output::{Table, json, tuple, wrap_after};
+use crate::output::{Table, json, list, tuple, wrap_after};
 
 fn kind_name(kind: DifferenceKind) -> &'static str {
     match kind {
@@ -109,7 +109,7 @@ fn differences_table(check: &paper::PaperCheck) -> Table {
             d.mobility.to_string(),
             d.fingers.to_string(),
             d.contact_dof.to_string(),
-            tuple(&d.joints),
+            list(&d.joints),
             kind_name(d.kind).to_owned(),
             reason,
         ]);
@@ -133,7 +133,7 @@ fn inconsistencies_table(check: &paper::PaperCheck) -> Table {
             i.cell.mobility.to_string(),
             i.cell.fingers.to_string(),
             i.cell.contact_dof.to_string(),
-            tuple(&i.joints),
+            list(&i.joints),
         ]);
     }
     table

@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::{contact_dof, limits, space, space_label};
 use crate::args::{Format, SynthesizeArgs};
 use crate::bad_value;
-use crate::output::{Table, json, list, tuple, wrap_after};
+use crate::output::{Table, json, list, tex_comment, tuple, wrap_after};
 
 /// The query that the options describe.
 fn query(args: &SynthesizeArgs) -> anyhow::Result<Query> {
@@ -137,7 +137,7 @@ fn describe(query: &Query) -> String {
         "uniform contacts"
     };
     let mut text = format!(
-        "{}, {contacts}, F {}, n {}, f {}, {joints}",
+        "{}, {contacts}\nF {}, n {}, f {}, {joints}",
         space_label(query.space),
         l.mobility,
         l.fingers,
@@ -170,12 +170,12 @@ fn explain(query: &Query, structures: &[Structure]) -> anyhow::Result<String> {
     let from_formula = closed_form(query)?;
     let verdict = if from_formula == structures {
         format!(
-            "Check: the closed form gives the same {} structures as the search, for this query.\n",
+            "Check: for this query the closed form gives the same {} structures as the\nsearch.\n",
             structures.len()
         )
     } else {
         format!(
-            "Check FAILED: the closed form gives {} structures, the search {}. Please report this.\n",
+            "Check FAILED: the closed form gives {} structures, the search {}.\nPlease report this.\n",
             from_formula.len(),
             structures.len()
         )
@@ -197,11 +197,7 @@ pub(crate) fn run(args: &SynthesizeArgs, format: Format) -> anyhow::Result<Strin
         match format {
             Format::Text => out.push_str(&format!("{text}\n")),
             Format::Md => out.push_str(&format!("```text\n{text}```\n\n")),
-            Format::Tex => {
-                for line in text.lines() {
-                    out.push_str(&format!("% {line}\n"));
-                }
-            }
+            Format::Tex => out.push_str(&tex_comment(text)),
             Format::Json | Format::Csv => {}
         }
     }
@@ -270,13 +266,13 @@ fn listing(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::
             cells_table().to_markdown()
         ),
         Format::Tex => format!(
-            "% Admissible structures: {}\n{}",
-            describe(query).replace('\n', " "),
+            "% Admissible structures:\n{}{}",
+            tex_comment(&describe(query)),
             cells_table().to_tex()
         ),
         Format::Text if structures.is_empty() => {
             format!(
-                "Admissible structures: {}\n\nNo admissible structures.\n",
+                "Admissible structures — {}\n\nNo admissible structures.\n",
                 describe(query)
             )
         }
@@ -287,7 +283,7 @@ fn listing(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::
                 "structures (N_1 ≤ … ≤ N_n)"
             };
             format!(
-                "Admissible structures: {}\n\n{}\n{summary}",
+                "Admissible structures — {}\n\n{}\n{summary}",
                 describe(query),
                 grouped_text(&groups, query.mixed, |j| tuple(j), heading)
             )
@@ -336,8 +332,8 @@ fn counts(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::R
             table.to_markdown()
         ),
         Format::Tex => format!(
-            "% Admissible structures per cell: {}\n{}",
-            describe(query).replace('\n', " "),
+            "% Admissible structures per cell:\n{}{}",
+            tex_comment(&describe(query)),
             table.to_tex()
         ),
         Format::Text => {
@@ -351,7 +347,7 @@ fn counts(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::R
                 })
                 .collect();
             format!(
-                "Admissible structures per cell: {}\n\n{}\n{summary}",
+                "Admissible structures per cell — {}\n\n{}\n{summary}",
                 describe(query),
                 grouped_text(&groups, query.mixed, u64::to_string, "count")
             )
