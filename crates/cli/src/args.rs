@@ -42,8 +42,55 @@ pub(crate) enum Command {
     Mobility(MobilityArgs),
     /// Enumerate every admissible hand structure. With no options: the report's Table 4.
     Synthesize(SynthesizeArgs),
-    /// The report's Tables 2-4 beside the computed ones, with every difference.
+    /// The report's Tables 2-4 beside the computed ones, and its workspace criteria against
+    /// the exact answer.
     PaperCheck,
+    /// The exact workspace of the object's reference point P at one orientation.
+    Workspace(WorkspaceArgs),
+    /// The report's Eq. 24/25 ranges of the grasp radius l3 beside the exact ones.
+    Criteria(CriteriaArgs),
+}
+
+/// A planar hand: the report's symmetric one, or any hand from a file.
+#[derive(Debug, Clone, Args)]
+pub(crate) struct HandArgs {
+    /// Side L of the base triangle (the report's symmetric hand).
+    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) base_side: Option<f64>,
+    /// Link lengths l1,l2 of every finger (the report's symmetric hand).
+    #[arg(long, value_name = "L1,L2", value_parser = parse_lengths, allow_hyphen_values = true)]
+    pub(crate) links: Option<::std::vec::Vec<f64>>,
+    /// Circumradius l3 of the grasp triangle (the report's symmetric hand).
+    #[arg(long, value_name = "L3", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) grasp_radius: Option<f64>,
+    /// Any planar hand, from a TOML file of [[finger]] tables (base, links, contact).
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["base_side", "links", "grasp_radius"])]
+    pub(crate) hand: Option<std::path::PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct WorkspaceArgs {
+    #[command(flatten)]
+    pub(crate) hand: HandArgs,
+    /// Orientation φ of the object, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 0.0, value_parser = parse_angle, allow_hyphen_values = true)]
+    pub(crate) phi: f64,
+    /// Also draw the hand and its workspace as SVG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) svg: Option<std::path::PathBuf>,
+    /// Also draw it as PNG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) png: Option<std::path::PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct CriteriaArgs {
+    /// Side L of the base triangle.
+    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) base_side: f64,
+    /// Link lengths l1,l2 of every finger.
+    #[arg(long, value_name = "L1,L2", value_parser = parse_lengths, allow_hyphen_values = true)]
+    pub(crate) links: ::std::vec::Vec<f64>,
 }
 
 /// Options shared by the commands that judge admissibility.
@@ -141,6 +188,45 @@ pub(crate) fn parse_list(text: &str) -> Result<Vec<u32>, String> {
         );
     }
     text.split(',').map(parse_count).collect()
+}
+
+/// A finite, non-negative length.
+pub(crate) fn parse_length(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    let value: f64 = t
+        .parse()
+        .map_err(|_| format!("'{t}' is not a number: expected a finite non-negative length"))?;
+    if !value.is_finite() {
+        return Err(format!(
+            "{t} is not finite: expected a finite non-negative length"
+        ));
+    }
+    if value < 0.0 {
+        return Err(format!(
+            "{t} is negative: expected a finite non-negative length"
+        ));
+    }
+    Ok(value)
+}
+
+/// Comma-separated lengths, at least one.
+pub(crate) fn parse_lengths(text: &str) -> Result<Vec<f64>, String> {
+    if text.trim().is_empty() {
+        return Err("expected comma-separated lengths, got nothing".to_owned());
+    }
+    text.split(',').map(parse_length).collect()
+}
+
+/// A finite angle in degrees.
+pub(crate) fn parse_angle(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(format!("{t} is not finite: expected an angle in degrees")),
+        Err(_) => Err(format!(
+            "'{t}' is not a number: expected an angle in degrees"
+        )),
+    }
 }
 
 #[cfg(test)]

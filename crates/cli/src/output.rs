@@ -152,6 +152,68 @@ pub(crate) fn tex_comment(text: &str) -> String {
         .collect()
 }
 
+/// Writes `bytes` to `path` whole or not at all: into a temporary file beside it, then renamed
+/// over it, so that an error or an interruption never leaves half a file.
+pub(crate) fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> {
+    use anyhow::Context;
+    let name = path
+        .file_name()
+        .ok_or_else(|| crate::BadInput(format!("'{}' is not a file name", path.display())))?;
+    let mut temp_name = std::ffi::OsString::from(".");
+    temp_name.push(name);
+    temp_name.push(format!(".{}.tmp", std::process::id()));
+    let temp = path.with_file_name(temp_name);
+    std::fs::write(&temp, bytes).with_context(|| format!("writing '{}'", path.display()))?;
+    std::fs::rename(&temp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&temp);
+        anyhow::anyhow!("writing '{}': {e}", path.display())
+    })
+}
+
+/// Refuses, before any work, an output path whose folder does not exist.
+pub(crate) fn check_writable(flag: &str, path: &std::path::Path) -> anyhow::Result<()> {
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => std::path::Path::new("."),
+    };
+    if !folder.is_dir() {
+        return Err(crate::bad_value(
+            flag,
+            path.display(),
+            format!("the folder '{}' does not exist", folder.display()),
+        ));
+    }
+    Ok(())
+}
+
+/// A number for text: up to `digits` decimals, trailing zeros trimmed, true minus sign.
+pub(crate) fn num(value: f64, digits: usize) -> String {
+    let mut s = format!("{value:.digits$}");
+    if s.contains('.') {
+        while s.ends_with('0') {
+            s.pop();
+        }
+        if s.ends_with('.') {
+            s.pop();
+        }
+    }
+    if s == "-0" {
+        s = "0".to_owned();
+    }
+    s.replacen('-', "−", 1)
+}
+
+/// `[a, b] ∪ [c, d]`, or `∅`.
+pub(crate) fn intervals(set: &[[f64; 2]], digits: usize) -> String {
+    if set.is_empty() {
+        return "∅ (none)".to_owned();
+    }
+    set.iter()
+        .map(|[a, b]| format!("[{}, {}]", num(*a, digits), num(*b, digits)))
+        .collect::<Vec<_>>()
+        .join(" ∪ ")
+}
+
 /// Pretty JSON with a final newline.
 pub(crate) fn json(value: &impl Serialize) -> anyhow::Result<String> {
     Ok(serde_json::to_string_pretty(value)? + "\n")

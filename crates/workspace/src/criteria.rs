@@ -29,6 +29,16 @@ use serde::Serialize;
 
 use crate::hand::{HandError, SymmetricHand};
 
+/// Eq. 19a as printed has `≤` where `≥` is meant.
+pub const EQ19A_TYPO: &str = "Eq. 19a prints (l1 + l2) ≤ d/[2 sin(D)], a typo for ≥: the outer \
+     radius must reach the circumcentre of C1C2C3. Eq. 20a, its square, has the intended ≥; this \
+     tool reads Eq. 19a that way.";
+
+/// What the report's Eq. 24c claims, and what is true.
+pub const EQ24C_NOTE: &str = "Eq. 24c says that at l3 = L/√3 (φ = 0) l1 must equal l2. In fact \
+     the three annulus centres then coincide and the workspace is the whole annulus, \
+     π((l1 + l2)² − (l1 − l2)²) = 4π·l1·l2, whatever l1 and l2.";
+
 /// A closed interval `[a, b]`.
 pub type Interval = [f64; 2];
 
@@ -283,4 +293,187 @@ mod tests {
             Vec::<Interval>::new()
         );
     }
+}
+
+/// Whether the arc-region engine confirms `ranges` (the exact `l3` ranges at `phi`): at every
+/// endpoint that is not `l3 = 0`, the workspace is non-empty `step` inside the range and empty
+/// `step` outside it, and non-empty at every range's midpoint. `step` is relative to the hand's
+/// size (`1e-6` is far above the engine's tolerance and far below any feature of the ranges).
+pub fn engine_confirms(
+    base_side: f64,
+    l1: f64,
+    l2: f64,
+    phi: f64,
+    ranges: &[Interval],
+    step: f64,
+) -> bool {
+    let nonempty = |l3: f64| {
+        let hand = SymmetricHand {
+            base_side,
+            l1,
+            l2,
+            grasp_radius: l3,
+        };
+        match hand.hand() {
+            Ok(h) => crate::workspace::constant_orientation(&h, phi)
+                .is_ok_and(|w| w.outcome != crate::workspace::Outcome::Empty),
+            Err(_) => false,
+        }
+    };
+    let d = step * (base_side + l1 + l2);
+    ranges.iter().all(|&[a, b]| {
+        let inner_ok =
+            nonempty(0.5 * (a + b)) && (b - a < 2.0 * d || (nonempty(a + d) && nonempty(b - d)));
+        let outer_ok = (a <= d || !nonempty(a - d)) && !nonempty(b + d);
+        inner_ok && outer_ok
+    })
+}
+
+/// How one of the report's criteria fares against the exact answer over a grid of designs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CriterionSurvey {
+    /// Which criterion: `"Eq. 20"`, `"Eq. 24"` or `"Eq. 25"`.
+    pub criterion: &'static str,
+    /// The orientations it was tried at, degrees.
+    pub phi_deg: Vec<f64>,
+    /// Designs `(l1, l2, l3, φ)` tried.
+    pub designs: usize,
+    /// Designs where the criterion and the exact answer agree.
+    pub agree: usize,
+    /// Designs the criterion calls infeasible whose workspace is not empty.
+    pub missed_by_report: usize,
+    /// Designs the criterion calls feasible whose workspace is empty (it is sufficient: 0).
+    pub wrongly_admitted_by_report: usize,
+    /// The missed designs with the largest workspace, largest first.
+    pub worst: Vec<Counterexample>,
+}
+
+/// A design the report's criterion calls infeasible, with the area of its actual workspace.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Counterexample {
+    /// Base side `L`.
+    pub base_side: f64,
+    /// `l1`.
+    pub l1: f64,
+    /// `l2`.
+    pub l2: f64,
+    /// `l3`.
+    pub l3: f64,
+    /// Orientation, degrees.
+    pub phi_deg: f64,
+    /// Area of the exact workspace.
+    pub area: f64,
+}
+
+/// The grid of [`survey`]: `L = 1`, `l1, l2` in `step..=max_link` by `step`, `l3` in
+/// `0..=max_grasp` by `step`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SurveyGrid {
+    /// Grid step for all lengths.
+    pub step: f64,
+    /// Largest link length.
+    pub max_link: f64,
+    /// Largest grasp radius.
+    pub max_grasp: f64,
+    /// Counterexamples kept per criterion.
+    pub worst: usize,
+}
+
+impl Default for SurveyGrid {
+    /// Steps of 0.05 up to links of 1.5 and grasp radii of 2 (30 × 30 × 41 designs).
+    fn default() -> SurveyGrid {
+        SurveyGrid {
+            step: 0.05,
+            max_link: 1.5,
+            max_grasp: 2.0,
+            worst: 5,
+        }
+    }
+}
+
+/// Eq. 20 (at φ = 0°, 30°, …, 180°), Eq. 24 (φ = 0) and Eq. 25 (φ = π) against the exact
+/// answer over `grid`, with the exact workspace area of the worst misses from the engine.
+pub fn survey(grid: &SurveyGrid) -> Vec<CriterionSurvey> {
+    // k / per_unit, not k·step: 29/20 prints as 1.45, 29·0.05 as 1.4500000000000002.
+    let per_unit = (1.0 / grid.step).round();
+    let steps = |max: f64, from: usize| -> Vec<f64> {
+        let n = (max * per_unit).round() as usize;
+        (from..=n).map(|k| k as f64 / per_unit).collect()
+    };
+    let (links, grasps) = (steps(grid.max_link, 1), steps(grid.max_grasp, 0));
+    let l = 1.0;
+    let in_any = |set: &[Interval], x: f64| set.iter().any(|i| i[0] <= x && x <= i[1]);
+    type Test<'a> = Box<dyn Fn(&SymmetricHand, f64) -> bool + 'a>;
+    let eq24: Test = Box::new(|h, _| in_any(&report_eq24(h.base_side, h.l1, h.l2), h.grasp_radius));
+    let eq25: Test = Box::new(|h, _| in_any(&report_eq25(h.base_side, h.l1, h.l2), h.grasp_radius));
+    let eq20: Test = Box::new(report_eq20_holds);
+    let criteria: [(&'static str, Vec<f64>, Test); 3] = [
+        ("Eq. 20", (0..=6).map(|k| 30.0 * k as f64).collect(), eq20),
+        ("Eq. 24", vec![0.0], eq24),
+        ("Eq. 25", vec![180.0], eq25),
+    ];
+    criteria
+        .into_iter()
+        .map(|(criterion, phis, test)| {
+            let mut s = CriterionSurvey {
+                criterion,
+                phi_deg: phis.clone(),
+                designs: 0,
+                agree: 0,
+                missed_by_report: 0,
+                wrongly_admitted_by_report: 0,
+                worst: Vec::new(),
+            };
+            let mut missed: Vec<SymmetricHand> = Vec::new();
+            let mut missed_phi: Vec<f64> = Vec::new();
+            for &l1 in &links {
+                for &l2 in &links {
+                    for &l3 in &grasps {
+                        for &phi_deg in &phis {
+                            let h = SymmetricHand {
+                                base_side: l,
+                                l1,
+                                l2,
+                                grasp_radius: l3,
+                            };
+                            let phi = phi_deg.to_radians();
+                            let (report, exact) = (test(&h, phi), exact_nonempty(&h, phi));
+                            s.designs += 1;
+                            match (report, exact) {
+                                (a, b) if a == b => s.agree += 1,
+                                (false, true) => {
+                                    s.missed_by_report += 1;
+                                    missed.push(h);
+                                    missed_phi.push(phi_deg);
+                                }
+                                _ => s.wrongly_admitted_by_report += 1,
+                            }
+                        }
+                    }
+                }
+            }
+            // The largest workspaces among the misses: the engine's area for each.
+            let mut examples: Vec<Counterexample> = missed
+                .iter()
+                .zip(&missed_phi)
+                .filter_map(|(h, &phi_deg)| {
+                    let hand = h.hand().ok()?;
+                    let annuli = hand.annuli(phi_deg.to_radians());
+                    let (_, region, _) = crate::workspace::classify(&annuli, &hand.tolerance());
+                    Some(Counterexample {
+                        base_side: h.base_side,
+                        l1: h.l1,
+                        l2: h.l2,
+                        l3: h.grasp_radius,
+                        phi_deg,
+                        area: region.area,
+                    })
+                })
+                .collect();
+            examples.sort_by(|a, b| b.area.total_cmp(&a.area));
+            examples.truncate(grid.worst);
+            s.worst = examples;
+            s
+        })
+        .collect()
 }

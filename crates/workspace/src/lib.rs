@@ -34,5 +34,6 @@ pub use kinematics::{Configuration, forward, inverse};
 pub use region::{Arc, ArcRegion, Membership, Side, trace};
 pub use tolerance::Tolerance;
 pub use workspace::{
-    CircleKind, CircleRef, Outcome, RuledOut, Witness, Workspace, classify, constant_orientation,
+    CircleKind, CircleRef, FingerPose, Outcome, RuledOut, Witness, Workspace, classify,
+    constant_orientation,
 };

@@ -44,7 +44,7 @@ pub struct CircleRef {
 pub fn circle_ref(index: usize) -> CircleRef {
     CircleRef {
         finger: index / 2 + 1,
-        kind: if index % 2 == 0 {
+        kind: if index.is_multiple_of(2) {
             CircleKind::Outer
         } else {
             CircleKind::Inner
@@ -151,10 +151,10 @@ pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Opt
     let circles = annuli_circles(annuli);
     let membership = AnnuliMembership { annuli, tol: *tol };
     let region = trace(&circles, &membership, tol);
-    if region.area > tol.area {
-        if let Some(p) = interior_point(&region, &circles, &membership, tol) {
-            return (Outcome::Region, region, Some(p));
-        }
+    if region.area > tol.area
+        && let Some(p) = interior_point(&region, &circles, &membership, tol)
+    {
+        return (Outcome::Region, region, Some(p));
     }
     let touching = region
         .vertices
@@ -222,6 +222,12 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
     })
 }
 
+/// `value` to at most six decimals, trailing zeros dropped: `3`, `2.25`, `0.333333`.
+fn short(value: f64) -> String {
+    let s = format!("{value:.6}");
+    s.trim_end_matches('0').trim_end_matches('.').to_owned()
+}
+
 /// The fewest fingers whose annuli have no common point, and why.
 fn ruled_out(annuli: &[Annulus], tol: &Tolerance) -> RuledOut {
     let n = annuli.len();
@@ -261,8 +267,9 @@ fn ruled_out(annuli: &[Annulus], tol: &Tolerance) -> RuledOut {
                     fingers: vec![fi, fj],
                     circles: vec![outer(fi), outer(fj)],
                     reason: format!(
-                        "the outer circles of fingers {fi} and {fj} are {d:.6} apart, more than the sum of their radii {:.6}",
-                        a.outer + b.outer
+                        "the outer circles of fingers {fi} and {fj} are {} apart, more than the sum of their radii, {}",
+                        short(d),
+                        short(a.outer + b.outer)
                     ),
                 };
             }

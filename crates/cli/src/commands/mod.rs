@@ -1,9 +1,12 @@
 //! One module a command; each turns parsed options into library calls and rendered text.
 
 mod contacts;
+mod criteria;
+mod hand;
 mod mobility;
 mod paper_check;
 mod synthesize;
+mod workspace;
 
 use handsynth_synthesis::{ContactType, Limits, Space, enumerate};
 
@@ -17,6 +20,8 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
         Command::Mobility(args) => mobility::run(args, cli.format),
         Command::Synthesize(args) => synthesize::run(args, cli.format),
         Command::PaperCheck => paper_check::run(cli.format),
+        Command::Workspace(args) => workspace::run(args, cli.format),
+        Command::Criteria(args) => criteria::run(args, cli.format),
     }
 }
 

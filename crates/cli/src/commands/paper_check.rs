@@ -2,8 +2,11 @@
 
 use handsynth_synthesis::paper::{self, CellComparison, Difference, DifferenceKind, TableCheck};
 
+use handsynth_workspace::criteria::{CriterionSurvey, EQ19A_TYPO, EQ24C_NOTE, SurveyGrid, survey};
+use handsynth_workspace::{Outcome, SymmetricHand, constant_orientation};
+
 use crate::args::Format;
-use crate::output::{Table, json, list, tuple, wrap_after};
+use crate::output::{Table, json, list, num, tuple, wrap_after};
 
 fn kind_name(kind: DifferenceKind) -> &'static str {
     match kind {
@@ -154,14 +157,152 @@ fn comparison_table(t: &TableCheck) -> Table {
     table
 }
 
+/// The workspace half: the report's criteria over a grid, and its Eq. 24c claim tried.
+struct WorkspaceCheck {
+    grid: SurveyGrid,
+    surveys: Vec<CriterionSurvey>,
+    /// Eq. 24c's design L = 1, l1 = 0.6, l2 = 0.4, l3 = 1/√3, φ = 0: the engine's outcome and area.
+    eq24c: (SymmetricHand, Outcome, f64),
+}
+
+fn workspace_check() -> anyhow::Result<WorkspaceCheck> {
+    let grid = SurveyGrid::default();
+    let s = SymmetricHand {
+        base_side: 1.0,
+        l1: 0.6,
+        l2: 0.4,
+        grasp_radius: 1.0 / 3f64.sqrt(),
+    };
+    let w = constant_orientation(&s.hand()?, 0.0)?;
+    Ok(WorkspaceCheck {
+        grid,
+        surveys: survey(&grid),
+        eq24c: (s, w.outcome, w.region.area),
+    })
+}
+
+fn survey_table(check: &WorkspaceCheck) -> Table {
+    let mut t = Table::new(&[
+        "criterion",
+        "φ (deg)",
+        "designs",
+        "agree",
+        "missed",
+        "wrongly admitted",
+    ]);
+    for s in &check.surveys {
+        t.push(vec![
+            s.criterion.to_owned(),
+            phi_list(&s.phi_deg),
+            s.designs.to_string(),
+            s.agree.to_string(),
+            s.missed_by_report.to_string(),
+            s.wrongly_admitted_by_report.to_string(),
+        ]);
+    }
+    t
+}
+
+/// `0` or `0..180 by 30`.
+fn phi_list(phis: &[f64]) -> String {
+    match phis {
+        [one] => num(*one, 3),
+        [first, second, .., last] => format!(
+            "{}..{} by {}",
+            num(*first, 3),
+            num(*last, 3),
+            num(second - first, 3)
+        ),
+        _ => phis
+            .iter()
+            .map(|p| num(*p, 3))
+            .collect::<Vec<_>>()
+            .join(","),
+    }
+}
+
+fn worst_table(check: &WorkspaceCheck) -> Table {
+    let mut t = Table::new(&["criterion", "l1", "l2", "l3", "φ (deg)", "exact area"]);
+    for s in &check.surveys {
+        for c in &s.worst {
+            t.push(vec![
+                s.criterion.to_owned(),
+                num(c.l1, 6),
+                num(c.l2, 6),
+                num(c.l3, 6),
+                num(c.phi_deg, 3),
+                num(c.area, 6),
+            ]);
+        }
+    }
+    t
+}
+
+fn workspace_text(check: &WorkspaceCheck) -> String {
+    let g = &check.grid;
+    let mut out = format!(
+        "The report's workspace criteria against the exact answer\n\
+         (symmetric hand, L = 1; l1, l2 in {s}..{m}, l3 in 0..{a}, step {s}):\n\n",
+        s = num(g.step, 6),
+        m = num(g.max_link, 6),
+        a = num(g.max_grasp, 6)
+    );
+    out.push_str(&survey_table(check).to_text());
+    out.push_str(
+        "(missed: the report's criterion says empty, the workspace is not; wrongly\n\
+         admitted: the reverse.)\n",
+    );
+    out.push_str(
+        "
+The largest workspaces the report's criteria call infeasible:
+",
+    );
+    out.push_str(&worst_table(check).to_text());
+    let (s, outcome, area) = &check.eq24c;
+    let words = |t: &str| t.split(' ').map(str::to_owned).collect::<Vec<_>>();
+    out.push('\n');
+    out.push_str(&wrap_after("Eq. 24c: ", &words(EQ24C_NOTE), " "));
+    out.push_str(&format!(
+        "  For L = 1, l1 = {}, l2 = {}, l3 = 1/√3: the engine finds a {} of area
+  {} (4π·l1·l2 = {}).
+",
+        s.l1,
+        s.l2,
+        match outcome {
+            Outcome::Region => "region",
+            Outcome::Point => "point",
+            Outcome::Empty => "nothing",
+        },
+        num(*area, 9),
+        num(4.0 * std::f64::consts::PI * s.l1 * s.l2, 9)
+    ));
+    out.push_str(&wrap_after("Eq. 19a: ", &words(EQ19A_TYPO), " "));
+    out
+}
+
 pub(crate) fn run(format: Format) -> anyhow::Result<String> {
     let check = paper::check_all();
+    let ws = workspace_check()?;
     let n_diff = check.differences().count();
     Ok(match format {
         Format::Json => json(&serde_json::json!({
             "differences": check.differences().collect::<Vec<_>>(),
             "inconsistencies": check.inconsistencies,
             "tables": check.tables,
+            "workspace": {
+                "grid": ws.grid,
+                "criteria": ws.surveys,
+                "eq24c": {
+                    "base_side": ws.eq24c.0.base_side,
+                    "l1": ws.eq24c.0.l1,
+                    "l2": ws.eq24c.0.l2,
+                    "l3": ws.eq24c.0.grasp_radius,
+                    "outcome": ws.eq24c.1,
+                    "area": ws.eq24c.2,
+                    "note": EQ24C_NOTE,
+                },
+                "eq19a": EQ19A_TYPO,
+            },
         }))?,
         Format::Csv => differences_table(&check).to_csv()?,
         Format::Md => {
@@ -183,6 +324,12 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
                 check.inconsistencies.len(),
                 inconsistencies_table(&check).to_markdown()
             ));
+            out.push_str(&format!(
+                "\n## The report's workspace criteria against the exact answer\n\n{}\n\
+                 Largest workspaces the criteria call infeasible:\n\n{}\n{EQ24C_NOTE}\n\n{EQ19A_TYPO}\n",
+                survey_table(&ws).to_markdown(),
+                worst_table(&ws).to_markdown()
+            ));
             out
         }
         Format::Tex => {
@@ -202,6 +349,10 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
             out.push_str(&format!(
                 "% The report's tables against each other\n{}",
                 inconsistencies_table(&check).to_tex()
+            ));
+            out.push_str(&format!(
+                "% The report's workspace criteria against the exact answer\n{}",
+                survey_table(&ws).to_tex()
             ));
             out
         }
@@ -232,6 +383,8 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
                     i.absent_from
                 ));
             }
+            out.push('\n');
+            out.push_str(&workspace_text(&ws));
             out
         }
     })

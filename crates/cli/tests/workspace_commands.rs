@@ -1,0 +1,242 @@
+//! End-to-end runs of `workspace`, `criteria` and the workspace part of `paper-check`.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn handsynth(args: &[&str]) -> std::process::Output {
+    Command::cargo_bin("handsynth")
+        .expect("the binary is built")
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let mut all = args.to_vec();
+    all.extend(["--format", "json"]);
+    let out = handsynth(&all);
+    assert!(out.status.success(), "{args:?}: {out:?}");
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+const ISSUE_EXAMPLE: [&str; 9] = [
+    "workspace",
+    "--base-side",
+    "1",
+    "--links",
+    "1.25,0.75",
+    "--grasp-radius",
+    "0.6774",
+    "--phi",
+    "0",
+];
+
+#[test]
+fn the_issue_example_is_a_region_the_report_calls_infeasible() {
+    let a = json(&ISSUE_EXAMPLE);
+    assert_eq!(a["outcome"], "region");
+    assert_eq!(a["empty"], false);
+    let area = a["area"].as_f64().expect("area");
+    assert!(area > 10.0, "{area}");
+    assert_eq!(a["report_criterion"]["eq20_holds"], false);
+    assert_eq!(a["report_criterion"]["exact_nonempty"], true);
+    let arcs = a["arcs"].as_array().expect("arcs");
+    assert_eq!(arcs.len(), 6);
+    for arc in arcs {
+        for key in ["center", "radius", "start_deg", "end_deg", "side", "finger"] {
+            assert!(arc.get(key).is_some(), "{key} in {arc}");
+        }
+        assert!(arc["side"] == "outer" || arc["side"] == "inner");
+    }
+    assert_eq!(a["bbox"].as_array().map(Vec::len), Some(4));
+    let witness = &a["witness"];
+    assert_eq!(witness["fingers"].as_array().map(Vec::len), Some(3));
+}
+
+#[test]
+fn svg_and_png_are_written_whole() {
+    let dir = std::env::temp_dir().join(format!("handsynth-ws-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let (svg, png) = (dir.join("w.svg"), dir.join("w.png"));
+    let mut args = ISSUE_EXAMPLE.to_vec();
+    let (svg_s, png_s) = (svg.display().to_string(), png.display().to_string());
+    args.extend(["--svg", &svg_s, "--png", &png_s]);
+    let out = handsynth(&args);
+    assert!(out.status.success(), "{out:?}");
+    let text = std::fs::read_to_string(&svg).expect("svg written");
+    assert!(
+        text.starts_with("<svg") || text.starts_with("<?xml"),
+        "{}",
+        &text[..80]
+    );
+    assert!(text.contains("Workspace of P"));
+    let bytes = std::fs::read(&png).expect("png written");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    // No temporary files are left beside them.
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name())
+        .collect();
+    assert_eq!(left.len(), 2, "{left:?}");
+    std::fs::remove_dir_all(&dir).expect("clean up");
+}
+
+#[test]
+fn a_hand_file_works_and_an_empty_workspace_says_why() {
+    let dir = std::env::temp_dir().join(format!("handsynth-hand-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("hand.toml");
+    std::fs::write(
+        &file,
+        "[[finger]]\nbase = [0.0, 0.0]\nlinks = [0.6, 0.4]\ncontact = [0.0, 0.0]\n\
+         [[finger]]\nbase = [5.0, 0.0]\nlinks = [0.6, 0.4]\ncontact = [0.0, 0.0]\n",
+    )
+    .expect("write hand");
+    let path = file.display().to_string();
+    let a = json(&["workspace", "--hand", &path]);
+    assert_eq!(a["outcome"], "empty");
+    assert_eq!(a["witness"], Value::Null);
+    assert_eq!(a["ruled_out_by"]["fingers"], serde_json::json!([1, 2]));
+    assert_eq!(a["report_criterion"], Value::Null);
+    std::fs::remove_dir_all(&dir).expect("clean up");
+}
+
+#[test]
+fn criteria_gives_both_ranges_and_the_engine_agrees() {
+    let a = json(&["criteria", "--base-side", "1", "--links", "0.6,0.4"]);
+    for side in ["phi0", "phipi"] {
+        for key in ["seed", "exact"] {
+            let ranges = a[side][key].as_array().expect("ranges");
+            assert!(!ranges.is_empty());
+            for r in ranges {
+                let pair = r.as_array().expect("[a, b]");
+                assert_eq!(pair.len(), 2);
+                assert!(pair[0].as_f64() <= pair[1].as_f64());
+            }
+        }
+        assert_eq!(a[side]["engine_confirms"], true, "{side}");
+        assert_eq!(a[side]["wrongly_admitted_by_seed"], serde_json::json!([]));
+    }
+    // φ = 0: the report misses l3 in [L/√3 − |l1 − l2|, L/√3 + |l1 − l2|].
+    let missed = &a["phi0"]["missed_by_seed"][0];
+    let k = 1.0 / 3f64.sqrt();
+    assert!((missed[0].as_f64().expect("a") - (k - 0.2)).abs() < 1e-12);
+    assert!((missed[1].as_f64().expect("b") - (k + 0.2)).abs() < 1e-12);
+    assert!(a["typo"].as_str().expect("typo").contains("19a"));
+}
+
+#[test]
+fn paper_check_surveys_the_workspace_criteria() {
+    let a = json(&["paper-check"]);
+    let criteria = a["workspace"]["criteria"].as_array().expect("criteria");
+    assert_eq!(criteria.len(), 3);
+    for c in criteria {
+        assert_eq!(c["wrongly_admitted_by_report"], 0, "{c}");
+        assert!(c["missed_by_report"].as_u64().expect("count") > 0, "{c}");
+        assert!(!c["worst"].as_array().expect("worst").is_empty());
+    }
+    assert_eq!(a["workspace"]["eq24c"]["outcome"], "region");
+    let text = String::from_utf8(handsynth(&["paper-check"]).stdout).expect("utf-8");
+    assert!(text.contains("Eq. 19a") && text.contains("typo for ≥"));
+    assert!(text.lines().all(|l| l.chars().count() <= 80), "80 columns");
+}
+
+#[test]
+fn workspace_text_fits_80_columns() {
+    let out = handsynth(&ISSUE_EXAMPLE);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    for line in text.lines() {
+        assert!(line.chars().count() <= 80, "{line}");
+    }
+    let out = handsynth(&["criteria", "--base-side", "1", "--links", "0.6,0.4"]);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    assert!(text.lines().all(|l| l.chars().count() <= 80), "{text}");
+}
+
+#[test]
+fn bad_workspace_input_gets_one_line_and_exit_2() {
+    let cases: &[&[&str]] = &[
+        &["workspace"],
+        &[
+            "workspace",
+            "--base-side",
+            "-1",
+            "--links",
+            "0.6,0.4",
+            "--grasp-radius",
+            "0.3",
+        ],
+        &[
+            "workspace",
+            "--base-side",
+            "0",
+            "--links",
+            "0.6,0.4",
+            "--grasp-radius",
+            "0.3",
+        ],
+        &[
+            "workspace",
+            "--base-side",
+            "1",
+            "--links",
+            "0.6,nan",
+            "--grasp-radius",
+            "0.3",
+        ],
+        &[
+            "workspace",
+            "--base-side",
+            "1",
+            "--links",
+            "0.6",
+            "--grasp-radius",
+            "0.3",
+        ],
+        &[
+            "workspace",
+            "--base-side",
+            "1",
+            "--links",
+            "0.6,0.4",
+            "--grasp-radius",
+            "0.3",
+            "--phi",
+            "abc",
+        ],
+        &[
+            "workspace",
+            "--base-side",
+            "1",
+            "--links",
+            "0.6,0.4",
+            "--grasp-radius",
+            "0.3",
+            "--phi",
+            "inf",
+        ],
+        &["workspace", "--hand", "/nonexistent/hand.toml"],
+        &[
+            "workspace",
+            "--base-side",
+            "1",
+            "--links",
+            "0.6,0.4",
+            "--grasp-radius",
+            "0.3",
+            "--svg",
+            "/nonexistent/x.svg",
+        ],
+        &["criteria", "--base-side", "1", "--links", "0,0.4"],
+        &["criteria", "--base-side", "1"],
+    ];
+    for args in cases {
+        let out = handsynth(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.starts_with("error: "), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+}

@@ -1,0 +1,1205 @@
+//! The SVG picture of one constant-orientation workspace.
+//!
+//! World coordinates (the hand frame, y up) map to the square plot area on the left with one
+//! scale for both axes; the legend and the numbers sit in a panel on the right, outside the
+//! drawing. Every coordinate is checked to be finite before it is written, so any input gives
+//! a well-formed document.
+
+use std::f64::consts::{FRAC_PI_2, TAU};
+use std::fmt::Write as _;
+
+use handsynth_workspace::{
+    Arc, CircleKind, Outcome, PlanarHand, Point, RuledOut, Workspace, forward,
+};
+
+use crate::axes;
+use crate::labels::Placer;
+
+/// Document width, pixels.
+pub(crate) const WIDTH: f64 = 800.0;
+/// Document height, pixels.
+pub(crate) const HEIGHT: f64 = 640.0;
+/// Left edge of the square plot area.
+const PLOT_LEFT: f64 = 64.0;
+/// Top edge of the plot area.
+const PLOT_TOP: f64 = 60.0;
+/// Side of the plot area.
+const PLOT_SIZE: f64 = 516.0;
+/// Left edge of the legend panel.
+const PANEL_LEFT: f64 = 596.0;
+/// Width of the legend panel.
+const PANEL_WIDTH: f64 = 196.0;
+
+/// The font families of every text, most wanted first.
+const FONTS: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
+
+/// Fill of the workspace region.
+pub(crate) const REGION_FILL: &str = "#ffb000";
+/// Opacity of that fill.
+pub(crate) const REGION_OPACITY: f64 = 0.45;
+/// Outline of the workspace region.
+const REGION_STROKE: &str = "#a86f00";
+/// The object (grasp polygon, P).
+const OBJECT: &str = "#000000";
+/// The base polygon and base joints.
+const BASE: &str = "#555555";
+/// Neutral colour of legend samples that stand for every finger.
+const NEUTRAL: &str = "#666666";
+/// Warnings (empty workspace).
+const WARN: &str = "#c00000";
+
+/// One colour per finger, repeated after eight.
+const FINGER_COLOURS: [&str; 8] = [
+    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#e377c2", "#8c564b", "#17becf", "#7f7f00",
+];
+
+fn finger_colour(index: usize) -> &'static str {
+    FINGER_COLOURS[index % FINGER_COLOURS.len()]
+}
+
+/// World-to-pixel map of the plot area: one scale, y flipped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Frame {
+    /// World x at the left edge of the plot area.
+    x0: f64,
+    /// World y at the bottom edge of the plot area.
+    y0: f64,
+    /// Pixels per world unit.
+    scale: f64,
+}
+
+impl Frame {
+    /// The view `[x0, x0 + span] × [y0, y0 + span]`.
+    fn square(x0: f64, y0: f64, span: f64) -> Frame {
+        let frame = Frame {
+            x0,
+            y0,
+            scale: PLOT_SIZE / span,
+        };
+        if [frame.x0, frame.y0, frame.scale]
+            .iter()
+            .all(|v| v.is_finite())
+            && frame.scale > 0.0
+        {
+            frame
+        } else {
+            Frame {
+                x0: -1.0,
+                y0: -1.0,
+                scale: PLOT_SIZE / 2.0,
+            }
+        }
+    }
+
+    /// The world length of the plot area's side.
+    fn span(&self) -> f64 {
+        PLOT_SIZE / self.scale
+    }
+
+    /// The pixel of world point `p`, if it is finite and not absurdly far off the page.
+    pub(crate) fn px(&self, p: Point) -> Option<(f64, f64)> {
+        let x = PLOT_LEFT + (p.x - self.x0) * self.scale;
+        let y = PLOT_TOP + PLOT_SIZE - (p.y - self.y0) * self.scale;
+        let sane = |v: f64| v.is_finite() && v.abs() < 1e7;
+        (sane(x) && sane(y)).then_some((x, y))
+    }
+
+    /// A world length in pixels, if finite and not absurd.
+    fn len(&self, l: f64) -> Option<f64> {
+        let v = l * self.scale;
+        (0.0..1e7).contains(&v).then_some(v)
+    }
+}
+
+/// The frame that shows the annuli's outer circles, the bases and the fingers, with a margin.
+pub(crate) fn frame_for(hand: &PlanarHand, workspace: &Workspace) -> Frame {
+    let mut b = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    let mut add = |p: Point| {
+        if p.is_finite() {
+            b[0] = b[0].min(p.x);
+            b[1] = b[1].min(p.y);
+            b[2] = b[2].max(p.x);
+            b[3] = b[3].max(p.y);
+        }
+    };
+    for a in &workspace.annuli {
+        if a.outer.is_finite() && a.outer >= 0.0 {
+            add(a.center + Point::new(a.outer, a.outer));
+            add(a.center - Point::new(a.outer, a.outer));
+        } else {
+            add(a.center);
+        }
+    }
+    for f in &hand.fingers {
+        add(f.base_point());
+    }
+    if let Some(w) = &workspace.witness {
+        add(w.point);
+        for pose in &w.fingers {
+            add(pose.tip);
+            for p in finger_points(hand, pose) {
+                add(p);
+            }
+        }
+    }
+    if let Some([x0, y0, x1, y1]) = workspace.region.bbox {
+        add(Point::new(x0, y0));
+        add(Point::new(x1, y1));
+    }
+    if !(b[0] <= b[2] && b[1] <= b[3]) {
+        return Frame::square(-1.0, -1.0, 2.0);
+    }
+    let (w, h) = (b[2] - b[0], b[3] - b[1]);
+    let mut span = w.max(h);
+    if !(span.is_finite() && span > 0.0) {
+        span = if span.is_finite() {
+            // A single point: show a unit square about it (or a bit more far from the origin).
+            (b[0].abs().max(b[1].abs()) * 0.2).max(1.0)
+        } else {
+            return Frame::square(-1.0, -1.0, 2.0);
+        };
+    }
+    span *= 1.12;
+    let (cx, cy) = (0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]));
+    Frame::square(cx - 0.5 * span, cy - 0.5 * span, span)
+}
+
+/// The joint positions (base … tip) of the finger of `pose`, in its first configuration.
+fn finger_points(
+    hand: &PlanarHand,
+    pose: &handsynth_workspace::workspace::FingerPose,
+) -> Vec<Point> {
+    pose.finger
+        .checked_sub(1)
+        .and_then(|i| hand.fingers.get(i))
+        .map(|f| forward(f, &pose.configurations[0]))
+        .unwrap_or_default()
+}
+
+/// A number for an SVG attribute.
+fn n(v: f64) -> String {
+    let s = format!("{v:.2}");
+    if s == "-0.00" { "0.00".to_owned() } else { s }
+}
+
+/// Text made safe for XML content and attribute values: markup escaped, characters XML 1.0
+/// forbids dropped.
+fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => out.push(' '),
+            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => {}
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `text` cut to at most `max` characters, with an ellipsis if cut.
+fn truncate(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        text.to_owned()
+    } else {
+        let mut s: String = text.chars().take(max.saturating_sub(1)).collect();
+        s.push('…');
+        s
+    }
+}
+
+/// Greedy word wrap at `width` characters (long words are cut).
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(4);
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        let word = truncate(word, width);
+        let len = line.chars().count();
+        if len > 0 && len + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(&word);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// `v` to about four significant digits, trailing zeros dropped.
+fn short(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    if v == 0.0 {
+        return "0".to_owned();
+    }
+    let mag = v.abs().log10().floor();
+    if !(-3.0..6.0).contains(&mag) {
+        return format!("{v:.3e}");
+    }
+    let decimals = (3.0 - mag).max(0.0) as usize;
+    let s = format!("{v:.decimals$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        s
+    };
+    if s == "-0" { "0".to_owned() } else { s }
+}
+
+/// The SVG document being written.
+struct Doc {
+    out: String,
+}
+
+impl Doc {
+    fn push(&mut self, element: &str) {
+        self.out.push_str(element);
+        self.out.push('\n');
+    }
+
+    /// A text at `(x, y)`; `attrs` adds anchor, size, weight, colour.
+    fn text(&mut self, x: f64, y: f64, attrs: &str, content: &str) {
+        let _ = writeln!(
+            self.out,
+            r#"<text x="{}" y="{}" {attrs}>{}</text>"#,
+            n(x),
+            n(y),
+            escape(content)
+        );
+    }
+
+    /// A text with a white halo, legible over the drawing.
+    fn label(&mut self, x: f64, y: f64, attrs: &str, content: &str) {
+        let attrs = format!(
+            r##"{attrs} stroke="#ffffff" stroke-width="3.5" stroke-linejoin="round" paint-order="stroke""##
+        );
+        self.text(x, y, &attrs, content);
+    }
+
+    fn line(&mut self, a: (f64, f64), b: (f64, f64), attrs: &str) {
+        let _ = writeln!(
+            self.out,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" {attrs}/>"#,
+            n(a.0),
+            n(a.1),
+            n(b.0),
+            n(b.1)
+        );
+    }
+
+    fn circle(&mut self, c: (f64, f64), r: f64, attrs: &str) {
+        let _ = writeln!(
+            self.out,
+            r#"<circle cx="{}" cy="{}" r="{}" {attrs}/>"#,
+            n(c.0),
+            n(c.1),
+            n(r)
+        );
+    }
+
+    /// A polyline (or closed polygon) through `points`.
+    fn poly(&mut self, points: &[(f64, f64)], closed: bool, attrs: &str) {
+        if points.len() < 2 {
+            return;
+        }
+        let list: Vec<String> = points
+            .iter()
+            .map(|p| format!("{},{}", n(p.0), n(p.1)))
+            .collect();
+        let tag = if closed { "polygon" } else { "polyline" };
+        let _ = writeln!(self.out, r#"<{tag} points="{}" {attrs}/>"#, list.join(" "));
+    }
+
+    /// The marker of the object's reference point P: a ring with four ticks, the centre left
+    /// open so that what lies under P stays visible.
+    fn p_marker(&mut self, c: (f64, f64)) {
+        self.circle(
+            c,
+            5.5,
+            &format!(r#"fill="none" stroke="{OBJECT}" stroke-width="2""#),
+        );
+        for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+            self.line(
+                (c.0 + 5.5 * dx, c.1 + 5.5 * dy),
+                (c.0 + 10.0 * dx, c.1 + 10.0 * dy),
+                &format!(r#"stroke="{OBJECT}" stroke-width="2""#),
+            );
+        }
+    }
+
+    /// A "+" marker.
+    fn cross(&mut self, c: (f64, f64), size: f64, colour: &str) {
+        let attrs = format!(r#"stroke="{colour}" stroke-width="2""#);
+        self.line((c.0 - size, c.1), (c.0 + size, c.1), &attrs);
+        self.line((c.0, c.1 - size), (c.0, c.1 + size), &attrs);
+    }
+
+    /// A filled square marker (a base joint).
+    fn square(&mut self, c: (f64, f64), half: f64, colour: &str) {
+        let _ = writeln!(
+            self.out,
+            r##"<rect x="{}" y="{}" width="{}" height="{}" fill="{colour}" stroke="#ffffff" stroke-width="1"/>"##,
+            n(c.0 - half),
+            n(c.1 - half),
+            n(2.0 * half),
+            n(2.0 * half)
+        );
+    }
+}
+
+/// The SVG path data of the region bounded by `arcs` (each with the region on its left), built
+/// from SVG arc commands: the arcs are chained into closed loops by matching each arc's end to
+/// another's start, and every arc is split into pieces of at most a quarter turn, so that no
+/// arc command is ambiguous (a full circle becomes four). Filled with the non-zero rule, outer
+/// loops (counter-clockwise) fill and holes (clockwise) stay empty.
+fn region_path(arcs: &[Arc], frame: &Frame) -> Option<String> {
+    struct Piece {
+        start: Point,
+        end: Point,
+        arc: Arc,
+    }
+    let pieces: Vec<Piece> = arcs
+        .iter()
+        .filter(|a| {
+            a.start.is_finite()
+                && a.sweep.is_finite()
+                && a.sweep != 0.0
+                && a.circle.center.is_finite()
+                && a.circle.radius.is_finite()
+                && a.circle.radius > 0.0
+        })
+        .map(|a| {
+            let mut arc = *a;
+            arc.sweep = arc.sweep.clamp(-TAU, TAU);
+            Piece {
+                start: arc.point_at(0.0),
+                end: arc.point_at(1.0),
+                arc,
+            }
+        })
+        .collect();
+    if pieces.is_empty() {
+        return None;
+    }
+    let tol = 1e-4 * frame.span();
+    let mut used = vec![false; pieces.len()];
+    let mut d = String::new();
+    while let Some(first) = used.iter().position(|u| !u) {
+        let loop_start = pieces[first].start;
+        let (x, y) = frame.px(loop_start)?;
+        let _ = write!(d, "M{} {}", n(x), n(y));
+        let mut current = first;
+        loop {
+            used[current] = true;
+            let arc = pieces[current].arc;
+            let r = frame.len(arc.circle.radius)?;
+            let count = (arc.sweep.abs() / FRAC_PI_2).ceil().clamp(1.0, 4.0);
+            // World counter-clockwise is screen clockwise once y is flipped: sweep-flag 0.
+            let flag = if arc.sweep > 0.0 { 0 } else { 1 };
+            for k in 1..=count as usize {
+                let (x, y) = frame.px(arc.point_at(k as f64 / count))?;
+                let _ = write!(d, " A{} {} 0 0 {flag} {} {}", n(r), n(r), n(x), n(y));
+            }
+            let end = pieces[current].end;
+            if end.distance(loop_start) <= tol {
+                break;
+            }
+            let next = (0..pieces.len())
+                .filter(|&j| !used[j])
+                .map(|j| (j, pieces[j].start.distance(end)))
+                .filter(|&(_, dist)| dist <= tol)
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            match next {
+                Some((j, _)) => current = j,
+                None => break,
+            }
+        }
+        d.push_str(" Z ");
+    }
+    Some(d.trim_end().to_owned())
+}
+
+/// A complete standalone SVG document (800 × 640 px, white background) of the
+/// constant-orientation workspace `workspace` of `hand`, titled `title`.
+///
+/// The square plot on the left shows, in the hand frame with y up and one scale on both axes
+/// (numeric ticks at a 1, 2 or 5 × 10^k step and a light grid):
+///
+/// - the base polygon through the finger bases (the base triangle for three fingers), the
+///   bases marked and labelled `E1`, `E2`, …;
+/// - per finger, in its own colour, the outer circle of the annulus of `P` (solid) and the
+///   inner circle (dashed), the centres `C1`, `C2`, … marked;
+/// - the workspace region filled, its boundary drawn exactly with SVG arc commands; a marked
+///   dot if the workspace is a single point; if it is empty, the circles that rule it out
+///   drawn thick and the reason written in the panel;
+/// - the fingers in the witness configuration (the first elbow mode) as thick polylines with
+///   joint dots, the object's grasp polygon through the tips `B1`, `B2`, … and the witness
+///   position of `P`.
+///
+/// The panel on the right holds the legend, the colour of each finger, the outcome (φ, area,
+/// `P`) and a scale bar. The title (XML-escaped) is at the top. Text uses the families
+/// "DejaVu Sans, Arial, Helvetica, sans-serif".
+///
+/// Never panics: non-finite coordinates are left out, and a hand and workspace that do not
+/// belong together are drawn as far as they agree.
+pub fn workspace_svg(hand: &PlanarHand, workspace: &Workspace, title: &str) -> String {
+    let frame = frame_for(hand, workspace);
+    let mut doc = Doc { out: String::new() };
+    let title_text = truncate(title.trim(), 120);
+    let _ = writeln!(
+        doc.out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONTS}" font-size="12">"#,
+        w = WIDTH,
+        h = HEIGHT
+    );
+    let _ = writeln!(doc.out, "<title>{}</title>", escape(&title_text));
+    let _ = writeln!(
+        doc.out,
+        r#"<defs><clipPath id="plot-area"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>"#,
+        n(PLOT_LEFT),
+        n(PLOT_TOP),
+        n(PLOT_SIZE),
+        n(PLOT_SIZE)
+    );
+    doc.push(r##"<rect x="0" y="0" width="100%" height="100%" fill="#ffffff"/>"##);
+
+    // Title and subtitle.
+    let chars = title_text.chars().count().max(1) as f64;
+    let title_size = (18.0f64).min(WIDTH * 1.7 / chars).max(9.0);
+    doc.text(
+        WIDTH / 2.0,
+        26.0,
+        &format!(
+            r#"text-anchor="middle" font-size="{}" font-weight="bold""#,
+            n(title_size)
+        ),
+        &title_text,
+    );
+    doc.text(
+        WIDTH / 2.0,
+        46.0,
+        r##"text-anchor="middle" font-size="12" fill="#444444""##,
+        &format!(
+            "Where the object's reference point P can be at orientation φ = {}° (hand frame, y up)",
+            short(workspace.phi.to_degrees())
+        ),
+    );
+
+    let step = axes::nice_step(frame.span(), 9.0);
+    draw_axes(&mut doc, &frame, step);
+
+    let _ = writeln!(doc.out, r#"<g clip-path="url(#plot-area)">"#);
+    draw_plot(&mut doc, hand, workspace, &frame);
+    doc.push("</g>");
+    // The frame of the plot area, over the drawing.
+    let _ = writeln!(
+        doc.out,
+        r##"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#222222" stroke-width="1"/>"##,
+        n(PLOT_LEFT),
+        n(PLOT_TOP),
+        n(PLOT_SIZE),
+        n(PLOT_SIZE)
+    );
+
+    draw_panel(&mut doc, hand, workspace, &frame, step);
+    doc.push("</svg>");
+    doc.out
+}
+
+/// Grid, ticks, tick labels and axis names.
+fn draw_axes(doc: &mut Doc, frame: &Frame, step: Option<f64>) {
+    let Some(step) = step else { return };
+    let decimals = axes::decimals(step);
+    let (right, bottom) = (PLOT_LEFT + PLOT_SIZE, PLOT_TOP + PLOT_SIZE);
+    let span = frame.span();
+    for x in axes::ticks(frame.x0, frame.x0 + span, step, 40) {
+        let Some((px, _)) = frame.px(Point::new(x, frame.y0)) else {
+            continue;
+        };
+        let colour = if axes::label(x, decimals) == axes::label(0.0, decimals) {
+            "#b0b0b0"
+        } else {
+            "#e4e4e4"
+        };
+        doc.line(
+            (px, PLOT_TOP),
+            (px, bottom),
+            &format!(r#"stroke="{colour}" stroke-width="1""#),
+        );
+        doc.line((px, bottom), (px, bottom + 5.0), r##"stroke="#222222""##);
+        doc.text(
+            px,
+            bottom + 18.0,
+            r#"text-anchor="middle" font-size="11""#,
+            &axes::label(x, decimals),
+        );
+    }
+    for y in axes::ticks(frame.y0, frame.y0 + span, step, 40) {
+        let Some((_, py)) = frame.px(Point::new(frame.x0, y)) else {
+            continue;
+        };
+        let colour = if axes::label(y, decimals) == axes::label(0.0, decimals) {
+            "#b0b0b0"
+        } else {
+            "#e4e4e4"
+        };
+        doc.line(
+            (PLOT_LEFT, py),
+            (right, py),
+            &format!(r#"stroke="{colour}" stroke-width="1""#),
+        );
+        doc.line(
+            (PLOT_LEFT - 5.0, py),
+            (PLOT_LEFT, py),
+            r##"stroke="#222222""##,
+        );
+        doc.text(
+            PLOT_LEFT - 8.0,
+            py + 4.0,
+            r#"text-anchor="end" font-size="11""#,
+            &axes::label(y, decimals),
+        );
+    }
+    doc.text(
+        PLOT_LEFT + PLOT_SIZE / 2.0,
+        bottom + 38.0,
+        r#"text-anchor="middle" font-size="13" font-style="italic""#,
+        "x",
+    );
+    doc.text(
+        16.0,
+        PLOT_TOP + PLOT_SIZE / 2.0 + 4.0,
+        r#"text-anchor="middle" font-size="13" font-style="italic""#,
+        "y",
+    );
+}
+
+/// A unit direction for a label of point `p` of a group with centroid `centroid`: away from
+/// the centroid, or spread round the clock when the points coincide.
+fn away(p: Point, centroid: Point, index: usize, count: usize, tiny: f64) -> Point {
+    let d = p - centroid;
+    let len = d.norm();
+    if len.is_finite() && len > tiny {
+        d * (1.0 / len)
+    } else {
+        Point::unit(-FRAC_PI_2 + TAU * index as f64 / count.max(1) as f64)
+    }
+}
+
+fn centroid(points: &[Point]) -> Point {
+    let finite: Vec<Point> = points.iter().copied().filter(|p| p.is_finite()).collect();
+    if finite.is_empty() {
+        return Point::default();
+    }
+    finite.iter().fold(Point::default(), |s, &p| s + p) * (1.0 / finite.len() as f64)
+}
+
+/// Writes a bold point label centred at `c` (from [`Placer::place`]).
+fn point_label(doc: &mut Doc, c: (f64, f64), font: f64, colour: &str, text: &str) {
+    doc.label(
+        c.0,
+        c.1 + 0.36 * font,
+        &format!(
+            r#"text-anchor="middle" font-size="{}" font-weight="bold" fill="{colour}""#,
+            n(font)
+        ),
+        text,
+    );
+}
+
+/// World direction `d` as a screen direction (y down).
+fn screen(d: Point) -> (f64, f64) {
+    (d.x, -d.y)
+}
+
+/// The smallest region, in pixels across, drawn without a ring round it.
+const SMALL_REGION_PX: f64 = 30.0;
+
+/// The pixel box of the region, if it has one.
+fn region_px(workspace: &Workspace, frame: &Frame) -> Option<[f64; 4]> {
+    let [x0, y0, x1, y1] = workspace.region.bbox?;
+    let (a, b) = (frame.px(Point::new(x0, y1))?, frame.px(Point::new(x1, y0))?);
+    Some([a.0, a.1, b.0, b.1])
+}
+
+/// Whether the region is too small at this scale to be seen without a ring round it.
+fn region_is_small(workspace: &Workspace, frame: &Frame) -> bool {
+    workspace.outcome == Outcome::Region
+        && region_px(workspace, frame)
+            .is_some_and(|b| (b[2] - b[0]).max(b[3] - b[1]) < SMALL_REGION_PX)
+}
+
+/// Everything inside the plot area.
+fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Frame) {
+    let tiny = 1e-6 * frame.span();
+    let highlighted = |finger: usize, kind: CircleKind| {
+        workspace.ruled_out_by.as_ref().is_some_and(|r: &RuledOut| {
+            r.circles
+                .iter()
+                .any(|c| c.finger == finger && c.kind == kind)
+        })
+    };
+    let mut placer = Placer::within([
+        PLOT_LEFT + 2.0,
+        PLOT_TOP + 2.0,
+        PLOT_LEFT + PLOT_SIZE - 2.0,
+        PLOT_TOP + PLOT_SIZE - 2.0,
+    ]);
+
+    // The region, under everything else.
+    if workspace.outcome == Outcome::Region {
+        if let Some(d) = region_path(&workspace.region.arcs, frame) {
+            let _ = writeln!(
+                doc.out,
+                r#"<path d="{d}" fill="{REGION_FILL}" fill-opacity="{REGION_OPACITY}" fill-rule="nonzero" stroke="{REGION_STROKE}" stroke-width="1.5" stroke-linejoin="round"/>"#
+            );
+        }
+        if region_is_small(workspace, frame)
+            && let Some(b) = region_px(workspace, frame)
+        {
+            let c = (0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]));
+            let r = (0.5 * (b[2] - b[0]).hypot(b[3] - b[1]) + 5.0).max(16.0);
+            let ring = format!(
+                r#"fill="none" stroke="{REGION_STROKE}" stroke-width="2" stroke-dasharray="3 3""#
+            );
+            doc.circle(c, r, &ring);
+            placer.obstacle(c, r + 1.0);
+        }
+    }
+
+    // The annuli. Circles that coincide on the picture are drawn in turns of their fingers'
+    // colours, so that none hides another.
+    let mut circles: Vec<(usize, CircleKind, (f64, f64), f64)> = Vec::new();
+    for (i, a) in workspace.annuli.iter().enumerate() {
+        let Some(c) = frame.px(a.center) else {
+            continue;
+        };
+        for (kind, radius) in [(CircleKind::Outer, a.outer), (CircleKind::Inner, a.inner)] {
+            if let Some(r) = frame.len(radius).filter(|&r| r > 0.0) {
+                circles.push((i, kind, c, r));
+            }
+        }
+    }
+    let same = |a: &(usize, CircleKind, (f64, f64), f64),
+                b: &(usize, CircleKind, (f64, f64), f64)| {
+        (a.2.0 - b.2.0).abs() < 0.5 && (a.2.1 - b.2.1).abs() < 0.5 && (a.3 - b.3).abs() < 0.5
+    };
+    for (k, circle) in circles.iter().enumerate() {
+        let &(i, kind, c, r) = circle;
+        let group = circles.iter().filter(|o| same(o, circle)).count();
+        let turn = circles[..k].iter().filter(|o| same(o, circle)).count();
+        let width = if highlighted(i + 1, kind) { 3.5 } else { 1.3 };
+        let dash = match (kind, group) {
+            (CircleKind::Outer, 1) => String::new(),
+            (CircleKind::Inner, 1) => r#" stroke-dasharray="7 4""#.to_owned(),
+            (CircleKind::Outer, m) => format!(
+                r#" stroke-dasharray="10 {}" stroke-dashoffset="{}""#,
+                10 * (m - 1),
+                10 * turn
+            ),
+            (CircleKind::Inner, m) => format!(
+                r#" stroke-dasharray="7 {}" stroke-dashoffset="{}""#,
+                11 * m - 7,
+                11 * turn
+            ),
+        };
+        doc.circle(
+            c,
+            r,
+            &format!(
+                r#"fill="none" stroke="{}" stroke-width="{width}"{dash}"#,
+                finger_colour(i)
+            ),
+        );
+    }
+
+    // The base polygon.
+    let bases: Vec<Point> = hand.fingers.iter().map(|f| f.base_point()).collect();
+    let base_px: Vec<(f64, f64)> = bases.iter().filter_map(|&p| frame.px(p)).collect();
+    doc.poly(
+        &base_px,
+        base_px.len() > 2,
+        &format!(r#"fill="none" stroke="{BASE}" stroke-width="2" stroke-linejoin="round""#),
+    );
+    let edges = |placer: &mut Placer, points: &[(f64, f64)], closed: bool, radius: f64| {
+        let count = if closed && points.len() > 2 {
+            points.len()
+        } else {
+            points.len().saturating_sub(1)
+        };
+        for k in 0..count {
+            placer.segment(points[k], points[(k + 1) % points.len()], radius);
+        }
+    };
+    edges(&mut placer, &base_px, true, 2.0);
+
+    // The object and the fingers in the witness pose.
+    if let Some(w) = &workspace.witness {
+        if workspace.outcome == Outcome::Point
+            && let Some(c) = frame.px(w.point)
+        {
+            let dot = format!(
+                r#"fill="{REGION_FILL}" fill-opacity="0.8" stroke="{REGION_STROKE}" stroke-width="1.5""#
+            );
+            doc.circle(c, 9.0, &dot);
+        }
+        let tips: Vec<(f64, f64)> = w.fingers.iter().filter_map(|f| frame.px(f.tip)).collect();
+        doc.poly(
+            &tips,
+            tips.len() > 2,
+            &format!(r#"fill="none" stroke="{OBJECT}" stroke-width="2.2" stroke-linejoin="round""#),
+        );
+        edges(&mut placer, &tips, true, 2.0);
+        for pose in &w.fingers {
+            let colour = finger_colour(pose.finger.saturating_sub(1));
+            let joints: Vec<(f64, f64)> = finger_points(hand, pose)
+                .into_iter()
+                .filter_map(|p| frame.px(p))
+                .collect();
+            doc.poly(
+                &joints,
+                false,
+                &format!(
+                    r#"fill="none" stroke="{colour}" stroke-width="5" stroke-linecap="round" stroke-linejoin="round" stroke-opacity="0.9""#
+                ),
+            );
+            edges(&mut placer, &joints, false, 3.5);
+            // Joints between links (not the base, not the tip).
+            for &j in joints.iter().skip(1).take(joints.len().saturating_sub(2)) {
+                doc.circle(
+                    j,
+                    4.0,
+                    &format!(r##"fill="#ffffff" stroke="{colour}" stroke-width="2""##),
+                );
+                placer.obstacle(j, 5.0);
+            }
+        }
+        for &t in &tips {
+            doc.circle(t, 3.5, &format!(r#"fill="{OBJECT}""#));
+            placer.obstacle(t, 4.5);
+        }
+    }
+
+    // Centres and bases, over the fingers.
+    let centres: Vec<Point> = workspace.annuli.iter().map(|a| a.center).collect();
+    for (i, &c) in centres.iter().enumerate() {
+        if let Some(p) = frame.px(c) {
+            doc.cross(p, 5.0, finger_colour(i));
+            placer.obstacle(p, 6.0);
+        }
+    }
+    for &p in &base_px {
+        doc.square(p, 5.0, BASE);
+        placer.obstacle(p, 7.0);
+    }
+
+    // P, over everything but the labels.
+    let p_px = workspace.witness.as_ref().and_then(|w| frame.px(w.point));
+    if let Some(c) = p_px {
+        doc.p_marker(c);
+        placer.obstacle(c, 11.0);
+    }
+
+    // Labels: P first, then the contacts, the bases and the centres.
+    if let Some(c) = p_px {
+        let at = placer.place(c, (1.0, -1.0), 9.0, 1, 14.0);
+        point_label(doc, at, 14.0, OBJECT, "P");
+    }
+    if let Some(w) = &workspace.witness {
+        let count = w.fingers.len();
+        for (k, pose) in w.fingers.iter().enumerate() {
+            if let Some(p) = frame.px(pose.tip) {
+                let dir = screen(away(pose.tip, w.point, k, count, tiny));
+                let text = format!("B{}", pose.finger);
+                let at = placer.place(p, dir, 5.0, text.chars().count(), 13.0);
+                point_label(doc, at, 13.0, OBJECT, &text);
+            }
+        }
+    }
+    let base_mid = centroid(&bases);
+    for (i, &b) in bases.iter().enumerate() {
+        if let Some(p) = frame.px(b) {
+            let dir = screen(away(b, base_mid, i, bases.len(), tiny));
+            let text = format!("E{}", i + 1);
+            let at = placer.place(p, dir, 7.0, text.chars().count(), 13.0);
+            point_label(doc, at, 13.0, BASE, &text);
+        }
+    }
+    let centre_mid = centroid(&centres);
+    for (i, &c) in centres.iter().enumerate() {
+        if let Some(p) = frame.px(c) {
+            let dir = screen(away(c, centre_mid, i, centres.len(), tiny));
+            let text = format!("C{}", i + 1);
+            let at = placer.place(p, dir, 5.0, text.chars().count(), 13.0);
+            point_label(doc, at, 13.0, finger_colour(i), &text);
+        }
+    }
+    if workspace.outcome == Outcome::Empty {
+        doc.label(
+            PLOT_LEFT + PLOT_SIZE / 2.0,
+            PLOT_TOP + 28.0,
+            &format!(r#"text-anchor="middle" font-size="18" font-weight="bold" fill="{WARN}""#),
+            "workspace empty",
+        );
+    }
+}
+
+/// The legend, the finger colours, the result and the scale bar.
+fn draw_panel(
+    doc: &mut Doc,
+    hand: &PlanarHand,
+    workspace: &Workspace,
+    frame: &Frame,
+    step: Option<f64>,
+) {
+    let x = PANEL_LEFT;
+    let sym = x + 10.0;
+    let txt = x + 48.0;
+    let _ = writeln!(
+        doc.out,
+        r##"<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#bbbbbb" rx="4"/>"##,
+        n(x),
+        n(PLOT_TOP),
+        n(PANEL_WIDTH),
+        n(PLOT_SIZE)
+    );
+    let mut y = PLOT_TOP + 20.0;
+    doc.text(
+        x + 10.0,
+        y,
+        r#"font-size="13" font-weight="bold""#,
+        "Legend",
+    );
+    y += 20.0;
+    let row = |doc: &mut Doc, y: f64, text: &str| {
+        doc.text(txt, y + 4.0, r#"font-size="12""#, text);
+    };
+
+    // Region.
+    let region_text = match workspace.outcome {
+        Outcome::Region => "workspace of P",
+        Outcome::Point => "workspace: one point",
+        Outcome::Empty => "workspace (empty)",
+    };
+    let _ = writeln!(
+        doc.out,
+        r#"<rect x="{}" y="{}" width="30" height="14" fill="{REGION_FILL}" fill-opacity="{REGION_OPACITY}" stroke="{REGION_STROKE}" stroke-width="1.5"/>"#,
+        n(sym),
+        n(y - 7.0)
+    );
+    row(doc, y, region_text);
+    y += 21.0;
+    doc.line(
+        (sym, y),
+        (sym + 30.0, y),
+        &format!(r#"stroke="{NEUTRAL}" stroke-width="1.5""#),
+    );
+    row(doc, y, "outer circle (reach)");
+    y += 21.0;
+    doc.line(
+        (sym, y),
+        (sym + 30.0, y),
+        &format!(r#"stroke="{NEUTRAL}" stroke-width="1.5" stroke-dasharray="7 4""#),
+    );
+    row(doc, y, "inner circle");
+    y += 21.0;
+    doc.cross((sym + 15.0, y), 5.0, NEUTRAL);
+    row(doc, y, "Ci  annulus centre");
+    y += 21.0;
+    doc.line(
+        (sym, y),
+        (sym + 30.0, y),
+        &format!(r#"stroke="{BASE}" stroke-width="2""#),
+    );
+    doc.square((sym + 2.0, y), 4.5, BASE);
+    doc.square((sym + 28.0, y), 4.5, BASE);
+    row(doc, y, "Ei  base, base polygon");
+    if workspace.witness.is_some() {
+        y += 21.0;
+        doc.line(
+            (sym, y + 3.0),
+            (sym + 30.0, y - 3.0),
+            &format!(r#"stroke="{NEUTRAL}" stroke-width="5" stroke-linecap="round""#),
+        );
+        doc.circle(
+            (sym + 15.0, y),
+            4.0,
+            &format!(r##"fill="#ffffff" stroke="{NEUTRAL}" stroke-width="2""##),
+        );
+        row(doc, y, "finger (a pose at P)");
+        y += 21.0;
+        doc.line(
+            (sym, y),
+            (sym + 30.0, y),
+            &format!(r#"stroke="{OBJECT}" stroke-width="2.2""#),
+        );
+        doc.circle((sym, y), 3.5, &format!(r#"fill="{OBJECT}""#));
+        doc.circle((sym + 30.0, y), 3.5, &format!(r#"fill="{OBJECT}""#));
+        row(doc, y, "object, contacts Bi");
+        y += 21.0;
+        doc.p_marker((sym + 15.0, y));
+        row(doc, y, "P  object's ref. point");
+    }
+
+    // Finger colours.
+    y += 28.0;
+    doc.text(
+        x + 10.0,
+        y,
+        r#"font-size="13" font-weight="bold""#,
+        "Fingers",
+    );
+    let count = hand.fingers.len().max(workspace.annuli.len());
+    let shown = count.min(12);
+    for i in 0..shown {
+        if i % 4 == 0 {
+            y += 20.0;
+        }
+        let cx = x + 10.0 + (i % 4) as f64 * 46.0;
+        doc.line(
+            (cx, y),
+            (cx + 20.0, y),
+            &format!(
+                r#"stroke="{}" stroke-width="5" stroke-linecap="round""#,
+                finger_colour(i)
+            ),
+        );
+        doc.text(
+            cx + 25.0,
+            y + 4.0,
+            r#"font-size="12""#,
+            &format!("{}", i + 1),
+        );
+    }
+    if count > shown {
+        y += 18.0;
+        doc.text(
+            x + 10.0,
+            y,
+            r#"font-size="11""#,
+            &format!("… and {} more", count - shown),
+        );
+    }
+
+    // Result.
+    y += 30.0;
+    doc.text(
+        x + 10.0,
+        y,
+        r#"font-size="13" font-weight="bold""#,
+        "Result",
+    );
+    let line = |doc: &mut Doc, y: &mut f64, attrs: &str, text: &str| {
+        *y += 17.0;
+        doc.text(x + 10.0, *y, attrs, text);
+    };
+    line(
+        doc,
+        &mut y,
+        r#"font-size="12""#,
+        &format!("φ = {}°", short(workspace.phi.to_degrees())),
+    );
+    match workspace.outcome {
+        Outcome::Region => {
+            line(doc, &mut y, r#"font-size="12""#, "outcome: region");
+            if region_is_small(workspace, frame) {
+                line(
+                    doc,
+                    &mut y,
+                    r#"font-size="12""#,
+                    "(small at this scale: ringed)",
+                );
+            }
+            line(
+                doc,
+                &mut y,
+                r#"font-size="12""#,
+                &format!("area = {}", short(workspace.region.area)),
+            );
+        }
+        Outcome::Point => {
+            line(doc, &mut y, r#"font-size="12""#, "outcome: a single point");
+            line(doc, &mut y, r#"font-size="12""#, "area = 0");
+        }
+        Outcome::Empty => {
+            line(
+                doc,
+                &mut y,
+                &format!(r#"font-size="12" font-weight="bold" fill="{WARN}""#),
+                "outcome: empty",
+            );
+        }
+    }
+    if let Some(w) = &workspace.witness {
+        line(
+            doc,
+            &mut y,
+            r#"font-size="12""#,
+            &format!("P = ({}, {})", short(w.point.x), short(w.point.y)),
+        );
+    }
+    if let Some(r) = &workspace.ruled_out_by {
+        let fingers: Vec<String> = r.fingers.iter().map(ToString::to_string).collect();
+        line(
+            doc,
+            &mut y,
+            r#"font-size="12""#,
+            &truncate(&format!("ruled out by fingers {}:", fingers.join(", ")), 30),
+        );
+        let bottom = PLOT_TOP + PLOT_SIZE - 56.0;
+        let lines = wrap(&r.reason, 29);
+        for (k, l) in lines.iter().enumerate() {
+            if y + 15.0 > bottom {
+                break;
+            }
+            let text = if k + 1 < lines.len() && y + 30.0 > bottom {
+                truncate(&format!("{l} …"), 30)
+            } else {
+                l.clone()
+            };
+            y += 15.0;
+            doc.text(x + 10.0, y, r##"font-size="11" fill="#333333""##, &text);
+        }
+        if y + 15.0 <= bottom {
+            y += 15.0;
+            doc.text(
+                x + 10.0,
+                y,
+                r##"font-size="11" fill="#333333""##,
+                "(those circles drawn thick)",
+            );
+        }
+    }
+
+    // Scale bar.
+    if let Some(step) = step
+        && let Some(len) = frame
+            .len(step)
+            .filter(|&l| l > 2.0 && l <= PANEL_WIDTH - 20.0)
+    {
+        let by = PLOT_TOP + PLOT_SIZE - 22.0;
+        let attrs = r##"stroke="#222222" stroke-width="2""##;
+        let (x0, x1) = (x + 10.0, x + 10.0 + len);
+        doc.line((x0, by), (x1, by), attrs);
+        doc.line((x0, by - 5.0), (x0, by + 5.0), attrs);
+        doc.line((x1, by - 5.0), (x1, by + 5.0), attrs);
+        doc.text(
+            x + 10.0,
+            by - 10.0,
+            r#"font-size="12""#,
+            &format!(
+                "scale: {} length unit{}",
+                short(step),
+                if step == 1.0 { "" } else { "s" }
+            ),
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escaping_and_wrapping() {
+        assert_eq!(escape("a<b & \"c\"\u{1}"), "a&lt;b &amp; &quot;c&quot;");
+        assert_eq!(
+            wrap("one two three four", 9),
+            vec!["one two", "three", "four"]
+        );
+        assert_eq!(short(10.503_61), "10.5");
+        assert_eq!(short(0.0), "0");
+        assert_eq!(short(-0.000_01), "-1.000e-5");
+        assert_eq!(short(123.0), "123");
+        assert_eq!(n(-0.001), "0.00");
+        assert_eq!(truncate("abcdef", 4), "abc…");
+    }
+
+    #[test]
+    fn full_circles_are_split_into_quarter_arcs() {
+        use handsynth_workspace::Circle;
+        let frame = Frame::square(-2.0, -2.0, 4.0);
+        let arc = Arc {
+            circle: Circle::new(Point::new(0.0, 0.0), 1.0),
+            index: 0,
+            start: 0.0,
+            sweep: TAU,
+        };
+        let d = region_path(&[arc], &frame).expect("a path");
+        assert_eq!(d.matches('A').count(), 4, "{d}");
+        assert!(d.starts_with('M') && d.ends_with('Z'));
+    }
+
+    /// The witness point shows the region's fill; a point outside every circle shows the white
+    /// background.
+    #[test]
+    fn the_region_is_filled_where_the_witness_is() {
+        use handsynth_workspace::{SymmetricHand, constant_orientation};
+        let hand = SymmetricHand {
+            base_side: 1.0,
+            l1: 1.25,
+            l2: 0.75,
+            grasp_radius: 0.6774,
+        }
+        .hand()
+        .expect("valid hand");
+        let ws = constant_orientation(&hand, 0.0).expect("valid φ");
+        assert_eq!(ws.outcome, Outcome::Region);
+        let witness = ws.witness.as_ref().expect("a witness").point;
+        let svg = workspace_svg(&hand, &ws, "pixels");
+        let pixmap = crate::raster::render_pixmap(&svg).expect("renders");
+        assert_eq!((pixmap.width(), pixmap.height()), (800, 640));
+        let rgb = |(x, y): (f64, f64)| {
+            let c = pixmap
+                .pixel(x.round() as u32, y.round() as u32)
+                .expect("on the picture");
+            [c.red(), c.green(), c.blue(), c.alpha()]
+        };
+
+        // The fill over white, channel by channel.
+        let fill = [1, 3, 5].map(|i| {
+            let c = u8::from_str_radix(&REGION_FILL[i..i + 2], 16).expect("a hex colour");
+            255.0 * (1.0 - REGION_OPACITY) + f64::from(c) * REGION_OPACITY
+        });
+        let at_p = rgb(frame_for(&hand, &ws)
+            .px(witness)
+            .expect("P is on the picture"));
+        for (got, want) in at_p.iter().zip(fill) {
+            assert!(
+                (f64::from(*got) - want).abs() <= 12.0,
+                "pixel at P {at_p:?}, expected about {fill:?}"
+            );
+        }
+        assert_eq!(at_p[3], 255);
+
+        // The top-left corner of the plot: outside every outer circle.
+        let frame = frame_for(&hand, &ws);
+        let corner = Point::new(
+            frame.x0 + 0.01 * frame.span(),
+            frame.y0 + 0.99 * frame.span(),
+        );
+        assert!(
+            ws.annuli
+                .iter()
+                .all(|a| corner.distance(a.center) > a.outer)
+        );
+        let outside = rgb(frame.px(corner).expect("on the picture"));
+        assert!(outside.iter().all(|&c| c >= 235), "background {outside:?}");
+        assert_eq!(rgb((2.0, 2.0)), [255, 255, 255, 255]);
+    }
+}
