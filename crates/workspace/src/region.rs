@@ -131,18 +131,23 @@ pub struct ArcRegion {
     pub perimeter: f64,
     /// `[min_x, min_y, max_x, max_y]` of the boundary, if there is one.
     pub bbox: Option<[f64; 4]>,
-    /// Every point where two candidate circles meet (crossings and tangencies): where a region
-    /// of zero area, if any, must be.
+    /// Every point where two candidate circles meet (crossings and tangencies).
     pub vertices: Vec<Point>,
+    /// The middle of every piece of every candidate circle between those points, boundary or
+    /// not. Membership is the same all along a piece, so with [`vertices`](Self::vertices)
+    /// these are where a region of zero area (a point, or a whole circle) must show.
+    pub samples: Vec<Point>,
 }
 
 /// Traces the region of `membership` whose boundary lies on `circles`.
 pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) -> ArcRegion {
     let n = circles.len();
+    // A circle of radius within the tolerance is a point: it bounds nothing and cuts nothing.
+    let live = |i: usize| circles[i].radius > tol.length;
     // Circles that coincide are one boundary curve: the first of each group stands for all.
     let mut group_of: Vec<usize> = (0..n).collect();
-    for i in 0..n {
-        for j in 0..i {
+    for i in (0..n).filter(|&i| live(i)) {
+        for j in (0..i).filter(|&j| live(j)) {
             if group_of[j] == j
                 && intersect(&circles[i], &circles[j], tol) == CircleIntersection::Coincident
             {
@@ -154,8 +159,8 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
 
     let mut vertices = Vec::new();
     let mut splits: Vec<Vec<f64>> = vec![Vec::new(); n];
-    for i in (0..n).filter(|&i| group_of[i] == i) {
-        for j in (0..i).filter(|&j| group_of[j] == j) {
+    for i in (0..n).filter(|&i| live(i) && group_of[i] == i) {
+        for j in (0..i).filter(|&j| live(j) && group_of[j] == j) {
             let (points, count) = match intersect(&circles[i], &circles[j], tol) {
                 CircleIntersection::TwoPoints(ps) => (ps, 2),
                 CircleIntersection::Tangent { point, .. } => ([point, point], 1),
@@ -171,11 +176,9 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
 
     let origin = circles.first().map_or(Point::default(), |c| c.center);
     let mut arcs = Vec::new();
-    for i in (0..n).filter(|&i| group_of[i] == i) {
+    let mut samples = Vec::new();
+    for i in (0..n).filter(|&i| live(i) && group_of[i] == i) {
         let circle = circles[i];
-        if circle.radius <= tol.length {
-            continue;
-        }
         let on: Vec<usize> = (0..n).filter(|&k| group_of[k] == i).collect();
         let mut angles = std::mem::take(&mut splits[i]);
         angles.sort_by(f64::total_cmp);
@@ -200,6 +203,7 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
         };
         for (a, b) in pieces {
             let mid = circle.point_at(0.5 * (a + b));
+            samples.push(mid);
             let inside = membership.contains_beside(mid, &on, Side::Inside);
             let outside = membership.contains_beside(mid, &on, Side::Outside);
             let arc = match (inside, outside) {
@@ -237,48 +241,62 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
         perimeter,
         bbox,
         vertices,
+        samples,
     }
 }
 
-/// A point strictly inside the region near the middle of its longest boundary arc: from the
-/// arc's midpoint, half way along the inward normal to the first candidate circle it meets.
+/// A point strictly inside the region, with its clearance (its distance to the nearest
+/// candidate circle, so that a clearance above the tolerance proves the region has interior).
+///
+/// From points along each boundary arc (its middle, quarters and eighths: one point alone can
+/// fall where the region is thinnest), half way along the inward normal to the first candidate
+/// circle the ray meets; the candidate with the largest clearance wins.
 pub fn interior_point(
     region: &ArcRegion,
     circles: &[Circle],
     membership: &impl Membership,
     tol: &Tolerance,
-) -> Option<Point> {
-    let mut arcs: Vec<&Arc> = region.arcs.iter().collect();
-    arcs.sort_by(|a, b| b.length().total_cmp(&a.length()));
-    for arc in arcs {
-        let m = arc.point_at(0.5);
-        let outward = (m - arc.circle.center) * (1.0 / arc.circle.radius);
-        let inward = if arc.sweep >= 0.0 { -outward } else { outward };
-        let mut first = f64::INFINITY;
-        for c in circles {
-            // |m + t·n − c|² = r²  ⇔  t² + 2t n·(m − c) + |m − c|² − r² = 0.
-            let w = m - c.center;
-            let half_b = inward.dot(w);
-            let disc = half_b * half_b - (w.dot(w) - c.radius * c.radius);
-            if disc < 0.0 {
-                continue;
-            }
-            let root = disc.sqrt();
-            for t in [-half_b - root, -half_b + root] {
-                if t > 10.0 * tol.length {
-                    first = first.min(t);
+) -> Option<(Point, f64)> {
+    const ALONG: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
+    let live = || circles.iter().filter(|c| c.radius > tol.length);
+    let mut best: Option<(Point, f64)> = None;
+    for arc in &region.arcs {
+        for t in ALONG {
+            let m = arc.point_at(t);
+            let outward = (m - arc.circle.center) * (1.0 / arc.circle.radius);
+            let inward = if arc.sweep >= 0.0 { -outward } else { outward };
+            let mut first = f64::INFINITY;
+            for c in live() {
+                // The arc's own circle (or one coinciding with it) passes through m: skip its
+                // root at t = 0, keep the other. Every other circle counts, however close.
+                let own = tol.same_length(c.radius, arc.circle.radius)
+                    && c.center.distance(arc.circle.center) <= tol.length;
+                // |m + t·n − c|² = r²  ⇔  t² + 2t n·(m − c) + |m − c|² − r² = 0.
+                let w = m - c.center;
+                let half_b = inward.dot(w);
+                let disc = half_b * half_b - (w.dot(w) - c.radius * c.radius);
+                if disc < 0.0 {
+                    continue;
+                }
+                let root = disc.sqrt();
+                let beyond = if own { tol.length } else { 0.0 };
+                for t in [-half_b - root, -half_b + root] {
+                    if t > beyond {
+                        first = first.min(t);
+                    }
                 }
             }
-        }
-        let step = if first.is_finite() {
-            0.5 * first
-        } else {
-            arc.circle.radius
-        };
-        let p = m + inward * step;
-        if membership.contains(p) {
-            return Some(p);
+            if !first.is_finite() {
+                continue;
+            }
+            let p = m + inward * (0.5 * first);
+            let clearance = live()
+                .map(|c| (p.distance(c.center) - c.radius).abs())
+                .fold(f64::INFINITY, f64::min);
+            if best.is_none_or(|(_, c)| clearance > c) && membership.contains(p) {
+                best = Some((p, clearance));
+            }
         }
     }
-    None
+    best
 }

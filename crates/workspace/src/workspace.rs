@@ -15,7 +15,7 @@ use crate::tolerance::Tolerance;
 pub enum Outcome {
     /// No position of `P` works.
     Empty,
-    /// Not empty, but of zero area: the annuli only touch.
+    /// Not empty, but of zero area: the annuli only touch, at a point or along a circle.
     Point,
     /// A region of positive area.
     Region,
@@ -72,17 +72,20 @@ impl Membership for AnnuliMembership<'_> {
     fn contains_beside(&self, point: Point, on: &[usize], side: Side) -> bool {
         self.annuli.iter().enumerate().all(|(k, a)| {
             let d = point.distance(a.center);
+            // Exact comparisons: a piece's midpoint lies on no circle but its own (and those
+            // that coincide with it, `on`), and the pieces were cut where the circles cross;
+            // a tolerance here would count pieces just outside a nearby circle as inside.
             let outer_ok = if on.contains(&(2 * k)) {
                 side == Side::Inside
             } else {
-                d <= a.outer + self.tol.length
+                d <= a.outer
             };
             let inner_ok = if a.inner <= self.tol.length {
                 true
             } else if on.contains(&(2 * k + 1)) {
                 side == Side::Outside
             } else {
-                d >= a.inner - self.tol.length
+                d >= a.inner
             };
             outer_ok && inner_ok
         })
@@ -147,20 +150,25 @@ pub struct Workspace {
 }
 
 /// The outcome and a point of the intersection of `annuli`, if not empty.
+///
+/// `Region` when a point of the region lies farther than the tolerance from every circle (so
+/// the region has interior, however thin); otherwise `Point` when some point lies in every
+/// annulus within the tolerance (the annuli touch at a point or along a circle); otherwise
+/// `Empty`.
 pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Option<Point>) {
     let circles = annuli_circles(annuli);
     let membership = AnnuliMembership { annuli, tol: *tol };
     let region = trace(&circles, &membership, tol);
-    if region.area > tol.area
-        && let Some(p) = interior_point(&region, &circles, &membership, tol)
+    if let Some((p, clearance)) = interior_point(&region, &circles, &membership, tol)
+        && clearance > tol.length
     {
         return (Outcome::Region, region, Some(p));
     }
     let touching = region
         .vertices
         .iter()
+        .chain(&region.samples)
         .copied()
-        .chain(region.arcs.iter().map(|a| a.point_at(0.5)))
         .find(|&p| membership.contains(p));
     let empty_region = ArcRegion {
         arcs: Vec::new(),
@@ -168,6 +176,7 @@ pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Opt
         perimeter: 0.0,
         bbox: None,
         vertices: region.vertices,
+        samples: region.samples,
     };
     match touching {
         Some(p) => (
