@@ -6,8 +6,8 @@ use crate::geometry::Point;
 use crate::hand::PlanarFinger;
 use crate::tolerance::Tolerance;
 
-/// A configuration of a finger: the joint angles, radians, the first absolute (from the
-/// x-axis), each next one relative to the link before.
+/// A configuration of a finger: the joint angles, radians in `(−π, π]`, the first absolute
+/// (from the x-axis), each next one relative to the link before.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Configuration {
     /// Joint angles, proximal first.
@@ -51,11 +51,24 @@ pub fn inverse(
         solve_chain(&finger.links, d, sign, &mut angles);
         // solve_chain works along the x-axis; turn the chain to face the target.
         angles[0] += heading;
+        for q in &mut angles {
+            *q = wrap_angle(*q);
+        }
         Configuration {
             joint_angles: angles,
         }
     });
     Some(modes)
+}
+
+/// `theta` brought into `(−π, π]`.
+fn wrap_angle(theta: f64) -> f64 {
+    let t = crate::geometry::normalize_angle(theta);
+    if t > std::f64::consts::PI {
+        t - std::f64::consts::TAU
+    } else {
+        t
+    }
 }
 
 /// Joint angles of `links` that put the tip at distance `d` along the x-axis from the base,
