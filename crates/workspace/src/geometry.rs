@@ -158,51 +158,62 @@ pub enum CircleIntersection {
 }
 
 /// How circles `a` and `b` meet, deciding near-equalities with `tol`.
+///
+/// Crossings are decided exactly: where the circles cross at two points, the answer is
+/// [`TwoPoints`](CircleIntersection::TwoPoints) unless those points lie within the tolerance
+/// of each other (then [`Tangent`](CircleIntersection::Tangent) at their middle). Circles
+/// that do not cross but come within the tolerance of touching are `Tangent` too. Only circles
+/// with centres and radii both within the tolerance are `Coincident`. A tolerance never merges
+/// two crossings that are apart, so the pieces the engine cuts always agree with the exact
+/// membership of their midpoints.
 pub fn intersect(a: &Circle, b: &Circle, tol: &Tolerance) -> CircleIntersection {
     let delta = b.center - a.center;
     let d = delta.norm();
     let (ra, rb) = (a.radius, b.radius);
-    if d <= tol.length {
-        if tol.same_length(ra, rb) {
-            return CircleIntersection::Coincident;
-        }
-        // Concentric, different radii: the smaller is inside.
-        return CircleIntersection::Contained {
-            inner: if ra < rb { Which::First } else { Which::Second },
-        };
-    }
-    let u = delta * (1.0 / d);
-    if d > ra + rb + tol.length {
-        return CircleIntersection::Disjoint;
-    }
-    if d >= ra + rb - tol.length {
-        return CircleIntersection::Tangent {
-            point: a.center + u * (ra + (d - ra - rb) * ra / (ra + rb).max(tol.length)),
-            internal: false,
-        };
+    let smaller = if ra < rb { Which::First } else { Which::Second };
+    if d <= tol.length && tol.same_length(ra, rb) {
+        return CircleIntersection::Coincident;
     }
     let gap = (ra - rb).abs();
-    if d < gap - tol.length {
-        return CircleIntersection::Contained {
-            inner: if ra < rb { Which::First } else { Which::Second },
-        };
+    if d == 0.0 {
+        return CircleIntersection::Contained { inner: smaller };
     }
-    if d <= gap + tol.length {
-        // Internal tangency: the point lies on the line of centres, beyond the smaller circle,
-        // seen from the larger centre.
-        let point = if ra >= rb {
-            a.center + u * ra
-        } else {
-            b.center - u * rb
-        };
-        return CircleIntersection::Tangent {
-            point,
-            internal: true,
-        };
+    let u = delta * (1.0 / d);
+    if d >= ra + rb {
+        if d - (ra + rb) <= tol.length {
+            return CircleIntersection::Tangent {
+                point: a.center + u * (ra + 0.5 * (d - ra - rb)),
+                internal: false,
+            };
+        }
+        return CircleIntersection::Disjoint;
     }
+    if d <= gap {
+        if gap - d <= tol.length {
+            // On the line of centres, on the far side of the smaller circle from the larger
+            // circle's centre.
+            let point = if ra >= rb {
+                a.center + u * (0.5 * (ra + d + rb))
+            } else {
+                b.center - u * (0.5 * (rb + d + ra))
+            };
+            return CircleIntersection::Tangent {
+                point,
+                internal: true,
+            };
+        }
+        return CircleIntersection::Contained { inner: smaller };
+    }
+    // |ra − rb| < d < ra + rb: two crossings.
     let along = (d * d + ra * ra - rb * rb) / (2.0 * d);
     let h = (ra * ra - along * along).max(0.0).sqrt();
     let mid = a.center + u * along;
+    if 2.0 * h <= tol.length {
+        return CircleIntersection::Tangent {
+            point: mid,
+            internal: along < 0.0 || along > d,
+        };
+    }
     let across = u.perp() * h;
     CircleIntersection::TwoPoints([mid - across, mid + across])
 }

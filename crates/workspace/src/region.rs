@@ -145,14 +145,18 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
     // A circle of radius within the tolerance is a point: it bounds nothing and cuts nothing.
     let live = |i: usize| circles[i].radius > tol.length;
     // Circles that coincide are one boundary curve: the first of each group stands for all.
+    // Grouping is transitive (a circle coinciding with any member joins the group), so a
+    // chain of nearly equal circles is one curve, never a tangle of phantom tangencies.
     let mut group_of: Vec<usize> = (0..n).collect();
     for i in (0..n).filter(|&i| live(i)) {
         for j in (0..i).filter(|&j| live(j)) {
-            if group_of[j] == j
-                && intersect(&circles[i], &circles[j], tol) == CircleIntersection::Coincident
-            {
-                group_of[i] = j;
-                break;
+            if intersect(&circles[i], &circles[j], tol) == CircleIntersection::Coincident {
+                let (from, to) = (group_of[i].max(group_of[j]), group_of[i].min(group_of[j]));
+                for g in group_of.iter_mut() {
+                    if *g == from {
+                        *g = to;
+                    }
+                }
             }
         }
     }

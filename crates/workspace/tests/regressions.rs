@@ -1,0 +1,227 @@
+//! Wrong answers found by the property and oracle tests, each with the answer it should give.
+//! All but the last were wrong before commit 563dc1a; the last (a near-internal tangency that
+//! really crosses twice) until `intersect` stopped merging real crossings.
+
+use std::f64::consts::PI;
+
+use handsynth_workspace::{
+    Outcome, PlanarFinger, PlanarHand, SymmetricHand, Workspace, constant_orientation,
+};
+
+fn finger(base: [f64; 2], links: &[f64]) -> PlanarFinger {
+    PlanarFinger {
+        base,
+        links: links.to_vec(),
+        contact: [0.0, 0.0],
+    }
+}
+
+fn two_or_more(fingers: Vec<PlanarFinger>) -> PlanarHand {
+    PlanarHand { fingers }
+}
+
+fn at(hand: &PlanarHand, phi: f64) -> Workspace {
+    constant_orientation(hand, phi).expect("a valid hand")
+}
+
+fn symmetric(l3: f64) -> PlanarHand {
+    SymmetricHand {
+        base_side: 1.0,
+        l1: 0.7,
+        l2: 0.4,
+        grasp_radius: l3,
+    }
+    .hand()
+    .expect("valid lengths")
+}
+
+#[test]
+fn the_reports_hand_just_off_coincident_centres() {
+    // l3 = L/√3 at φ = 0 puts the three centres together: the area is the annulus,
+    // π(1.1² − 0.3²) ≈ 3.5186. Moving l3 or φ by 2e-9 moves the centres ~3.5e-9 apart (just
+    // over tol.length ≈ 2.7e-9) and must change the area by ~1e-8; the engine reported 7.04
+    // and 10.56, with boundaries that did not close.
+    let annulus = PI * (1.1f64.powi(2) - 0.3f64.powi(2));
+    let k = 1.0 / 3f64.sqrt();
+    for (l3, phi) in [
+        (k, 0.0),
+        (k + 2e-9, 0.0),
+        (k - 3e-9, 0.0),
+        (k, 3e-9),
+        (k, 5e-9),
+    ] {
+        let w = at(&symmetric(l3), phi);
+        assert!(
+            (w.region.area - annulus).abs() < 1e-6,
+            "l3 = L/√3 {:+e}, φ = {phi:e}: area {} (expected ≈ {annulus}), {} arcs",
+            l3 - k,
+            w.region.area,
+            w.region.arcs.len()
+        );
+    }
+}
+
+#[test]
+fn three_nearly_coincident_disks() {
+    // Three reach disks of radius 1.4 whose centres are 2e-9 apart: area ≈ π·1.4² = 6.1575.
+    // The engine reported 9.236 (7 arcs); with the centres 3e-9 apart, 7.697.
+    for d in [2e-9, 3e-9] {
+        let hand = two_or_more(vec![
+            finger([0.0, 0.0], &[0.7, 0.7]),
+            finger([d, 0.0], &[0.7, 0.7]),
+            finger([0.0, d], &[0.7, 0.7]),
+        ]);
+        let w = at(&hand, 0.0);
+        let disk = PI * 1.4 * 1.4;
+        assert!(
+            (w.region.area - disk).abs() < 1e-6,
+            "d = {d:e}: area {} (expected ≈ {disk})",
+            w.region.area
+        );
+    }
+}
+
+#[test]
+fn a_hole_close_to_the_disk_boundary() {
+    // Finger 2's reach disk (radius 2 about (1 − 1e-8, 0)) holds finger 1's hole (radius 1
+    // about the origin) 1e-8 inside its edge, and lies inside finger 1's outer circle
+    // (radius 3): the workspace is the disk minus the hole, area 4π − π = 3π. The engine
+    // traced exactly that (area 3π), found no interior point from the arcs' middles, both of
+    // which are 1e-8 from the other circle, and reported Outcome::Point with area 0.
+    for e in [5e-9, 1e-8] {
+        let hand = two_or_more(vec![
+            finger([0.0, 0.0], &[2.0, 1.0]),
+            finger([1.0 - e, 0.0], &[1.0, 1.0]),
+        ]);
+        let w = at(&hand, 0.0);
+        assert_eq!(w.outcome, Outcome::Region, "e = {e:e}");
+        assert!((w.region.area - 3.0 * PI).abs() < 1e-6, "e = {e:e}");
+    }
+}
+
+#[test]
+fn a_one_link_finger_inside_another_annulus() {
+    // A one-link finger (valid input) reaches exactly the circle of radius 2 about (0.1, 0),
+    // which lies inside finger 1's annulus 1 ≤ |P| ≤ 3: every point of it is in the
+    // workspace (inverse kinematics agrees, e.g. at (2.1, 0)). The engine said Empty, "the
+    // annuli of fingers 1 and 2 have no common point".
+    let hand = two_or_more(vec![
+        finger([0.0, 0.0], &[2.0, 1.0]),
+        finger([0.1, 0.0], &[2.0]),
+    ]);
+    let w = at(&hand, 0.0);
+    assert_ne!(w.outcome, Outcome::Empty, "{:?}", w.ruled_out_by);
+    assert!(w.witness.is_some());
+}
+
+#[test]
+fn annuli_touching_along_a_whole_circle() {
+    // Finger 1 reaches 1 ≤ |P| ≤ 2, finger 2 reaches 2 ≤ |P| ≤ 3 (same centre): they share
+    // the circle |P| = 2. The engine said Empty.
+    let hand = two_or_more(vec![
+        finger([0.0, 0.0], &[1.5, 0.5]),
+        finger([0.0, 0.0], &[2.5, 0.5]),
+    ]);
+    let w = at(&hand, 0.0);
+    assert_eq!(w.outcome, Outcome::Point, "{:?}", w.ruled_out_by);
+    let p = w.witness.expect("a witness").point;
+    assert!((p.norm() - 2.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_thin_lens_is_a_region() {
+    // Two reach disks of radius 1 overlapping by a lens 3e-6 wide (1000× tol.length = 3e-9)
+    // of area ≈ 6.9e-9: points 1e-6 inside both disks exist, yet the area fell under
+    // tol.area = 9e-9 and the outcome was Point, with no boundary.
+    let hand = two_or_more(vec![
+        finger([0.0, 0.0], &[0.5, 0.5]),
+        finger([2.0 - 3e-6, 0.0], &[0.5, 0.5]),
+    ]);
+    let w = at(&hand, 0.0);
+    assert_eq!(w.outcome, Outcome::Region, "area {}", w.region.area);
+}
+
+mod perturbed {
+    //! The general form of the first three: degenerate hands moved by a few tolerances.
+
+    use super::*;
+    use proptest::prelude::*;
+    use proptest::test_runner::RngSeed;
+
+    fn cases() -> Vec<(PlanarHand, f64)> {
+        vec![
+            (symmetric(1.0 / 3f64.sqrt()), 0.0),
+            (
+                two_or_more(vec![
+                    finger([0.0, 0.0], &[1.1, 0.4]),
+                    finger([0.0, 0.0], &[1.1, 0.4]),
+                    finger([0.0, 0.0], &[1.1, 0.4]),
+                ]),
+                0.0,
+            ),
+            (
+                two_or_more(vec![
+                    finger([0.0, 0.0], &[2.0, 1.0]),
+                    finger([1.0, 0.0], &[1.0, 1.0]),
+                ]),
+                0.0,
+            ),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig {
+            cases: 256,
+            rng_seed: RngSeed::Fixed(7),
+            failure_persistence: None,
+            ..ProptestConfig::default()
+        })]
+
+        #[test]
+        fn area_is_continuous_near_degenerate_hands(
+            which in 0usize..3,
+            exponent in -12.0f64..-6.0,
+            moves in prop::collection::vec((0.0f64..1.0, 0.0..std::f64::consts::TAU), 3),
+        ) {
+            let (hand, phi) = &cases()[which];
+            let eps = 10f64.powf(exponent);
+            let mut moved = hand.clone();
+            for (f, (r, theta)) in moved.fingers.iter_mut().zip(&moves) {
+                f.base[0] += eps * r * theta.cos();
+                f.base[1] += eps * r * theta.sin();
+            }
+            let (a, b) = (at(hand, *phi), at(&moved, *phi));
+            // Moving the circles by at most eps moves the area by at most perimeter·eps.
+            let allowed = 2.0 * a.region.perimeter * eps + a.tolerance.area;
+            prop_assert!(
+                (a.region.area - b.region.area).abs() <= allowed,
+                "moved by {:e}: area {} → {} ({:?} → {:?})",
+                eps, a.region.area, b.region.area, a.outcome, b.outcome
+            );
+        }
+    }
+}
+
+#[test]
+fn three_nearly_coincident_annuli_with_slightly_different_radii() {
+    // Three copies of the annulus 0.3 ≤ |P| ≤ 1.1, centres ~1.4e-9 apart (tol.length ≈ 1.1e-9)
+    // and radii changed by 5e-10 and 7e-10: area π(1.1² − 0.3²) ≈ 3.5186 to within ~1e-8 (the
+    // polygon oracle's lower bound is 3.51858). The engine reports 3.40168 from four arcs
+    // whose outer ones sweep 6.10 rad and inner ones 6.46 rad — an open boundary. Outer
+    // circles of fingers 1 and 2 have d ≈ 1.41e-9 and |R1 − R2| = 5e-10: `intersect` calls
+    // them internally tangent (d ≤ gap + tol.length) though they cross twice, and the
+    // piece midpoints, now decided exactly, disagree with that single split.
+    let hand = two_or_more(vec![
+        finger([0.0, 0.0], &[0.7, 0.4]),
+        finger([1e-9, 1e-9], &[0.7 - 5e-10, 0.4]),
+        finger([-5e-10, 1.5e-9], &[0.7 + 7e-10, 0.4]),
+    ]);
+    let w = at(&hand, 0.0);
+    let annulus = PI * (1.1f64.powi(2) - 0.3f64.powi(2));
+    assert!(
+        (w.region.area - annulus).abs() < 1e-6,
+        "area {} (expected ≈ {annulus}), sweeps {:?}",
+        w.region.area,
+        w.region.arcs.iter().map(|a| a.sweep).collect::<Vec<_>>()
+    );
+}
