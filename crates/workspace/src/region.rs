@@ -33,7 +33,11 @@ pub enum Side {
 pub trait Membership {
     /// Whether the region holds the points just to `side` of `point`, where `point` lies on
     /// the candidate circles `on` (one circle, or several that coincide) and on no other.
-    fn contains_beside(&self, point: Point, on: &[usize], side: Side) -> bool;
+    ///
+    /// `circles` are the candidates as the engine sees them: circles it found to coincide are
+    /// snapped to one, and the answer must be decided with these, not the caller's originals,
+    /// so that every decision the engine makes rests on the same geometry.
+    fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool;
 
     /// Whether `point` lies in the closed region, within the tolerance.
     fn contains(&self, point: Point) -> bool;
@@ -161,6 +165,9 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
         }
     }
 
+    // Every member of a group takes its leader's geometry.
+    let snapped: Vec<Circle> = (0..n).map(|i| circles[group_of[i]]).collect();
+
     let mut vertices = Vec::new();
     let mut splits: Vec<Vec<f64>> = vec![Vec::new(); n];
     for i in (0..n).filter(|&i| live(i) && group_of[i] == i) {
@@ -208,8 +215,8 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
         for (a, b) in pieces {
             let mid = circle.point_at(0.5 * (a + b));
             samples.push(mid);
-            let inside = membership.contains_beside(mid, &on, Side::Inside);
-            let outside = membership.contains_beside(mid, &on, Side::Outside);
+            let inside = membership.contains_beside(mid, &on, Side::Inside, &snapped);
+            let outside = membership.contains_beside(mid, &on, Side::Outside, &snapped);
             let arc = match (inside, outside) {
                 (true, false) => Arc {
                     circle,

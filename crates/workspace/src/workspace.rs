@@ -69,23 +69,23 @@ pub struct AnnuliMembership<'a> {
 }
 
 impl Membership for AnnuliMembership<'_> {
-    fn contains_beside(&self, point: Point, on: &[usize], side: Side) -> bool {
-        self.annuli.iter().enumerate().all(|(k, a)| {
-            let d = point.distance(a.center);
+    fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
+        (0..self.annuli.len()).all(|k| {
+            let (outer, inner) = (circles[2 * k], circles[2 * k + 1]);
             // Exact comparisons: a piece's midpoint lies on no circle but its own (and those
             // that coincide with it, `on`), and the pieces were cut where the circles cross;
             // a tolerance here would count pieces just outside a nearby circle as inside.
             let outer_ok = if on.contains(&(2 * k)) {
                 side == Side::Inside
             } else {
-                d <= a.outer
+                point.distance(outer.center) <= outer.radius
             };
-            let inner_ok = if a.inner <= self.tol.length {
+            let inner_ok = if inner.radius <= self.tol.length {
                 true
             } else if on.contains(&(2 * k + 1)) {
                 side == Side::Outside
             } else {
-                d >= a.inner
+                point.distance(inner.center) >= inner.radius
             };
             outer_ok && inner_ok
         })

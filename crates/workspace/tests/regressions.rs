@@ -225,3 +225,30 @@ fn three_nearly_coincident_annuli_with_slightly_different_radii() {
         w.region.arcs.iter().map(|a| a.sweep).collect::<Vec<_>>()
     );
 }
+
+#[test]
+fn coincident_centres_moved_by_a_few_tolerances() {
+    // Found by `degenerate_hands_moved_by_a_few_tolerances`: the symmetric hand with its three
+    // centres together, two bases moved by ~2.4e-9 and one first link shortened by 3e-9. Two of
+    // the outer circles were grouped as one curve but still tested with their own geometry,
+    // and the area came out 3.5962 instead of ≈ 3.5186. The engine now snaps each group.
+    let mut hand = symmetric(1.0 / 3f64.sqrt());
+    let eps = 10f64.powf(-8.479284879225679);
+    let moves = [
+        (0.7368204399531493, 0.0, 0.0),
+        (0.0, 0.0, 0.0),
+        (0.7392731292923151, 2.4808032482881934, -0.908358358426674),
+    ];
+    for (f, (r, theta, dl)) in hand.fingers.iter_mut().zip(moves) {
+        f.base[0] += eps * r * f64::cos(theta);
+        f.base[1] += eps * r * f64::sin(theta);
+        f.links[0] += eps * dl;
+    }
+    let w = at(&hand, 0.0);
+    let annulus = PI * (1.1f64.powi(2) - 0.3f64.powi(2));
+    assert!(
+        (w.region.area - annulus).abs() < 1e-6,
+        "area {}",
+        w.region.area
+    );
+}
