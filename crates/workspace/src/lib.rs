@@ -17,6 +17,7 @@
 //! | hands: any, from TOML, or the report's symmetric one | [`PlanarHand`], [`PlanarFinger`], [`SymmetricHand`], [`Annulus`] |
 //! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
 //! | the constant-orientation workspace, with witness or reason | [`constant_orientation`] → [`Workspace`], [`Outcome`] |
+//! | the orientations at which the object can be held, as exact intervals | [`orientation`], [`feasible_orientations`] |
 //! | the report's Eq. 19–25 and the exact answer for the symmetric hand | [`criteria`] |
 //! | bad input | [`HandError`] |
 
@@ -24,6 +25,7 @@ pub mod criteria;
 pub mod geometry;
 pub mod hand;
 pub mod kinematics;
+pub mod orientation;
 pub mod region;
 pub mod tolerance;
 pub mod workspace;
@@ -31,6 +33,7 @@ pub mod workspace;
 pub use geometry::{Circle, CircleIntersection, Point, Which, intersect};
 pub use hand::{Annulus, HandError, PlanarFinger, PlanarHand, SymmetricHand};
 pub use kinematics::{Configuration, forward, inverse};
+pub use orientation::{OrientationSet, feasible_orientations};
 pub use region::{Arc, ArcRegion, Membership, Side, trace};
 pub use tolerance::Tolerance;
 pub use workspace::{

@@ -252,3 +252,38 @@ fn coincident_centres_moved_by_a_few_tolerances() {
         w.region.area
     );
 }
+
+#[test]
+fn coincident_centres_moved_again_keep_the_annulus_area() {
+    // Found by a 20,000-case run of `degenerate_hands_moved_by_a_few_tolerances` (seed 11):
+    // the area is right (to perimeter × perturbation), but that property's winding-number check
+    // saw a defect of 1e-6 about (0.24996, 1.47922), outside every circle. The boundary is two
+    // closed full circles; which side is wrong is open (see the issue note).
+    let mut hand = symmetric(1.0 / 3f64.sqrt());
+    let eps = 10f64.powf(-8.430042220866476);
+    let moves = [
+        (0.05814456728729, 4.801461432063755, 0.31107964655140835),
+        (0.7581046676925334, 0.9628506402974899, -0.5428503009846088),
+        (0.0, 0.0, 0.0),
+    ];
+    for (f, (r, theta, dl)) in hand.fingers.iter_mut().zip(moves) {
+        f.base[0] += eps * r * f64::cos(theta);
+        f.base[1] += eps * r * f64::sin(theta);
+        f.links[0] += eps * dl;
+    }
+    let w = at(&hand, 0.0);
+    let annulus = PI * (1.1f64.powi(2) - 0.3f64.powi(2));
+    assert_eq!(w.outcome, Outcome::Region);
+    assert!(
+        (w.region.area - annulus).abs() < 1e-7,
+        "area {}",
+        w.region.area
+    );
+    assert_eq!(w.region.arcs.len(), 2);
+    for a in &w.region.arcs {
+        assert!(
+            (a.sweep.abs() - 2.0 * PI).abs() < 1e-12,
+            "full circles: {a:?}"
+        );
+    }
+}
