@@ -49,6 +49,8 @@ pub(crate) enum Command {
     Workspace(WorkspaceArgs),
     /// The report's Eq. 24/25 ranges of the grasp radius l3 beside the exact ones.
     Criteria(CriteriaArgs),
+    /// The orientations φ at which the object can be held at all, as exact intervals.
+    Orientation(OrientationArgs),
 }
 
 /// A planar hand: the report's symmetric one, or any hand from a file.
@@ -76,6 +78,21 @@ pub(crate) struct WorkspaceArgs {
     #[arg(long, value_name = "DEG", default_value_t = 0.0, value_parser = parse_angle, allow_hyphen_values = true)]
     pub(crate) phi: f64,
     /// Also draw the hand and its workspace as SVG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) svg: Option<std::path::PathBuf>,
+    /// Also draw it as PNG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) png: Option<std::path::PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct OrientationArgs {
+    #[command(flatten)]
+    pub(crate) hand: HandArgs,
+    /// Also give the workspace area at N orientations spread over (−180°, 180°].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub(crate) profile: Option<u32>,
+    /// Also draw area against φ, feasible orientations shaded, as SVG into FILE.
     #[arg(long, value_name = "FILE")]
     pub(crate) svg: Option<std::path::PathBuf>,
     /// Also draw it as PNG into FILE.

@@ -32,7 +32,9 @@ mod error;
 mod labels;
 mod raster;
 mod svg;
+pub mod profile;
 
 pub use error::RenderError;
+pub use profile::profile_svg;
 pub use raster::svg_to_png;
 pub use svg::workspace_svg;

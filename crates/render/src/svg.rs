@@ -189,7 +189,7 @@ fn n(v: f64) -> String {
 
 /// Text made safe for XML content and attribute values: markup escaped, characters XML 1.0
 /// forbids dropped.
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {

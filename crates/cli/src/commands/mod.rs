@@ -4,6 +4,7 @@ mod contacts;
 mod criteria;
 mod hand;
 mod mobility;
+mod orientation;
 mod paper_check;
 mod synthesize;
 mod workspace;
@@ -22,6 +23,7 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
         Command::PaperCheck => paper_check::run(cli.format),
         Command::Workspace(args) => workspace::run(args, cli.format),
         Command::Criteria(args) => criteria::run(args, cli.format),
+        Command::Orientation(args) => orientation::run(args, cli.format),
     }
 }
 
