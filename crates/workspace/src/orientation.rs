@@ -39,6 +39,18 @@ use crate::workspace::{Outcome, classify};
 /// The resolution of event angles, radians.
 pub const EVENT_RESOLUTION: f64 = 1e-12;
 
+/// Relative slack, against the size of the numbers involved, for deciding that a computed
+/// quantity is zero: a tangency `a cos φ + b sin φ = m` with `|m|` this close above its
+/// amplitude still touches, a Fourier coefficient this small is no coefficient, and a
+/// polynomial value this small at a critical point is a root that touches zero. It sits a few
+/// orders above f64 rounding in these sums (about 1e-16 relative) and below any event a
+/// design can have.
+const ZERO: f64 = 1e-12;
+
+/// How far from a closed-form root to look for the sign change that bisection polishes it on:
+/// the closed forms are good to about 1e-8 rad even where a root is double.
+const POLISH_WIDTHS: [f64; 3] = [1e-9, 1e-7, 1e-5];
+
 /// The orientations at which the workspace is non-empty.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OrientationSet {
@@ -105,7 +117,7 @@ fn tangency_events(x: &MovingCircle, y: &MovingCircle, out: &mut Vec<f64>) {
         // |C_x − C_y|² − t² = k − t² − 2(a cos φ + b sin φ).
         let f = |phi: f64| k - t * t - 2.0 * (a * phi.cos() + b * phi.sin());
         let m = (k - t * t) / (2.0 * amplitude);
-        if m.abs() > 1.0 + 1e-12 {
+        if m.abs() > 1.0 + ZERO {
             continue;
         }
         let spread = m.clamp(-1.0, 1.0).acos();
@@ -118,7 +130,7 @@ fn tangency_events(x: &MovingCircle, y: &MovingCircle, out: &mut Vec<f64>) {
 /// Refines a root of `f` near `guess` by bisection where `f` changes sign close by; otherwise
 /// keeps the guess (a double root, where the closed form is already the best estimate).
 fn polish(f: &impl Fn(f64) -> f64, guess: f64) -> f64 {
-    for width in [1e-9, 1e-7, 1e-5] {
+    for width in POLISH_WIDTHS {
         let (lo, hi) = (guess - width, guess + width);
         if f(lo).signum() != f(hi).signum() {
             return bisect(f, lo, hi);
@@ -214,7 +226,7 @@ mod poly {
     /// by bisection; a critical point where `p` is zero to rounding is a root that touches.
     pub(super) fn roots(p: &[f64], lo: f64, hi: f64, out: &mut Vec<f64>) {
         let size: f64 = p.iter().map(|c| c.abs()).sum();
-        let degree = p.iter().rposition(|c| c.abs() > 1e-14 * size);
+        let degree = p.iter().rposition(|c| c.abs() > 1e-2 * super::ZERO * size);
         let Some(degree) = degree.filter(|&d| d > 0) else {
             return; // constant: no isolated roots
         };
@@ -223,7 +235,7 @@ mod poly {
         roots(&derivative(p), lo, hi, &mut ends);
         ends.push(hi);
         ends.sort_by(f64::total_cmp);
-        let touching = 1e-10 * size;
+        let touching = 1e2 * super::ZERO * size;
         for w in ends.windows(2) {
             let (a, b) = (w[0], w[1]);
             let (fa, fb) = (eval(p, a), eval(p, b));
@@ -232,7 +244,8 @@ mod poly {
             }
             if fa * fb < 0.0 {
                 let (mut x, mut y) = (a, b);
-                while y - x > 1e-15 {
+                // Bisection to adjacent floats of t (|t| ≤ 1).
+                while y - x > f64::EPSILON {
                     let m = 0.5 * (x + y);
                     if eval(p, m).signum() == fa.signum() {
                         x = m;
@@ -289,7 +302,7 @@ fn trig_roots(h: &impl Fn(f64) -> f64, out: &mut Vec<f64>) {
     if a[1..=4]
         .iter()
         .chain(&b[1..=4])
-        .all(|c| c.abs() <= 1e-12 * size)
+        .all(|c| c.abs() <= ZERO * size)
     {
         return; // constant in φ: no event
     }
