@@ -179,12 +179,12 @@ fn text(chosen: &ChosenHand, a: &Answer) -> String {
     }
     if let Some(wit) = &a.witness {
         out.push_str(&format!(
-            "Witness: P = {}, held by (joint angles, elbow a | b):\n",
+            "Witness: P = {}; joint angles, both elbow modes:\n",
             point(wit.point)
         ));
         for f in &wit.fingers {
             out.push_str(&format!(
-                "  finger {}: tip at {}: {} | {}\n",
+                "  finger {}: tip at {}\n    elbow a: {}    elbow b: {}\n",
                 f.finger,
                 point(f.tip),
                 degrees(&f.elbow_a_deg),
