@@ -49,8 +49,14 @@ pub(crate) enum Command {
     Workspace(WorkspaceArgs),
     /// The report's Eq. 24/25 ranges of the grasp radius l3 beside the exact ones.
     Criteria(CriteriaArgs),
+    /// Design charts: l3 against φ (the exact feasible set and the report's Eq. 20 set), or
+    /// against l1 + l2 or |l1 − l2| (the report's Eq. 20 hyperbolas), as SVG or PNG.
+    Chart(ChartArgs),
     /// The orientations φ at which the object can be held at all, as exact intervals.
     Orientation(OrientationArgs),
+    /// An atlas of designs: a metric of the report's symmetric hand over an N × N grid of
+    /// (l1, l2), as CSV and a heat map.
+    Atlas(AtlasArgs),
 }
 
 /// A planar hand: the report's symmetric one, or any hand from a file.
@@ -108,6 +114,86 @@ pub(crate) struct CriteriaArgs {
     /// Link lengths l1,l2 of every finger.
     #[arg(long, value_name = "L1,L2", value_parser = parse_lengths, allow_hyphen_values = true)]
     pub(crate) links: ::std::vec::Vec<f64>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct AtlasArgs {
+    /// Side L of the base triangle.
+    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) base_side: f64,
+    /// Circumradius l3 of the grasp triangle.
+    #[arg(long, value_name = "L3", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) grasp_radius: f64,
+    /// Range of the proximal link l1, A..B: N evenly spaced values, both ends included.
+    #[arg(long, value_name = "A..B", value_parser = parse_length_range, allow_hyphen_values = true)]
+    pub(crate) l1: (f64, f64),
+    /// Range of the distal link l2, A..B: N evenly spaced values, both ends included.
+    #[arg(long, value_name = "A..B", value_parser = parse_length_range, allow_hyphen_values = true)]
+    pub(crate) l2: (f64, f64),
+    /// Values per axis: N × N designs, N from 1 to 4000.
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    pub(crate) grid: u32,
+    /// What to compute for every design.
+    #[arg(long, value_enum, default_value_t = AtlasMetric::Area)]
+    pub(crate) metric: AtlasMetric,
+    /// Orientation φ of the object for the area metric, degrees [default: 0].
+    #[arg(long, value_name = "DEG", value_parser = parse_angle, allow_hyphen_values = true)]
+    pub(crate) phi: Option<f64>,
+    /// Write every design into FILE as CSV: l1,l2,<metric>, one row a design.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) csv: std::path::PathBuf,
+    /// Also draw the atlas as a heat map, PNG, into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) png: Option<std::path::PathBuf>,
+    /// Also draw the heat map as SVG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) svg: Option<std::path::PathBuf>,
+}
+
+/// The quantity an atlas maps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum AtlasMetric {
+    /// The area of the constant-orientation workspace of P at --phi (CSV column `area`).
+    Area,
+    /// The total length of the orientation workspace: every φ at which the object can be held,
+    /// degrees (CSV column `orientation_deg`).
+    Orientation,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct ChartArgs {
+    /// Side L of the base triangle.
+    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) base_side: f64,
+    /// Link lengths l1,l2 of every finger (on the reach charts: the design marked).
+    #[arg(long, value_name = "L1,L2", value_parser = parse_lengths, allow_hyphen_values = true)]
+    pub(crate) links: ::std::vec::Vec<f64>,
+    /// What the x axis shows.
+    #[arg(long = "x", value_name = "AXIS", value_enum, default_value_t = ChartAxis::Phi)]
+    pub(crate) x: ChartAxis,
+    /// Orientations φ of the Eq. 20 curves, degrees, comma-separated (reach charts only;
+    /// default 0,60,90,120,180).
+    #[arg(long, value_name = "DEGREES", value_delimiter = ',', value_parser = parse_angle, allow_hyphen_values = true)]
+    pub(crate) phis: Option<Vec<f64>>,
+    /// Write the chart as SVG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) svg: Option<std::path::PathBuf>,
+    /// Write the chart as PNG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) png: Option<std::path::PathBuf>,
+}
+
+/// The x axis of `handsynth chart`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum ChartAxis {
+    /// The orientation φ: the exact feasible set of l3 and the report's Eq. 20 set.
+    Phi,
+    /// l1 + l2 (also: sum): the report's Eq. 20a curves, one per --phis.
+    #[value(alias = "sum")]
+    Reach,
+    /// |l1 − l2| (also: reach-difference): the report's Eq. 20b curves, one per --phis.
+    #[value(alias = "reach-difference")]
+    Difference,
 }
 
 /// Options shared by the commands that judge admissibility.
@@ -234,6 +320,36 @@ pub(crate) fn parse_lengths(text: &str) -> Result<Vec<f64>, String> {
     text.split(',').map(parse_length).collect()
 }
 
+/// `A..B` (also `A..=B`): two finite non-negative lengths, `A ≤ B`.
+pub(crate) fn parse_length_range(text: &str) -> Result<(f64, f64), String> {
+    let t = text.trim();
+    if t.is_empty() {
+        return Err("expected a range of lengths A..B, got nothing".to_owned());
+    }
+    let Some((a, b)) = t.split_once("..") else {
+        return Err(format!(
+            "'{t}' is not a range: expected A..B, two lengths with A ≤ B"
+        ));
+    };
+    let b = b.strip_prefix('=').unwrap_or(b);
+    let side = |v: &str, which: &str| {
+        if v.trim().is_empty() {
+            Err(format!(
+                "'{t}' has no {which} end: expected A..B, two lengths with A ≤ B"
+            ))
+        } else {
+            parse_length(v)
+        }
+    };
+    let (min, max) = (side(a, "lower")?, side(b, "upper")?);
+    if min > max {
+        return Err(format!(
+            "empty range {min}..{max}: expected A..B with A ≤ B"
+        ));
+    }
+    Ok((min, max))
+}
+
 /// A finite angle in degrees.
 pub(crate) fn parse_angle(text: &str) -> Result<f64, String> {
     let t = text.trim();
@@ -280,6 +396,22 @@ mod tests {
                 .expect_err("must be refused")
                 .contains("got nothing")
         );
+    }
+
+    #[test]
+    fn length_ranges_parse_and_refuse_clearly() {
+        assert_eq!(parse_length_range("0.1..1.5"), Ok((0.1, 1.5)));
+        assert_eq!(parse_length_range(" 1..=2 "), Ok((1.0, 2.0)));
+        assert_eq!(parse_length_range("0.5..0.5"), Ok((0.5, 0.5)));
+        let refused = |t: &str| parse_length_range(t).expect_err("must be refused");
+        assert!(refused("1.5..0.1").contains("empty range 1.5..0.1"));
+        assert!(refused("-1..2").contains("-1 is negative"));
+        assert!(refused("0.1..x").contains("'x' is not a number"));
+        assert!(refused("").contains("got nothing"));
+        assert!(refused("..2").contains("no lower end"));
+        assert!(refused("1..").contains("no upper end"));
+        assert!(refused("1.5").contains("not a range"));
+        assert!(refused("0..inf").contains("not finite"));
     }
 
     #[test]

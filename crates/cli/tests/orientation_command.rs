@@ -55,7 +55,10 @@ fn profile_gives_the_area_at_n_orientations() {
     // Area is positive exactly at the sampled φ inside the interval.
     let [from, to] = [0, 1].map(|k| a["intervals_deg"][0][k].as_f64().expect("end"));
     for p in profile {
-        let (phi, area) = (p["phi_deg"].as_f64().expect("φ"), p["area"].as_f64().expect("a"));
+        let (phi, area) = (
+            p["phi_deg"].as_f64().expect("φ"),
+            p["area"].as_f64().expect("a"),
+        );
         assert_eq!(area > 0.0, from < phi && phi < to, "φ {phi}: area {area}");
     }
 }
@@ -69,7 +72,11 @@ fn pictures_are_written() {
     let mut args = HAND.to_vec();
     args.extend(["--svg", &s, "--png", &p]);
     assert!(handsynth(&args).status.success());
-    assert!(std::fs::read_to_string(&svg).expect("svg").contains("<polyline"));
+    assert!(
+        std::fs::read_to_string(&svg)
+            .expect("svg")
+            .contains("<polyline")
+    );
     assert_eq!(&std::fs::read(&png).expect("png")[..4], b"\x89PNG");
     std::fs::remove_dir_all(&dir).expect("clean up");
 }

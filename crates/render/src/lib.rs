@@ -11,6 +11,8 @@
 //! | task | items |
 //! |---|---|
 //! | one constant-orientation workspace as a standalone SVG document | [`workspace_svg`] |
+//! | a heat map of a grid of values (an atlas of designs), SVG or PNG | [`heatmap_svg`], [`heatmap_png`] ← [`HeatMap`] |
+//! | design charts: `l3` against `φ` (exact and Eq. 20 sets), against `l1 + l2` or `\|l1 − l2\|` (Eq. 20 hyperbolas) | [`phi_chart_svg`], [`reach_chart_svg`], [`ReachAxis`] |
 //! | any SVG document rasterised to PNG bytes | [`svg_to_png`] |
 //! | what can go wrong while rasterising | [`RenderError`] |
 //!
@@ -28,13 +30,17 @@
 //! ```
 
 mod axes;
+pub mod chart;
 mod error;
+pub mod heatmap;
 mod labels;
+pub mod profile;
 mod raster;
 mod svg;
-pub mod profile;
 
+pub use chart::{ReachAxis, phi_chart_svg, reach_chart_svg};
 pub use error::RenderError;
+pub use heatmap::{HeatMap, heatmap_png, heatmap_svg};
 pub use profile::profile_svg;
 pub use raster::svg_to_png;
 pub use svg::workspace_svg;

@@ -39,7 +39,10 @@ pub fn profile_svg(points: &[(f64, f64)], intervals: &[[f64; 2]], title: &str) -
         x = WIDTH / 2.0,
     );
     // Feasible orientations, shaded (a zero-width interval as a line).
-    for &[a, b] in intervals.iter().filter(|i| i[0].is_finite() && i[1].is_finite()) {
+    for &[a, b] in intervals
+        .iter()
+        .filter(|i| i[0].is_finite() && i[1].is_finite())
+    {
         let (xa, xb) = (sx(a.max(x0)), sx(b.min(x1)));
         s.push_str(&format!(
             r##"<rect x="{xa:.2}" y="{TOP}" width="{:.2}" height="{ph}" fill="#7fbf7f" fill-opacity="0.35" stroke="#2e7d32" stroke-width="{}"/>
@@ -134,6 +137,10 @@ mod tests {
         assert!(resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default()).is_ok());
         assert!(svg.contains("Profile &lt;test&gt;"));
         assert!(svg.contains("<polyline"));
-        assert_eq!(svg.matches("fill=\"#7fbf7f\" fill-opacity=\"0.35\"").count(), 2);
+        assert_eq!(
+            svg.matches("fill=\"#7fbf7f\" fill-opacity=\"0.35\"")
+                .count(),
+            2
+        );
     }
 }

@@ -17,6 +17,7 @@
 //! | hands: any, from TOML, or the report's symmetric one | [`PlanarHand`], [`PlanarFinger`], [`SymmetricHand`], [`Annulus`] |
 //! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
 //! | the constant-orientation workspace, with witness or reason | [`constant_orientation`] → [`Workspace`], [`Outcome`] |
+//! | its area alone, fast and allocation-free | [`kernel::intersection_area`], [`kernel::symmetric_area`] |
 //! | the orientations at which the object can be held, as exact intervals | [`orientation`], [`feasible_orientations`] |
 //! | the report's Eq. 19–25 and the exact answer for the symmetric hand | [`criteria`] |
 //! | bad input | [`HandError`] |
@@ -24,6 +25,7 @@
 pub mod criteria;
 pub mod geometry;
 pub mod hand;
+pub mod kernel;
 pub mod kinematics;
 pub mod orientation;
 pub mod region;

@@ -1,5 +1,7 @@
 //! One module a command; each turns parsed options into library calls and rendered text.
 
+mod atlas;
+mod chart;
 mod contacts;
 mod criteria;
 mod hand;
@@ -23,7 +25,9 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
         Command::PaperCheck => paper_check::run(cli.format),
         Command::Workspace(args) => workspace::run(args, cli.format),
         Command::Criteria(args) => criteria::run(args, cli.format),
+        Command::Chart(args) => chart::run(args, cli.format),
         Command::Orientation(args) => orientation::run(args, cli.format),
+        Command::Atlas(args) => atlas::run(args, cli.format),
     }
 }
 

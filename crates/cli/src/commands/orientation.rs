@@ -40,7 +40,9 @@ pub(crate) fn run(args: &OrientationArgs, format: Format) -> anyhow::Result<Stri
         (1..=n)
             .map(|k| {
                 let phi_deg = -180.0 + 360.0 * f64::from(k) / f64::from(n);
-                let area = classify(&chosen.hand.annuli(phi_deg.to_radians()), &tol).1.area;
+                let area = classify(&chosen.hand.annuli(phi_deg.to_radians()), &tol)
+                    .1
+                    .area;
                 ProfilePoint { phi_deg, area }
             })
             .collect()
@@ -58,7 +60,10 @@ pub(crate) fn run(args: &OrientationArgs, format: Format) -> anyhow::Result<Stri
         events: set.events,
         profile: args.profile.and(profile.as_ref().map(|p| {
             p.iter()
-                .map(|q| ProfilePoint { phi_deg: q.phi_deg, area: q.area })
+                .map(|q| ProfilePoint {
+                    phi_deg: q.phi_deg,
+                    area: q.area,
+                })
                 .collect()
         })),
     };

@@ -1,0 +1,88 @@
+//! Speed of the area kernel beside the engine it reproduces. The target: the
+//! constant-orientation area of a three-finger hand in at most 1 µs, without allocation.
+//!
+//! `cargo bench -p handsynth-workspace --bench kernel`; the side-by-side comparison with
+//! Shapely and `geo` is `bench/run` at the top of the repository.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use handsynth_workspace::kernel::{intersection_area, symmetric_area};
+use handsynth_workspace::{Annulus, PlanarFinger, PlanarHand, SymmetricHand, Tolerance, classify};
+
+fn symmetric(l1: f64, l2: f64, l3: f64) -> SymmetricHand {
+    SymmetricHand {
+        base_side: 1.0,
+        l1,
+        l2,
+        grasp_radius: l3,
+    }
+}
+
+/// The annuli and tolerance of `hand` at `phi`, as the engine sees them.
+fn problem(hand: &PlanarHand, phi: f64) -> (Vec<Annulus>, Tolerance) {
+    (hand.annuli(phi), hand.tolerance())
+}
+
+fn symmetric_problem(s: &SymmetricHand, phi: f64) -> (Vec<Annulus>, Tolerance) {
+    problem(&s.hand().expect("valid lengths"), phi)
+}
+
+/// A four-finger hand: bases on a square, links and contacts all different.
+fn four_fingers() -> PlanarHand {
+    let finger = |base: [f64; 2], links: &[f64], contact: [f64; 2]| PlanarFinger {
+        base,
+        links: links.to_vec(),
+        contact,
+    };
+    PlanarHand {
+        fingers: vec![
+            finger([0.0, 0.0], &[0.7, 0.4], [-0.15, -0.1]),
+            finger([1.0, 0.0], &[0.6, 0.45], [0.12, -0.1]),
+            finger([1.0, 1.0], &[0.8, 0.3], [0.1, 0.14]),
+            finger([0.0, 1.0], &[0.55, 0.5], [-0.1, 0.12]),
+        ],
+    }
+}
+
+fn bench_kernel(c: &mut Criterion) {
+    let k = 1.0 / 3f64.sqrt();
+    let cases: Vec<(&str, Vec<Annulus>, Tolerance)> = vec![
+        {
+            let (a, t) = symmetric_problem(&symmetric(0.6, 0.4, 0.3), 20f64.to_radians());
+            ("symmetric_region", a, t)
+        },
+        {
+            // l3 = L/√3 at φ = 0: the three centres coincide, the circles group.
+            let (a, t) = symmetric_problem(&symmetric(0.7, 0.4, k), 0.0);
+            ("coincident_centres", a, t)
+        },
+        {
+            // Reach too short for the grasp: the annuli share no point.
+            let (a, t) = symmetric_problem(&symmetric(0.2, 0.1, 0.05), 0.3);
+            ("empty", a, t)
+        },
+        {
+            let (a, t) = problem(&four_fingers(), 0.2);
+            ("four_fingers", a, t)
+        },
+    ];
+
+    let mut group = c.benchmark_group("area");
+    for (name, annuli, tol) in &cases {
+        group.bench_function(format!("kernel/{name}"), |b| {
+            b.iter(|| intersection_area(black_box(annuli), black_box(tol)))
+        });
+        group.bench_function(format!("engine/{name}"), |b| {
+            b.iter(|| classify(black_box(annuli), black_box(tol)).1.area)
+        });
+    }
+    let s = symmetric(0.6, 0.4, 0.3);
+    group.bench_function("symmetric_area/symmetric_region", |b| {
+        b.iter(|| symmetric_area(black_box(&s), black_box(20f64.to_radians())))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_kernel);
+criterion_main!(benches);

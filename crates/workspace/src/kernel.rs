@@ -1,0 +1,754 @@
+//! The area kernel: the exact area of an intersection of annuli, with no heap allocation.
+//!
+//! [`intersection_area`] computes what [`classify`] reports as the area — the same arrangement
+//! of circles, the same decisions, the same Green's-theorem sum — but keeps everything in
+//! fixed-size arrays on the stack, for hands of up to [`MAX_FINGERS`] fingers. It is the
+//! engine's algorithm (see [`trace`](crate::region::trace) and [`classify`]), not a
+//! re-derivation:
+//!
+//! 1. circles of radius within the tolerance are points and are skipped;
+//! 2. circles that [`intersect`] calls `Coincident` are grouped transitively, and every member
+//!    takes the geometry of its group's first circle;
+//! 3. each group's first circle is split at its crossings and tangencies with the others
+//!    (angles sorted, equal ones within the tolerance merged);
+//! 4. the midpoint of each piece is classified with exact comparisons against the snapped
+//!    circles, and a piece with the region on exactly one side is a boundary arc, oriented with
+//!    the region on its left;
+//! 5. the area is Green's theorem over those arcs in closed form, and it counts only if a point
+//!    of the region lies farther than the tolerance from every circle (the engine's test for
+//!    [`Outcome::Region`](crate::Outcome::Region)); otherwise the intersection is empty or of
+//!    zero area and the answer is 0.
+//!
+//! # Where it is faster, and why the decisions stay the engine's
+//!
+//! Most of the engine's time goes to `hypot` (every distance), `sin`/`cos` (every piece
+//! midpoint and every arc end) and `atan2` (every crossing). The kernel keeps the `atan2`
+//! angles — they order the crossings and give the sweeps — and saves the rest:
+//!
+//! - a distance is compared with a radius through `x² + y²` against `(r ± m)²`, with a margin
+//!   `m` a thousand times the rounding of either form; only inside the margin, where rounding
+//!   could tip the answer, does it call `hypot` and compare as the engine does;
+//! - a piece's midpoint is found from the unit vectors of its two ends (their sum or
+//!   difference, normalised) instead of `sin`/`cos` of the mean angle. It is then known only to
+//!   within a bound `e` of the engine's midpoint, so every comparison is made for the whole
+//!   disk of radius `e` about it; if any could go either way, the piece is classified again at
+//!   the engine's own midpoint with the engine's own arithmetic;
+//! - an arc's Green's-theorem term takes `sin` and `cos` of its end angles from those same unit
+//!   vectors. This changes the area by rounding only (about 1e-16 of `scale²` per arc), never a
+//!   decision;
+//! - pairs of circles that certainly neither cross nor touch (by the same squared-distance test)
+//!   are not passed to [`intersect`], whose answer for them would add no split;
+//! - the engine builds the boundary and then searches it for an interior point; the kernel sums
+//!   each arc as it is found and stops the interior search at the first point that proves the
+//!   region has interior (the engine's test only asks whether such a point exists).
+//!
+//! The tests check kernel against engine on thousands of hands, degenerate ones included, to
+//! 1e-12 relative.
+
+use std::f64::consts::TAU;
+
+use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
+use crate::hand::{Annulus, SymmetricHand};
+use crate::tolerance::Tolerance;
+use crate::workspace::classify;
+
+/// The most fingers [`intersection_area`] handles without allocating; more fall back to
+/// [`classify`], which allocates.
+pub const MAX_FINGERS: usize = 8;
+
+/// The area of the intersection of `annuli`, decided with `tol`: exactly what
+/// `classify(annuli, tol).1.area` reports (0 unless the intersection has interior), computed
+/// without touching the heap for up to [`MAX_FINGERS`] annuli.
+///
+/// # Guarantee
+///
+/// For `annuli.len() ≤ MAX_FINGERS` the call allocates nothing: all working storage is a
+/// fixed-size array on the stack, sized at compile time for the number of fingers (a few
+/// hundred bytes for three). It never panics. Beyond `MAX_FINGERS` it calls [`classify`].
+pub fn intersection_area(annuli: &[Annulus], tol: &Tolerance) -> f64 {
+    // The storage is sized by the number of circles `C` (two per finger) and the most split
+    // angles one circle can have, `S = 2(C − 1)` (two crossings with every other circle).
+    // Small hands get small arrays, so that zeroing them costs next to nothing.
+    match annuli.len() {
+        0..=2 => area_fixed::<4, 6>(annuli, tol),
+        3 => area_fixed::<6, 10>(annuli, tol),
+        4 => area_fixed::<8, 14>(annuli, tol),
+        5 | 6 => area_fixed::<12, 22>(annuli, tol),
+        7 | 8 => area_fixed::<16, 30>(annuli, tol),
+        _ => classify(annuli, tol).1.area,
+    }
+}
+
+/// The area of the constant-orientation workspace of the report's symmetric hand at
+/// orientation `phi` (radians): [`intersection_area`] of its three annuli, computed directly
+/// by [`symmetric_annuli`] (no [`PlanarHand`](crate::PlanarHand) is built, nothing is
+/// allocated).
+pub fn symmetric_area(hand: &SymmetricHand, phi: f64) -> f64 {
+    let (annuli, tol) = symmetric_annuli(hand, phi);
+    intersection_area(&annuli, &tol)
+}
+
+/// The three annuli of the report's symmetric hand at orientation `phi` (radians), and the
+/// hand's tolerance, without allocating.
+///
+/// They are those of [`SymmetricHand::hand`] with
+/// [`PlanarHand::annuli`](crate::PlanarHand::annuli) and
+/// [`PlanarHand::tolerance`](crate::PlanarHand::tolerance), up to rounding in the last bits
+/// (the directions to the base triangle's centre are taken as the constants they are, not
+/// recomputed with `atan2`). The hand is not validated: for lengths that
+/// [`SymmetricHand::validate`] rejects the annuli are meaningless (but nothing panics).
+pub fn symmetric_annuli(hand: &SymmetricHand, phi: f64) -> ([Annulus; 3], Tolerance) {
+    let (l, l3) = (hand.base_side, hand.grasp_radius);
+    let half_sqrt3 = 0.5 * 3f64.sqrt();
+    // C_i = E_i + l3·u(φ + θ_i), θ_i the direction from E_i to the base triangle's centre:
+    // π/6, 5π/6 and −π/2. u(φ + θ) is u(θ) turned by φ, so one sin_cos serves all three.
+    let (s, c) = phi.sin_cos();
+    let toward = [
+        Point::new(half_sqrt3, 0.5),
+        Point::new(-half_sqrt3, 0.5),
+        Point::new(0.0, -1.0),
+    ];
+    let bases = [
+        Point::new(0.0, 0.0),
+        Point::new(l, 0.0),
+        Point::new(0.5 * l, half_sqrt3 * l),
+    ];
+    let outer = hand.l1 + hand.l2;
+    let inner = (2.0 * hand.l1.max(hand.l2) - outer).max(0.0);
+    let mut annuli = [Annulus {
+        center: Point::default(),
+        outer,
+        inner,
+    }; 3];
+    for ((a, e), u) in annuli.iter_mut().zip(bases).zip(toward) {
+        let turned = Point::new(c * u.x - s * u.y, s * u.x + c * u.y);
+        a.center = e + turned * l3;
+    }
+    // PlanarHand::scale: the farthest base (L) plus the contact distance (l3) plus the reach.
+    (annuli, Tolerance::for_scale(l + l3 + outer))
+}
+
+/// A place where a circle is split, at a crossing `p` with another circle.
+#[derive(Debug, Clone, Copy)]
+struct Split {
+    /// `p − centre`, exactly as the engine computes it before taking its `atan2`.
+    v: Point,
+    /// The unit vector along `v`.
+    dir: Point,
+    /// A pseudo-angle of `v` in `[0, 4)`, increasing with the angle: it orders the splits
+    /// without trigonometry.
+    key: f64,
+    /// The engine's angle, `normalize(atan2(v))` in `[0, 2π)`, where it has been computed;
+    /// NaN otherwise (see [`Split::angle`]).
+    angle: f64,
+}
+
+impl Split {
+    /// A placeholder for storage (all bits zero, so the array is cheap to clear).
+    const NONE: Split = Split {
+        v: Point::new(0.0, 0.0),
+        dir: Point::new(0.0, 0.0),
+        key: 0.0,
+        angle: 0.0,
+    };
+
+    /// Angle 0 of an unsplit circle, whose one piece runs from 0 to 2π.
+    const START: Split = Split {
+        v: Point::new(1.0, 0.0),
+        dir: Point::new(1.0, 0.0),
+        key: 0.0,
+        angle: 0.0,
+    };
+
+    /// The split of `circle` at `p`, a point on it.
+    fn at(circle: &Circle, p: Point) -> Split {
+        let v = p - circle.center;
+        // The "diamond angle": y / (|x| + |y|) per half plane, 0 at angle 0, 1 at π/2, 2 at π,
+        // 3 at 3π/2. Its derivative in the angle lies in [½, 1], so gaps in it are at most
+        // the gaps in angle.
+        let p = v.y / (v.x.abs() + v.y.abs());
+        let key = if v.x < 0.0 {
+            2.0 - p
+        } else if v.y < 0.0 {
+            4.0 + p
+        } else {
+            p
+        };
+        Split {
+            v,
+            dir: v * (1.0 / v.dot(v).sqrt()),
+            key,
+            angle: f64::NAN,
+        }
+    }
+
+    /// The engine's angle of this split: `normalize_angle(atan2(v))`, the same bits.
+    fn angle(&self) -> f64 {
+        if self.angle.is_nan() {
+            normalize(self.v.angle())
+        } else {
+            self.angle
+        }
+    }
+}
+
+/// A piece of a circle between two consecutive splits, counter-clockwise from `a` to `b`.
+#[derive(Debug, Clone, Copy)]
+struct Piece {
+    a: Split,
+    b: Split,
+    /// `b` is met one turn on (the last piece, from the last split round to the first).
+    turned: bool,
+    /// The piece is the whole circle but one point (the circle has one split, or none).
+    whole: bool,
+}
+
+impl Piece {
+    /// The engine's end angles of the piece: `(angle(a), angle(b) [+ 2π])`.
+    fn angles(&self) -> (f64, f64) {
+        let b = self.b.angle();
+        (self.a.angle(), if self.turned { b + TAU } else { b })
+    }
+
+    /// The counter-clockwise sweep from `a` to `b`, in `(0, 2π]`, from the ends' directions.
+    fn sweep(&self) -> f64 {
+        if self.whole {
+            return TAU;
+        }
+        let (cos, sin) = (self.a.dir.dot(self.b.dir), cross(self.a.dir, self.b.dir));
+        let s = sin.atan2(cos);
+        if s > 0.0 { s } else { s + TAU }
+    }
+
+    /// The unit vector half way along the piece: the sum of the ends' directions, the normal
+    /// of their difference, or minus their sum, whichever is far from zero for this sweep.
+    fn bisector(&self) -> Point {
+        let (a, b) = (self.a.dir, self.b.dir);
+        let v = if self.whole {
+            -a
+        } else if a.dot(b) >= -0.5 {
+            // Sweep within 2π/3 of 0 or of 2π.
+            if cross(a, b) >= 0.0 { a + b } else { -(a + b) }
+        } else {
+            // Sweep within π/3 of π.
+            let d = b - a;
+            Point::new(d.y, -d.x)
+        };
+        v * (1.0 / v.dot(v).sqrt())
+    }
+}
+
+/// The z-component of `a × b`.
+fn cross(a: Point, b: Point) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// [`normalize_angle`], the same bits, without its `fmod` for the angles the kernel meets
+/// (an `atan2` result, or one up to a turn beyond `[0, 2π)`): there the remainder is a single
+/// exact addition or subtraction of 2π.
+fn normalize(theta: f64) -> f64 {
+    let t = if (0.0..TAU).contains(&theta) {
+        theta
+    } else if (-TAU..0.0).contains(&theta) {
+        theta + TAU
+    } else if (TAU..2.0 * TAU).contains(&theta) {
+        theta - TAU
+    } else {
+        return normalize_angle(theta);
+    };
+    if t >= TAU { 0.0 } else { t }
+}
+
+/// [`intersection_area`] for at most `C / 2` annuli, with `S ≥ 2(C − 1)`.
+fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Tolerance) -> f64 {
+    let m = 2 * annuli.len();
+    // Candidate circles, per finger outer then inner (as `annuli_circles`).
+    let mut storage = [Circle::new(Point::default(), 0.0); C];
+    for (k, a) in annuli.iter().enumerate() {
+        storage[2 * k] = a.outer_circle();
+        storage[2 * k + 1] = a.inner_circle();
+    }
+    let circles = &storage[..m];
+    // A circle of radius within the tolerance is a point: it bounds nothing and cuts nothing.
+    let live = |i: usize| circles[i].radius > tol.length;
+
+    // Coincident groups, transitively, each labelled by its first circle.
+    let mut group = [0usize; C];
+    for (i, g) in group.iter_mut().enumerate() {
+        *g = i;
+    }
+    let group = &mut group[..m];
+    for i in (0..m).filter(|&i| live(i)) {
+        for j in (0..i).filter(|&j| live(j)) {
+            if coincident(&circles[i], &circles[j], tol) {
+                let (from, to) = (group[i].max(group[j]), group[i].min(group[j]));
+                for g in group.iter_mut() {
+                    if *g == from {
+                        *g = to;
+                    }
+                }
+            }
+        }
+    }
+    let group = &*group;
+    // Every member of a group takes its leader's geometry.
+    let mut snapped = [Circle::new(Point::default(), 0.0); C];
+    for (s, &g) in snapped.iter_mut().zip(group) {
+        *s = circles[g];
+    }
+    let snapped = &snapped[..m];
+    let leader = |i: usize| live(i) && group[i] == i;
+    // Piece midpoints are known to within `e` of the engine's (see `MIDPOINT`); one bound for
+    // the whole problem lets every circle's squared thresholds be computed once.
+    let e = MIDPOINT
+        * circles
+            .iter()
+            .map(|c| c.radius + c.center.x.abs() + c.center.y.abs())
+            .fold(0.0, f64::max);
+    let mut bands = [Band::UNDECIDED; C];
+    for (band, c) in bands.iter_mut().zip(snapped) {
+        *band = Band::new(c.radius, e);
+    }
+    let bands = &bands[..m];
+    // The circles `i` stands for, as a bit set.
+    let on = |i: usize| {
+        (0..m)
+            .filter(|&k| group[k] == i)
+            .fold(0u32, |bits, k| bits | 1 << k)
+    };
+    // Which annuli each leader's pieces must be checked against; `None` for a circle that
+    // lies wholly outside some annulus, none of whose pieces can bound the region.
+    let mut checks = [None; C];
+    for i in (0..m).filter(|&i| leader(i)) {
+        checks[i] = fate(&circles[i], on(i), snapped, e, tol);
+    }
+
+    // Where every group's leader is split: two crossings, or one tangency, with every other.
+    let mut splits = [[Split::NONE; S]; C];
+    let mut count = [0usize; C];
+    for i in (0..m).filter(|&i| leader(i)) {
+        for j in (0..i).filter(|&j| leader(j)) {
+            // (A circle whose pieces all fail needs no splits, but its crossings still split
+            // the other.)
+            let wanted = |k: usize| checks[k].is_some();
+            // The two circles of one annulus share their centre: `intersect` finds them
+            // coincident or one inside the other, never a crossing.
+            let partners = i / 2 == j / 2;
+            if partners || !(wanted(i) || wanted(j)) || !may_meet(&circles[i], &circles[j], tol) {
+                continue;
+            }
+            let (points, n) = match intersect(&circles[i], &circles[j], tol) {
+                CircleIntersection::TwoPoints(ps) => (ps, 2),
+                CircleIntersection::Tangent { point, .. } => ([point, point], 1),
+                _ => continue,
+            };
+            for &p in &points[..n] {
+                for k in [i, j].into_iter().filter(|&k| wanted(k)) {
+                    splits[k][count[k]] = Split::at(&circles[k], p);
+                    count[k] += 1;
+                }
+            }
+        }
+    }
+
+    let origin = circles.first().map_or(Point::default(), |c| c.center);
+    let mut area = 0.0;
+    let mut has_interior = false;
+    for i in (0..m).filter(|&i| leader(i)) {
+        let Some(fingers) = checks[i] else {
+            continue;
+        };
+        let (circle, on) = (circles[i], on(i));
+        let ends = order(&mut splits[i][..count[i]], tol);
+        for k in 0..ends.len().max(1) {
+            let piece = match ends {
+                [] => Piece {
+                    a: Split::START,
+                    b: Split::START,
+                    turned: true,
+                    whole: true,
+                },
+                _ if k + 1 < ends.len() => Piece {
+                    a: ends[k],
+                    b: ends[k + 1],
+                    turned: false,
+                    whole: false,
+                },
+                _ => Piece {
+                    a: ends[k],
+                    b: ends[0],
+                    turned: true,
+                    whole: ends.len() == 1,
+                },
+            };
+            // The arc with the region on its left: counter-clockwise where the region is
+            // inside the circle, clockwise where it is outside.
+            let forward = match piece_sides(&circle, &piece, on, fingers, snapped, bands, tol) {
+                (true, false) => true,
+                (false, true) => false,
+                _ => continue,
+            };
+            let sweep = piece.sweep();
+            area += if forward {
+                green_term(&circle, sweep, piece.a.dir, piece.b.dir, origin)
+            } else {
+                green_term(&circle, -sweep, piece.b.dir, piece.a.dir, origin)
+            };
+            if !has_interior {
+                // The engine's arc, to the bit, for the engine's interior search.
+                let (a, b) = piece.angles();
+                let (start, sweep) = if forward {
+                    (a, b - a)
+                } else {
+                    (normalize(b), a - b)
+                };
+                has_interior = proves_interior(&circle, start, sweep, circles, annuli, tol);
+            }
+        }
+    }
+    if has_interior { area.max(0.0) } else { 0.0 }
+}
+
+/// Relative margin for comparing distances through their squares: a thousand times the
+/// rounding of `x² + y²` and of `hypot` (a few units in the last place, ~1e-16).
+const ROUNDING: f64 = 1e-13;
+
+/// The squared distances from a centre that are certainly below, or certainly above, a radius
+/// `r` as `hypot` sees it, for every point within `e` of the one measured:
+/// `(r − e − ROUNDING·r)²` and `(r + e + ROUNDING·r)²`.
+#[derive(Debug, Clone, Copy)]
+struct Band {
+    below: f64,
+    above: f64,
+}
+
+impl Band {
+    /// A band that decides nothing.
+    const UNDECIDED: Band = Band {
+        below: f64::NEG_INFINITY,
+        above: f64::INFINITY,
+    };
+
+    /// The band about `r` for points known to within `e`; undecided where the squares could
+    /// overflow or underflow, or `e` is not small beside `r`.
+    fn new(r: f64, e: f64) -> Band {
+        if !(r > 1e-140 && r < 1e140 && e <= 0.5 * r) {
+            return Band::UNDECIDED;
+        }
+        let margin = e + ROUNDING * r;
+        Band {
+            below: (r - margin) * (r - margin),
+            above: (r + margin) * (r + margin),
+        }
+    }
+
+    /// `Some(true)` if `|v|` is certainly below the radius, `Some(false)` if certainly above,
+    /// `None` if rounding (or the uncertainty of the point) could tip it.
+    fn compare(&self, v: Point) -> Option<bool> {
+        let d2 = v.dot(v);
+        if d2 < self.below {
+            Some(true)
+        } else if d2 > self.above {
+            Some(false)
+        } else {
+            None
+        }
+    }
+}
+
+/// [`Band::compare`] for a one-off radius.
+fn below(v: Point, r: f64, e: f64) -> Option<bool> {
+    Band::new(r, e).compare(v)
+}
+
+/// Exactly the engine's `v.norm() <= r`, mostly without `hypot`.
+fn norm_at_most(v: Point, r: f64) -> bool {
+    below(v, r, 0.0).unwrap_or_else(|| v.norm() <= r)
+}
+
+/// Exactly the engine's `v.norm() >= r`, mostly without `hypot`.
+fn norm_at_least(v: Point, r: f64) -> bool {
+    if r <= 0.0 && v.x.is_finite() && v.y.is_finite() {
+        return true;
+    }
+    below(v, r, 0.0).map_or_else(|| v.norm() >= r, |b| !b)
+}
+
+/// Exactly the engine's `(v.norm() − r).abs() <= t`: `|v|` within `t` of `r`.
+fn near(v: Point, r: f64, t: f64) -> bool {
+    // The margin is taken from `r + t`, the size of the numbers the engine subtracts.
+    let e = ROUNDING * (r + t);
+    let decided = match below(v, r + t, e) {
+        Some(false) => Some(false),
+        Some(true) if r - t <= 0.0 => Some(true),
+        Some(true) => below(v, r - t, e).map(|inside| !inside),
+        None => None,
+    };
+    decided.unwrap_or_else(|| (v.norm() - r).abs() <= t)
+}
+
+/// Whether `a` and `b` are one circle: exactly when [`intersect`] says `Coincident`.
+fn coincident(a: &Circle, b: &Circle, tol: &Tolerance) -> bool {
+    tol.same_length(a.radius, b.radius) && norm_at_most(b.center - a.center, tol.length)
+}
+
+/// False only if [`intersect`] would certainly answer `Disjoint` or `Contained`: the circles
+/// are farther apart, or one is deeper inside the other, than the tolerance by a margin.
+fn may_meet(a: &Circle, b: &Circle, tol: &Tolerance) -> bool {
+    let v = b.center - a.center;
+    let t = tol.length;
+    let (sum, gap) = (a.radius + b.radius, (a.radius - b.radius).abs());
+    let apart = below(v, sum + t, ROUNDING * (sum + t)) == Some(false);
+    // (Radii that differ by more than the tolerance are never `Coincident`.)
+    let inside = gap - t > 0.0 && below(v, gap - t, ROUNDING * gap) == Some(true);
+    !(apart || inside)
+}
+
+/// What the annuli say of the whole of a leader circle, from the range `[|d − r|, d + r]` of
+/// the distances of its points from each annulus's centre: `None` if some annulus excludes
+/// every point of it (wholly outside the outer disk, or wholly inside the hole), so that the
+/// engine rejects every piece; otherwise the bit set of the annuli whose verdict may vary
+/// along it (or that it belongs to, `on`), the only ones its pieces need be checked against.
+/// The margin covers the rounding of `d`, and the engine's midpoints lying off the circle by
+/// at most `e`.
+fn fate(circle: &Circle, on: u32, snapped: &[Circle], e: f64, tol: &Tolerance) -> Option<u32> {
+    // How the distances from `centre` of the points of `circle` compare with `radius`:
+    // (all above, all below).
+    let range = |centre: Point, radius: f64| {
+        let d = (circle.center - centre).dot(circle.center - centre).sqrt();
+        let margin = 1e-12 * (d + circle.radius + radius) + e;
+        let (near, far) = ((d - circle.radius).abs(), d + circle.radius);
+        (near > radius + margin, far < radius - margin)
+    };
+    let mut fingers = 0;
+    for k in 0..snapped.len() / 2 {
+        let (outer, inner) = (snapped[2 * k], snapped[2 * k + 1]);
+        if on & (0b11 << (2 * k)) != 0 {
+            fingers |= 1 << k;
+            continue;
+        }
+        let (outside, inside) = range(outer.center, outer.radius);
+        if outside {
+            return None;
+        }
+        let mut varies = !inside;
+        if inner.radius > tol.length {
+            let (outside, inside) = range(inner.center, inner.radius);
+            if inside {
+                return None;
+            }
+            varies |= !outside;
+        }
+        if varies {
+            fingers |= 1 << k;
+        }
+    }
+    Some(fingers)
+}
+
+/// The splits of one circle in the engine's order, runs within the angle tolerance merged as
+/// the engine merges them (each compared with the last one kept, and the last with the first
+/// across 2π); returns the kept prefix.
+///
+/// Sorting by the pseudo-angle gives the engine's order without `atan2` wherever every gap,
+/// and the distance of every split from angle 0, is far above the tolerance (a gap in the
+/// pseudo-angle is at most the gap in angle): then the engine merges nothing. Otherwise the
+/// engine's angles are computed and its sort and merge done as it does them.
+fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> &'a [Split] {
+    // Unstable sorts allocate nothing; angles equal under `total_cmp` are the same bits (and
+    // the same crossing's direction, to rounding), so the order is the engine's.
+    splits.sort_unstable_by(|a, b| a.key.total_cmp(&b.key));
+    let gap = 1e-6f64.max(2.0 * tol.angle);
+    let clear = match (splits.first(), splits.last()) {
+        (Some(first), Some(last)) => {
+            first.key >= gap
+                && last.key <= 4.0 - gap
+                && splits.windows(2).all(|w| w[1].key - w[0].key >= gap)
+        }
+        _ => true,
+    };
+    if clear {
+        return splits;
+    }
+    for s in splits.iter_mut() {
+        s.angle = normalize(s.v.angle());
+    }
+    splits.sort_unstable_by(|a, b| a.angle.total_cmp(&b.angle));
+    let mut kept = usize::from(!splits.is_empty());
+    for r in 1..splits.len() {
+        if (splits[r].angle - splits[kept - 1].angle).abs() > tol.angle {
+            splits[kept] = splits[r];
+            kept += 1;
+        }
+    }
+    if kept > 1 && splits[0].angle + TAU - splits[kept - 1].angle <= tol.angle {
+        kept -= 1;
+    }
+    &splits[..kept]
+}
+
+/// How far the midpoint from [`Piece::bisector`] can be from the engine's
+/// `point_at(½(a + b))`, per unit of `radius + |centre|`: both are the same direction to
+/// within a few rounding units of the angles (which reach 4π), plus the rounding of adding the
+/// centre. A hundred times that.
+const MIDPOINT: f64 = 1e-13;
+
+/// Which sides of `piece` of `circle` the region holds: the engine's `contains_beside` at the
+/// piece's midpoint, for the inside and the outside.
+fn piece_sides(
+    circle: &Circle,
+    piece: &Piece,
+    on: u32,
+    fingers: u32,
+    snapped: &[Circle],
+    bands: &[Band],
+    tol: &Tolerance,
+) -> (bool, bool) {
+    let mid = circle.center + piece.bisector() * circle.radius;
+    beside_near(mid, on, fingers, snapped, bands, tol).unwrap_or_else(|| {
+        // Some circle passes within `e` of the midpoint: decide as the engine does, at its
+        // midpoint with its arithmetic.
+        let (a, b) = piece.angles();
+        beside(circle.point_at(0.5 * (a + b)), on, snapped, tol)
+    })
+}
+
+/// [`beside`] for every point within the `bands`' uncertainty of `point`, or `None` if they
+/// might not all agree. Only the annuli in the bit set `fingers` are looked at: the others
+/// hold the whole circle the point lies on (see [`fate`]).
+fn beside_near(
+    point: Point,
+    on: u32,
+    fingers: u32,
+    snapped: &[Circle],
+    bands: &[Band],
+    tol: &Tolerance,
+) -> Option<(bool, bool)> {
+    let (mut inside, mut outside, mut unsure) = (true, true, false);
+    let mut rest = fingers;
+    while rest != 0 {
+        let k = rest.trailing_zeros() as usize;
+        rest &= rest - 1;
+        let (outer, inner) = (snapped[2 * k], snapped[2 * k + 1]);
+        if on & (1 << (2 * k)) != 0 {
+            outside = false;
+        } else {
+            match bands[2 * k].compare(point - outer.center) {
+                Some(true) => {}
+                Some(false) => return Some((false, false)),
+                None => unsure = true,
+            }
+        }
+        if inner.radius <= tol.length {
+            // A point, not a hole.
+        } else if on & (1 << (2 * k + 1)) != 0 {
+            inside = false;
+        } else {
+            match bands[2 * k + 1].compare(point - inner.center) {
+                Some(true) => return Some((false, false)),
+                Some(false) => {}
+                None => unsure = true,
+            }
+        }
+        // Neither side, whatever the unsure comparisons say.
+        if !inside && !outside {
+            return Some((false, false));
+        }
+    }
+    (!unsure).then_some((inside, outside))
+}
+
+/// Whether the region holds the points just inside and just outside the candidate circles
+/// `on` (a bit set) at `point`, a piece midpoint on those circles and no other: the engine's
+/// `AnnuliMembership::contains_beside` for both sides at once, on the snapped circles, with
+/// the engine's arithmetic.
+fn beside(point: Point, on: u32, snapped: &[Circle], tol: &Tolerance) -> (bool, bool) {
+    let (mut inside, mut outside) = (true, true);
+    for k in 0..snapped.len() / 2 {
+        let (outer, inner) = (snapped[2 * k], snapped[2 * k + 1]);
+        // Exact comparisons, as in the engine: the pieces were cut where circles cross.
+        let outer_ok = point.distance(outer.center) <= outer.radius;
+        let inner_ok = point.distance(inner.center) >= inner.radius;
+        if on & (1 << (2 * k)) != 0 {
+            outside = false;
+        } else if !outer_ok {
+            return (false, false);
+        }
+        if inner.radius <= tol.length {
+            // A point, not a hole.
+        } else if on & (1 << (2 * k + 1)) != 0 {
+            inside = false;
+        } else if !inner_ok {
+            return (false, false);
+        }
+    }
+    (inside, outside)
+}
+
+/// Green's-theorem contribution `½ ∮ (x dy − y dx)` of the arc of `circle` through `sweep`
+/// from the direction `from` to the direction `to`, coordinates from `origin`: the formula of
+/// [`Arc::green_term`](crate::Arc::green_term) with the ends' `cos` and `sin` read off their
+/// unit vectors.
+fn green_term(circle: &Circle, sweep: f64, from: Point, to: Point, origin: Point) -> f64 {
+    let c = circle.center - origin;
+    let r = circle.radius;
+    0.5 * (r * r * sweep + r * c.x * (to.y - from.y) - r * c.y * (to.x - from.x))
+}
+
+/// Whether some point the engine's interior search would try along this boundary arc lies in
+/// the region (within the tolerance) with a clearance above the tolerance from every live
+/// circle: the engine's `interior_point` for one arc, stopped at the first success.
+fn proves_interior(
+    circle: &Circle,
+    start: f64,
+    sweep: f64,
+    circles: &[Circle],
+    annuli: &[Annulus],
+    tol: &Tolerance,
+) -> bool {
+    const ALONG: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
+    let live = || circles.iter().filter(|c| c.radius > tol.length);
+    for t in ALONG {
+        let m = circle.point_at(start + t * sweep);
+        let outward = (m - circle.center) * (1.0 / circle.radius);
+        let inward = if sweep >= 0.0 { -outward } else { outward };
+        let mut first = f64::INFINITY;
+        for c in live() {
+            // The arc's own circle (or one coinciding with it) passes through m: skip its root
+            // at t = 0, keep the other.
+            let own = tol.same_length(c.radius, circle.radius)
+                && norm_at_most(c.center - circle.center, tol.length);
+            let w = m - c.center;
+            let half_b = inward.dot(w);
+            let disc = half_b * half_b - (w.dot(w) - c.radius * c.radius);
+            if disc < 0.0 {
+                continue;
+            }
+            let root = disc.sqrt();
+            let beyond = if own { tol.length } else { 0.0 };
+            for t in [-half_b - root, -half_b + root] {
+                if t > beyond {
+                    first = first.min(t);
+                }
+            }
+        }
+        if !first.is_finite() {
+            continue;
+        }
+        let p = m + inward * (0.5 * first);
+        // The engine's clearance, min |d − r| over live circles, above the tolerance.
+        let clear = !live().any(|c| near(p - c.center, c.radius, tol.length));
+        if clear && contains(p, annuli, tol) {
+            return true;
+        }
+    }
+    false
+}
+
+/// Whether `p` lies in every annulus within the tolerance (`AnnuliMembership::contains`).
+fn contains(p: Point, annuli: &[Annulus], tol: &Tolerance) -> bool {
+    annuli.iter().all(|a| {
+        let v = p - a.center;
+        norm_at_most(v, a.outer + tol.length) && norm_at_least(v, a.inner - tol.length)
+    })
+}
