@@ -35,6 +35,7 @@ use handsynth_workspace::criteria::{
 };
 
 use crate::axes;
+use crate::text::{escape, n, truncate};
 
 /// The width and height of every chart, pixels.
 pub const SIZE_PX: [u32; 2] = [960, 640];
@@ -308,41 +309,6 @@ fn phi_sets(plot: &Plot, k: f64, l1: f64, l2: f64) -> PhiSets {
 
 // ---------------------------------------------------------------------------------------------
 // Writing SVG.
-
-/// A number for an SVG attribute.
-fn n(v: f64) -> String {
-    let s = format!("{v:.2}");
-    if s == "-0.00" { "0.00".to_owned() } else { s }
-}
-
-/// Text made safe for XML content and attribute values.
-fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\t' | '\n' | '\r' => out.push(' '),
-            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => {}
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// `text` cut to at most `max` characters, with an ellipsis if cut.
-fn truncate(text: &str, max: usize) -> String {
-    if text.chars().count() <= max {
-        text.to_owned()
-    } else {
-        let mut s: String = text.chars().take(max.saturating_sub(1)).collect();
-        s.push('…');
-        s
-    }
-}
 
 /// `v` to about four significant digits, trailing zeros dropped, a true minus sign.
 fn short(v: f64) -> String {

@@ -16,6 +16,7 @@ use resvg::tiny_skia::{Color, Pixmap, PixmapPaint, Transform};
 use crate::axes;
 use crate::error::RenderError;
 use crate::raster::render_pixmap;
+use crate::text::{escape, n, truncate};
 
 /// Document width, pixels.
 const WIDTH: f64 = 820.0;
@@ -261,41 +262,6 @@ fn base64(bytes: &[u8]) -> String {
         }
     }
     out
-}
-
-/// A number for an SVG attribute.
-fn n(v: f64) -> String {
-    let s = format!("{v:.2}");
-    if s == "-0.00" { "0.00".to_owned() } else { s }
-}
-
-/// Text made safe for XML content and attribute values.
-fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\t' | '\n' | '\r' => out.push(' '),
-            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => {}
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// `text` cut to at most `max` characters, with an ellipsis if cut.
-fn truncate(text: &str, max: usize) -> String {
-    if text.chars().count() <= max {
-        text.to_owned()
-    } else {
-        let mut s: String = text.chars().take(max.saturating_sub(1)).collect();
-        s.push('…');
-        s
-    }
 }
 
 /// `v` to about four significant digits, trailing zeros dropped, true minus sign.

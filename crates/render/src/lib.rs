@@ -37,6 +37,7 @@ mod labels;
 pub mod profile;
 mod raster;
 mod svg;
+mod text;
 
 pub use chart::{ReachAxis, phi_chart_svg, reach_chart_svg};
 pub use error::RenderError;

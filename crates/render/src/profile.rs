@@ -2,7 +2,8 @@
 //! feasible orientations shaded.
 
 use crate::axes::{decimals, label, nice_step, ticks};
-use crate::svg::{REGION_FILL, escape};
+use crate::svg::REGION_FILL;
+use crate::text::escape;
 
 const WIDTH: f64 = 800.0;
 const HEIGHT: f64 = 420.0;

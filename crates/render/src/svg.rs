@@ -14,6 +14,7 @@ use handsynth_workspace::{
 
 use crate::axes;
 use crate::labels::Placer;
+use crate::text::{escape, n, truncate};
 
 /// Document width, pixels.
 pub(crate) const WIDTH: f64 = 800.0;
@@ -179,42 +180,6 @@ fn finger_points(
         .and_then(|i| hand.fingers.get(i))
         .map(|f| forward(f, &pose.configurations[0]))
         .unwrap_or_default()
-}
-
-/// A number for an SVG attribute.
-fn n(v: f64) -> String {
-    let s = format!("{v:.2}");
-    if s == "-0.00" { "0.00".to_owned() } else { s }
-}
-
-/// Text made safe for XML content and attribute values: markup escaped, characters XML 1.0
-/// forbids dropped.
-pub(crate) fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            '\t' | '\n' | '\r' => out.push(' '),
-            c if (c as u32) < 0x20 || c == '\u{fffe}' || c == '\u{ffff}' => {}
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// `text` cut to at most `max` characters, with an ellipsis if cut.
-fn truncate(text: &str, max: usize) -> String {
-    if text.chars().count() <= max {
-        text.to_owned()
-    } else {
-        let mut s: String = text.chars().take(max.saturating_sub(1)).collect();
-        s.push('…');
-        s
-    }
 }
 
 /// Greedy word wrap at `width` characters (long words are cut).
