@@ -328,7 +328,7 @@ fn run(cases_path: &str, peers: &[String]) -> Result<()> {
         n - regions
     );
     println!(
-        "| peer | time / evaluation (median pass) | evaluations / s | time ÷ kernel's | undisturbed time / evaluation | ÷ kernel's | max rel. error | max rel. error, area ≥ 1e-3 | mean rel. error | Σ|Δ| ÷ Σ area | region/none disagreements | note |"
+        "| peer | time / evaluation (median pass) | evaluations / s | time ÷ kernel's | undisturbed time / evaluation | ÷ kernel's | max rel. error | max rel. error, area ≥ 1e-3 | mean rel. error | Σ\\|Δ\\| ÷ Σ area | region/none disagreements | note |"
     );
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
     for row in &rows {

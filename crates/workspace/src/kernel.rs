@@ -22,28 +22,38 @@
 //! # Where it is faster, and why the decisions stay the engine's
 //!
 //! Most of the engine's time goes to `hypot` (every distance), `sin`/`cos` (every piece
-//! midpoint and every arc end) and `atan2` (every crossing). The kernel keeps the `atan2`
-//! angles — they order the crossings and give the sweeps — and saves the rest:
+//! midpoint and every arc end) and `atan2` (every crossing, on both circles). The kernel
+//! replaces each by something cheaper that decides the same way, and falls back to the
+//! engine's own arithmetic wherever rounding could make the two differ:
 //!
 //! - a distance is compared with a radius through `x² + y²` against `(r ± m)²`, with a margin
-//!   `m` a thousand times the rounding of either form; only inside the margin, where rounding
-//!   could tip the answer, does it call `hypot` and compare as the engine does;
-//! - a piece's midpoint is found from the unit vectors of its two ends (their sum or
-//!   difference, normalised) instead of `sin`/`cos` of the mean angle. It is then known only to
-//!   within a bound `e` of the engine's midpoint, so every comparison is made for the whole
-//!   disk of radius `e` about it; if any could go either way, the piece is classified again at
-//!   the engine's own midpoint with the engine's own arithmetic;
-//! - an arc's Green's-theorem term takes `sin` and `cos` of its end angles from those same unit
-//!   vectors. This changes the area by rounding only (about 1e-16 of `scale²` per arc), never a
-//!   decision;
-//! - pairs of circles that certainly neither cross nor touch (by the same squared-distance test)
-//!   are not passed to [`intersect`], whose answer for them would add no split;
+//!   `m` a thousand times the rounding of either form; only inside the margin does it call
+//!   `hypot` and compare as the engine does;
+//! - a piece's midpoint is found from the unit vectors of its two ends (their sum, or the
+//!   normal of their difference) instead of `sin`/`cos` of the mean angle. It is then known
+//!   only to within a bound `e` of the engine's midpoint, so every comparison is made for the
+//!   whole disk of radius `e` about it; if any could go either way, the piece is classified
+//!   again at the engine's own midpoint with the engine's own arithmetic;
+//! - the crossings on a circle are ordered by a pseudo-angle without trigonometry; the engine's
+//!   `atan2` angles are computed only where its merging of nearly equal angles could be at stake
+//!   (two crossings, or a crossing and angle 0, closer than 1e-6 rad), and for the first
+//!   boundary arc, which the interior test below needs to the bit;
+//! - an arc's Green's-theorem term takes `sin` and `cos` of its ends from the same unit vectors,
+//!   and its sweep from one `atan2(cross, dot)`. This changes the area by rounding only (about
+//!   1e-16 of `scale²` per arc), never a decision;
+//! - a circle wholly outside some annulus (by the range `[|d − r|, d + r]` of its points'
+//!   distances from that annulus's centre, with a margin) has no piece the engine would keep,
+//!   and is not split at all; the pieces of the others are checked only against the annuli
+//!   whose verdict can vary along their circle;
+//! - pairs of circles that certainly neither cross nor touch (by the squared-distance test) are
+//!   not passed to [`intersect`], whose answer for them would add no split;
 //! - the engine builds the boundary and then searches it for an interior point; the kernel sums
 //!   each arc as it is found and stops the interior search at the first point that proves the
 //!   region has interior (the engine's test only asks whether such a point exists).
 //!
-//! The tests check kernel against engine on thousands of hands, degenerate ones included, to
-//! 1e-12 relative.
+//! The tests (`tests/kernel.rs`, and the unit tests here, which aim at the thresholds) check
+//! kernel against engine on thousands of hands, degenerate ones included: the same outcome, the
+//! area to 1e-12 relative, or to 1e-12·scale² where the area is near zero.
 
 use std::f64::consts::TAU;
 
@@ -56,15 +66,18 @@ use crate::workspace::classify;
 /// [`classify`], which allocates.
 pub const MAX_FINGERS: usize = 8;
 
-/// The area of the intersection of `annuli`, decided with `tol`: exactly what
+/// The area of the intersection of `annuli`, decided with `tol`: what
 /// `classify(annuli, tol).1.area` reports (0 unless the intersection has interior), computed
 /// without touching the heap for up to [`MAX_FINGERS`] annuli.
 ///
 /// # Guarantee
 ///
-/// For `annuli.len() ≤ MAX_FINGERS` the call allocates nothing: all working storage is a
-/// fixed-size array on the stack, sized at compile time for the number of fingers (a few
-/// hundred bytes for three). It never panics. Beyond `MAX_FINGERS` it calls [`classify`].
+/// For `annuli.len() ≤ MAX_FINGERS` the call allocates nothing: all working storage is
+/// fixed-size arrays on the stack, sized at compile time for the number of fingers (about
+/// 3.5 KB for three, 24 KB for eight). It never panics. It makes the engine's decisions — which
+/// pieces of which circles bound the region, and whether the region has interior — and its
+/// area differs from the engine's by rounding only. Beyond `MAX_FINGERS` it calls
+/// [`classify`].
 pub fn intersection_area(annuli: &[Annulus], tol: &Tolerance) -> f64 {
     // The storage is sized by the number of circles `C` (two per finger) and the most split
     // angles one circle can have, `S = 2(C − 1)` (two crossings with every other circle).
@@ -249,7 +262,8 @@ fn cross(a: Point, b: Point) -> f64 {
 fn normalize(theta: f64) -> f64 {
     let t = if (0.0..TAU).contains(&theta) {
         theta
-    } else if (-TAU..0.0).contains(&theta) {
+    } else if theta > -TAU && theta < 0.0 {
+        // (At −2π itself `fmod` gives −0.)
         theta + TAU
     } else if (TAU..2.0 * TAU).contains(&theta) {
         theta - TAU
@@ -751,4 +765,152 @@ fn contains(p: Point, annuli: &[Annulus], tol: &Tolerance) -> bool {
         let v = p - a.center;
         norm_at_most(v, a.outer + tol.length) && norm_at_least(v, a.inner - tol.length)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    //! The shortcuts against what they stand for, where the integration tests' hands seldom
+    //! go: at the thresholds themselves.
+    use super::*;
+
+    /// xorshift64*, seeded: the same cases on every run.
+    struct Rng(u64);
+
+    impl Rng {
+        fn unit(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+        }
+
+        fn range(&mut self, lo: f64, hi: f64) -> f64 {
+            lo + (hi - lo) * self.unit()
+        }
+    }
+
+    #[test]
+    fn distance_tests_are_the_engines_even_at_the_threshold() {
+        let mut rng = Rng(0x5EED_0000_0000_0001);
+        for _ in 0..20_000 {
+            let r = rng.range(1e-3, 10.0);
+            let t = r * rng.range(1e-10, 1e-2);
+            let theta = rng.range(0.0, TAU);
+            // On the circle of radius r, r ± t, and a few units in the last place off them.
+            let base = [r, r + t, r - t][(rng.unit() * 3.0) as usize];
+            let d = base * (1.0 + rng.range(-4.0, 4.0) * f64::EPSILON);
+            let v = Point::unit(theta) * d;
+            assert_eq!(norm_at_most(v, r), v.norm() <= r, "{v:?} {r}");
+            assert_eq!(norm_at_least(v, r), v.norm() >= r, "{v:?} {r}");
+            assert_eq!(near(v, r, t), (v.norm() - r).abs() <= t, "{v:?} {r} {t}");
+            if let Some(inside) = below(v, r, 0.0) {
+                assert_eq!(inside, v.norm() < r);
+            }
+        }
+        assert!(norm_at_least(Point::new(0.0, 0.0), -1.0));
+        assert!(!norm_at_most(Point::new(f64::NAN, 0.0), 1.0));
+    }
+
+    #[test]
+    fn normalize_is_normalize_angle_to_the_bit() {
+        let mut rng = Rng(0x5EED_0000_0000_0002);
+        let edges = [
+            0.0,
+            -0.0,
+            -1e-300,
+            -1e-17,
+            TAU,
+            -TAU,
+            TAU - 1e-16,
+            2.0 * TAU,
+            std::f64::consts::PI,
+            -std::f64::consts::PI,
+        ];
+        let random = (0..10_000).map(|_| rng.range(-2.0 * TAU, 3.0 * TAU));
+        for theta in edges.into_iter().chain(random) {
+            assert_eq!(
+                normalize(theta).to_bits(),
+                normalize_angle(theta).to_bits(),
+                "{theta}"
+            );
+        }
+    }
+
+    /// The engine's sort and merge of a circle's split angles (`trace`).
+    fn engine_order(mut angles: Vec<f64>, tol: &Tolerance) -> Vec<f64> {
+        angles.sort_by(f64::total_cmp);
+        angles.dedup_by(|b, a| (*b - *a).abs() <= tol.angle);
+        if angles.len() > 1 && angles[0] + TAU - angles[angles.len() - 1] <= tol.angle {
+            angles.pop();
+        }
+        angles
+    }
+
+    #[test]
+    fn order_is_the_engines_with_clusters_and_near_zero() {
+        let mut rng = Rng(0x5EED_0000_0000_0003);
+        let tol = Tolerance::for_scale(1.0);
+        let circle = Circle::new(Point::new(0.3, -0.2), 0.7);
+        for _ in 0..5_000 {
+            let n = 1 + (rng.unit() * 10.0) as usize;
+            let mut angles: Vec<f64> = Vec::new();
+            for _ in 0..n {
+                let a = match (rng.unit() * 4.0) as usize {
+                    // Near angle 0, either side.
+                    0 => rng.range(-3e-9, 3e-9),
+                    // Near an earlier one: within, about, or beyond the tolerance.
+                    1 if !angles.is_empty() => {
+                        angles[angles.len() - 1] + rng.range(-2.0, 2.0) * tol.angle
+                    }
+                    _ => rng.range(-std::f64::consts::PI, std::f64::consts::PI),
+                };
+                angles.push(a);
+            }
+            let mut splits: Vec<Split> = angles
+                .iter()
+                .map(|&a| Split::at(&circle, circle.point_at(a)))
+                .collect();
+            let engine = engine_order(splits.iter().map(Split::angle).collect(), &tol);
+            let ours: Vec<f64> = order(&mut splits, &tol).iter().map(Split::angle).collect();
+            assert_eq!(ours, engine, "{angles:?}");
+        }
+    }
+
+    #[test]
+    fn a_midpoint_near_a_circle_is_decided_as_the_engine_decides_it() {
+        // Annulus 0 passes through the points tried, within a few rounding units, so the
+        // shortcut must give up and the engine's arithmetic decide.
+        let mut rng = Rng(0x5EED_0000_0000_0004);
+        let mut gave_up = 0;
+        for _ in 0..5_000 {
+            let r = rng.range(0.5, 2.0);
+            let c = Point::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let snapped = [
+                Circle::new(c, r),
+                Circle::new(c, 0.5 * r),
+                Circle::new(c + Point::new(0.1, 0.0), 3.0),
+                Circle::new(c + Point::new(0.1, 0.0), 0.0),
+            ];
+            let tol = Tolerance::for_scale(5.0);
+            let e = MIDPOINT * 5.0;
+            let bands: Vec<Band> = snapped.iter().map(|s| Band::new(s.radius, e)).collect();
+            let theta = rng.range(0.0, TAU);
+            let p = c + Point::unit(theta) * (r * (1.0 + rng.range(-1e-13, 1e-13)));
+            // The point lies on circle 2 (`on`), or on none.
+            for on in [0u32, 1 << 2] {
+                let exact = beside(p, on, &snapped, &tol);
+                match beside_near(p, on, 0b11, &snapped, &bands, &tol) {
+                    Some(sides) => assert_eq!(sides, exact),
+                    None => gave_up += 1,
+                }
+                // Far from circle 0, the shortcut decides, and as the engine does.
+                let q = c + Point::unit(theta) * (0.75 * r);
+                assert_eq!(
+                    beside_near(q, on, 0b11, &snapped, &bands, &tol),
+                    Some(beside(q, on, &snapped, &tol))
+                );
+            }
+        }
+        assert!(gave_up > 1_000, "the shortcut gave up only {gave_up} times");
+    }
 }
