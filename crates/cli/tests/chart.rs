@@ -3,16 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
-use serde_json::Value;
+mod common;
 
-fn handsynth(args: &[&str]) -> std::process::Output {
-    Command::cargo_bin("handsynth")
-        .expect("the binary is built")
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::handsynth;
+use serde_json::Value;
 
 /// A fresh, empty folder for one test.
 fn temp_dir(name: &str) -> PathBuf {

@@ -1,23 +1,9 @@
 //! End-to-end runs of `workspace`, `criteria` and the workspace part of `paper-check`.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{handsynth, json};
 use serde_json::Value;
-
-fn handsynth(args: &[&str]) -> std::process::Output {
-    Command::cargo_bin("handsynth")
-        .expect("the binary is built")
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.extend(["--format", "json"]);
-    let out = handsynth(&all);
-    assert!(out.status.success(), "{args:?}: {out:?}");
-    serde_json::from_slice(&out.stdout).expect("valid JSON")
-}
 
 const ISSUE_EXAMPLE: [&str; 9] = [
     "workspace",
