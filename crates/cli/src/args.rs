@@ -83,6 +83,11 @@ pub(crate) struct WorkspaceArgs {
     /// Orientation φ of the object, degrees.
     #[arg(long, value_name = "DEG", default_value_t = 0.0, value_parser = parse_angle, allow_hyphen_values = true)]
     pub(crate) phi: f64,
+    /// Instead of one orientation: the total-orientation workspace, the points from which the
+    /// object can turn through every orientation in [A, B] degrees (A ≤ B; B − A ≥ 360 is a
+    /// full turn).
+    #[arg(long, value_name = "A..B", value_parser = parse_angle_range, allow_hyphen_values = true, conflicts_with = "phi")]
+    pub(crate) phi_range: Option<(f64, f64)>,
     /// Also draw the hand and its workspace as SVG into FILE.
     #[arg(long, value_name = "FILE")]
     pub(crate) svg: Option<std::path::PathBuf>,
@@ -362,9 +367,51 @@ pub(crate) fn parse_angle(text: &str) -> Result<f64, String> {
     }
 }
 
+/// `A..B` (also `A..=B`): two finite angles in degrees, `A ≤ B`.
+pub(crate) fn parse_angle_range(text: &str) -> Result<(f64, f64), String> {
+    let t = text.trim();
+    let expected = "expected A..B, two angles in degrees with A ≤ B";
+    if t.is_empty() {
+        return Err(format!("got nothing: {expected}"));
+    }
+    // A number holds no "..", so the first one separates the ends: "-1.5..-0.5".
+    let Some((a, b)) = t.split_once("..") else {
+        return Err(format!("'{t}' is not a range: {expected}"));
+    };
+    let b = b.strip_prefix('=').unwrap_or(b);
+    let side = |v: &str, which: &str| {
+        if v.trim().is_empty() {
+            Err(format!("'{t}' has no {which} end: {expected}"))
+        } else {
+            parse_angle(v)
+        }
+    };
+    let (min, max) = (side(a, "lower")?, side(b, "upper")?);
+    if min > max {
+        return Err(format!("empty range {min}..{max}: {expected}"));
+    }
+    Ok((min, max))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn angle_ranges_parse_and_refuse_clearly() {
+        assert_eq!(parse_angle_range("-30..45"), Ok((-30.0, 45.0)));
+        assert_eq!(parse_angle_range("-1.5..-0.5"), Ok((-1.5, -0.5)));
+        assert_eq!(parse_angle_range("0..=360"), Ok((0.0, 360.0)));
+        assert_eq!(parse_angle_range("10..10"), Ok((10.0, 10.0)));
+        let refused = |t: &str| parse_angle_range(t).expect_err("must be refused");
+        assert!(refused("45..-30").contains("empty range 45..-30"));
+        assert!(refused("a..3").contains("'a' is not a number"));
+        assert!(refused("").contains("got nothing"));
+        assert!(refused("..2").contains("no lower end"));
+        assert!(refused("1..").contains("no upper end"));
+        assert!(refused("15").contains("not a range"));
+        assert!(refused("0..inf").contains("not finite"));
+    }
 
     #[test]
     fn ranges_parse_and_refuse_clearly() {

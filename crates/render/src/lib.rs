@@ -11,6 +11,7 @@
 //! | task | items |
 //! |---|---|
 //! | one constant-orientation workspace as a standalone SVG document | [`workspace_svg`] |
+//! | a total-orientation workspace (every φ of a range) the same way | [`total_workspace_svg`] |
 //! | a heat map of a grid of values (an atlas of designs), SVG or PNG | [`heatmap_svg`], [`heatmap_png`] ← [`HeatMap`] |
 //! | design charts: `l3` against `φ` (exact and Eq. 20 sets), against `l1 + l2` or `\|l1 − l2\|` (Eq. 20 hyperbolas) | [`phi_chart_svg`], [`reach_chart_svg`], [`ReachAxis`] |
 //! | any SVG document rasterised to PNG bytes | [`svg_to_png`] |
@@ -44,4 +45,4 @@ pub use error::RenderError;
 pub use heatmap::{HeatMap, heatmap_png, heatmap_svg};
 pub use profile::profile_svg;
 pub use raster::svg_to_png;
-pub use svg::workspace_svg;
+pub use svg::{total_workspace_svg, workspace_svg};

@@ -9,7 +9,7 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 use std::fmt::Write as _;
 
 use handsynth_workspace::{
-    Arc, CircleKind, Outcome, PlanarHand, Point, RuledOut, Workspace, forward,
+    Arc, CircleKind, Outcome, PlanarHand, Point, RuledOut, TotalWorkspace, Workspace, forward,
 };
 
 use crate::axes;
@@ -423,6 +423,52 @@ fn region_path(arcs: &[Arc], frame: &Frame) -> Option<String> {
 /// Never panics: non-finite coordinates are left out, and a hand and workspace that do not
 /// belong together are drawn as far as they agree.
 pub fn workspace_svg(hand: &PlanarHand, workspace: &Workspace, title: &str) -> String {
+    let phi = short(workspace.phi.to_degrees());
+    let orientation = Orientation {
+        subtitle: format!(
+            "Where the object's reference point P can be at orientation φ = {phi}° (hand frame, y up)"
+        ),
+        panel: format!("φ = {phi}°"),
+    };
+    draw_workspace(hand, workspace, title, &orientation)
+}
+
+/// The total-orientation workspace over `[A, B]`: as [`workspace_svg`], with the region of the
+/// points from which the object turns through the whole range, the annuli drawn at `φ = A` and
+/// the fingers holding the witness at `φ = A`.
+pub fn total_workspace_svg(hand: &PlanarHand, total: &TotalWorkspace, title: &str) -> String {
+    let (a, b) = total.phi_range;
+    let (a_deg, b_deg) = (short(a.to_degrees()), short(b.to_degrees()));
+    let at_start = Workspace {
+        phi: a,
+        outcome: total.outcome,
+        region: total.region.clone(),
+        witness: total.witness.as_ref().map(|[start, _]| start.clone()),
+        ruled_out_by: None,
+        annuli: hand.annuli(a),
+        tolerance: total.tolerance,
+    };
+    let orientation = Orientation {
+        subtitle: format!(
+            "Where P can be while the object turns through every φ in [{a_deg}°, {b_deg}°] (annuli and fingers at φ = {a_deg}°)"
+        ),
+        panel: format!("φ ∈ [{a_deg}°, {b_deg}°]"),
+    };
+    draw_workspace(hand, &at_start, title, &orientation)
+}
+
+/// How the picture names the orientation: under the title, and in the panel.
+struct Orientation {
+    subtitle: String,
+    panel: String,
+}
+
+fn draw_workspace(
+    hand: &PlanarHand,
+    workspace: &Workspace,
+    title: &str,
+    orientation: &Orientation,
+) -> String {
     let frame = frame_for(hand, workspace);
     let mut doc = Doc { out: String::new() };
     let title_text = truncate(title.trim(), 120);
@@ -459,10 +505,7 @@ pub fn workspace_svg(hand: &PlanarHand, workspace: &Workspace, title: &str) -> S
         WIDTH / 2.0,
         46.0,
         r##"text-anchor="middle" font-size="12" fill="#444444""##,
-        &format!(
-            "Where the object's reference point P can be at orientation φ = {}° (hand frame, y up)",
-            short(workspace.phi.to_degrees())
-        ),
+        &orientation.subtitle,
     );
 
     let step = axes::nice_step(frame.span(), 9.0);
@@ -481,7 +524,7 @@ pub fn workspace_svg(hand: &PlanarHand, workspace: &Workspace, title: &str) -> S
         n(PLOT_SIZE)
     );
 
-    draw_panel(&mut doc, hand, workspace, &frame, step);
+    draw_panel(&mut doc, hand, workspace, &frame, step, &orientation.panel);
     doc.push("</svg>");
     doc.out
 }
@@ -831,6 +874,7 @@ fn draw_panel(
     workspace: &Workspace,
     frame: &Frame,
     step: Option<f64>,
+    orientation: &str,
 ) {
     let x = PANEL_LEFT;
     let sym = x + 10.0;
@@ -973,12 +1017,7 @@ fn draw_panel(
         *y += 17.0;
         doc.text(x + 10.0, *y, attrs, text);
     };
-    line(
-        doc,
-        &mut y,
-        r#"font-size="12""#,
-        &format!("φ = {}°", short(workspace.phi.to_degrees())),
-    );
+    line(doc, &mut y, r#"font-size="12""#, orientation);
     match workspace.outcome {
         Outcome::Region => {
             line(doc, &mut y, r#"font-size="12""#, "outcome: region");

@@ -57,6 +57,14 @@ pub enum HandError {
         /// What is wrong.
         message: String,
     },
+    /// A range of orientations whose start is after its end.
+    #[error("orientation range {start}..{end} rad: expected start ≤ end")]
+    BadRange {
+        /// The start given, radians.
+        start: f64,
+        /// The end given, radians.
+        end: f64,
+    },
     /// A value of a hand file that is out of range.
     #[error("line {line}: {source}")]
     Invalid {

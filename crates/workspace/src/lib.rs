@@ -18,6 +18,7 @@
 //! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
 //! | the constant-orientation workspace, with witness or reason | [`constant_orientation`] → [`Workspace`], [`Outcome`] |
 //! | its area alone, fast and allocation-free | [`kernel::intersection_area`], [`kernel::symmetric_area`] |
+//! | where the object can turn through a whole range of orientations, exactly | [`total_orientation`] → [`TotalWorkspace`] |
 //! | the orientations at which the object can be held, as exact intervals | [`orientation`], [`feasible_orientations`] |
 //! | the report's Eq. 19–25 and the exact answer for the symmetric hand | [`criteria`] |
 //! | bad input | [`HandError`] |
@@ -30,14 +31,16 @@ pub mod kinematics;
 pub mod orientation;
 pub mod region;
 pub mod tolerance;
+pub mod total;
 pub mod workspace;
 
 pub use geometry::{Circle, CircleIntersection, Point, Which, intersect};
 pub use hand::{Annulus, HandError, PlanarFinger, PlanarHand, SymmetricHand};
 pub use kinematics::{Configuration, forward, inverse};
 pub use orientation::{OrientationSet, feasible_orientations};
-pub use region::{Arc, ArcRegion, Membership, Side, trace};
+pub use region::{Arc, ArcRegion, Membership, Side, Tangency, trace, trace_with};
 pub use tolerance::Tolerance;
+pub use total::{SweptAnnulus, SweptCircle, TotalWorkspace, total_orientation};
 pub use workspace::{
     CircleKind, CircleRef, FingerPose, Outcome, RuledOut, Witness, Workspace, classify,
     constant_orientation,

@@ -143,8 +143,72 @@ pub struct ArcRegion {
     pub samples: Vec<Point>,
 }
 
+/// Two candidate circles known to touch at one point (by construction, not by computation):
+/// the engine splits both there and looks for no other meeting of the pair.
+///
+/// Circles that touch internally by construction meet, after rounding, at two points a
+/// root-of-rounding apart (about 1e-8 of the scale, above the tolerance) or not at all; naming
+/// the point keeps the pieces where the geometry puts them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Tangency {
+    /// One circle, by candidate index.
+    pub first: usize,
+    /// The other.
+    pub second: usize,
+    /// Where they touch.
+    pub point: Point,
+}
+
+impl ArcRegion {
+    /// The boundary with consecutive pieces of one circle joined: the engine cuts every circle
+    /// wherever another crosses it, boundary or not, so one visible arc can be several pieces.
+    /// Pieces join when one ends where the next starts, to [`Tolerance::RELATIVE`] radians
+    /// (they share the cut's computed angle, up to a turn's rounding). Area and length are
+    /// unchanged.
+    pub fn merged_arcs(&self) -> Vec<Arc> {
+        let meets = |from: f64, to: f64| {
+            let gap = normalize_angle(to - from);
+            gap.min(TAU - gap) <= Tolerance::RELATIVE
+        };
+        let mut out: Vec<Arc> = Vec::with_capacity(self.arcs.len());
+        // The engine emits each circle's pieces together: join within each run.
+        for run in self.arcs.chunk_by(|a, b| a.index == b.index) {
+            let mut pieces: Vec<Arc> = run.to_vec();
+            let mut joined = true;
+            while joined {
+                joined = false;
+                'pairs: for i in 0..pieces.len() {
+                    for j in 0..pieces.len() {
+                        let (a, b) = (pieces[i], pieces[j]);
+                        if i != j && (a.sweep >= 0.0) == (b.sweep >= 0.0) && meets(a.end(), b.start)
+                        {
+                            // a then b: one arc from a's start.
+                            pieces[i].sweep += b.sweep;
+                            pieces.remove(j);
+                            joined = true;
+                            break 'pairs;
+                        }
+                    }
+                }
+            }
+            out.extend(pieces);
+        }
+        out
+    }
+}
+
 /// Traces the region of `membership` whose boundary lies on `circles`.
 pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) -> ArcRegion {
+    trace_with(circles, &[], membership, tol)
+}
+
+/// [`trace`], with pairs of circles whose one meeting point is known.
+pub fn trace_with(
+    circles: &[Circle],
+    tangencies: &[Tangency],
+    membership: &impl Membership,
+    tol: &Tolerance,
+) -> ArcRegion {
     let n = circles.len();
     // A circle of radius within the tolerance is a point: it bounds nothing and cuts nothing.
     let live = |i: usize| circles[i].radius > tol.length;
@@ -170,8 +234,26 @@ pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) 
 
     let mut vertices = Vec::new();
     let mut splits: Vec<Vec<f64>> = vec![Vec::new(); n];
+    // A tangency between two groups stands for every meeting of those groups.
+    let touching: Vec<(usize, usize, Point)> = tangencies
+        .iter()
+        .filter(|t| t.first < n && t.second < n && live(t.first) && live(t.second))
+        .map(|t| (group_of[t.first], group_of[t.second], t.point))
+        .filter(|&(a, b, _)| a != b)
+        .collect();
+    for &(a, b, p) in &touching {
+        vertices.push(p);
+        splits[a].push(normalize_angle(circles[a].angle_of(p)));
+        splits[b].push(normalize_angle(circles[b].angle_of(p)));
+    }
     for i in (0..n).filter(|&i| live(i) && group_of[i] == i) {
         for j in (0..i).filter(|&j| live(j) && group_of[j] == j) {
+            if touching
+                .iter()
+                .any(|&(a, b, _)| (a, b) == (i, j) || (a, b) == (j, i))
+            {
+                continue;
+            }
             let (points, count) = match intersect(&circles[i], &circles[j], tol) {
                 CircleIntersection::TwoPoints(ps) => (ps, 2),
                 CircleIntersection::Tangent { point, .. } => ([point, point], 1),
@@ -310,4 +392,50 @@ pub fn interior_point(
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn arc(index: usize, start: f64, sweep: f64) -> Arc {
+        Arc {
+            circle: Circle::new(Point::new(0.0, 0.0), 1.0),
+            index,
+            start,
+            sweep,
+        }
+    }
+
+    #[test]
+    fn merged_arcs_join_pieces_of_one_circle_in_either_direction() {
+        let region = ArcRegion {
+            arcs: vec![
+                // Counter-clockwise, across the start angle: 5.5 → 2π → 1 → 2.
+                arc(0, 0.0, 1.0),
+                arc(0, 1.0, 1.0),
+                arc(0, 5.5, TAU - 5.5),
+                // Clockwise pieces come in ascending order of their cuts: 2 → 1 → 0.5.
+                arc(1, 1.0, -0.5),
+                arc(1, 2.0, -1.0),
+                // Not touching: stays two.
+                arc(2, 0.0, 1.0),
+                arc(2, 3.0, 1.0),
+            ],
+            area: 0.0,
+            perimeter: 0.0,
+            bbox: None,
+            vertices: Vec::new(),
+            samples: Vec::new(),
+        };
+        let merged = region.merged_arcs();
+        assert_eq!(merged.len(), 4, "{merged:?}");
+        assert!(
+            (merged[0].start - 5.5).abs() < 1e-12 && (merged[0].sweep - (TAU - 3.5)).abs() < 1e-12
+        );
+        assert!((merged[1].start - 2.0).abs() < 1e-12 && (merged[1].sweep + 1.5).abs() < 1e-12);
+        let length: f64 = merged.iter().map(Arc::length).sum();
+        let before: f64 = region.arcs.iter().map(Arc::length).sum();
+        assert!((length - before).abs() < 1e-12);
+    }
 }

@@ -159,7 +159,17 @@ pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Opt
     let circles = annuli_circles(annuli);
     let membership = AnnuliMembership { annuli, tol: *tol };
     let region = trace(&circles, &membership, tol);
-    if let Some((p, clearance)) = interior_point(&region, &circles, &membership, tol)
+    classify_traced(region, &circles, &membership, tol)
+}
+
+/// [`classify`] for any region the engine has traced from `circles` and `membership`.
+pub fn classify_traced(
+    region: ArcRegion,
+    circles: &[Circle],
+    membership: &impl Membership,
+    tol: &Tolerance,
+) -> (Outcome, ArcRegion, Option<Point>) {
+    if let Some((p, clearance)) = interior_point(&region, circles, membership, tol)
         && clearance > tol.length
     {
         return (Outcome::Region, region, Some(p));

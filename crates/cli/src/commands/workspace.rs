@@ -2,12 +2,14 @@
 
 use handsynth_workspace::criteria::{exact_nonempty, report_eq20_holds};
 use handsynth_workspace::workspace::circle_ref;
-use handsynth_workspace::{Outcome, Point, Workspace, constant_orientation};
+use handsynth_workspace::{Outcome, Point, Witness, Workspace, constant_orientation};
 use serde::Serialize;
 
 use super::hand::{ChosenHand, choose};
 use crate::args::{Format, WorkspaceArgs};
 use crate::output::{Table, json, num, write_atomically};
+
+mod total;
 
 #[derive(Serialize)]
 struct ArcRow {
@@ -20,7 +22,7 @@ struct ArcRow {
 }
 
 #[derive(Serialize)]
-struct PoseRow {
+pub(super) struct PoseRow {
     finger: usize,
     tip: Point,
     elbow_a_deg: Vec<f64>,
@@ -71,7 +73,7 @@ struct Answer<'a> {
 fn answer<'a>(chosen: &ChosenHand, w: &'a Workspace, phi_deg: f64) -> Answer<'a> {
     let arcs = w
         .region
-        .arcs
+        .merged_arcs()
         .iter()
         .map(|a| {
             let c = circle_ref(a.index);
@@ -87,24 +89,7 @@ fn answer<'a>(chosen: &ChosenHand, w: &'a Workspace, phi_deg: f64) -> Answer<'a>
         .collect();
     let witness = w.witness.as_ref().map(|wit| WitnessRow {
         point: wit.point,
-        fingers: wit
-            .fingers
-            .iter()
-            .map(|p| PoseRow {
-                finger: p.finger,
-                tip: p.tip,
-                elbow_a_deg: p.configurations[0]
-                    .joint_angles
-                    .iter()
-                    .map(|q| q.to_degrees())
-                    .collect(),
-                elbow_b_deg: p.configurations[1]
-                    .joint_angles
-                    .iter()
-                    .map(|q| q.to_degrees())
-                    .collect(),
-            })
-            .collect(),
+        fingers: poses(wit),
     });
     let annuli = w
         .annuli
@@ -137,7 +122,40 @@ fn answer<'a>(chosen: &ChosenHand, w: &'a Workspace, phi_deg: f64) -> Answer<'a>
     }
 }
 
-fn point(p: Point) -> String {
+/// Each finger's tip and joint angles (degrees) in both elbow modes.
+pub(super) fn poses(witness: &Witness) -> Vec<PoseRow> {
+    let degrees = |c: &handsynth_workspace::Configuration| {
+        c.joint_angles.iter().map(|q| q.to_degrees()).collect()
+    };
+    witness
+        .fingers
+        .iter()
+        .map(|p| PoseRow {
+            finger: p.finger,
+            tip: p.tip,
+            elbow_a_deg: degrees(&p.configurations[0]),
+            elbow_b_deg: degrees(&p.configurations[1]),
+        })
+        .collect()
+}
+
+/// The witness's finger poses as text, two lines a finger.
+pub(super) fn pose_lines(fingers: &[PoseRow]) -> String {
+    fingers
+        .iter()
+        .map(|f| {
+            format!(
+                "  finger {}: tip at {}\n    elbow a: {}    elbow b: {}\n",
+                f.finger,
+                point(f.tip),
+                degrees(&f.elbow_a_deg),
+                degrees(&f.elbow_b_deg)
+            )
+        })
+        .collect()
+}
+
+pub(super) fn point(p: Point) -> String {
     format!("({}, {})", num(p.x, 6), num(p.y, 6))
 }
 
@@ -182,15 +200,7 @@ fn text(chosen: &ChosenHand, a: &Answer) -> String {
             "Witness: P = {}; joint angles, both elbow modes:\n",
             point(wit.point)
         ));
-        for f in &wit.fingers {
-            out.push_str(&format!(
-                "  finger {}: tip at {}\n    elbow a: {}    elbow b: {}\n",
-                f.finger,
-                point(f.tip),
-                degrees(&f.elbow_a_deg),
-                degrees(&f.elbow_b_deg)
-            ));
-        }
+        out.push_str(&pose_lines(&wit.fingers));
     }
     if let Some(c) = &a.report_criterion {
         let verdict = |b: bool| if b { "non-empty" } else { "empty" };
@@ -243,6 +253,9 @@ pub(crate) fn run(args: &WorkspaceArgs, format: Format) -> anyhow::Result<String
         if let Some(path) = path {
             crate::output::check_writable(flag, path)?;
         }
+    }
+    if let Some((a, b)) = args.phi_range {
+        return total::run(args, &chosen, a, b, format);
     }
     let w = constant_orientation(&chosen.hand, args.phi.to_radians())
         .map_err(|e| crate::BadInput(e.to_string()))?;

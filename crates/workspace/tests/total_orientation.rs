@@ -1,0 +1,399 @@
+//! The total-orientation workspace against independent answers: the intersection of many
+//! constant-orientation regions (sandwiched by a bound on what lies between the samples), point
+//! membership by dense sampling of φ, a full turn's annuli, and a zero-length range.
+
+use std::f64::consts::{PI, TAU};
+
+use handsynth_workspace::region::{Membership, trace_with};
+use handsynth_workspace::total::{
+    SweptAnnulus, SweptMembership, swept_annuli, swept_circle_ref, swept_circles,
+};
+use handsynth_workspace::workspace::classify_traced;
+use handsynth_workspace::{
+    Annulus, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, classify,
+    constant_orientation, total_orientation,
+};
+
+/// A small deterministic generator (SplitMix64), so the hands are the same on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+/// A three-finger hand that usually has a workspace: bases near a unit triangle, long links,
+/// contacts within 0.4 of `P`.
+fn random_hand(rng: &mut Rng) -> PlanarHand {
+    let bases = [[0.0, 0.0], [1.0, 0.0], [0.5, 0.866]];
+    PlanarHand {
+        fingers: bases
+            .iter()
+            .map(|b| {
+                let (rho, angle) = (rng.range(0.05, 0.4), rng.range(-PI, PI));
+                PlanarFinger {
+                    base: [b[0] + rng.range(-0.1, 0.1), b[1] + rng.range(-0.1, 0.1)],
+                    links: vec![rng.range(0.3, 0.9), rng.range(0.2, 0.8)],
+                    contact: [rho * angle.cos(), rho * angle.sin()],
+                }
+            })
+            .collect(),
+    }
+}
+
+/// Area of the total-orientation workspace of hand-swept annuli with outer radii grown by
+/// `grow` and inner radii shrunk by `shrink`.
+fn swept_area(swept: &[SweptAnnulus], grow: f64, shrink: f64, hand: &PlanarHand) -> f64 {
+    let swept: Vec<SweptAnnulus> = swept
+        .iter()
+        .map(|s| SweptAnnulus {
+            outer: s.outer + grow,
+            inner: (s.inner - shrink).max(0.0),
+            ..*s
+        })
+        .collect();
+    let tol = hand.tolerance();
+    let (circles, tangencies) = swept_circles(&swept, &tol);
+    let m = SweptMembership { swept: &swept, tol };
+    let region = trace_with(&circles, &tangencies, &m, &tol);
+    classify_traced(region, &circles, &m, &tol).1.area
+}
+
+/// The intersection of the annuli at `k` orientations evenly spread over `[a, b]`, exactly.
+fn sampled_area(hand: &PlanarHand, a: f64, b: f64, k: usize) -> f64 {
+    let annuli: Vec<Annulus> = (0..k)
+        .flat_map(|j| hand.annuli(a + (b - a) * j as f64 / (k - 1) as f64))
+        .collect();
+    classify(&annuli, &hand.tolerance()).1.area
+}
+
+/// Between two samples `h` apart where `|P − C(φ)|² ≤ R²`, it exceeds `R²` by at most
+/// `h²·max g''/8` with `g'' = 2dρ cos(·) ≤ 2dρ` (and dually for the inner radius): so the
+/// sampled intersection lies in the exact workspace of radii `√(R² + h²dρ/4)` and
+/// `√(r² − h²dρ/4)`, with `d` at most the farthest the region reaches from a base.
+fn sampling_slack(hand: &PlanarHand, swept: &[SweptAnnulus], h: f64) -> (f64, f64) {
+    let d_max = swept
+        .iter()
+        .map(|s| s.outer + 2.0 * s.rho)
+        .fold(0.0, f64::max);
+    let rho_max = swept.iter().map(|s| s.rho).fold(0.0, f64::max);
+    let e = h * h * d_max * rho_max / 4.0;
+    let grow = swept
+        .iter()
+        .map(|s| (s.outer * s.outer + e).sqrt() - s.outer)
+        .fold(0.0, f64::max);
+    let shrink = swept
+        .iter()
+        .map(|s| s.inner - (s.inner * s.inner - e).max(0.0).sqrt())
+        .fold(0.0, f64::max);
+    let _ = hand;
+    (grow, shrink)
+}
+
+#[test]
+fn the_exact_region_is_sandwiched_by_many_constant_orientation_regions() {
+    let mut rng = Rng(7);
+    let mut checked = 0;
+    for case in 0..24 {
+        let hand = random_hand(&mut rng);
+        let a = rng.range(-PI, PI);
+        let b = a + rng.range(0.05, 1.2);
+        let exact = total_orientation(&hand, a, b).expect("valid");
+        let mut previous = f64::INFINITY;
+        let mut excess = Vec::new();
+        // 9, 17, 33 samples: each set holds the one before, so the areas shrink towards the
+        // exact one.
+        for k in [9, 17, 33] {
+            let sampled = sampled_area(&hand, a, b, k);
+            let (grow, shrink) = sampling_slack(&hand, &exact.swept, (b - a) / (k - 1) as f64);
+            let upper = swept_area(&exact.swept, grow, shrink, &hand);
+            let slack = 1e-9;
+            assert!(
+                exact.region.area <= sampled + slack,
+                "case {case}, k {k}: exact {} > sampled {sampled}",
+                exact.region.area
+            );
+            assert!(
+                sampled <= upper + slack,
+                "case {case}, k {k}: sampled {sampled} > bound {upper} (grow {grow}, shrink {shrink})"
+            );
+            assert!(
+                sampled <= previous + slack,
+                "case {case}: more samples, more area"
+            );
+            previous = sampled;
+            excess.push(sampled - exact.region.area);
+        }
+        // The excess falls with the square of the step: a quarter of the step, a sixteenth of
+        // the excess (a sixth allowed). A region off by a constant would not converge so.
+        assert!(
+            excess[2] <= excess[0] / 6.0 + 1e-12,
+            "case {case}: excess {excess:?} does not converge quadratically"
+        );
+        if exact.outcome == Outcome::Region {
+            checked += 1;
+        }
+    }
+    assert!(checked >= 8, "only {checked} cases had a region");
+}
+
+#[test]
+fn membership_agrees_with_dense_sampling_of_the_orientations() {
+    let mut rng = Rng(11);
+    let (mut inside, mut outside) = (0, 0);
+    for _ in 0..12 {
+        let hand = random_hand(&mut rng);
+        let a = rng.range(-PI, PI);
+        let b = a + rng.range(0.0, 2.0);
+        let total = total_orientation(&hand, a, b).expect("valid");
+        let m = SweptMembership {
+            swept: &total.swept,
+            tol: total.tolerance,
+        };
+        const STEPS: usize = 4000;
+        for _ in 0..200 {
+            let p = Point::new(rng.range(-0.5, 1.5), rng.range(-0.6, 1.4));
+            // The least margin over the sampled orientations of every finger's annulus.
+            let margin = (0..=STEPS)
+                .flat_map(|j| hand.annuli(a + (b - a) * j as f64 / STEPS as f64))
+                .map(|an| {
+                    let d = p.distance(an.center);
+                    let inner = if an.inner > 0.0 {
+                        d - an.inner
+                    } else {
+                        f64::INFINITY
+                    };
+                    (an.outer - d).min(inner)
+                })
+                .fold(f64::INFINITY, f64::min);
+            // Between samples the distances move by at most ρ·step: trust margins beyond it.
+            let step = (b - a) / STEPS as f64 * 0.5;
+            if margin > step {
+                assert!(m.contains(p), "{p:?} is in every sampled annulus");
+                inside += 1;
+            } else if margin < 0.0 {
+                assert!(!m.contains(p), "{p:?} leaves an annulus at a sample");
+                outside += 1;
+            }
+        }
+    }
+    assert!(inside > 100 && outside > 100, "{inside} in, {outside} out");
+}
+
+#[test]
+fn the_distance_range_to_the_arc_of_centres_is_its_extremes() {
+    let mut rng = Rng(3);
+    for _ in 0..2000 {
+        let s = SweptAnnulus {
+            base: Point::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)),
+            rho: rng.range(0.0, 1.0),
+            start: rng.range(0.0, TAU),
+            sweep: rng.range(0.0, TAU),
+            outer: 1.0,
+            inner: 0.5,
+        };
+        let p = Point::new(rng.range(-2.0, 2.0), rng.range(-2.0, 2.0));
+        let (far, near) = s.distance_range(p);
+        let (mut hi, mut lo) = (f64::NEG_INFINITY, f64::INFINITY);
+        for j in 0..=20_000 {
+            let c = s.base + Point::unit(s.start + s.sweep * j as f64 / 20_000.0) * s.rho;
+            let d = p.distance(c);
+            hi = hi.max(d);
+            lo = lo.min(d);
+        }
+        // Sampling can only miss the extremes, by at most ρ·(half a step).
+        let slack = s.rho * s.sweep / 20_000.0 + 1e-12;
+        assert!(far >= hi - 1e-12 && far <= hi + slack, "{s:?} {p:?}: far");
+        assert!(
+            near <= lo + 1e-12 && near >= lo - slack,
+            "{s:?} {p:?}: near"
+        );
+    }
+}
+
+#[test]
+fn a_zero_length_range_is_the_constant_orientation_workspace() {
+    let mut rng = Rng(5);
+    for _ in 0..30 {
+        let hand = random_hand(&mut rng);
+        let phi = rng.range(-PI, PI);
+        let total = total_orientation(&hand, phi, phi).expect("valid");
+        let constant = constant_orientation(&hand, phi).expect("valid");
+        assert_eq!(total.outcome, constant.outcome);
+        let scale = constant.region.area.max(1e-12);
+        assert!(
+            (total.region.area - constant.region.area).abs() <= 1e-9 * scale.max(1.0),
+            "{} vs {}",
+            total.region.area,
+            constant.region.area
+        );
+    }
+}
+
+#[test]
+fn a_tiny_range_is_close_to_the_constant_orientation_workspace() {
+    let mut rng = Rng(9);
+    for _ in 0..20 {
+        let hand = random_hand(&mut rng);
+        let phi = rng.range(-PI, PI);
+        let constant = constant_orientation(&hand, phi).expect("valid").region;
+        let total = total_orientation(&hand, phi, phi + 1e-6)
+            .expect("valid")
+            .region;
+        assert!(total.area <= constant.area + 1e-12);
+        // Each boundary point moves by at most ρ·1e-6.
+        assert!(
+            constant.area - total.area <= constant.perimeter * 0.4e-6 * 1.01 + 1e-12,
+            "{} vs {}",
+            total.area,
+            constant.area
+        );
+    }
+}
+
+#[test]
+fn a_full_turn_leaves_annuli_about_the_bases() {
+    // Contacts no farther from P than the inner radius: the near disk d ≤ ρ − r is empty, so
+    // each finger leaves the annulus ρ + r ≤ d ≤ R − ρ about its base.
+    let hand = PlanarHand {
+        fingers: vec![
+            PlanarFinger {
+                base: [0.0, 0.0],
+                links: vec![1.0, 0.7],
+                contact: [0.2, 0.1],
+            },
+            PlanarFinger {
+                base: [1.0, 0.0],
+                links: vec![0.9, 0.6],
+                contact: [-0.1, 0.25],
+            },
+            PlanarFinger {
+                base: [0.5, 0.8],
+                links: vec![0.8, 0.55],
+                contact: [0.0, -0.2],
+            },
+        ],
+    };
+    let annuli: Vec<Annulus> = hand
+        .fingers
+        .iter()
+        .map(|f| {
+            let rho = f.contact_vector().norm();
+            assert!(rho <= f.inner_radius());
+            Annulus {
+                center: f.base_point(),
+                outer: f.outer_radius() - rho,
+                inner: f.inner_radius() + rho,
+            }
+        })
+        .collect();
+    let want = classify(&annuli, &hand.tolerance()).1.area;
+    for (a, b) in [(0.0, TAU), (-1.0, 7.0), (3.0, 3.0 + 4.0 * PI)] {
+        let total = total_orientation(&hand, a, b).expect("valid");
+        assert!(total.full_turn);
+        assert!(
+            (total.region.area - want).abs() < 1e-12,
+            "{} vs {want}",
+            total.region.area
+        );
+    }
+    assert!(want > 0.1);
+}
+
+#[test]
+fn a_full_turn_with_a_far_contact_keeps_the_disk_near_the_base() {
+    // ρ > r: the finger also reaches every orientation from within ρ − r of its base.
+    let hand = PlanarHand {
+        fingers: vec![
+            PlanarFinger {
+                base: [0.0, 0.0],
+                links: vec![1.0, 1.0],
+                contact: [0.5, 0.0],
+            },
+            PlanarFinger {
+                base: [0.0, 0.0],
+                links: vec![1.0, 1.0],
+                contact: [0.0, 0.5],
+            },
+        ],
+    };
+    // Both fingers: d ≤ 2 − 0.5 and (d ≥ 0.5 or d ≤ 0.5): every d ≤ 1.5.
+    let total = total_orientation(&hand, 0.0, TAU).expect("valid");
+    assert!((total.region.area - PI * 1.5 * 1.5).abs() < 1e-9);
+    let with_inner = PlanarHand {
+        fingers: hand
+            .fingers
+            .iter()
+            .map(|f| PlanarFinger {
+                links: vec![1.2, 0.9],
+                ..f.clone()
+            })
+            .collect(),
+    };
+    // R = 2.1, r = 0.3, ρ = 0.5: d ≤ 1.6 and (d ≥ 0.8 or d ≤ 0.2).
+    let total = total_orientation(&with_inner, -PI, PI).expect("valid");
+    let want = PI * (1.6f64.powi(2) - 0.8f64.powi(2) + 0.2f64.powi(2));
+    assert!(
+        (total.region.area - want).abs() < 1e-9,
+        "{} vs {want}",
+        total.region.area
+    );
+}
+
+#[test]
+fn growing_the_range_shrinks_the_region_and_every_orientation_holds_the_witness() {
+    let s = SymmetricHand {
+        base_side: 1.0,
+        l1: 0.6,
+        l2: 0.4,
+        grasp_radius: 0.3,
+    };
+    let hand = s.hand().expect("valid");
+    let mut previous = f64::INFINITY;
+    for half in [0.0, 5.0, 10.0, 20.0, 40.0, 80.0f64] {
+        let (a, b) = ((20.0 - half).to_radians(), (20.0 + half).to_radians());
+        let total = total_orientation(&hand, a, b).expect("valid");
+        assert!(total.region.area <= previous + 1e-12);
+        previous = total.region.area;
+        if let Some([start, end]) = &total.witness {
+            assert_eq!(start.point, end.point);
+            let p = start.point;
+            for j in 0..=1000 {
+                let phi = a + (b - a) * j as f64 / 1000.0;
+                for an in hand.annuli(phi) {
+                    let d = p.distance(an.center);
+                    assert!(d <= an.outer + 1e-9 && d >= an.inner - 1e-9);
+                }
+            }
+        }
+        for arc in &total.region.arcs {
+            let (finger, _) = swept_circle_ref(arc.index);
+            assert!((1..=3).contains(&finger));
+        }
+    }
+}
+
+#[test]
+fn bad_ranges_are_refused() {
+    let hand = SymmetricHand {
+        base_side: 1.0,
+        l1: 0.6,
+        l2: 0.4,
+        grasp_radius: 0.3,
+    }
+    .hand()
+    .expect("valid");
+    assert!(total_orientation(&hand, 1.0, 0.5).is_err());
+    assert!(total_orientation(&hand, f64::NAN, 0.5).is_err());
+    assert!(total_orientation(&hand, 0.0, f64::INFINITY).is_err());
+    let _ = swept_annuli(&hand, 0.0, 1.0);
+}
