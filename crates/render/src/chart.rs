@@ -35,6 +35,7 @@ use handsynth_workspace::criteria::{
 };
 
 use crate::axes;
+use crate::doc::Doc;
 use crate::text::{escape, n, truncate};
 
 /// The width and height of every chart, pixels.
@@ -394,15 +395,10 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     lines
 }
 
-/// The SVG document being written.
-struct Doc {
-    out: String,
-}
-
 impl Doc {
     /// The document's opening, background, title and subtitle lines.
     fn new(title: &str, subtitle: &[String]) -> Doc {
-        let mut doc = Doc { out: String::new() };
+        let mut doc = Doc::with_halo(4.0);
         let title = truncate(title.trim(), 130);
         let _ = writeln!(
             doc.out,
@@ -440,61 +436,6 @@ impl Doc {
             );
         }
         doc
-    }
-
-    fn push(&mut self, element: &str) {
-        self.out.push_str(element);
-        self.out.push('\n');
-    }
-
-    fn text(&mut self, x: f64, y: f64, attrs: &str, content: &str) {
-        let _ = writeln!(
-            self.out,
-            r#"<text x="{}" y="{}" {attrs}>{}</text>"#,
-            n(x),
-            n(y),
-            escape(content)
-        );
-    }
-
-    /// A text with a white halo, legible over the drawing.
-    fn label(&mut self, x: f64, y: f64, attrs: &str, content: &str) {
-        let attrs = format!(
-            r##"{attrs} stroke="#ffffff" stroke-width="4" stroke-linejoin="round" paint-order="stroke""##
-        );
-        self.text(x, y, &attrs, content);
-    }
-
-    fn line(&mut self, a: (f64, f64), b: (f64, f64), attrs: &str) {
-        let _ = writeln!(
-            self.out,
-            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" {attrs}/>"#,
-            n(a.0),
-            n(a.1),
-            n(b.0),
-            n(b.1)
-        );
-    }
-
-    fn circle(&mut self, c: (f64, f64), r: f64, attrs: &str) {
-        let _ = writeln!(
-            self.out,
-            r#"<circle cx="{}" cy="{}" r="{}" {attrs}/>"#,
-            n(c.0),
-            n(c.1),
-            n(r)
-        );
-    }
-
-    fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, attrs: &str) {
-        let _ = writeln!(
-            self.out,
-            r#"<rect x="{}" y="{}" width="{}" height="{}" {attrs}/>"#,
-            n(x),
-            n(y),
-            n(w),
-            n(h)
-        );
     }
 
     /// A path of the world-coordinate `rings` (closed if `closed`).

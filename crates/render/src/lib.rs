@@ -32,6 +32,7 @@
 
 mod axes;
 pub mod chart;
+mod doc;
 mod error;
 pub mod heatmap;
 mod labels;

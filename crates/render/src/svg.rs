@@ -13,6 +13,7 @@ use handsynth_workspace::{
 };
 
 use crate::axes;
+use crate::doc::Doc;
 use crate::labels::Placer;
 use crate::text::{escape, n, truncate};
 
@@ -226,57 +227,7 @@ fn short(v: f64) -> String {
     if s == "-0" { "0".to_owned() } else { s }
 }
 
-/// The SVG document being written.
-struct Doc {
-    out: String,
-}
-
 impl Doc {
-    fn push(&mut self, element: &str) {
-        self.out.push_str(element);
-        self.out.push('\n');
-    }
-
-    /// A text at `(x, y)`; `attrs` adds anchor, size, weight, colour.
-    fn text(&mut self, x: f64, y: f64, attrs: &str, content: &str) {
-        let _ = writeln!(
-            self.out,
-            r#"<text x="{}" y="{}" {attrs}>{}</text>"#,
-            n(x),
-            n(y),
-            escape(content)
-        );
-    }
-
-    /// A text with a white halo, legible over the drawing.
-    fn label(&mut self, x: f64, y: f64, attrs: &str, content: &str) {
-        let attrs = format!(
-            r##"{attrs} stroke="#ffffff" stroke-width="3.5" stroke-linejoin="round" paint-order="stroke""##
-        );
-        self.text(x, y, &attrs, content);
-    }
-
-    fn line(&mut self, a: (f64, f64), b: (f64, f64), attrs: &str) {
-        let _ = writeln!(
-            self.out,
-            r#"<line x1="{}" y1="{}" x2="{}" y2="{}" {attrs}/>"#,
-            n(a.0),
-            n(a.1),
-            n(b.0),
-            n(b.1)
-        );
-    }
-
-    fn circle(&mut self, c: (f64, f64), r: f64, attrs: &str) {
-        let _ = writeln!(
-            self.out,
-            r#"<circle cx="{}" cy="{}" r="{}" {attrs}/>"#,
-            n(c.0),
-            n(c.1),
-            n(r)
-        );
-    }
-
     /// A polyline (or closed polygon) through `points`.
     fn poly(&mut self, points: &[(f64, f64)], closed: bool, attrs: &str) {
         if points.len() < 2 {
@@ -316,13 +267,12 @@ impl Doc {
 
     /// A filled square marker (a base joint).
     fn square(&mut self, c: (f64, f64), half: f64, colour: &str) {
-        let _ = writeln!(
-            self.out,
-            r##"<rect x="{}" y="{}" width="{}" height="{}" fill="{colour}" stroke="#ffffff" stroke-width="1"/>"##,
-            n(c.0 - half),
-            n(c.1 - half),
-            n(2.0 * half),
-            n(2.0 * half)
+        self.rect(
+            c.0 - half,
+            c.1 - half,
+            2.0 * half,
+            2.0 * half,
+            &format!(r##"fill="{colour}" stroke="#ffffff" stroke-width="1""##),
         );
     }
 }
@@ -470,7 +420,7 @@ fn draw_workspace(
     orientation: &Orientation,
 ) -> String {
     let frame = frame_for(hand, workspace);
-    let mut doc = Doc { out: String::new() };
+    let mut doc = Doc::with_halo(3.5);
     let title_text = truncate(title.trim(), 120);
     let _ = writeln!(
         doc.out,
