@@ -397,3 +397,88 @@ fn bad_ranges_are_refused() {
     assert!(total_orientation(&hand, 0.0, f64::INFINITY).is_err());
     let _ = swept_annuli(&hand, 0.0, 1.0);
 }
+
+#[test]
+fn moving_and_turning_the_hand_moves_the_region_and_shifts_the_range() {
+    let mut rng = Rng(13);
+    for _ in 0..30 {
+        let hand = random_hand(&mut rng);
+        let (a, b) = {
+            let a = rng.range(-PI, PI);
+            (a, a + rng.range(0.0, 1.5))
+        };
+        let (psi, shift) = (
+            rng.range(-PI, PI),
+            Point::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)),
+        );
+        // C_i(φ) = E_i − R(φ)p_i: turning the bases by ψ turns C_i(φ + ψ) with them.
+        let moved = PlanarHand {
+            fingers: hand
+                .fingers
+                .iter()
+                .map(|f| {
+                    let e = f.base_point().rotated(psi) + shift;
+                    PlanarFinger {
+                        base: [e.x, e.y],
+                        ..f.clone()
+                    }
+                })
+                .collect(),
+        };
+        let here = total_orientation(&hand, a, b).expect("valid");
+        let there = total_orientation(&moved, a + psi, b + psi).expect("valid");
+        assert_eq!(here.outcome, there.outcome);
+        let scale = moved.tolerance().scale;
+        assert!(
+            (here.region.area - there.region.area).abs() <= 1e-9 * scale * scale,
+            "{} vs {}",
+            here.region.area,
+            there.region.area
+        );
+    }
+}
+
+#[test]
+fn a_contact_at_p_and_equal_links_are_handled() {
+    // Finger 1 touches the object at P itself: its annulus does not move as the object turns.
+    // Finger 2 has equal links: no inner circle.
+    let hand = PlanarHand {
+        fingers: vec![
+            PlanarFinger {
+                base: [0.0, 0.0],
+                links: vec![0.8, 0.5],
+                contact: [0.0, 0.0],
+            },
+            PlanarFinger {
+                base: [1.0, 0.0],
+                links: vec![0.6, 0.6],
+                contact: [0.2, 0.0],
+            },
+        ],
+    };
+    let total = total_orientation(&hand, 0.0, TAU).expect("valid");
+    // Finger 1: 0.3 ≤ d ≤ 1.3 about (0, 0). Finger 2 over a full turn: d ≤ 1.0 about (1, 0)
+    // (and d ≥ 0.2 + 0 or d ≤ 0.2 − 0: every d).
+    let want = classify(
+        &[
+            Annulus {
+                center: Point::new(0.0, 0.0),
+                outer: 1.3,
+                inner: 0.3,
+            },
+            Annulus {
+                center: Point::new(1.0, 0.0),
+                outer: 1.0,
+                inner: 0.0,
+            },
+        ],
+        &hand.tolerance(),
+    )
+    .1
+    .area;
+    assert!(
+        (total.region.area - want).abs() < 1e-9,
+        "{} vs {want}",
+        total.region.area
+    );
+}
