@@ -124,3 +124,22 @@ fn bad_ranges_get_one_line_and_exit_2() {
         assert!(err.contains(says), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn an_empty_range_workspace_says_why() {
+    let a = json(&[
+        "workspace",
+        "--base-side",
+        "1",
+        "--links",
+        "0.6,0.4",
+        "--grasp-radius",
+        "0.5",
+        "--phi-range",
+        "0..180",
+    ]);
+    assert_eq!(a["outcome"], "empty");
+    assert_eq!(a["empty"], true);
+    assert_eq!(a["ruled_out_by"]["fingers"], serde_json::json!([1, 2]));
+    assert!(a["witness"].is_null());
+}

@@ -42,7 +42,9 @@ use crate::hand::{HandError, PlanarHand};
 use crate::kinematics::inverse;
 use crate::region::{ArcRegion, Membership, Side, Tangency, trace_with};
 use crate::tolerance::Tolerance;
-use crate::workspace::{FingerPose, Outcome, Witness, classify_traced};
+use crate::workspace::{
+    CircleKind, CircleRef, FingerPose, Outcome, RuledOut, Witness, classify_traced,
+};
 
 /// One of the seven candidate circles of a finger's swept constraints.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -268,6 +270,8 @@ pub struct TotalWorkspace {
     pub region: ArcRegion,
     /// A position of `P`, with the finger poses at the range's start and end, unless empty.
     pub witness: Option<[Witness; 2]>,
+    /// Why it is empty, if it is: the fewest fingers that already cannot stay together.
+    pub ruled_out_by: Option<RuledOut>,
     /// Per finger, its annulus swept over the range.
     pub swept: Vec<SweptAnnulus>,
     /// The tolerance used.
@@ -330,12 +334,14 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
     let region = trace_with(&circles, &tangencies, &membership, &tol);
     let (outcome, region, point) = classify_traced(region, &circles, &membership, &tol);
     let witness = point.and_then(|p| Some([witness_at(hand, p, a)?, witness_at(hand, p, b)?]));
+    let ruled_out_by = (outcome == Outcome::Empty).then(|| ruled_out(&swept, &tol));
     Ok(TotalWorkspace {
         phi_range: (a, b),
         full_turn: b - a >= TAU,
         outcome,
         region,
         witness,
+        ruled_out_by,
         swept,
         tolerance: tol,
     })
@@ -358,4 +364,64 @@ fn witness_at(hand: &PlanarHand, p: Point, phi: f64) -> Option<Witness> {
         })
         .collect::<Option<Vec<_>>>()?;
     Some(Witness { point: p, fingers })
+}
+
+/// The outcome for the fingers `subset` (0-based) alone.
+fn outcome_of(swept: &[SweptAnnulus], subset: &[usize], tol: &Tolerance) -> Outcome {
+    let some: Vec<SweptAnnulus> = subset.iter().map(|&k| swept[k]).collect();
+    let (circles, tangencies) = swept_circles(&some, tol);
+    let membership = SweptMembership {
+        swept: &some,
+        tol: *tol,
+    };
+    let region = trace_with(&circles, &tangencies, &membership, tol);
+    classify_traced(region, &circles, &membership, tol).0
+}
+
+/// The fewest fingers (one, then two) whose swept annuli have no common point, and why.
+fn ruled_out(swept: &[SweptAnnulus], tol: &Tolerance) -> RuledOut {
+    let refs = |fingers: &[usize]| {
+        fingers
+            .iter()
+            .flat_map(|&f| {
+                [CircleKind::Outer, CircleKind::Inner].map(|kind| CircleRef { finger: f, kind })
+            })
+            .filter(|c| c.kind == CircleKind::Outer || swept[c.finger - 1].inner > tol.length)
+            .collect()
+    };
+    let n = swept.len();
+    for i in 0..n {
+        if outcome_of(swept, &[i], tol) == Outcome::Empty {
+            let f = i + 1;
+            return RuledOut {
+                fingers: vec![f],
+                circles: refs(&[f]),
+                reason: format!(
+                    "finger {f} alone cannot follow the object through the range: no point stays within its reach of every annulus centre the range gives it"
+                ),
+            };
+        }
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            if outcome_of(swept, &[i, j], tol) == Outcome::Empty {
+                let (fi, fj) = (i + 1, j + 1);
+                return RuledOut {
+                    fingers: vec![fi, fj],
+                    circles: refs(&[fi, fj]),
+                    reason: format!(
+                        "fingers {fi} and {fj} cannot both follow the object through the range"
+                    ),
+                };
+            }
+        }
+    }
+    let all: Vec<usize> = (1..=n).collect();
+    RuledOut {
+        circles: refs(&all),
+        reason: format!(
+            "every two fingers can follow the object through the range, but not all {n} together"
+        ),
+        fingers: all,
+    }
 }

@@ -482,3 +482,31 @@ fn a_contact_at_p_and_equal_links_are_handled() {
         total.region.area
     );
 }
+
+#[test]
+fn an_empty_workspace_names_the_fingers_that_rule_it_out() {
+    // Finger 2's contact is farther from P than its reach can swing round: alone it cannot
+    // follow a half turn (no point is within R = 1 of both ends of an arc of radius 1.5).
+    let hand = PlanarHand {
+        fingers: vec![
+            PlanarFinger {
+                base: [0.0, 0.0],
+                links: vec![1.0, 0.8],
+                contact: [0.1, 0.0],
+            },
+            PlanarFinger {
+                base: [1.0, 0.0],
+                links: vec![0.6, 0.4],
+                contact: [1.5, 0.0],
+            },
+        ],
+    };
+    let total = total_orientation(&hand, 0.0, PI).expect("valid");
+    assert_eq!(total.outcome, Outcome::Empty);
+    let why = total.ruled_out_by.expect("a reason");
+    assert_eq!(why.fingers, vec![2]);
+    // The same hand over a short range has a workspace, and no reason is given.
+    let short = total_orientation(&hand, 0.0, 0.1).expect("valid");
+    assert_eq!(short.outcome, Outcome::Region);
+    assert!(short.ruled_out_by.is_none());
+}

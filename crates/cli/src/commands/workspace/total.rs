@@ -50,6 +50,7 @@ struct Answer {
     full_turn: bool,
     arcs: Vec<ArcRow>,
     witness: Option<WitnessRow>,
+    ruled_out_by: Option<handsynth_workspace::RuledOut>,
     swept: Vec<SweptRow>,
     tolerance: handsynth_workspace::Tolerance,
 }
@@ -100,6 +101,7 @@ fn answer(w: &TotalWorkspace, range_deg: [f64; 2]) -> Answer {
             at_start: poses(start),
             at_end: poses(end),
         }),
+        ruled_out_by: w.ruled_out_by.clone(),
         swept,
         tolerance: w.tolerance,
     }
@@ -134,6 +136,9 @@ fn text(chosen: &ChosenHand, a: &Answer) -> String {
             num(b[1], 6),
             num(b[3], 6)
         ));
+    }
+    if let Some(why) = &a.ruled_out_by {
+        out.push_str(&format!("Why: {}\n", why.reason));
     }
     if let Some(wit) = &a.witness {
         out.push_str(&format!(
