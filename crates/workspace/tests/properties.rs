@@ -309,11 +309,26 @@ fn three_ways(hand: &PlanarHand, phi: f64, seed: u64) -> Result<(usize, usize), 
         );
         let wn = winding(&w.region.arcs, p);
         let k = wn.round();
+        // The engine merges splits of a circle closer than the tolerance, so consecutive arcs
+        // may meet only to within `tol.length` (a vertex of the arrangement moved by that
+        // much, never a crossing lost). Seen from `p`, each such joint is a gap of at most
+        // `tol.length / d` radians, `d` the distance to the nearest arc end.
+        let nearest_end = w
+            .region
+            .arcs
+            .iter()
+            .flat_map(|a| [a.point_at(0.0), a.point_at(1.0)])
+            .map(|e| e.distance(p))
+            .fold(f64::INFINITY, f64::min);
+        let joints = w.region.arcs.len() as f64;
+        let open = joints * tol.length / (TAU * nearest_end);
         prop_assert!(
-            (wn - k).abs() < 1e-6,
-            "winding number {} about {:?} is not an integer: the boundary is open",
+            (wn - k).abs() < 1e-9 + open,
+            "winding number {} about {:?} is not an integer: the boundary is open by more \
+             than the tolerance ({} allowed)",
             wn,
-            p
+            p,
+            1e-9 + open
         );
         prop_assert!(k == 0.0 || k == 1.0, "winding number {} about {:?}", k, p);
         prop_assert_eq!(

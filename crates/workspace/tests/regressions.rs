@@ -254,36 +254,53 @@ fn coincident_centres_moved_by_a_few_tolerances() {
 }
 
 #[test]
-fn coincident_centres_moved_again_keep_the_annulus_area() {
+fn a_shared_outer_circle_moved_apart_closes_its_boundary_to_the_tolerance() {
     // Found by a 20,000-case run of `degenerate_hands_moved_by_a_few_tolerances` (seed 11):
-    // the area is right (to perimeter × perturbation), but that property's winding-number check
-    // saw a defect of 1e-6 about (0.24996, 1.47922), outside every circle. The boundary is two
-    // closed full circles; which side is wrong is open (see the issue note).
-    let mut hand = symmetric(1.0 / 3f64.sqrt());
+    // fingers 1 and 2 share an outer circle, moved ~3e-9 apart (beyond the tolerance, so two
+    // circles). Where they and finger 3's outer circle meet, splits of one circle closer than
+    // the tolerance merge, so two arcs meet only to within it: the winding number seen from a
+    // point 2e-4 from that vertex was off by 1e-6 (= the 1.5e-9 gap seen from 2e-4). Not a
+    // wrong answer: the property now allows what the tolerance allows. Pinned here: the gap
+    // between consecutive arcs is within the tolerance, and the area is the unmoved one's to
+    // perimeter × perturbation.
+    let hand = |eps: f64| {
+        let moves: [(f64, f64, f64); 3] = [
+            (0.05814456728729, 4.801461432063755, 0.31107964655140835),
+            (0.7581046676925334, 0.9628506402974899, -0.5428503009846088),
+            (0.0, 0.0, 0.0),
+        ];
+        let mut h = two_or_more(vec![
+            finger([0.0, 0.0], &[1.1, 0.4]),
+            finger([0.0, 0.0], &[0.9, 0.6]),
+            finger([0.5, 0.0], &[0.9, 0.6]),
+        ]);
+        for (f, (r, theta, dl)) in h.fingers.iter_mut().zip(moves) {
+            f.base[0] += eps * r * theta.cos();
+            f.base[1] += eps * r * theta.sin();
+            f.links[0] += eps * dl;
+        }
+        h
+    };
     let eps = 10f64.powf(-8.430042220866476);
-    let moves = [
-        (0.05814456728729, 4.801461432063755, 0.31107964655140835),
-        (0.7581046676925334, 0.9628506402974899, -0.5428503009846088),
-        (0.0, 0.0, 0.0),
-    ];
-    for (f, (r, theta, dl)) in hand.fingers.iter_mut().zip(moves) {
-        f.base[0] += eps * r * f64::cos(theta);
-        f.base[1] += eps * r * f64::sin(theta);
-        f.links[0] += eps * dl;
-    }
-    let w = at(&hand, 0.0);
-    let annulus = PI * (1.1f64.powi(2) - 0.3f64.powi(2));
-    assert_eq!(w.outcome, Outcome::Region);
+    let (before, after) = (at(&hand(0.0), 0.0), at(&hand(eps), 0.0));
+    assert_eq!(after.outcome, Outcome::Region);
     assert!(
-        (w.region.area - annulus).abs() < 1e-7,
-        "area {}",
-        w.region.area
+        (before.region.area - after.region.area).abs()
+            <= 4.0 * (before.region.perimeter + after.region.perimeter) * eps,
+        "{} vs {}",
+        before.region.area,
+        after.region.area
     );
-    assert_eq!(w.region.arcs.len(), 2);
-    for a in &w.region.arcs {
+    let arcs = &after.region.arcs;
+    for a in arcs {
+        let end = a.point_at(1.0);
+        let gap = arcs
+            .iter()
+            .map(|b| b.point_at(0.0).distance(end))
+            .fold(f64::INFINITY, f64::min);
         assert!(
-            (a.sweep.abs() - 2.0 * PI).abs() < 1e-12,
-            "full circles: {a:?}"
+            gap <= after.tolerance.length,
+            "arc {a:?} ends {gap} from any start"
         );
     }
 }
