@@ -1,5 +1,7 @@
-//! Speed of the area kernel beside the engine it reproduces. The target: the
-//! constant-orientation area of a three-finger hand in at most 1 µs, without allocation.
+//! Speed of the area kernel beside the engine it reproduces, of the orientation intervals and
+//! of the total-orientation workspace. The targets: the constant-orientation area of a
+//! three-finger hand in at most 1 µs, without allocation; its orientation intervals in under
+//! 1 ms.
 //!
 //! `cargo bench -p handsynth-workspace --bench kernel`; the side-by-side comparison with
 //! Shapely and `geo` is `bench/run` at the top of the repository.
@@ -8,7 +10,10 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use handsynth_workspace::kernel::{intersection_area, symmetric_area};
-use handsynth_workspace::{Annulus, PlanarFinger, PlanarHand, SymmetricHand, Tolerance, classify};
+use handsynth_workspace::{
+    Annulus, PlanarFinger, PlanarHand, SymmetricHand, Tolerance, classify, feasible_orientations,
+    total_orientation,
+};
 
 fn symmetric(l1: f64, l2: f64, l3: f64) -> SymmetricHand {
     SymmetricHand {
@@ -84,5 +89,50 @@ fn bench_kernel(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_kernel);
+/// A three-finger hand with no symmetry: bases off a triangle, different links and contacts.
+fn three_fingers() -> PlanarHand {
+    let finger = |base: [f64; 2], links: &[f64], contact: [f64; 2]| PlanarFinger {
+        base,
+        links: links.to_vec(),
+        contact,
+    };
+    PlanarHand {
+        fingers: vec![
+            finger([0.0, 0.05], &[0.7, 0.4], [-0.15, -0.1]),
+            finger([1.05, 0.0], &[0.6, 0.45], [0.2, -0.05]),
+            finger([0.45, 0.9], &[0.8, 0.3], [0.0, 0.22]),
+        ],
+    }
+}
+
+fn bench_orientation(c: &mut Criterion) {
+    let hands = [
+        (
+            "symmetric",
+            symmetric(0.6, 0.4, 0.3).hand().expect("valid lengths"),
+        ),
+        (
+            "symmetric_wide",
+            symmetric(1.25, 0.75, 0.6774).hand().expect("valid"),
+        ),
+        ("three_fingers", three_fingers()),
+        ("four_fingers", four_fingers()),
+    ];
+    let mut group = c.benchmark_group("orientation");
+    for (name, hand) in &hands {
+        group.bench_function(format!("intervals/{name}"), |b| {
+            b.iter(|| feasible_orientations(black_box(hand)).map(|o| o.total))
+        });
+    }
+    for (name, hand) in &hands[..3] {
+        group.bench_function(format!("total_workspace_40deg/{name}"), |b| {
+            b.iter(|| {
+                total_orientation(black_box(hand), 0.0, 40f64.to_radians()).map(|t| t.region.area)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_kernel, bench_orientation);
 criterion_main!(benches);

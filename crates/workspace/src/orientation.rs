@@ -34,6 +34,7 @@ use serde::Serialize;
 
 use crate::geometry::Point;
 use crate::hand::{HandError, PlanarHand};
+use crate::kernel::intersection_area;
 use crate::workspace::{Outcome, classify};
 
 /// The resolution of event angles, radians.
@@ -356,7 +357,12 @@ pub fn feasible_orientations(hand: &PlanarHand) -> Result<OrientationSet, HandEr
     events.sort_by(f64::total_cmp);
     events.dedup_by(|b, a| (*b - *a).abs() <= EVENT_RESOLUTION);
 
-    let feasible = |phi: f64| classify(&hand.annuli(phi), &tol).0 != Outcome::Empty;
+    // The kernel decides `Region` exactly as the engine does (tests/kernel.rs) and is ten
+    // times faster; only where it finds no interior does the engine tell a point from nothing.
+    let feasible = |phi: f64| {
+        let annuli = hand.annuli(phi);
+        intersection_area(&annuli, &tol) > 0.0 || classify(&annuli, &tol).0 != Outcome::Empty
+    };
     let mut intervals: Vec<[f64; 2]> = Vec::new();
     let push = |a: f64, b: f64, intervals: &mut Vec<[f64; 2]>| match intervals.last_mut() {
         Some(last) if (a - last[1]).abs() <= EVENT_RESOLUTION => last[1] = b,
