@@ -33,13 +33,16 @@ fn symmetric_problem(s: &SymmetricHand, phi: f64) -> (Vec<Annulus>, Tolerance) {
     problem(&s.hand().expect("valid lengths"), phi)
 }
 
-/// A four-finger hand: bases on a square, links and contacts all different.
-fn four_fingers() -> PlanarHand {
-    let finger = |base: [f64; 2], links: &[f64], contact: [f64; 2]| PlanarFinger {
+fn finger(base: [f64; 2], links: &[f64], contact: [f64; 2]) -> PlanarFinger {
+    PlanarFinger {
         base,
         links: links.to_vec(),
         contact,
-    };
+    }
+}
+
+/// A four-finger hand: bases on a square, links and contacts all different.
+fn four_fingers() -> PlanarHand {
     PlanarHand {
         fingers: vec![
             finger([0.0, 0.0], &[0.7, 0.4], [-0.15, -0.1]),
@@ -91,11 +94,6 @@ fn bench_kernel(c: &mut Criterion) {
 
 /// A three-finger hand with no symmetry: bases off a triangle, different links and contacts.
 fn three_fingers() -> PlanarHand {
-    let finger = |base: [f64; 2], links: &[f64], contact: [f64; 2]| PlanarFinger {
-        base,
-        links: links.to_vec(),
-        contact,
-    };
     PlanarHand {
         fingers: vec![
             finger([0.0, 0.05], &[0.7, 0.4], [-0.15, -0.1]),

@@ -39,11 +39,10 @@ use serde::Serialize;
 
 use crate::geometry::{Circle, Point, normalize_angle};
 use crate::hand::{HandError, PlanarHand};
-use crate::kinematics::inverse;
 use crate::region::{ArcRegion, Membership, Side, Tangency, trace_with};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
-    CircleKind, CircleRef, FingerPose, Outcome, RuledOut, Witness, classify_traced,
+    CircleKind, CircleRef, Outcome, RuledOut, Witness, classify_traced, witness_at,
 };
 
 /// One of the seven candidate circles of a finger's swept constraints.
@@ -333,7 +332,8 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
     let membership = SweptMembership { swept: &swept, tol };
     let region = trace_with(&circles, &tangencies, &membership, &tol);
     let (outcome, region, point) = classify_traced(region, &circles, &membership, &tol);
-    let witness = point.and_then(|p| Some([witness_at(hand, p, a)?, witness_at(hand, p, b)?]));
+    let witness =
+        point.and_then(|p| Some([witness_at(hand, p, a, &tol)?, witness_at(hand, p, b, &tol)?]));
     let ruled_out_by = (outcome == Outcome::Empty).then(|| ruled_out(&swept, &tol));
     Ok(TotalWorkspace {
         phi_range: (a, b),
@@ -345,25 +345,6 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
         swept,
         tolerance: tol,
     })
-}
-
-/// The finger poses that hold `P = p` at orientation `phi`, if every finger reaches.
-fn witness_at(hand: &PlanarHand, p: Point, phi: f64) -> Option<Witness> {
-    let tol = hand.tolerance();
-    let fingers = hand
-        .fingers
-        .iter()
-        .enumerate()
-        .map(|(i, f)| {
-            let tip = f.tip_target(p, phi);
-            inverse(f, tip, &tol).map(|configurations| FingerPose {
-                finger: i + 1,
-                tip,
-                configurations,
-            })
-        })
-        .collect::<Option<Vec<_>>>()?;
-    Some(Witness { point: p, fingers })
 }
 
 /// The outcome for the fingers `subset` (0-based) alone.

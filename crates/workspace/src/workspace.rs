@@ -213,22 +213,7 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
     let tol = hand.tolerance();
     let annuli = hand.annuli(phi);
     let (outcome, region, point) = classify(&annuli, &tol);
-    let witness = point.and_then(|p| {
-        let fingers = hand
-            .fingers
-            .iter()
-            .enumerate()
-            .map(|(i, f)| {
-                let tip = f.tip_target(p, phi);
-                inverse(f, tip, &tol).map(|configurations| FingerPose {
-                    finger: i + 1,
-                    tip,
-                    configurations,
-                })
-            })
-            .collect::<Option<Vec<_>>>()?;
-        Some(Witness { point: p, fingers })
-    });
+    let witness = point.and_then(|p| witness_at(hand, p, phi, &tol));
     let ruled_out_by = (outcome == Outcome::Empty).then(|| ruled_out(&annuli, &tol));
     Ok(Workspace {
         phi,
@@ -239,6 +224,29 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
         annuli,
         tolerance: tol,
     })
+}
+
+/// The finger poses that hold `P = p` at orientation `phi`, if every finger reaches.
+pub(crate) fn witness_at(
+    hand: &PlanarHand,
+    p: Point,
+    phi: f64,
+    tol: &Tolerance,
+) -> Option<Witness> {
+    let fingers = hand
+        .fingers
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let tip = f.tip_target(p, phi);
+            inverse(f, tip, tol).map(|configurations| FingerPose {
+                finger: i + 1,
+                tip,
+                configurations,
+            })
+        })
+        .collect::<Option<Vec<_>>>()?;
+    Some(Witness { point: p, fingers })
 }
 
 /// `value` to at most six decimals, trailing zeros dropped: `3`, `2.25`, `0.333333`.

@@ -260,34 +260,45 @@ pub(crate) fn run(args: &WorkspaceArgs, format: Format) -> anyhow::Result<String
     let w = constant_orientation(&chosen.hand, args.phi.to_radians())
         .map_err(|e| crate::BadInput(e.to_string()))?;
     let a = answer(&chosen, &w, args.phi);
-    if args.svg.is_some() || args.png.is_some() {
+    draw(args, || {
         let title = format!(
             "Workspace of P at φ = {}° — {}",
             num(args.phi, 3),
             chosen.label
         );
-        let svg = handsynth_render::workspace_svg(&chosen.hand, &w, &title);
-        if let Some(path) = &args.svg {
-            write_atomically(path, svg.as_bytes())?;
-        }
-        if let Some(path) = &args.png {
-            let png = handsynth_render::svg_to_png(&svg)?;
-            write_atomically(path, &png)?;
-        }
+        handsynth_render::workspace_svg(&chosen.hand, &w, &title)
+    })?;
+    formatted(format, &a, &text(&chosen, &a), &arc_table(&a))
+}
+
+/// Writes `--svg` and `--png`, if asked for, from the picture `svg` draws.
+pub(super) fn draw(args: &WorkspaceArgs, svg: impl FnOnce() -> String) -> anyhow::Result<()> {
+    if args.svg.is_none() && args.png.is_none() {
+        return Ok(());
     }
+    let svg = svg();
+    if let Some(path) = &args.svg {
+        write_atomically(path, svg.as_bytes())?;
+    }
+    if let Some(path) = &args.png {
+        let png = handsynth_render::svg_to_png(&svg)?;
+        write_atomically(path, &png)?;
+    }
+    Ok(())
+}
+
+/// The answer in `format`: JSON of `answer`, the arc table as CSV, or the text with the table.
+pub(super) fn formatted(
+    format: Format,
+    answer: &impl Serialize,
+    text: &str,
+    arcs: &Table,
+) -> anyhow::Result<String> {
     Ok(match format {
-        Format::Json => json(&a)?,
-        Format::Csv => arc_table(&a).to_csv()?,
-        Format::Md => format!(
-            "```text\n{}```\n\n{}",
-            text(&chosen, &a),
-            arc_table(&a).to_markdown()
-        ),
-        Format::Tex => format!(
-            "{}{}",
-            crate::output::tex_comment(&text(&chosen, &a)),
-            arc_table(&a).to_tex()
-        ),
-        Format::Text => text(&chosen, &a),
+        Format::Json => json(answer)?,
+        Format::Csv => arcs.to_csv()?,
+        Format::Md => format!("```text\n{text}```\n\n{}", arcs.to_markdown()),
+        Format::Tex => format!("{}{}", crate::output::tex_comment(text), arcs.to_tex()),
+        Format::Text => text.to_owned(),
     })
 }

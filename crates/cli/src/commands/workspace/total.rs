@@ -5,10 +5,10 @@ use handsynth_workspace::total::{SweptCircle, swept_circle_ref};
 use handsynth_workspace::{Outcome, Point, TotalWorkspace, total_orientation};
 use serde::Serialize;
 
-use super::{PoseRow, point, pose_lines, poses};
+use super::{PoseRow, draw, formatted, point, pose_lines, poses};
 use crate::args::{Format, WorkspaceArgs};
 use crate::commands::hand::ChosenHand;
-use crate::output::{Table, json, num, write_atomically};
+use crate::output::{Table, num};
 
 #[derive(Serialize)]
 struct ArcRow {
@@ -186,35 +186,14 @@ pub(super) fn run(
     let w = total_orientation(&chosen.hand, a_deg.to_radians(), b_deg.to_radians())
         .map_err(|e| crate::BadInput(e.to_string()))?;
     let a = answer(&w, [a_deg, b_deg]);
-    if args.svg.is_some() || args.png.is_some() {
+    draw(args, || {
         let title = format!(
             "Workspace of P for every φ in [{}°, {}°] — {}",
             num(a_deg, 3),
             num(b_deg, 3),
             chosen.label
         );
-        let svg = handsynth_render::total_workspace_svg(&chosen.hand, &w, &title);
-        if let Some(path) = &args.svg {
-            write_atomically(path, svg.as_bytes())?;
-        }
-        if let Some(path) = &args.png {
-            let png = handsynth_render::svg_to_png(&svg)?;
-            write_atomically(path, &png)?;
-        }
-    }
-    Ok(match format {
-        Format::Json => json(&a)?,
-        Format::Csv => arc_table(&a).to_csv()?,
-        Format::Md => format!(
-            "```text\n{}```\n\n{}",
-            text(chosen, &a),
-            arc_table(&a).to_markdown()
-        ),
-        Format::Tex => format!(
-            "{}{}",
-            crate::output::tex_comment(&text(chosen, &a)),
-            arc_table(&a).to_tex()
-        ),
-        Format::Text => text(chosen, &a),
-    })
+        handsynth_render::total_workspace_svg(&chosen.hand, &w, &title)
+    })?;
+    formatted(format, &a, &text(chosen, &a), &arc_table(&a))
 }
