@@ -57,6 +57,22 @@ pub(crate) enum Command {
     /// An atlas of designs: a metric of the report's symmetric hand over an N × N grid of
     /// (l1, l2), as CSV and a heat map.
     Atlas(AtlasArgs),
+    /// The research report reproduced section by section — Table 1, Tables 2-4 recomputed with
+    /// every difference explained, the closed form, the workspace of its symmetric hand, the
+    /// orientation profile, the design charts and the counterexamples — as one self-contained
+    /// HTML page, DIR/index.html (--format md: DIR/index.md with its SVG files beside it).
+    /// Default hand: L = 1, links 0.6,0.4, grasp radius 0.5.
+    Report(ReportArgs),
+    /// A local web page for exploring designs, and its JSON API (GET /api/<command>?<option>=
+    /// <value>&… answers what `handsynth <command> --<option> <value> … --format json` prints).
+    Serve(ServeArgs),
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct ServeArgs {
+    /// Address to listen on (loopback by default; port 0 picks a free port).
+    #[arg(long, value_name = "IP:PORT", default_value = "127.0.0.1:8080")]
+    pub(crate) addr: std::net::SocketAddr,
 }
 
 /// A planar hand: the report's symmetric one, or any hand from a file.
@@ -94,6 +110,15 @@ pub(crate) struct WorkspaceArgs {
     /// Also draw it as PNG into FILE.
     #[arg(long, value_name = "FILE")]
     pub(crate) png: Option<std::path::PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct ReportArgs {
+    #[command(flatten)]
+    pub(crate) hand: HandArgs,
+    /// Folder to write the report into, created if missing.
+    #[arg(long, value_name = "DIR", default_value = "report")]
+    pub(crate) out: std::path::PathBuf,
 }
 
 #[derive(Debug, Args)]
@@ -233,6 +258,16 @@ pub(crate) struct MobilityArgs {
     /// Contact type of every finger, by its Table 1 name (see `handsynth contacts`).
     #[arg(long, value_name = "NAME")]
     pub(crate) contact: Option<String>,
+    /// Also check the hand with screw theory on random generic geometry: total, object and
+    /// internal mobility beside Grübler's count.
+    #[arg(long)]
+    pub(crate) generic: bool,
+    /// Random instances the generic check draws, 1 to 1000.
+    #[arg(long, value_name = "K", default_value_t = 3, requires = "generic", value_parser = parse_trials, allow_hyphen_values = true)]
+    pub(crate) trials: u32,
+    /// Seed of the generic check's random instances.
+    #[arg(long, value_name = "S", default_value_t = 1, requires = "generic", value_parser = parse_seed, allow_hyphen_values = true)]
+    pub(crate) seed: u64,
     #[command(flatten)]
     pub(crate) limits: LimitArgs,
 }
@@ -255,6 +290,16 @@ pub(crate) struct SynthesizeArgs {
     /// State the closed form of the admissible set and its derivation, and check it live.
     #[arg(long)]
     pub(crate) explain: bool,
+    /// Check every structure listed with screw theory on random generic geometry (at most
+    /// 20000 structures, and structures × trials at most 100000; not with --count).
+    #[arg(long, conflicts_with = "count")]
+    pub(crate) verify: bool,
+    /// Random instances --verify draws for each structure, 1 to 1000.
+    #[arg(long, value_name = "K", default_value_t = 3, requires = "verify", value_parser = parse_trials, allow_hyphen_values = true)]
+    pub(crate) trials: u32,
+    /// Seed of --verify's random instances.
+    #[arg(long, value_name = "S", default_value_t = 1, requires = "verify", value_parser = parse_seed, allow_hyphen_values = true)]
+    pub(crate) seed: u64,
     #[command(flatten)]
     pub(crate) limits: LimitArgs,
 }
@@ -269,6 +314,26 @@ pub(crate) fn parse_range(text: &str) -> Result<IntRange, String> {
     let max = parse_count(b)?;
     IntRange::new("range", min, max)
         .map_err(|_| format!("empty range {min}..{max}: expected A..B with A ≤ B"))
+}
+
+/// A number of random instances, `1..=MAX_TRIALS`.
+pub(crate) fn parse_trials(text: &str) -> Result<u32, String> {
+    let max = handsynth_screw::MAX_TRIALS;
+    match parse_count(text)? {
+        n if (1..=max).contains(&n) => Ok(n),
+        n => Err(format!("{n} trials: expected 1 to {max}")),
+    }
+}
+
+/// A seed: a non-negative integer below 2⁶⁴.
+pub(crate) fn parse_seed(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    t.parse::<u64>().map_err(|_| {
+        format!(
+            "'{t}' is not a seed: expected an integer from 0 to {}",
+            u64::MAX
+        )
+    })
 }
 
 /// A non-negative integer.

@@ -7,6 +7,7 @@
 mod args;
 mod commands;
 mod output;
+mod report;
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -44,10 +45,8 @@ fn main() -> ExitCode {
     let text = match commands::run(&cli) {
         Ok(text) => text,
         Err(err) => {
-            eprintln!("error: {}", one_line(&format!("{err:#}")));
-            let input = err.downcast_ref::<BadInput>().is_some()
-                || err.downcast_ref::<handsynth_synthesis::Error>().is_some();
-            return ExitCode::from(if input { 2 } else { 1 });
+            eprintln!("error: {}", error_line(&err));
+            return ExitCode::from(if is_bad_input(&err) { 2 } else { 1 });
         }
     };
     // The whole answer is built before anything is written: an error never leaves half an
@@ -66,6 +65,17 @@ fn main() -> ExitCode {
     }
 }
 
+/// Whether a command's failure is the user's input (exit code 2) rather than anything else (1).
+pub(crate) fn is_bad_input(err: &anyhow::Error) -> bool {
+    err.downcast_ref::<BadInput>().is_some()
+        || err.downcast_ref::<handsynth_synthesis::Error>().is_some()
+}
+
+/// A command's failure in one line, without the `error: ` prefix.
+pub(crate) fn error_line(err: &anyhow::Error) -> String {
+    one_line(&format!("{err:#}"))
+}
+
 /// Help and version go to stdout with exit code 0 (a closed pipe is not an error); a missing
 /// subcommand prints the help to stderr with exit code 2; every other parse error becomes one
 /// line on stderr with exit code 2.
@@ -80,25 +90,30 @@ fn clap_failure(err: &clap::Error) -> ExitCode {
             let _ = write!(std::io::stderr(), "{}", err.render());
             ExitCode::from(2)
         }
-        kind => {
-            let rendered = err.render().to_string();
-            let message = rendered
-                .split("\nUsage:")
-                .next()
-                .unwrap_or(&rendered)
-                .trim_start_matches("error: ");
-            let mut line = strip_value_names(&one_line(message));
-            if kind == ErrorKind::InvalidSubcommand {
-                let names: Vec<String> = <Cli as clap::CommandFactory>::command()
-                    .get_subcommands()
-                    .map(|c| c.get_name().to_owned())
-                    .collect();
-                line.push_str(&format!(": expected one of {}", names.join(", ")));
-            }
-            eprintln!("error: {line}");
+        _ => {
+            eprintln!("error: {}", clap_line(err));
             ExitCode::from(2)
         }
     }
+}
+
+/// A parse error in one line, without the `error: ` prefix and the usage.
+pub(crate) fn clap_line(err: &clap::Error) -> String {
+    let rendered = err.render().to_string();
+    let message = rendered
+        .split("\nUsage:")
+        .next()
+        .unwrap_or(&rendered)
+        .trim_start_matches("error: ");
+    let mut line = strip_value_names(&one_line(message));
+    if err.kind() == clap::error::ErrorKind::InvalidSubcommand {
+        let names: Vec<String> = <Cli as clap::CommandFactory>::command()
+            .get_subcommands()
+            .map(|c| c.get_name().to_owned())
+            .collect();
+        line.push_str(&format!(": expected one of {}", names.join(", ")));
+    }
+    line
 }
 
 /// `'--mobility <RANGE>'` → `'--mobility'`, so that every message names a flag the same way.

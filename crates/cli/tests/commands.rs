@@ -177,6 +177,8 @@ every_format! {
     synthesize_planar: ["synthesize", "--planar"];
     synthesize_contact: ["synthesize", "--contact", "point-friction"];
     synthesize_explain: ["synthesize", "--explain"];
+    mobility_generic: ["mobility", "--joints", "1,1,6", "--contact-dof", "3", "--generic"];
+    synthesize_verify: ["synthesize", "--verify", "--mobility", "3", "--fingers", "3"];
     paper_check: ["paper-check"];
 }
 

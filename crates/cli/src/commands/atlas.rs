@@ -89,6 +89,11 @@ static WRITTEN: Mutex<Vec<String>> = Mutex::new(Vec::new());
 
 /// On Ctrl-C: wait for a file being written, say what was written, exit with code 130.
 fn exit_cleanly_on_interrupt() {
+    // A new run (the web server runs many in one process) starts with nothing written.
+    WRITTEN
+        .lock()
+        .unwrap_or_else(PoisonError::into_inner)
+        .clear();
     // A second handler cannot be installed (only one command runs per process): then the
     // default action stands, which leaves at most a stale `.NAME.PID.tmp` beside a target.
     let _ = ctrlc::set_handler(|| {

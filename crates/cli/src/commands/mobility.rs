@@ -1,9 +1,10 @@
 //! `handsynth mobility`: Grübler's mobility of one hand and every admissibility condition.
 
-use handsynth_synthesis::{Finger, assess, enumerate, mobility};
+use handsynth_screw::{GenericReport, ModelFinger, model_fingers};
+use handsynth_synthesis::{ContactType, Finger, assess, enumerate, mobility};
 use serde::Serialize;
 
-use super::{contact_dof, limits, signed, space, space_label};
+use super::{contact_dof, generic, limits, signed, space, space_label};
 use crate::args::{Format, MobilityArgs};
 use crate::bad_value;
 use crate::output::{Table, json, list, tex_comment, tuple, wrap_after};
@@ -56,6 +57,23 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         .map(|(&j, &d)| Finger::new(j, d))
         .collect();
     let assessment = assess(space, &fingers, &limits);
+    let generic = if args.generic {
+        let model: Vec<ModelFinger> = match &args.contact {
+            Some(name) => {
+                let contact =
+                    ContactType::from_name(name).map_err(|e| bad_value("--contact", name, e))?;
+                args.joints
+                    .iter()
+                    .map(|&joints| ModelFinger { joints, contact })
+                    .collect()
+            }
+            None => model_fingers(space, &fingers)?,
+        };
+        let options = generic::options(args.seed, args.trials);
+        Some(generic::check(space, &model, &options)?)
+    } else {
+        None
+    };
 
     #[derive(Serialize)]
     struct Answer<'a> {
@@ -66,6 +84,8 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         space: &'static str,
         joints: &'a [u32],
         contact_dof: &'a [u32],
+        #[serde(skip_serializing_if = "Option::is_none")]
+        generic: Option<&'a GenericReport>,
     }
     let answer = Answer {
         mobility: assessment.mobility,
@@ -75,6 +95,7 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         space: space.name(),
         joints: &args.joints,
         contact_dof: &dofs,
+        generic: generic.as_ref(),
     };
 
     let lambda = space.lambda() as i64;
@@ -135,13 +156,93 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
             ", ",
         ));
     }
+    let Some(report) = &generic else {
+        return Ok(match format {
+            Format::Json => json(&answer)?,
+            Format::Csv => csv.to_csv()?,
+            Format::Md => format!("{}\n{}", summary.replace('\n', "  \n"), table.to_markdown()),
+            Format::Tex => format!("{}{}", tex_comment(&summary), table.to_tex()),
+            Format::Text => format!("{summary}\n{}", table.to_text()),
+        });
+    };
+    generic_csv_rows(&mut csv, report);
+    let heading = generic_heading(report);
+    let trials = generic::trials_table(report);
+    let after = format!(
+        "{}Object-twist projection: {}.\n{}",
+        generic::verdict_text(report),
+        generic::nearest_text(&report.projection),
+        generic::threshold_text(&report.tolerance)
+    );
     Ok(match format {
         Format::Json => json(&answer)?,
         Format::Csv => csv.to_csv()?,
-        Format::Md => format!("{}\n{}", summary.replace('\n', "  \n"), table.to_markdown()),
-        Format::Tex => format!("{}{}", tex_comment(&summary), table.to_tex()),
-        Format::Text => format!("{summary}\n{}", table.to_text()),
+        Format::Md => format!(
+            "{}\n{}\n{}\n\n{}\n{}",
+            summary.replace('\n', "  \n"),
+            table.to_markdown(),
+            heading.trim_end(),
+            trials.to_markdown(),
+            after.replace('\n', "  \n")
+        ),
+        Format::Tex => format!(
+            "{}{}{}{}{}",
+            tex_comment(&summary),
+            table.to_tex(),
+            tex_comment(&heading),
+            trials.to_tex(),
+            tex_comment(&after)
+        ),
+        Format::Text => format!(
+            "{summary}\n{}\n{heading}{}{after}",
+            table.to_text(),
+            trials.to_text()
+        ),
     })
+}
+
+/// `Generic check (screw theory): 3 random instances, seed 1, contacts point-friction.`
+fn generic_heading(r: &GenericReport) -> String {
+    let mut names: Vec<&str> = r.contacts.iter().map(|c| c.name()).collect();
+    names.dedup();
+    let noun = if r.trials.len() == 1 {
+        "instance"
+    } else {
+        "instances"
+    };
+    let contacts = if names.len() == 1 {
+        "contact"
+    } else {
+        "contacts"
+    };
+    generic::wrap_words(
+        "",
+        &format!(
+            "Generic check (screw theory): {} random {noun}, seed {}, {contacts} {}.",
+            r.trials.len(),
+            r.seed,
+            names.join(", ")
+        ),
+    )
+}
+
+/// Three rows: generic total = F, object = F, internal = 0.
+fn generic_csv_rows(csv: &mut Table, r: &GenericReport) {
+    let f = r.grubler;
+    for (what, value, want) in [
+        ("generic total mobility = F", r.total, f),
+        ("generic object mobility = F", r.object, f),
+        ("generic internal mobility = 0", r.internal, 0),
+    ] {
+        csv.push(vec![
+            "screw".to_owned(),
+            what.to_owned(),
+            value.to_string(),
+            want.to_string(),
+            want.to_string(),
+            generic::yes_no(i64::from(value) == want),
+        ]);
+    }
 }
 
 /// `Eq. 9 (finger 1)`, `Eq. 6a (fingers 1, 2)`, `Eq. 5a`.

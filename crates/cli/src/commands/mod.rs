@@ -4,10 +4,13 @@ mod atlas;
 mod chart;
 mod contacts;
 mod criteria;
-mod hand;
+mod generic;
+pub(crate) mod hand;
 mod mobility;
 mod orientation;
 mod paper_check;
+mod report;
+mod serve;
 mod synthesize;
 mod workspace;
 
@@ -28,6 +31,8 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
         Command::Chart(args) => chart::run(args, cli.format),
         Command::Orientation(args) => orientation::run(args, cli.format),
         Command::Atlas(args) => atlas::run(args, cli.format),
+        Command::Report(args) => report::run(args, cli.format),
+        Command::Serve(args) => serve::run(args),
     }
 }
 

@@ -8,6 +8,156 @@ use handsynth_workspace::{Outcome, SymmetricHand, constant_orientation};
 use crate::args::Format;
 use crate::output::{Table, json, list, num, tuple, wrap_after};
 
+use super::generic;
+use handsynth_screw::{GenericReport, Nearest, Options};
+use handsynth_synthesis::{Finger, Query, Space, enumerate};
+use serde::Serialize;
+
+/// The generic check over one of the report's ranges.
+#[derive(Serialize)]
+struct RangeCheck {
+    space: &'static str,
+    mixed: bool,
+    structures: usize,
+    agree: usize,
+    redraws: u32,
+    matrix: Nearest,
+    projection: Nearest,
+}
+
+/// The generic half: every admissible structure of the report's ranges (spatial and planar,
+/// uniform and mixed contacts), one random instance each, and an inadmissible hand for
+/// contrast.
+#[derive(Serialize)]
+struct GenericCheck {
+    seed: u64,
+    trials: u32,
+    ranges: Vec<RangeCheck>,
+    all_agree: bool,
+    /// (1,1,6) with point contacts with friction: Davies fails, the geometry shows how.
+    contrast: GenericReport,
+}
+
+fn generic_check() -> anyhow::Result<GenericCheck> {
+    // One instance a structure: 16 779 structures, and a draw is generic with probability 1.
+    let options: Options = generic::options(1, 1);
+    let mut ranges = Vec::new();
+    for space in [Space::Spatial, Space::Planar] {
+        for mixed in [false, true] {
+            let query = Query {
+                mixed,
+                ..Query::report(space)
+            };
+            let structures = enumerate(&query)?;
+            let fingers: Vec<&[Finger]> = structures.iter().map(|s| s.fingers.as_slice()).collect();
+            let reports = generic::check_all(space, &fingers, &options)?;
+            let (agree, redraws, matrix, projection) = generic::summary(&reports);
+            ranges.push(RangeCheck {
+                space: space.name(),
+                mixed,
+                structures: reports.len(),
+                agree,
+                redraws,
+                matrix,
+                projection,
+            });
+        }
+    }
+    let all_agree = ranges.iter().all(|r| r.agree == r.structures);
+    let model =
+        handsynth_screw::model_fingers(Space::Spatial, &[1, 1, 6].map(|n| Finger::new(n, 3)))?;
+    let contrast = generic::check(Space::Spatial, &model, &generic::options(1, 3))?;
+    Ok(GenericCheck {
+        seed: options.seed,
+        trials: options.trials,
+        ranges,
+        all_agree,
+        contrast,
+    })
+}
+
+fn generic_table(check: &GenericCheck) -> Table {
+    let mut t = Table::new(&[
+        "space",
+        "contacts",
+        "structures",
+        "agree",
+        "redraws",
+        "σ kept",
+        "σ dropped",
+        "proj. σ kept",
+    ]);
+    for r in &check.ranges {
+        t.push(vec![
+            r.space.to_owned(),
+            if r.mixed { "mixed" } else { "uniform" }.to_owned(),
+            r.structures.to_string(),
+            r.agree.to_string(),
+            r.redraws.to_string(),
+            generic::sigma(r.matrix.smallest_kept),
+            generic::sigma(r.matrix.largest_dropped),
+            generic::sigma(r.projection.smallest_kept),
+        ]);
+    }
+    t
+}
+
+/// The verdict and the contrast, after the table.
+fn generic_verdict(check: &GenericCheck) -> String {
+    let total: usize = check.ranges.iter().map(|r| r.structures).sum();
+    let agree: usize = check.ranges.iter().map(|r| r.agree).sum();
+    let mut out = if check.all_agree {
+        generic::wrap_words(
+            "",
+            &format!(
+                "All {total} admissible structures agree: total = object = F, internal \
+                 mobility 0."
+            ),
+        )
+    } else {
+        generic::wrap_words(
+            "",
+            &format!(
+                "{} of {total} admissible structures do NOT agree.",
+                total - agree
+            ),
+        )
+    };
+    let c = &check.contrast;
+    out.push_str(&generic::wrap_words(
+        "",
+        &format!(
+            "For contrast, the inadmissible (1,1,6) with point contacts with friction \
+             (Davies fails): Grübler F = {}, generic total {}, object {}, internal {}.",
+            c.grubler, c.total, c.object, c.internal
+        ),
+    ));
+    for reason in &c.reasons {
+        out.push_str(&generic::wrap_words("  - ", reason));
+    }
+    out
+}
+
+fn generic_text(check: &GenericCheck) -> String {
+    let mut out = generic::wrap_words(
+        "",
+        &format!(
+            "The report's ranges on generic geometry (screw theory: every admissible structure \
+             of F 3..6, n 3..6, every f of Table 1; {} random instance each, seed {}):",
+            check.trials, check.seed
+        ),
+    );
+    out.push('\n');
+    out.push_str(&generic_table(check).to_text());
+    out.push_str(
+        "(σ: the smallest singular value kept and the largest dropped, relative to the\n\
+         largest, over all structures; proj.: of the null space projected on the object.)\n",
+    );
+    out.push_str(&generic_verdict(check));
+    out.push_str(&generic::threshold_text(&check.contrast.tolerance));
+    out
+}
+
 fn kind_name(kind: DifferenceKind) -> &'static str {
     match kind {
         DifferenceKind::MissingFromPaper => "missing_from_paper",
@@ -283,12 +433,14 @@ The largest workspaces the report's criteria call infeasible:
 pub(crate) fn run(format: Format) -> anyhow::Result<String> {
     let check = paper::check_all();
     let ws = workspace_check()?;
+    let screw = generic_check()?;
     let n_diff = check.differences().count();
     Ok(match format {
         Format::Json => json(&serde_json::json!({
             "differences": check.differences().collect::<Vec<_>>(),
             "inconsistencies": check.inconsistencies,
             "tables": check.tables,
+            "generic": screw,
             "workspace": {
                 "grid": ws.grid,
                 "criteria": ws.surveys,
@@ -325,6 +477,11 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
                 inconsistencies_table(&check).to_markdown()
             ));
             out.push_str(&format!(
+                "\n## The report's ranges on generic geometry\n\n{}\n{}",
+                generic_table(&screw).to_markdown(),
+                generic_verdict(&screw).replace('\n', "  \n")
+            ));
+            out.push_str(&format!(
                 "\n## The report's workspace criteria against the exact answer\n\n{}\n\
                  Largest workspaces the criteria call infeasible:\n\n{}\n{EQ24C_NOTE}\n\n{EQ19A_TYPO}\n",
                 survey_table(&ws).to_markdown(),
@@ -349,6 +506,10 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
             out.push_str(&format!(
                 "% The report's tables against each other\n{}",
                 inconsistencies_table(&check).to_tex()
+            ));
+            out.push_str(&format!(
+                "% The report's ranges on generic geometry\n{}",
+                generic_table(&screw).to_tex()
             ));
             out.push_str(&format!(
                 "% The report's workspace criteria against the exact answer\n{}",
@@ -383,6 +544,8 @@ pub(crate) fn run(format: Format) -> anyhow::Result<String> {
                     i.absent_from
                 ));
             }
+            out.push('\n');
+            out.push_str(&generic_text(&screw));
             out.push('\n');
             out.push_str(&workspace_text(&ws));
             out

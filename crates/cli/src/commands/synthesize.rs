@@ -1,11 +1,12 @@
 //! `handsynth synthesize`: every admissible structure, or the counts per cell.
 
+use handsynth_screw::{GenericReport, Options};
 use handsynth_synthesis::{
     CellCount, IntRange, Query, Space, Structure, closed_form, count, enumerate, explanation,
 };
 use serde::Serialize;
 
-use super::{contact_dof, limits, space, space_label};
+use super::{contact_dof, generic, limits, space, space_label};
 use crate::args::{Format, SynthesizeArgs};
 use crate::bad_value;
 use crate::output::{Table, json, list, tex_comment, tuple, wrap_after};
@@ -155,6 +156,8 @@ struct StructureRow {
     fingers: usize,
     contact_dof: Vec<u32>,
     joints: Vec<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    generic: Option<GenericReport>,
 }
 
 #[derive(Serialize)]
@@ -204,13 +207,111 @@ pub(crate) fn run(args: &SynthesizeArgs, format: Format) -> anyhow::Result<Strin
     if args.count {
         out.push_str(&counts(&query, format, explanation.as_deref())?);
     } else {
-        out.push_str(&listing(&query, format, explanation.as_deref())?);
+        let verify = args
+            .verify
+            .then(|| generic::options(args.seed, args.trials));
+        out.push_str(&listing(&query, format, explanation.as_deref(), verify)?);
     }
     Ok(out)
 }
 
-fn listing(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::Result<String> {
+/// The generic check of every structure, refused before any work if there are too many.
+fn verify_all(
+    query: &Query,
+    structures: &[Structure],
+    options: &Options,
+) -> anyhow::Result<Vec<GenericReport>> {
+    let n = structures.len();
+    let checks = n as u64 * u64::from(options.trials);
+    if n > generic::MAX_VERIFIED || checks > generic::MAX_VERIFIED_TRIALS {
+        return Err(crate::BadInput(format!(
+            "--verify would check {n} structures × {} trials = {checks} instances: expected at \
+             most {} structures and {} instances (narrow --mobility, --fingers or \
+             --contact-dof, or lower --trials)",
+            options.trials,
+            generic::MAX_VERIFIED,
+            generic::MAX_VERIFIED_TRIALS
+        ))
+        .into());
+    }
+    let fingers: Vec<&[handsynth_synthesis::Finger]> =
+        structures.iter().map(|s| s.fingers.as_slice()).collect();
+    generic::check_all(query.space, &fingers, options)
+}
+
+/// The per-structure table of `--verify`, for text, Markdown and LaTeX.
+fn verified_table(rows: &[StructureRow], mixed: bool) -> Table {
+    let mut t = Table::new(&[
+        "F", "n", "f", "joints", "total", "object", "internal", "agrees",
+    ]);
+    for r in rows {
+        let Some(g) = &r.generic else { continue };
+        t.push(vec![
+            r.mobility.to_string(),
+            r.fingers.to_string(),
+            dof_label(&r.contact_dof, mixed),
+            tuple(&r.joints),
+            g.total.to_string(),
+            g.object.to_string(),
+            g.internal.to_string(),
+            generic::yes_no(g.agrees),
+        ]);
+    }
+    t
+}
+
+/// What `--verify` found, in a few lines.
+fn verified_summary(reports: &[GenericReport], options: &Options) -> String {
+    let (agree, redraws, matrix, projection) = generic::summary(reports);
+    let n = reports.len();
+    let verdict = if agree == n {
+        format!("all {n} agree (total = object = F, internal 0)")
+    } else {
+        format!("{agree} of {n} agree, {} do NOT", n - agree)
+    };
+    let noun = if options.trials == 1 {
+        "instance"
+    } else {
+        "instances"
+    };
+    let mut out = generic::wrap_words(
+        "",
+        &format!(
+            "Generic check (screw theory, {} random {noun} each, seed {}): {verdict}; \
+             {redraws} {}.",
+            options.trials,
+            options.seed,
+            if redraws == 1 { "redraw" } else { "redraws" }
+        ),
+    );
+    out.push_str(&generic::wrap_words(
+        "",
+        &format!(
+            "Nearest singular values (relative): closure matrix {}; object-twist projection {}.",
+            generic::nearest_text(&matrix),
+            generic::nearest_text(&projection)
+        ),
+    ));
+    out.push_str(&generic::threshold_text(&options.tolerance));
+    out
+}
+
+fn listing(
+    query: &Query,
+    format: Format,
+    explanation: Option<&str>,
+    verify: Option<Options>,
+) -> anyhow::Result<String> {
     let structures = enumerate(query)?;
+    let reports = match &verify {
+        Some(options) => Some(verify_all(query, &structures, options)?),
+        None => None,
+    };
+    let verified_text = match (&reports, &verify) {
+        (Some(r), Some(o)) => Some(verified_summary(r, o)),
+        _ => None,
+    };
+    let mut generic_reports = reports.into_iter().flatten();
     let rows: Vec<StructureRow> = structures
         .iter()
         .map(|s| StructureRow {
@@ -218,16 +319,35 @@ fn listing(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::
             fingers: s.fingers.len(),
             contact_dof: s.contact_dofs(),
             joints: s.joints(),
+            generic: generic_reports.next(),
         })
         .collect();
-    let mut table = Table::new(&["mobility", "fingers", "contact_dof", "joints"]);
+    let mut headers = vec!["mobility", "fingers", "contact_dof", "joints"];
+    if verify.is_some() {
+        headers.extend([
+            "generic_total",
+            "generic_object",
+            "generic_internal",
+            "generic_agrees",
+        ]);
+    }
+    let mut table = Table::new(&headers);
     for r in &rows {
-        table.push(vec![
+        let mut row = vec![
             r.mobility.to_string(),
             r.fingers.to_string(),
             list(&r.contact_dof),
             list(&r.joints),
-        ]);
+        ];
+        if let Some(g) = &r.generic {
+            row.extend([
+                g.total.to_string(),
+                g.object.to_string(),
+                g.internal.to_string(),
+                g.agrees.to_string(),
+            ]);
+        }
+        table.push(row);
     }
     let groups = group_structures(&structures);
     let cells_table = || {
@@ -251,6 +371,36 @@ fn listing(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::
         structures.len(),
         groups.len()
     );
+    if let Some(verified) = &verified_text {
+        // JSON and CSV carry the check in their rows; the other formats get a row a structure.
+        let t = verified_table(&rows, query.mixed);
+        match format {
+            Format::Md => {
+                return Ok(format!(
+                    "## Admissible structures, checked on generic geometry\n\n{}\n\n{}\n{summary}{}",
+                    describe(query).replace('\n', "  \n"),
+                    t.to_markdown(),
+                    verified.replace('\n', "  \n")
+                ));
+            }
+            Format::Tex => {
+                return Ok(format!(
+                    "% Admissible structures, checked on generic geometry:\n{}{}{}",
+                    tex_comment(&describe(query)),
+                    t.to_tex(),
+                    tex_comment(verified)
+                ));
+            }
+            Format::Text => {
+                return Ok(format!(
+                    "Admissible structures — {}\n\n{}\n{summary}{verified}",
+                    describe(query),
+                    t.to_text()
+                ));
+            }
+            Format::Json | Format::Csv => {}
+        }
+    }
     Ok(match format {
         Format::Json => json(&serde_json::json!({
             "space": query.space.name(),

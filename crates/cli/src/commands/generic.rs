@@ -1,0 +1,153 @@
+//! The screw-theory check on generic geometry, shared by `mobility --generic`,
+//! `synthesize --verify` and `paper-check`: running it, and its words and columns.
+
+use handsynth_screw::{
+    Error as ScrewError, GenericReport, ModelFinger, Nearest, Options, Tolerance,
+    generic_check_model, model_fingers,
+};
+use handsynth_synthesis::{Finger, Space};
+use rayon::prelude::*;
+
+use crate::bad_value;
+use crate::output::{Table, tuple, wrap_after};
+
+/// The most structures `synthesize --verify` checks.
+pub(crate) const MAX_VERIFIED: usize = 20_000;
+/// The most structure × trial checks one `synthesize --verify` makes: a few seconds' work.
+pub(crate) const MAX_VERIFIED_TRIALS: u64 = 100_000;
+
+pub(crate) fn options(seed: u64, trials: u32) -> Options {
+    Options {
+        seed,
+        trials,
+        tolerance: Tolerance::default(),
+    }
+}
+
+/// Runs the check; a system too large for it is the user's `--joints`.
+pub(crate) fn check(
+    space: Space,
+    fingers: &[ModelFinger],
+    options: &Options,
+) -> anyhow::Result<GenericReport> {
+    generic_check_model(space, fingers, options).map_err(|e| match e {
+        ScrewError::TooLarge { .. } => {
+            let joints: Vec<u32> = fingers.iter().map(|f| f.joints).collect();
+            bad_value(
+                "--joints",
+                tuple(&joints),
+                format!("the generic check: {e}"),
+            )
+        }
+        other => anyhow::Error::new(other).context("the generic check"),
+    })
+}
+
+/// Checks every structure (bare contact freedoms), in parallel, in order.
+pub(crate) fn check_all(
+    space: Space,
+    structures: &[&[Finger]],
+    options: &Options,
+) -> anyhow::Result<Vec<GenericReport>> {
+    structures
+        .par_iter()
+        .map(|fingers| {
+            let model = model_fingers(space, fingers)?;
+            check(space, &model, options)
+        })
+        .collect()
+}
+
+/// `1.2e-3`, or `—` for none.
+pub(crate) fn sigma(value: Option<f64>) -> String {
+    value.map_or_else(|| "—".to_owned(), |v| format!("{v:.1e}"))
+}
+
+pub(crate) fn yes_no(b: bool) -> String {
+    if b { "yes" } else { "NO" }.to_owned()
+}
+
+/// `text` after `prefix`, wrapped at word boundaries to the text width, ending in a newline.
+pub(crate) fn wrap_words(prefix: &str, text: &str) -> String {
+    let words: Vec<String> = text.split(' ').map(str::to_owned).collect();
+    wrap_after(prefix, &words, " ")
+}
+
+/// The rank threshold in words, wrapped.
+pub(crate) fn threshold_text(t: &Tolerance) -> String {
+    wrap_words(
+        "",
+        &format!(
+            "Rank threshold: σ < {:.0e} · σ_max; a draw with a singular value within ×{:.0e} of \
+             it is redrawn.",
+            t.relative, t.grey_zone
+        ),
+    )
+}
+
+/// `smallest kept 1.2e-3, largest dropped 4.4e-16`.
+pub(crate) fn nearest_text(n: &Nearest) -> String {
+    format!(
+        "smallest kept {}, largest dropped {}",
+        sigma(n.smallest_kept),
+        sigma(n.largest_dropped)
+    )
+}
+
+/// `Grübler F = 5; generic total 5, object 2, internal 3: DISAGREE` and the reasons.
+pub(crate) fn verdict_text(r: &GenericReport) -> String {
+    let mut out = format!(
+        "Grübler F = {}; generic total {}, object {}, internal {}: ",
+        super::signed(r.grubler),
+        r.total,
+        r.object,
+        r.internal
+    );
+    if r.agrees {
+        out.push_str("they agree.\n");
+    } else {
+        out.push_str("they DISAGREE:\n");
+        for reason in &r.reasons {
+            out.push_str(&wrap_words("  - ", reason));
+        }
+    }
+    out
+}
+
+/// One row a trial.
+pub(crate) fn trials_table(r: &GenericReport) -> Table {
+    let mut t = Table::new(&[
+        "trial",
+        "total",
+        "object",
+        "internal",
+        "σ kept (min)",
+        "σ dropped (max)",
+        "redraws",
+    ]);
+    for (i, trial) in r.trials.iter().enumerate() {
+        t.push(vec![
+            (i + 1).to_string(),
+            trial.total.to_string(),
+            trial.object.to_string(),
+            trial.internal.to_string(),
+            sigma(trial.matrix.smallest_kept),
+            sigma(trial.matrix.largest_dropped),
+            trial.redraws.to_string(),
+        ]);
+    }
+    t
+}
+
+/// Over many reports: the worst singular values and the redraws.
+pub(crate) fn summary(reports: &[GenericReport]) -> (usize, u32, Nearest, Nearest) {
+    let agree = reports.iter().filter(|r| r.agrees).count();
+    let redraws = reports.iter().map(|r| r.redraws).sum();
+    let matrix = reports
+        .iter()
+        .fold(Nearest::default(), |n, r| n.worst(r.matrix));
+    let projection = reports
+        .iter()
+        .fold(Nearest::default(), |n, r| n.worst(r.projection));
+    (agree, redraws, matrix, projection)
+}

@@ -1,0 +1,117 @@
+//! `handsynth report`: the research report reproduced section by section, as one
+//! self-contained HTML page (or Markdown with its SVG files beside it) in `--out DIR`.
+
+use std::path::Path;
+
+use clap::ValueEnum;
+
+use super::hand::choose;
+use crate::args::{Format, HandArgs, ReportArgs};
+use crate::bad_value;
+use crate::output::write_atomically;
+use crate::report::{self, content::DEFAULT_HAND};
+
+/// The page's file name in `--out`, per form.
+const HTML_FILE: &str = "index.html";
+const MARKDOWN_FILE: &str = "index.md";
+
+/// The hand options with the report's default hand filled in where a value is missing (a
+/// hand file replaces them all).
+fn with_defaults(args: &HandArgs) -> HandArgs {
+    if args.hand.is_some() {
+        return args.clone();
+    }
+    HandArgs {
+        base_side: Some(args.base_side.unwrap_or(DEFAULT_HAND.base_side)),
+        links: Some(
+            args.links
+                .clone()
+                .unwrap_or_else(|| vec![DEFAULT_HAND.l1, DEFAULT_HAND.l2]),
+        ),
+        grasp_radius: Some(args.grasp_radius.unwrap_or(DEFAULT_HAND.grasp_radius)),
+        hand: None,
+    }
+}
+
+/// Makes sure `dir` is a folder we can write in, creating it if missing: refused as bad
+/// input, before any work, if not.
+fn prepare(dir: &Path) -> anyhow::Result<()> {
+    if dir.as_os_str().is_empty() {
+        return Err(bad_value("--out", "", "expected a folder"));
+    }
+    if dir.exists() && !dir.is_dir() {
+        return Err(bad_value(
+            "--out",
+            dir.display(),
+            "it exists and is not a folder",
+        ));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| {
+        bad_value(
+            "--out",
+            dir.display(),
+            format!("cannot create the folder: {e}"),
+        )
+    })?;
+    let probe = dir.join(format!(".handsynth-probe.{}.tmp", std::process::id()));
+    std::fs::write(&probe, b"").map_err(|e| {
+        bad_value(
+            "--out",
+            dir.display(),
+            format!("cannot write in the folder: {e}"),
+        )
+    })?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+pub(crate) fn run(args: &ReportArgs, format: Format) -> anyhow::Result<String> {
+    let markdown = match format {
+        Format::Text => false,
+        Format::Md => true,
+        other => {
+            let name = other
+                .to_possible_value()
+                .map_or_else(String::new, |v| v.get_name().to_owned());
+            return Err(bad_value(
+                "--format",
+                name,
+                "the report is a document: expected text (the default, an HTML page) or md \
+                 (Markdown with its SVG files beside it)",
+            ));
+        }
+    };
+    let chosen = choose(&with_defaults(&args.hand))?;
+    prepare(&args.out)?;
+    let doc = report::content::document(&chosen)?;
+    // No sizes or timings in the line: it is shown in the README, which the tests re-run.
+    let sections = doc.sections.len();
+    if markdown {
+        let (text, files) = report::markdown::render(&doc);
+        // The pictures first: the page never links to a file that is not there yet.
+        for (name, svg) in &files {
+            write_atomically(&args.out.join(name), svg.as_bytes())?;
+        }
+        let path = args.out.join(MARKDOWN_FILE);
+        write_atomically(&path, text.as_bytes())?;
+        Ok(format!(
+            "wrote {} and {} SVG files beside it ({sections} sections)\n",
+            path.display(),
+            files.len()
+        ))
+    } else {
+        let page = report::html::render(&doc);
+        let pictures = doc
+            .sections
+            .iter()
+            .flat_map(|s| &s.blocks)
+            .filter(|b| matches!(b, report::Block::Figure(_)))
+            .count();
+        let path = args.out.join(HTML_FILE);
+        write_atomically(&path, page.as_bytes())?;
+        Ok(format!(
+            "wrote {} ({sections} sections, {pictures} pictures inline): open it in a browser\n",
+            path.display()
+        ))
+    }
+}

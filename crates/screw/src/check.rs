@@ -1,0 +1,214 @@
+//! The generic check of a structure: K random instances, each analysed, compared with
+//! Grübler's count, and every disagreement put in words.
+
+use handsynth_synthesis::{ContactType, Finger, Space, mobility};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::Error;
+use crate::analysis::{FingerMobility, analyse};
+use crate::closure::unknowns;
+use crate::contact::contact_for_dof;
+use crate::instance::{Instance, ModelFinger};
+use crate::tolerance::{Nearest, Tolerance};
+
+/// The most random instances one check draws.
+pub const MAX_TRIALS: u32 = 1000;
+/// Draws one trial may make before it gives up on finding a generic one.
+pub const MAX_DRAWS: u32 = 8;
+/// The most unknowns (joint rates + contact rates + λ) a check solves for: a 600 × 600 SVD
+/// takes a fraction of a second.
+pub const MAX_UNKNOWNS: usize = 600;
+
+/// How a check is made.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Options {
+    /// Seed of the random instances (ChaCha8, so the draws are the same on every machine).
+    pub seed: u64,
+    /// Random instances to draw, `1..=MAX_TRIALS`.
+    pub trials: u32,
+    /// The rank threshold and its grey zone.
+    pub tolerance: Tolerance,
+}
+
+impl Default for Options {
+    /// Seed 1, three trials, the default tolerance.
+    fn default() -> Options {
+        Options {
+            seed: 1,
+            trials: 3,
+            tolerance: Tolerance::default(),
+        }
+    }
+}
+
+/// The three numbers of one random instance.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Trial {
+    /// Total mobility, `dim null(A)`.
+    pub total: u32,
+    /// The object's mobility.
+    pub object: u32,
+    /// Internal mobility: motions with the object held.
+    pub internal: u32,
+    /// Degenerate draws thrown away before this one.
+    pub redraws: u32,
+    /// The closure matrix's singular values nearest the threshold (relative to its largest).
+    pub matrix: Nearest,
+    /// The projected null-space basis's singular values nearest the threshold.
+    pub projection: Nearest,
+}
+
+/// The generic check of one structure.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GenericReport {
+    /// Grübler's count `F` (Eq. 2).
+    pub grubler: i64,
+    /// Total mobility on generic geometry.
+    pub total: u32,
+    /// The object's mobility.
+    pub object: u32,
+    /// Internal mobility.
+    pub internal: u32,
+    /// `total = object = F` and `internal = 0`, the same in every trial.
+    pub agrees: bool,
+    /// Every trial gave the same three numbers.
+    pub consistent: bool,
+    /// The contact the model used for each finger.
+    pub contacts: Vec<ContactType>,
+    /// What each finger does on its own (first trial).
+    pub fingers: Vec<FingerMobility>,
+    /// Every trial, in order.
+    pub trials: Vec<Trial>,
+    /// Degenerate draws thrown away, over all trials.
+    pub redraws: u32,
+    /// The seed the instances were drawn from.
+    pub seed: u64,
+    /// The rank threshold used.
+    pub tolerance: Tolerance,
+    /// Over all trials, the closure matrix's singular values nearest the threshold.
+    pub matrix: Nearest,
+    /// Over all trials, the projected basis's singular values nearest the threshold.
+    pub projection: Nearest,
+    /// Each disagreement in words; empty when the check agrees.
+    pub reasons: Vec<String>,
+}
+
+/// The model fingers of a structure given by bare contact freedoms, each contact chosen by
+/// [`contact_for_dof`].
+pub fn model_fingers(space: Space, fingers: &[Finger]) -> Result<Vec<ModelFinger>, Error> {
+    fingers
+        .iter()
+        .map(|f| {
+            Ok(ModelFinger {
+                joints: f.joints,
+                contact: contact_for_dof(space, f.contact_dof)?,
+            })
+        })
+        .collect()
+}
+
+/// Checks a structure given by joints and contact freedoms (see [`model_fingers`]).
+pub fn generic_check(
+    space: Space,
+    fingers: &[Finger],
+    options: &Options,
+) -> Result<GenericReport, Error> {
+    generic_check_model(space, &model_fingers(space, fingers)?, options)
+}
+
+/// Checks a structure with the contact of each finger named.
+pub fn generic_check_model(
+    space: Space,
+    fingers: &[ModelFinger],
+    options: &Options,
+) -> Result<GenericReport, Error> {
+    if fingers.is_empty() {
+        return Err(Error::NoFingers);
+    }
+    if !(1..=MAX_TRIALS).contains(&options.trials) {
+        return Err(Error::TrialsOutOfRange {
+            trials: options.trials,
+            max: MAX_TRIALS,
+        });
+    }
+    options.tolerance.validate()?;
+    let lambda = space.lambda() as usize;
+    let mut plain = Vec::with_capacity(fingers.len());
+    for f in fingers {
+        plain.push(Finger::new(f.joints, f.contact.dof(space)?));
+    }
+    let size = unknowns(
+        lambda,
+        plain
+            .iter()
+            .map(|f| f.joints as usize + f.contact_dof as usize),
+    );
+    if size > MAX_UNKNOWNS {
+        return Err(Error::TooLarge {
+            unknowns: size,
+            max: MAX_UNKNOWNS,
+        });
+    }
+
+    let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
+    let mut trials = Vec::with_capacity(options.trials as usize);
+    let mut first_fingers = None;
+    for _ in 0..options.trials {
+        let mut redraws = 0;
+        let analysis = loop {
+            let instance = Instance::random(space, fingers, &mut rng)?;
+            let a = analyse(&instance, &options.tolerance)?;
+            if !a.degenerate {
+                break a;
+            }
+            redraws += 1;
+            if redraws == MAX_DRAWS {
+                return Err(Error::Degenerate { draws: MAX_DRAWS });
+            }
+        };
+        trials.push(Trial {
+            total: analysis.total,
+            object: analysis.object,
+            internal: analysis.internal,
+            redraws,
+            matrix: analysis.matrix,
+            projection: analysis.projection,
+        });
+        first_fingers.get_or_insert(analysis.fingers);
+    }
+    let first = trials[0];
+    let consistent = trials
+        .iter()
+        .all(|t| (t.total, t.object, t.internal) == (first.total, first.object, first.internal));
+    let grubler = mobility(space, &plain);
+    let agrees = consistent
+        && i64::from(first.total) == grubler
+        && i64::from(first.object) == grubler
+        && first.internal == 0;
+    let fingers_mobility = first_fingers.unwrap_or_default();
+    let mut report = GenericReport {
+        grubler,
+        total: first.total,
+        object: first.object,
+        internal: first.internal,
+        agrees,
+        consistent,
+        contacts: fingers.iter().map(|f| f.contact).collect(),
+        fingers: fingers_mobility,
+        redraws: trials.iter().map(|t| t.redraws).sum(),
+        seed: options.seed,
+        tolerance: options.tolerance,
+        matrix: trials
+            .iter()
+            .fold(Nearest::default(), |n, t| n.worst(t.matrix)),
+        projection: trials
+            .iter()
+            .fold(Nearest::default(), |n, t| n.worst(t.projection)),
+        trials,
+        reasons: Vec::new(),
+    };
+    report.reasons = crate::explain::reasons(space, &plain, &report);
+    Ok(report)
+}
