@@ -36,7 +36,7 @@ use handsynth_workspace::criteria::{
 
 use crate::axes;
 use crate::doc::Doc;
-use crate::text::{escape, n, truncate};
+use crate::text::{FONTS, escape, n, truncate, wrap};
 
 /// The width and height of every chart, pixels.
 pub const SIZE_PX: [u32; 2] = [960, 640];
@@ -56,9 +56,6 @@ const PLOT_H: f64 = 466.0;
 const PANEL_LEFT: f64 = 688.0;
 /// Width of the panel.
 const PANEL_W: f64 = 262.0;
-
-/// The font families of every text, most wanted first.
-const FONTS: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// Fill of the exact feasible set (the workspace picture's region colour).
 const EXACT_FILL: &str = "#ffb000";
@@ -369,28 +366,6 @@ fn wrap_intervals(prefix: &str, set: &[Interval], width: usize) -> Vec<String> {
             }
             lines[last].push_str(&piece);
         }
-    }
-    lines
-}
-
-/// Greedy word wrap at `width` characters.
-fn wrap(text: &str, width: usize) -> Vec<String> {
-    let width = width.max(4);
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split(' ').filter(|w| !w.is_empty()) {
-        let word = truncate(word, width);
-        let len = line.chars().count();
-        if len > 0 && len + 1 + word.chars().count() > width {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line.push_str(&word);
-    }
-    if !line.is_empty() {
-        lines.push(line);
     }
     lines
 }

@@ -16,7 +16,7 @@ use resvg::tiny_skia::{Color, Pixmap, PixmapPaint, Transform};
 use crate::axes;
 use crate::error::RenderError;
 use crate::raster::render_pixmap;
-use crate::text::{escape, n, truncate};
+use crate::text::{FONTS, escape, n, truncate};
 
 /// Document width, pixels.
 const WIDTH: f64 = 820.0;
@@ -33,8 +33,6 @@ const BAR_LEFT: f64 = 646.0;
 /// Width of the colour bar.
 const BAR_WIDTH: f64 = 22.0;
 
-/// The font families of every text, most wanted first.
-const FONTS: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 /// Cells whose value is exactly zero, when the map gives zero a meaning of its own.
 const ZERO_COLOUR: [u8; 3] = [0xdc, 0xdc, 0xdc];
 /// Cells without a finite value.

@@ -3,7 +3,7 @@
 
 use crate::axes::{decimals, label, nice_step, ticks};
 use crate::svg::REGION_FILL;
-use crate::text::escape;
+use crate::text::{FONTS, escape};
 
 const WIDTH: f64 = 800.0;
 const HEIGHT: f64 = 420.0;
@@ -11,7 +11,6 @@ const LEFT: f64 = 80.0;
 const RIGHT: f64 = 30.0;
 const TOP: f64 = 60.0;
 const BOTTOM: f64 = 70.0;
-const FONTS: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// An SVG chart of `area` against φ (a title `"A — B"` is drawn as a title A over a subtitle B) (`points` are `(φ in degrees, area)`, ascending φ within
 /// −180..180) with the `intervals` (degrees) where the workspace is non-empty shaded, a title,

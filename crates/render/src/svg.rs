@@ -15,7 +15,7 @@ use handsynth_workspace::{
 use crate::axes;
 use crate::doc::Doc;
 use crate::labels::Placer;
-use crate::text::{escape, n, truncate};
+use crate::text::{FONTS, escape, n, truncate, wrap};
 
 /// Document width, pixels.
 pub(crate) const WIDTH: f64 = 800.0;
@@ -31,9 +31,6 @@ const PLOT_SIZE: f64 = 516.0;
 const PANEL_LEFT: f64 = 596.0;
 /// Width of the legend panel.
 const PANEL_WIDTH: f64 = 196.0;
-
-/// The font families of every text, most wanted first.
-const FONTS: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// Fill of the workspace region.
 pub(crate) const REGION_FILL: &str = "#ffb000";
@@ -181,28 +178,6 @@ fn finger_points(
         .and_then(|i| hand.fingers.get(i))
         .map(|f| forward(f, &pose.configurations[0]))
         .unwrap_or_default()
-}
-
-/// Greedy word wrap at `width` characters (long words are cut).
-fn wrap(text: &str, width: usize) -> Vec<String> {
-    let width = width.max(4);
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        let word = truncate(word, width);
-        let len = line.chars().count();
-        if len > 0 && len + 1 + word.chars().count() > width {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line.push_str(&word);
-    }
-    if !line.is_empty() {
-        lines.push(line);
-    }
-    lines
 }
 
 /// `v` to about four significant digits, trailing zeros dropped.

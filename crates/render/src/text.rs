@@ -1,4 +1,7 @@
-//! Small text helpers shared by the SVG writers: numbers, XML escaping, truncation.
+//! Small text helpers shared by the SVG writers: numbers, XML escaping, truncation, wrapping.
+
+/// The font families of every text of every picture, most wanted first.
+pub(crate) const FONTS: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// A number for an SVG attribute.
 pub(crate) fn n(v: f64) -> String {
@@ -34,4 +37,26 @@ pub(crate) fn truncate(text: &str, max: usize) -> String {
         s.push('…');
         s
     }
+}
+
+/// Greedy word wrap at `width` characters (long words are cut).
+pub(crate) fn wrap(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(4);
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        let word = truncate(word, width);
+        let len = line.chars().count();
+        if len > 0 && len + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(&word);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
 }
