@@ -173,25 +173,15 @@ fn text(chosen: &ChosenHand, a: &Answer) -> String {
         num(a.phi_deg, 6),
         chosen.label
     );
-    let outcome = match a.outcome {
-        Outcome::Empty => "empty — no position of P works".to_owned(),
-        Outcome::Point => "a single point — the annuli only touch (zero area)".to_owned(),
-        Outcome::Region => format!(
-            "a region of area {}, perimeter {}",
-            num(a.area, 9),
-            num(a.perimeter, 9)
-        ),
-    };
-    out.push_str(&format!("Outcome: {outcome}\n"));
-    if let (Some(b), Outcome::Region) = (a.bbox, a.outcome) {
-        out.push_str(&format!(
-            "Bounding box: x {} .. {}, y {} .. {}\n",
-            num(b[0], 6),
-            num(b[2], 6),
-            num(b[1], 6),
-            num(b[3], 6)
-        ));
-    }
+    out.push_str(&outcome_lines(
+        a.outcome,
+        [a.area, a.perimeter],
+        a.bbox,
+        [
+            "empty — no position of P works",
+            "a single point — the annuli only touch (zero area)",
+        ],
+    ));
     if let Some(why) = a.ruled_out_by {
         out.push_str(&format!("Why: {}\n", why.reason));
     }
@@ -224,6 +214,36 @@ fn text(chosen: &ChosenHand, a: &Answer) -> String {
             a.arcs.len()
         ));
         out.push_str(&arc_table(a).to_text());
+    }
+    out
+}
+
+/// The `Outcome:` line (with `said`, what empty and point mean here) and, for a region, its
+/// bounding box.
+pub(super) fn outcome_lines(
+    outcome: Outcome,
+    [area, perimeter]: [f64; 2],
+    bbox: Option<[f64; 4]>,
+    said: [&str; 2],
+) -> String {
+    let what = match outcome {
+        Outcome::Empty => said[0].to_owned(),
+        Outcome::Point => said[1].to_owned(),
+        Outcome::Region => format!(
+            "a region of area {}, perimeter {}",
+            num(area, 9),
+            num(perimeter, 9)
+        ),
+    };
+    let mut out = format!("Outcome: {what}\n");
+    if let (Some(b), Outcome::Region) = (bbox, outcome) {
+        out.push_str(&format!(
+            "Bounding box: x {} .. {}, y {} .. {}\n",
+            num(b[0], 6),
+            num(b[2], 6),
+            num(b[1], 6),
+            num(b[3], 6)
+        ));
     }
     out
 }

@@ -5,7 +5,7 @@ use handsynth_workspace::total::{SweptCircle, swept_circle_ref};
 use handsynth_workspace::{Outcome, Point, TotalWorkspace, total_orientation};
 use serde::Serialize;
 
-use super::{PoseRow, draw, formatted, point, pose_lines, poses};
+use super::{PoseRow, draw, formatted, outcome_lines, point, pose_lines, poses};
 use crate::args::{Format, WorkspaceArgs};
 use crate::commands::hand::ChosenHand;
 use crate::output::{Table, num};
@@ -114,29 +114,15 @@ fn text(chosen: &ChosenHand, a: &Answer) -> String {
         if a.full_turn { " (a full turn)" } else { "" },
         chosen.label
     );
-    let outcome = match a.outcome {
-        Outcome::Empty => {
-            "empty — from no position of P can the object turn through the range".to_owned()
-        }
-        Outcome::Point => {
-            "a single point or curve (zero area) — the swept annuli only touch".to_owned()
-        }
-        Outcome::Region => format!(
-            "a region of area {}, perimeter {}",
-            num(a.area, 9),
-            num(a.perimeter, 9)
-        ),
-    };
-    out.push_str(&format!("Outcome: {outcome}\n"));
-    if let (Some(b), Outcome::Region) = (a.bbox, a.outcome) {
-        out.push_str(&format!(
-            "Bounding box: x {} .. {}, y {} .. {}\n",
-            num(b[0], 6),
-            num(b[2], 6),
-            num(b[1], 6),
-            num(b[3], 6)
-        ));
-    }
+    out.push_str(&outcome_lines(
+        a.outcome,
+        [a.area, a.perimeter],
+        a.bbox,
+        [
+            "empty — from no position of P can the object turn through the range",
+            "a single point or curve (zero area) — the swept annuli only touch",
+        ],
+    ));
     if let Some(why) = &a.ruled_out_by {
         out.push_str(&format!("Why: {}\n", why.reason));
     }
