@@ -2,6 +2,8 @@
 //! `classify(...).1.area` reports, on thousands of seeded random hands and on the degenerate
 //! ones (coincident centres, equal links, tangencies, empty), and must not allocate.
 
+mod common;
+
 use std::alloc::System;
 use std::f64::consts::{PI, TAU};
 use std::hint::black_box;
@@ -13,6 +15,8 @@ use handsynth_workspace::{
 };
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 
+use common::Rng;
+
 /// The system allocator, counting every allocation in static atomics.
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
@@ -23,38 +27,6 @@ static SERIAL: Mutex<()> = Mutex::new(());
 
 fn serial() -> MutexGuard<'static, ()> {
     SERIAL.lock().unwrap_or_else(PoisonError::into_inner)
-}
-
-/// A tiny deterministic generator (xorshift64*), so that the cases are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-
-    /// Uniform in `[0, 1)`.
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Uniform in `[lo, hi)`.
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Uniform in `lo..=hi`.
-    fn count(&mut self, lo: usize, hi: usize) -> usize {
-        lo + (self.next_u64() % (hi - lo + 1) as u64) as usize
-    }
-
-    /// True with probability `p`.
-    fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
 }
 
 /// What the comparisons met: the engine's outcomes, and how often the two agreed to the bit.

@@ -14,6 +14,8 @@
 //! N-gons, `N r² (tan(π/N) − ½ sin(2π/N)) ≈ π³ r² / N²`. Nothing here shares code with the
 //! arc-region engine.
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 
 use geo::{Area, BooleanOps, Coord, LineString, MultiPolygon, Polygon};
@@ -21,35 +23,10 @@ use handsynth_workspace::{
     Annulus, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, constant_orientation, forward,
 };
 
+use common::Rng;
+
 /// Vertices per circle.
 const N: usize = 256;
-
-/// A tiny deterministic generator (xorshift64*), so that the cases are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-
-    /// Uniform in `[0, 1)`.
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// Uniform in `[lo, hi)`.
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// Uniform in `lo..=hi`.
-    fn count(&mut self, lo: usize, hi: usize) -> usize {
-        lo + (self.next_u64() % (hi - lo + 1) as u64) as usize
-    }
-}
 
 /// The regular N-gon about `c` with vertices at angles `2πk/N` and radius `r`.
 fn ngon(c: Point, r: f64) -> Polygon<f64> {
