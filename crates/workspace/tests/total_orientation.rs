@@ -133,8 +133,12 @@ fn the_exact_region_is_sandwiched_by_many_constant_orientation_regions() {
             previous = sampled;
             excess.push(sampled - exact.region.area);
         }
-        // The excess falls with the square of the step: a quarter of the step, a sixteenth of
-        // the excess (a sixth allowed). A region off by a constant would not converge so.
+        // In these 24 cases the excess falls with the square of the step: a quarter of the
+        // step, a sixteenth of the excess (a sixth allowed). A region off by a constant would
+        // not converge so. This is not a law for every hand: where the critical orientation
+        // sits near an early sample the excess falls in jumps (one case of another generator:
+        // 7.1e-7 at 9 and 17 samples, 6.7e-7 at 33, 1.3e-7 at 65, 3.3e-8 at 129); only the
+        // sandwich above is a bound.
         assert!(
             excess[2] <= excess[0] / 6.0 + 1e-12,
             "case {case}: excess {excess:?} does not converge quadratically"
