@@ -5,9 +5,7 @@
 use std::f64::consts::{PI, TAU};
 
 use handsynth_workspace::region::{Membership, trace_with};
-use handsynth_workspace::total::{
-    SweptAnnulus, SweptMembership, swept_annuli, swept_circle_ref, swept_circles,
-};
+use handsynth_workspace::total::{SweptAnnulus, SweptMembership, swept_circle_ref, swept_circles};
 use handsynth_workspace::workspace::classify_traced;
 use handsynth_workspace::{
     Annulus, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, classify,
@@ -399,7 +397,6 @@ fn bad_ranges_are_refused() {
     assert!(total_orientation(&hand, 1.0, 0.5).is_err());
     assert!(total_orientation(&hand, f64::NAN, 0.5).is_err());
     assert!(total_orientation(&hand, 0.0, f64::INFINITY).is_err());
-    let _ = swept_annuli(&hand, 0.0, 1.0);
 }
 
 #[test]
