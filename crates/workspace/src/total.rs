@@ -164,20 +164,22 @@ impl SweptAnnulus {
     }
 
     /// The seven candidate circles, in [`SweptCircle::ALL`] order; a circle that does not
-    /// apply (an end circle of a full turn, a negative radius) has radius 0, which the engine
-    /// skips.
-    fn circles(&self) -> [Circle; 7] {
+    /// apply (an end circle of a full turn, a negative radius, every inner circle of a finger
+    /// with no inner radius, which [`SweptMembership`] then ignores) has radius 0, which the
+    /// engine skips.
+    fn circles(&self, tol: &Tolerance) -> [Circle; 7] {
         let (a, b) = (self.start_center(), self.end_center());
         let ends = if self.full() { 0.0 } else { 1.0 };
+        let hole = if self.inner > tol.length { 1.0 } else { 0.0 };
         let at = |c: Point, r: f64| Circle::new(c, r.max(0.0));
         [
             at(a, ends * self.outer),
             at(b, ends * self.outer),
             at(self.base, self.outer - self.rho),
-            at(a, ends * self.inner),
-            at(b, ends * self.inner),
-            at(self.base, self.rho + self.inner),
-            at(self.base, self.rho - self.inner),
+            at(a, hole * ends * self.inner),
+            at(b, hole * ends * self.inner),
+            at(self.base, hole * (self.rho + self.inner)),
+            at(self.base, hole * (self.rho - self.inner)),
         ]
     }
 
@@ -302,7 +304,7 @@ pub fn swept_circles(swept: &[SweptAnnulus], tol: &Tolerance) -> (Vec<Circle>, V
     let mut circles = Vec::with_capacity(7 * swept.len());
     let mut tangencies = Vec::new();
     for (k, s) in swept.iter().enumerate() {
-        circles.extend(s.circles());
+        circles.extend(s.circles(tol));
         s.tangencies(7 * k, tol, &mut tangencies);
     }
     (circles, tangencies)
