@@ -40,7 +40,7 @@ use axum::body::{Body, Bytes};
 use axum::extract::{Path as UrlPath, RawQuery, State};
 use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use axum::routing::get;
+use axum::routing::{MethodRouter, get};
 use tokio::sync::Semaphore;
 
 use crate::commands::CommandSpec;
@@ -127,9 +127,9 @@ pub fn router(runner: Runner, limits: Limits) -> Router {
         .route("/", get(|| async { assets::page() }))
         .route("/app.js", get(|| async { assets::script() }))
         .route("/style.css", get(|| async { assets::style() }))
-        .route("/api/{command}", get(api).post(api))
-        .route("/svg/{command}", get(svg).post(svg))
-        .route("/csv/{command}", get(csv).post(csv))
+        .route("/api/{command}", command_route(Want::Json))
+        .route("/svg/{command}", command_route(Want::Svg))
+        .route("/csv/{command}", command_route(Want::Csv))
         .fallback(|method: Method, uri: axum::http::Uri| async move {
             failure(
                 StatusCode::NOT_FOUND,
@@ -187,34 +187,15 @@ enum Want {
     Csv,
 }
 
-async fn api(
-    State(app): State<Arc<App>>,
-    UrlPath(command): UrlPath<String>,
-    RawQuery(query): RawQuery,
-    method: Method,
-    body: Body,
-) -> Response {
-    answer(app, Want::Json, &command, query, method, body).await
-}
-
-async fn svg(
-    State(app): State<Arc<App>>,
-    UrlPath(command): UrlPath<String>,
-    RawQuery(query): RawQuery,
-    method: Method,
-    body: Body,
-) -> Response {
-    answer(app, Want::Svg, &command, query, method, body).await
-}
-
-async fn csv(
-    State(app): State<Arc<App>>,
-    UrlPath(command): UrlPath<String>,
-    RawQuery(query): RawQuery,
-    method: Method,
-    body: Body,
-) -> Response {
-    answer(app, Want::Csv, &command, query, method, body).await
+/// GET and POST of `/<kind>/{command}`, answering with what `want` names.
+fn command_route(want: Want) -> MethodRouter<Arc<App>> {
+    let handler =
+        move |State(app): State<Arc<App>>,
+              UrlPath(command): UrlPath<String>,
+              RawQuery(query): RawQuery,
+              method: Method,
+              body: Body| async move { answer(app, want, &command, query, method, body).await };
+    get(handler).post(handler)
 }
 
 /// `{"error": message}` with `status`.
