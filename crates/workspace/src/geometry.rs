@@ -32,9 +32,16 @@ impl Point {
         Point::new(c, s)
     }
 
-    /// Euclidean length.
+    /// Euclidean length: `√(x² + y²)`, within a unit in the last place of `hypot`, which is
+    /// called only where the squares could overflow or lose precision to underflow (it costs
+    /// several times as much, and every crossing of two circles takes one).
     pub fn norm(self) -> f64 {
-        self.x.hypot(self.y)
+        let squared = self.x * self.x + self.y * self.y;
+        if squared > 1e-290 && squared < 1e290 {
+            squared.sqrt()
+        } else {
+            self.x.hypot(self.y)
+        }
     }
 
     /// Distance to `other`.

@@ -21,26 +21,34 @@
 //!
 //! # Where it is faster, and why the decisions stay the engine's
 //!
-//! Most of the engine's time goes to `hypot` (every distance), `sin`/`cos` (every piece
+//! Most of the engine's time goes to square roots (every distance), `sin`/`cos` (every piece
 //! midpoint and every arc end) and `atan2` (every crossing, on both circles). The kernel
 //! replaces each by something cheaper that decides the same way, and falls back to the
 //! engine's own arithmetic wherever rounding could make the two differ:
 //!
 //! - a distance is compared with a radius through `x² + y²` against `(r ± m)²`, with a margin
-//!   `m` a thousand times the rounding of either form; only inside the margin does it call
-//!   `hypot` and compare as the engine does;
+//!   `m` a thousand times the rounding of either form; only inside the margin does it take
+//!   the norm and compare as the engine does;
 //! - a piece's midpoint is found from the unit vectors of its two ends (their sum, or the
 //!   normal of their difference) instead of `sin`/`cos` of the mean angle. It is then known
 //!   only to within a bound `e` of the engine's midpoint, so every comparison is made for the
 //!   whole disk of radius `e` about it; if any could go either way, the piece is classified
 //!   again at the engine's own midpoint with the engine's own arithmetic;
+//! - most pieces are not classified at a midpoint at all: along a circle, a piece's midpoint
+//!   enters or leaves another circle's disk exactly where a crossing with that circle splits
+//!   it, so after the first piece the kernel keeps the set of disks holding the midpoint by
+//!   flipping one bit a split. This is used only where it is proven to give the engine's
+//!   decision at every midpoint, with room for every rounding (no coincident circles, no
+//!   tangency on the circle, splits far enough apart for how well their crossings are
+//!   conditioned: see [`crossing_weight`]); elsewhere each piece is classified alone. Test
+//!   builds check every counted piece against the midpoint classification;
 //! - the crossings on a circle are ordered by a pseudo-angle without trigonometry; the engine's
 //!   `atan2` angles are computed only where its merging of nearly equal angles could be at stake
 //!   (two crossings, or a crossing and angle 0, closer than 1e-6 rad), and for the first
 //!   boundary arc, which the interior test below needs to the bit;
-//! - an arc's Green's-theorem term takes `sin` and `cos` of its ends from the same unit vectors,
-//!   and its sweep from one `atan2(cross, dot)`. This changes the area by rounding only (about
-//!   1e-16 of `scale²` per arc), never a decision;
+//! - an arc's Green's-theorem term takes `r·(cos, sin)` of its ends from the crossings
+//!   themselves, and its sweep from one `atan2(cross, dot)`. This changes the area by rounding
+//!   only (about 1e-16 of `scale²` per arc), never a decision;
 //! - a circle wholly outside some annulus (by the range `[|d − r|, d + r]` of its points'
 //!   distances from that annulus's centre, with a margin) has no piece the engine would keep,
 //!   and is not split at all; the pieces of the others are checked only against the annuli
@@ -154,6 +162,8 @@ struct Split {
     /// The engine's angle, `normalize(atan2(v))` in `[0, 2π)`, where it has been computed;
     /// NaN otherwise (see [`Split::angle`]).
     angle: f64,
+    /// The candidate circle whose crossing this is.
+    source: u8,
 }
 
 impl Split {
@@ -163,6 +173,7 @@ impl Split {
         dir: Point::new(0.0, 0.0),
         key: 0.0,
         angle: 0.0,
+        source: 0,
     };
 
     /// Angle 0 of an unsplit circle, whose one piece runs from 0 to 2π.
@@ -171,10 +182,12 @@ impl Split {
         dir: Point::new(1.0, 0.0),
         key: 0.0,
         angle: 0.0,
+        source: 0,
     };
 
-    /// The split of `circle` at `p`, a point on it.
-    fn at(circle: &Circle, p: Point) -> Split {
+    /// The split of `circle` (`inv_radius` = 1 / its radius) at `p`, a point on it where it
+    /// meets candidate circle `source`.
+    fn at(circle: &Circle, inv_radius: f64, p: Point, source: usize) -> Split {
         let v = p - circle.center;
         // The "diamond angle": y / (|x| + |y|) per half plane, 0 at angle 0, 1 at π/2, 2 at π,
         // 3 at 3π/2. Its derivative in the angle lies in [½, 1], so gaps in it are at most
@@ -187,11 +200,21 @@ impl Split {
         } else {
             p
         };
+        // `v / r` is a unit vector to within the rounding of the crossing, a few units in the
+        // last place where the crossing is well conditioned; only where it is not is `v`
+        // measured (see `MIDPOINT` for what the bisector allows).
+        let dir = v * inv_radius;
+        let dir = if (dir.dot(dir) - 1.0).abs() <= UNIT {
+            dir
+        } else {
+            v * (1.0 / v.dot(v).sqrt())
+        };
         Split {
             v,
-            dir: v * (1.0 / v.dot(v).sqrt()),
+            dir,
             key,
             angle: f64::NAN,
+            source: source as u8,
         }
     }
 
@@ -314,11 +337,11 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
     let leader = |i: usize| live(i) && group[i] == i;
     // Piece midpoints are known to within `e` of the engine's (see `MIDPOINT`); one bound for
     // the whole problem lets every circle's squared thresholds be computed once.
-    let e = MIDPOINT
-        * circles
-            .iter()
-            .map(|c| c.radius + c.center.x.abs() + c.center.y.abs())
-            .fold(0.0, f64::max);
+    let size = circles
+        .iter()
+        .map(|c| c.radius + c.center.x.abs() + c.center.y.abs())
+        .fold(0.0, f64::max);
+    let e = MIDPOINT * size;
     let mut bands = [Band::UNDECIDED; C];
     for (band, c) in bands.iter_mut().zip(snapped) {
         *band = Band::new(c.radius, e);
@@ -338,8 +361,15 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
     }
 
     // Where every group's leader is split: two crossings, or one tangency, with every other.
+    let mut inv_radius = [0.0; C];
+    for (inv, c) in inv_radius.iter_mut().zip(circles) {
+        *inv = 1.0 / c.radius;
+    }
     let mut splits = [[Split::NONE; S]; C];
     let mut count = [0usize; C];
+    // The lightest `crossing_weight` of a crossing on each circle; 0 once a tangency splits it.
+    let mut weakest = [f64::INFINITY; C];
+    let inv_size2 = 1.0 / (size * size);
     for i in (0..m).filter(|&i| leader(i)) {
         for j in (0..i).filter(|&j| leader(j)) {
             // (A circle whose pieces all fail needs no splits, but its crossings still split
@@ -351,20 +381,31 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
             if partners || !(wanted(i) || wanted(j)) || !may_meet(&circles[i], &circles[j], tol) {
                 continue;
             }
-            let (points, n) = match intersect(&circles[i], &circles[j], tol) {
-                CircleIntersection::TwoPoints(ps) => (ps, 2),
-                CircleIntersection::Tangent { point, .. } => ([point, point], 1),
+            let (points, n, weight) = match intersect(&circles[i], &circles[j], tol) {
+                CircleIntersection::TwoPoints(ps) => (
+                    ps,
+                    2,
+                    crossing_weight(&circles[i], &circles[j], ps, inv_size2),
+                ),
+                CircleIntersection::Tangent { point, .. } => ([point, point], 1, 0.0),
                 _ => continue,
             };
-            for &p in &points[..n] {
-                for k in [i, j].into_iter().filter(|&k| wanted(k)) {
-                    splits[k][count[k]] = Split::at(&circles[k], p);
-                    count[k] += 1;
+            for (k, other) in [(i, j), (j, i)] {
+                if wanted(k) {
+                    for &p in &points[..n] {
+                        splits[k][count[k]] = Split::at(&circles[k], inv_radius[k], p, other);
+                        count[k] += 1;
+                    }
+                    weakest[k] = weakest[k].min(weight);
                 }
             }
         }
     }
 
+    // Counting crossings needs every circle to be its own group, every outer circle to be a
+    // circle, not a point, and a size whose powers in `crossing_weight` stay in range.
+    let simple =
+        (1e-60..1e60).contains(&size) && (0..m).all(|i| group[i] == i && (i % 2 == 1 || live(i)));
     let origin = circles.first().map_or(Point::default(), |c| c.center);
     let mut area = 0.0;
     let mut has_interior = false;
@@ -373,7 +414,13 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
             continue;
         };
         let (circle, on) = (circles[i], on(i));
-        let ends = order(&mut splits[i][..count[i]], tol);
+        let (ends, gap) = order(&mut splits[i][..count[i]], tol);
+        // Which candidate circles' disks the current piece's midpoint lies in, kept by
+        // counting crossings where that is certain (`None`: each piece is classified alone).
+        let mut inside: Option<u32> = None;
+        let counting = simple
+            && ends.len() >= 2
+            && gap * gap * weakest[i] * (circle.radius * circle.radius * inv_size2) >= COUNTING;
         for k in 0..ends.len().max(1) {
             let piece = match ends {
                 [] => Piece {
@@ -395,18 +442,39 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
                     whole: ends.len() == 1,
                 },
             };
+            if counting && k == 0 {
+                let mid = circle.center + piece.bisector() * circle.radius;
+                inside = disks_holding(mid, i, fingers, snapped, bands, tol);
+            } else if let Some(bits) = inside.as_mut() {
+                // Past a crossing with circle `source`, into or out of its disk.
+                *bits ^= 1 << piece.a.source;
+            }
+            let sides = match inside {
+                Some(bits) => {
+                    #[cfg(test)]
+                    tests::COUNTED.with(|n| n.set(n.get() + 1));
+                    let sides = counted_sides(bits, i, fingers, snapped, tol);
+                    debug_assert_eq!(
+                        sides,
+                        piece_sides(&circle, &piece, on, fingers, snapped, bands, tol),
+                        "counting crossings disagrees with the midpoint on circle {i}, piece {k}"
+                    );
+                    sides
+                }
+                None => piece_sides(&circle, &piece, on, fingers, snapped, bands, tol),
+            };
             // The arc with the region on its left: counter-clockwise where the region is
             // inside the circle, clockwise where it is outside.
-            let forward = match piece_sides(&circle, &piece, on, fingers, snapped, bands, tol) {
+            let forward = match sides {
                 (true, false) => true,
                 (false, true) => false,
                 _ => continue,
             };
             let sweep = piece.sweep();
             area += if forward {
-                green_term(&circle, sweep, piece.a.dir, piece.b.dir, origin)
+                green_term(&circle, sweep, piece.a.v, piece.b.v, origin)
             } else {
-                green_term(&circle, -sweep, piece.b.dir, piece.a.dir, origin)
+                green_term(&circle, -sweep, piece.b.v, piece.a.v, origin)
             };
             if !has_interior {
                 // The engine's arc, to the bit, for the engine's interior search.
@@ -562,13 +630,15 @@ fn fate(circle: &Circle, on: u32, snapped: &[Circle], e: f64, tol: &Tolerance) -
 
 /// The splits of one circle in the engine's order, runs within the angle tolerance merged as
 /// the engine merges them (each compared with the last one kept, and the last with the first
-/// across 2π); returns the kept prefix.
+/// across 2π); returns the kept prefix and, where nothing can have merged, the least gap
+/// between neighbouring splits (round the turn) in the pseudo-angle — a lower bound of the
+/// least gap in angle — or 0 where the engine's angles were needed.
 ///
 /// Sorting by the pseudo-angle gives the engine's order without `atan2` wherever every gap,
 /// and the distance of every split from angle 0, is far above the tolerance (a gap in the
 /// pseudo-angle is at most the gap in angle): then the engine merges nothing. Otherwise the
 /// engine's angles are computed and its sort and merge done as it does them.
-fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> &'a [Split] {
+fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> (&'a [Split], f64) {
     // Unstable sorts allocate nothing; angles equal under `total_cmp` are the same bits (and
     // the same crossing's direction, to rounding), so the order is the engine's.
     splits.sort_unstable_by(|a, b| a.key.total_cmp(&b.key));
@@ -582,7 +652,17 @@ fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> &'a [Split] {
         _ => true,
     };
     if clear {
-        return splits;
+        // The least gap between neighbours, round the turn: a lower bound of the least gap
+        // in angle.
+        let wrap = match (splits.first(), splits.last()) {
+            (Some(first), Some(last)) if splits.len() >= 2 => first.key + 4.0 - last.key,
+            _ => 0.0,
+        };
+        let least = splits
+            .windows(2)
+            .map(|w| w[1].key - w[0].key)
+            .fold(wrap, f64::min);
+        return (splits, least);
     }
     for s in splits.iter_mut() {
         s.angle = normalize(s.v.angle());
@@ -598,7 +678,7 @@ fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> &'a [Split] {
     if kept > 1 && splits[0].angle + TAU - splits[kept - 1].angle <= tol.angle {
         kept -= 1;
     }
-    &splits[..kept]
+    (&splits[..kept], 0.0)
 }
 
 /// How far the midpoint from [`Piece::bisector`] can be from the engine's
@@ -606,6 +686,103 @@ fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> &'a [Split] {
 /// within a few rounding units of the angles (which reach 4π), plus the rounding of adding the
 /// centre. A hundred times that.
 const MIDPOINT: f64 = 1e-13;
+
+/// How far `v / r` may be from a unit vector for [`Split::at`] to take it as one: about 20
+/// units in the last place.
+const UNIT: f64 = 4e-15;
+
+/// When counting crossings decides a circle's pieces as the engine's midpoints do.
+///
+/// Counting needs, for every crossing circle `j` and every piece midpoint `m` the engine takes
+/// on circle `i`, that `m` lie on the side of `j` the count says, farther from `j` than the
+/// engine's rounding could carry it (its midpoints are within `e` of the true circle point,
+/// its distances within a few units in the last place). On circle `i` (radius `r`), at angle
+/// θ, `|p − cⱼ|² − rⱼ² = 4 r d sin((θ − α₁)/2) sin((θ − α₂)/2)`, where `d` is the distance of
+/// the centres and α₁, α₂ the true crossings. A midpoint lies at least `G/2 − δ` from either
+/// (`G` the least gap between splits, `δ` the error of a computed crossing's angle), and its
+/// distances from the two add up to at least the narrower arc between them, `2·asin(h/r) ≥
+/// 2h/r` (`h` half the chord). With `sin(x/2) ≥ x/π`, the distance of `m` from circle `j` is
+/// at least `4 d h (G/2 − δ) / (π² (d + r + rⱼ))`.
+///
+/// Working through `intersect`'s rounding (the distance along the line of centres has error
+/// about `1e-15·(d² + r² + rⱼ²)/d`, the half chord that times `r/h`), with ten times each
+/// bound, and writing `S` for the problem's size (`e / MIDPOINT`: every radius, centre
+/// distance and coordinate is at most `S` or `2S`), this holds once
+///
+/// - `h² d ≥ 4e-13 S³` for every crossing on the circle (the crossing is no worse than half
+///   wrong), and
+/// - `G · d h r ≥ 2e-11 S³` for each.
+///
+/// So each crossing is weighed by `(d h / S²)²` (0 if it fails the first test), each circle
+/// keeps its lightest ([`COUNTING`] is the threshold for the second), and none of it needs a
+/// square root or a division.
+fn crossing_weight(a: &Circle, b: &Circle, ps: [Point; 2], inv_size2: f64) -> f64 {
+    let d2 = (b.center - a.center).dot(b.center - a.center) * inv_size2;
+    let h2 = 0.25 * (ps[1] - ps[0]).dot(ps[1] - ps[0]) * inv_size2;
+    // (NaN fails both.)
+    if h2 * h2 * d2 >= 1.6e-25 {
+        d2 * h2
+    } else {
+        0.0
+    }
+}
+
+/// `(2e-11)²`: a circle's pieces are counted when `G² · w · r²/S² ≥ COUNTING`, with `G` the
+/// least gap between its splits and `w` its lightest [`crossing_weight`].
+const COUNTING: f64 = 4e-22;
+
+/// The candidate circles of the annuli in `fingers`, other than circle `i`'s own annulus,
+/// whose disks hold `point` (a bit set), if that is certain for every point within the
+/// `bands`' uncertainty of it; `None` otherwise.
+fn disks_holding(
+    point: Point,
+    i: usize,
+    fingers: u32,
+    snapped: &[Circle],
+    bands: &[Band],
+    tol: &Tolerance,
+) -> Option<u32> {
+    let mut bits = 0;
+    let mut rest = fingers & !(1 << (i / 2));
+    while rest != 0 {
+        let k = rest.trailing_zeros() as usize;
+        rest &= rest - 1;
+        for c in [2 * k, 2 * k + 1] {
+            if c % 2 == 1 && snapped[c].radius <= tol.length {
+                // A point, not a hole.
+                continue;
+            }
+            if bands[c].compare(point - snapped[c].center)? {
+                bits |= 1 << c;
+            }
+        }
+    }
+    Some(bits)
+}
+
+/// The sides of a piece of circle `i` the region holds, from `inside`, the disks
+/// ([`disks_holding`]) its midpoint lies in: none unless every other annulus in `fingers`
+/// holds it, and then the side of circle `i` within its own annulus (inside an outer circle,
+/// outside an inner one).
+fn counted_sides(
+    inside: u32,
+    i: usize,
+    fingers: u32,
+    snapped: &[Circle],
+    tol: &Tolerance,
+) -> (bool, bool) {
+    let mut rest = fingers & !(1 << (i / 2));
+    while rest != 0 {
+        let k = rest.trailing_zeros() as usize;
+        rest &= rest - 1;
+        let in_hole = snapped[2 * k + 1].radius > tol.length && inside & (1 << (2 * k + 1)) != 0;
+        if inside & (1 << (2 * k)) == 0 || in_hole {
+            return (false, false);
+        }
+    }
+    let outer = i.is_multiple_of(2);
+    (outer, !outer)
+}
 
 /// Which sides of `piece` of `circle` the region holds: the engine's `contains_beside` at the
 /// piece's midpoint, for the inside and the outside.
@@ -700,13 +877,14 @@ fn beside(point: Point, on: u32, snapped: &[Circle], tol: &Tolerance) -> (bool, 
 }
 
 /// Green's-theorem contribution `½ ∮ (x dy − y dx)` of the arc of `circle` through `sweep`
-/// from the direction `from` to the direction `to`, coordinates from `origin`: the formula of
-/// [`Arc::green_term`](crate::Arc::green_term) with the ends' `cos` and `sin` read off their
-/// unit vectors.
+/// from the end `centre + from` to the end `centre + to`, coordinates from `origin`: the
+/// formula of [`Arc::green_term`](crate::Arc::green_term), `½(r²·sweep + c × (to − from))`,
+/// with `r·(cos, sin)` of the ends read off the crossings themselves. (Both arcs that meet at
+/// a crossing then use the same point, so no rounding of a unit vector enters the sum.)
 fn green_term(circle: &Circle, sweep: f64, from: Point, to: Point, origin: Point) -> f64 {
     let c = circle.center - origin;
     let r = circle.radius;
-    0.5 * (r * r * sweep + r * c.x * (to.y - from.y) - r * c.y * (to.x - from.x))
+    0.5 * (r * r * sweep + c.x * (to.y - from.y) - c.y * (to.x - from.x))
 }
 
 /// Whether some point the engine's interior search would try along this boundary arc lies in
@@ -772,6 +950,12 @@ mod tests {
     //! The shortcuts against what they stand for, where the integration tests' hands seldom
     //! go: at the thresholds themselves.
     use super::*;
+    use std::cell::Cell;
+
+    thread_local! {
+        /// How many pieces this thread's kernel calls classified by counting crossings.
+        pub(super) static COUNTED: Cell<usize> = const { Cell::new(0) };
+    }
 
     /// xorshift64*, seeded: the same cases on every run.
     struct Rng(u64);
@@ -868,12 +1052,113 @@ mod tests {
             }
             let mut splits: Vec<Split> = angles
                 .iter()
-                .map(|&a| Split::at(&circle, circle.point_at(a)))
+                .map(|&a| Split::at(&circle, 1.0 / circle.radius, circle.point_at(a), 0))
                 .collect();
             let engine = engine_order(splits.iter().map(Split::angle).collect(), &tol);
-            let ours: Vec<f64> = order(&mut splits, &tol).iter().map(Split::angle).collect();
+            let ours: Vec<f64> = order(&mut splits, &tol)
+                .0
+                .iter()
+                .map(Split::angle)
+                .collect();
             assert_eq!(ours, engine, "{angles:?}");
         }
+    }
+
+    /// Three annuli about `centres` with the given radii; the tolerance of their size.
+    fn three(centres: [Point; 3], outer: [f64; 3], inner: [f64; 3]) -> ([Annulus; 3], Tolerance) {
+        let annuli = [0, 1, 2].map(|k| Annulus {
+            center: centres[k],
+            outer: outer[k],
+            inner: inner[k],
+        });
+        let size = (0..3)
+            .map(|k| outer[k] + centres[k].x.abs() + centres[k].y.abs())
+            .fold(0.0, f64::max);
+        (annuli, Tolerance::for_scale(size))
+    }
+
+    #[test]
+    fn counting_crossings_decides_every_piece_as_its_midpoint_does() {
+        // Hands that strain the count: crossings with tiny chords (near tangency, either side
+        // of it), circles through nearly one point (splits close together), and holes from
+        // large to nearly none. Every counted piece is checked against the engine's midpoint
+        // decision by the `debug_assert` in `area_fixed`; here the area is also checked
+        // against the engine, and the count is made to have done most of the work.
+        let mut rng = Rng(0x5EED_0000_0000_0005);
+        let before = COUNTED.with(Cell::get);
+        let mut pieces = 0;
+        for case in 0..6_000 {
+            let scale = 10f64.powf(rng.range(-3.0, 3.0));
+            let tiny = scale * 10f64.powf(rng.range(-14.0, -2.0));
+            let (annuli, tol) = match case % 4 {
+                0 => {
+                    // Annulus 1's outer circle grazes annulus 0's, inside or out.
+                    let r0 = scale * rng.range(0.5, 1.5);
+                    let r1 = scale * rng.range(0.5, 1.5);
+                    let theta = rng.range(0.0, TAU);
+                    let sign = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+                    let d = if rng.unit() < 0.5 {
+                        r0 + r1
+                    } else {
+                        (r0 - r1).abs()
+                    };
+                    let c1 = Point::unit(theta) * (d + sign * tiny);
+                    let c2 = Point::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5)) * scale;
+                    three(
+                        [Point::default(), c1, c2],
+                        [r0, r1, scale * rng.range(0.8, 2.0)],
+                        [
+                            r0 * rng.range(0.0, 0.9),
+                            r1 * rng.range(0.0, 0.9),
+                            0.3 * scale,
+                        ],
+                    )
+                }
+                1 => {
+                    // Three outer circles through nearly the same point.
+                    let p = Point::new(rng.range(-0.2, 0.2), rng.range(-0.2, 0.2)) * scale;
+                    let centres = [0, 1, 2].map(|_| {
+                        p + Point::unit(rng.range(0.0, TAU)) * (scale * rng.range(0.5, 1.5))
+                    });
+                    let outer = centres.map(|c| (c - p).norm() + tiny * rng.range(-1.0, 1.0));
+                    three(centres, outer, outer.map(|r| r * rng.range(0.0, 0.5)))
+                }
+                2 => {
+                    // A small annulus across the outer circle of a large one: its crossings
+                    // split the large circle close together.
+                    let r0 = scale * rng.range(0.5, 1.5);
+                    let small = scale * 10f64.powf(rng.range(-6.5, -3.0));
+                    let theta = rng.range(0.0, TAU);
+                    let c1 = Point::unit(theta) * (r0 + small * rng.range(-0.9, 0.9));
+                    let c2 = c1 + Point::unit(rng.range(0.0, TAU)) * (small * rng.range(0.0, 1.5));
+                    three(
+                        [Point::default(), c1, c2],
+                        [r0, small, small * rng.range(0.5, 1.5)],
+                        [r0 * rng.range(0.0, 0.9), small * rng.range(0.0, 0.5), 0.0],
+                    )
+                }
+                _ => {
+                    // Generic hands, holes from none to nearly the outer circle.
+                    let centres = [0, 1, 2]
+                        .map(|_| Point::new(rng.range(-0.6, 0.6), rng.range(-0.6, 0.6)) * scale);
+                    let outer = centres.map(|_| scale * rng.range(0.4, 1.4));
+                    let inner = outer.map(|r| r * [0.0, 1e-7, 0.5, 0.999_999][case % 4]);
+                    three(centres, outer, inner)
+                }
+            };
+            let counted = COUNTED.with(Cell::get);
+            let area = intersection_area(&annuli, &tol);
+            pieces += COUNTED.with(Cell::get) - counted;
+            let (_, region, _) = classify(&annuli, &tol);
+            let allowed = 1e-12 * region.area.max(tol.scale * tol.scale);
+            assert!(
+                (area - region.area).abs() <= allowed,
+                "case {case}: kernel {area}, engine {}, {annuli:?}",
+                region.area
+            );
+        }
+        assert_eq!(COUNTED.with(Cell::get) - before, pieces);
+        assert!(pieces > 20_000, "only {pieces} pieces were counted");
     }
 
     #[test]
