@@ -40,7 +40,7 @@
 //!   flipping one bit a split. This is used only where it is proven to give the engine's
 //!   decision at every midpoint, with room for every rounding (no coincident circles, no
 //!   tangency on the circle, splits far enough apart for how well their crossings are
-//!   conditioned: see [`crossing_weight`]); elsewhere each piece is classified alone. Test
+//!   conditioned: see `crossing_weight`); elsewhere each piece is classified alone. Test
 //!   builds check every counted piece against the midpoint classification;
 //! - the crossings on a circle are ordered by a pseudo-angle without trigonometry; the engine's
 //!   `atan2` angles are computed only where its merging of nearly equal angles could be at stake
@@ -684,7 +684,9 @@ fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> (&'a [Split], f64) {
 /// How far the midpoint from [`Piece::bisector`] can be from the engine's
 /// `point_at(½(a + b))`, per unit of `radius + |centre|`: both are the same direction to
 /// within a few rounding units of the angles (which reach 4π), plus the rounding of adding the
-/// centre. A hundred times that.
+/// centre; the ends' directions are unit vectors only to within [`UNIT`] (about 20 units in
+/// the last place), which turns their sum or difference by at most about as much. Twenty times
+/// the total.
 const MIDPOINT: f64 = 1e-13;
 
 /// How far `v / r` may be from a unit vector for [`Split::at`] to take it as one: about 20
