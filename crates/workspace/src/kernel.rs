@@ -74,6 +74,9 @@ use crate::workspace::classify;
 /// [`classify`], which allocates.
 pub const MAX_FINGERS: usize = 8;
 
+/// The most splits one circle can have: two crossings with each of the other circles.
+const MAX_SPLITS: usize = 2 * (2 * MAX_FINGERS - 1);
+
 /// The area of the intersection of `annuli`, decided with `tol`: what
 /// `classify(annuli, tol).1.area` reports (0 unless the intersection has interior), computed
 /// without touching the heap for up to [`MAX_FINGERS`] annuli.
@@ -367,6 +370,8 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
     }
     let mut splits = [[Split::NONE; S]; C];
     let mut count = [0usize; C];
+    // One circle's splits in order, as indices (see `order`).
+    let mut at = [0u8; S];
     // The lightest `crossing_weight` of a crossing on each circle; 0 once a tangency splits it.
     let mut weakest = [f64::INFINITY; C];
     let inv_size2 = 1.0 / (size * size);
@@ -414,32 +419,33 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
             continue;
         };
         let (circle, on) = (circles[i], on(i));
-        let (ends, gap) = order(&mut splits[i][..count[i]], tol);
+        let (n, gap) = order(&mut splits[i][..count[i]], &mut at, tol);
+        let ends = |k: usize| splits[i][usize::from(at[k])];
         // Which candidate circles' disks the current piece's midpoint lies in, kept by
         // counting crossings where that is certain (`None`: each piece is classified alone).
         let mut inside: Option<u32> = None;
         let counting = simple
-            && ends.len() >= 2
+            && n >= 2
             && gap * gap * weakest[i] * (circle.radius * circle.radius * inv_size2) >= COUNTING;
-        for k in 0..ends.len().max(1) {
-            let piece = match ends {
-                [] => Piece {
+        for k in 0..n.max(1) {
+            let piece = match n {
+                0 => Piece {
                     a: Split::START,
                     b: Split::START,
                     turned: true,
                     whole: true,
                 },
-                _ if k + 1 < ends.len() => Piece {
-                    a: ends[k],
-                    b: ends[k + 1],
+                _ if k + 1 < n => Piece {
+                    a: ends(k),
+                    b: ends(k + 1),
                     turned: false,
                     whole: false,
                 },
                 _ => Piece {
-                    a: ends[k],
-                    b: ends[0],
+                    a: ends(k),
+                    b: ends(0),
                     turned: true,
-                    whole: ends.len() == 1,
+                    whole: n == 1,
                 },
             };
             if counting && k == 0 {
@@ -630,55 +636,65 @@ fn fate(circle: &Circle, on: u32, snapped: &[Circle], e: f64, tol: &Tolerance) -
 
 /// The splits of one circle in the engine's order, runs within the angle tolerance merged as
 /// the engine merges them (each compared with the last one kept, and the last with the first
-/// across 2π); returns the kept prefix and, where nothing can have merged, the least gap
-/// between neighbouring splits (round the turn) in the pseudo-angle — a lower bound of the
-/// least gap in angle — or 0 where the engine's angles were needed.
+/// across 2π): fills the front of `at` with the indices of the kept splits, in order, and
+/// returns how many there are and, where nothing can have merged, the least gap between
+/// neighbouring splits (round the turn) in the pseudo-angle — a lower bound of the least gap
+/// in angle — or 0 where the engine's angles were needed.
 ///
 /// Sorting by the pseudo-angle gives the engine's order without `atan2` wherever every gap,
 /// and the distance of every split from angle 0, is far above the tolerance (a gap in the
 /// pseudo-angle is at most the gap in angle): then the engine merges nothing. Otherwise the
 /// engine's angles are computed and its sort and merge done as it does them.
-fn order<'a>(splits: &'a mut [Split], tol: &Tolerance) -> (&'a [Split], f64) {
-    // Unstable sorts allocate nothing; angles equal under `total_cmp` are the same bits (and
-    // the same crossing's direction, to rounding), so the order is the engine's.
-    splits.sort_unstable_by(|a, b| a.key.total_cmp(&b.key));
+fn order(splits: &mut [Split], at: &mut [u8], tol: &Tolerance) -> (usize, f64) {
+    let n = splits.len();
+    // Sorted as integers: a key in [0, 4) orders as its bits do, and its last eight bits
+    // (a few 1e-14 of a turn) carry the split's index instead. Keys that close, and a key of
+    // −0 (whose bits sort last), leave a gap far below the one asked for below, so the
+    // engine's angles decide those circles.
+    let mut packed = [0u64; MAX_SPLITS];
+    let packed = &mut packed[..n];
+    for (k, (p, s)) in packed.iter_mut().zip(splits.iter()).enumerate() {
+        *p = (s.key.to_bits() & !0xFF) | k as u64;
+    }
+    packed.sort_unstable();
+    for (a, p) in at.iter_mut().zip(packed.iter()) {
+        *a = (p & 0xFF) as u8;
+    }
+    let key = |k: usize| splits[usize::from(at[k])].key;
     let gap = 1e-6f64.max(2.0 * tol.angle);
-    let clear = match (splits.first(), splits.last()) {
-        (Some(first), Some(last)) => {
-            first.key >= gap
-                && last.key <= 4.0 - gap
-                && splits.windows(2).all(|w| w[1].key - w[0].key >= gap)
+    if n < 2 {
+        // (One split, or none: nothing to merge, but maybe angle 0 to mind.)
+        if n == 0 || (key(0) >= gap && key(0) <= 4.0 - gap) {
+            return (n, 0.0);
         }
-        _ => true,
-    };
-    if clear {
-        // The least gap between neighbours, round the turn: a lower bound of the least gap
-        // in angle.
-        let wrap = match (splits.first(), splits.last()) {
-            (Some(first), Some(last)) if splits.len() >= 2 => first.key + 4.0 - last.key,
-            _ => 0.0,
-        };
-        let least = splits
-            .windows(2)
-            .map(|w| w[1].key - w[0].key)
-            .fold(wrap, f64::min);
-        return (splits, least);
+    } else {
+        // The least gap between neighbours, round the turn.
+        // (NaN, not `f64::min`'s silence, if any gap is NaN.)
+        let least = (1..n)
+            .map(|k| key(k) - key(k - 1))
+            .fold(key(0) + 4.0 - key(n - 1), |m, g| {
+                if g < m || g.is_nan() { g } else { m }
+            });
+        if key(0) >= gap && key(n - 1) <= 4.0 - gap && least >= gap {
+            return (n, least);
+        }
     }
     for s in splits.iter_mut() {
         s.angle = normalize(s.v.angle());
     }
-    splits.sort_unstable_by(|a, b| a.angle.total_cmp(&b.angle));
-    let mut kept = usize::from(!splits.is_empty());
-    for r in 1..splits.len() {
-        if (splits[r].angle - splits[kept - 1].angle).abs() > tol.angle {
-            splits[kept] = splits[r];
+    let angle = |k: u8| splits[usize::from(k)].angle;
+    at[..n].sort_unstable_by(|&a, &b| angle(a).total_cmp(&angle(b)));
+    let mut kept = usize::from(n > 0);
+    for r in 1..n {
+        if (angle(at[r]) - angle(at[kept - 1])).abs() > tol.angle {
+            at[kept] = at[r];
             kept += 1;
         }
     }
-    if kept > 1 && splits[0].angle + TAU - splits[kept - 1].angle <= tol.angle {
+    if kept > 1 && angle(at[0]) + TAU - angle(at[kept - 1]) <= tol.angle {
         kept -= 1;
     }
-    (&splits[..kept], 0.0)
+    (kept, 0.0)
 }
 
 /// How far the midpoint from [`Piece::bisector`] can be from the engine's
@@ -1041,13 +1057,21 @@ mod tests {
             let n = 1 + (rng.unit() * 10.0) as usize;
             let mut angles: Vec<f64> = Vec::new();
             for _ in 0..n {
-                let a = match (rng.unit() * 4.0) as usize {
+                let a = match (rng.unit() * 7.0) as usize {
                     // Near angle 0, either side.
                     0 => rng.range(-3e-9, 3e-9),
                     // Near an earlier one: within, about, or beyond the tolerance.
                     1 if !angles.is_empty() => {
                         angles[angles.len() - 1] + rng.range(-2.0, 2.0) * tol.angle
                     }
+                    // An earlier one again, or a few units in the last place from it (the
+                    // same key, or keys that differ only in the bits the sort gives the index).
+                    2 if !angles.is_empty() => {
+                        let earlier = angles[(rng.unit() * angles.len() as f64) as usize];
+                        earlier * (1.0 + rng.range(-8.0, 8.0).round() * f64::EPSILON)
+                    }
+                    // Angle 0 itself.
+                    3 => 0.0,
                     _ => rng.range(-std::f64::consts::PI, std::f64::consts::PI),
                 };
                 angles.push(a);
@@ -1057,10 +1081,11 @@ mod tests {
                 .map(|&a| Split::at(&circle, 1.0 / circle.radius, circle.point_at(a), 0))
                 .collect();
             let engine = engine_order(splits.iter().map(Split::angle).collect(), &tol);
-            let ours: Vec<f64> = order(&mut splits, &tol)
-                .0
+            let mut at = [0u8; MAX_SPLITS];
+            let (kept, _) = order(&mut splits, &mut at, &tol);
+            let ours: Vec<f64> = at[..kept]
                 .iter()
-                .map(Split::angle)
+                .map(|&k| splits[usize::from(k)].angle())
                 .collect();
             assert_eq!(ours, engine, "{angles:?}");
         }
