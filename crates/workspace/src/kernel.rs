@@ -157,14 +157,9 @@ pub fn symmetric_annuli(hand: &SymmetricHand, phi: f64) -> ([Annulus; 3], Tolera
 struct Split {
     /// `p − centre`, exactly as the engine computes it before taking its `atan2`.
     v: Point,
-    /// The unit vector along `v`.
-    dir: Point,
     /// A pseudo-angle of `v` in `[0, 4)`, increasing with the angle: it orders the splits
     /// without trigonometry.
     key: f64,
-    /// The engine's angle, `normalize(atan2(v))` in `[0, 2π)`, where it has been computed;
-    /// NaN otherwise (see [`Split::angle`]).
-    angle: f64,
     /// The candidate circle whose crossing this is.
     source: u8,
 }
@@ -173,18 +168,14 @@ impl Split {
     /// A placeholder for storage (all bits zero, so the array is cheap to clear).
     const NONE: Split = Split {
         v: Point::new(0.0, 0.0),
-        dir: Point::new(0.0, 0.0),
         key: 0.0,
-        angle: 0.0,
         source: 0,
     };
 
     /// Angle 0 of an unsplit circle, whose one piece runs from 0 to 2π.
     const START: Split = Split {
         v: Point::new(1.0, 0.0),
-        dir: Point::new(1.0, 0.0),
         key: 0.0,
-        angle: 0.0,
         source: 0,
     };
 
@@ -192,42 +183,39 @@ impl Split {
     /// meets candidate circle `source`.
     fn at(circle: &Circle, inv_radius: f64, p: Point, source: usize) -> Split {
         let v = p - circle.center;
-        // The "diamond angle": y / (|x| + |y|) per half plane, 0 at angle 0, 1 at π/2, 2 at π,
-        // 3 at 3π/2. Its derivative in the angle lies in [½, 1], so gaps in it are at most
-        // the gaps in angle.
-        let p = v.y / (v.x.abs() + v.y.abs());
-        let key = if v.x < 0.0 {
-            2.0 - p
-        } else if v.y < 0.0 {
-            4.0 + p
+        // `1 − cos` above the x-axis and `3 + cos` below: 0 at angle 0, 2 at π, 4 at 2π. Its
+        // derivative in the angle is |sin|, at most 1, so gaps in it are at most the gaps in
+        // angle (and splits near angle 0 or π look closer than they are, which costs only
+        // the engine's angles for their circle; see `order`).
+        let dir = unit(v, inv_radius);
+        let key = if dir.y >= 0.0 {
+            1.0 - dir.x
         } else {
-            p
-        };
-        // `v / r` is a unit vector to within the rounding of the crossing, a few units in the
-        // last place where the crossing is well conditioned; only where it is not is `v`
-        // measured (see `MIDPOINT` for what the bisector allows).
-        let dir = v * inv_radius;
-        let dir = if (dir.dot(dir) - 1.0).abs() <= UNIT {
-            dir
-        } else {
-            v * (1.0 / v.dot(v).sqrt())
+            3.0 + dir.x
         };
         Split {
             v,
-            dir,
             key,
-            angle: f64::NAN,
             source: source as u8,
         }
     }
 
     /// The engine's angle of this split: `normalize_angle(atan2(v))`, the same bits.
     fn angle(&self) -> f64 {
-        if self.angle.is_nan() {
-            normalize(self.v.angle())
-        } else {
-            self.angle
-        }
+        normalize(self.v.angle())
+    }
+}
+
+/// The unit vector along `v`, a crossing's offset from the centre of a circle of radius
+/// `1 / inv_radius`: `v / r`, which is one to within the rounding of the crossing (a few
+/// units in the last place where it is well conditioned); only where it is not (by more than
+/// [`UNIT`]) is `v` measured.
+fn unit(v: Point, inv_radius: f64) -> Point {
+    let dir = v * inv_radius;
+    if (dir.dot(dir) - 1.0).abs() <= UNIT {
+        dir
+    } else {
+        v * (1.0 / v.dot(v).sqrt())
     }
 }
 
@@ -249,29 +237,32 @@ impl Piece {
         (self.a.angle(), if self.turned { b + TAU } else { b })
     }
 
-    /// The counter-clockwise sweep from `a` to `b`, in `(0, 2π]`, from the ends' directions.
+    /// The counter-clockwise sweep from `a` to `b`, in `(0, 2π]`, from the ends' offsets.
     fn sweep(&self) -> f64 {
         if self.whole {
             return TAU;
         }
-        let (cos, sin) = (self.a.dir.dot(self.b.dir), cross(self.a.dir, self.b.dir));
-        let s = sin.atan2(cos);
+        let (a, b) = (self.a.v, self.b.v);
+        let s = cross(a, b).atan2(a.dot(b));
         if s > 0.0 { s } else { s + TAU }
     }
 
-    /// The unit vector half way along the piece: the sum of the ends' directions, the normal
-    /// of their difference, or minus their sum, whichever is far from zero for this sweep.
-    fn bisector(&self) -> Point {
-        let (a, b) = (self.a.dir, self.b.dir);
+    /// The unit vector half way along the piece, on a circle of radius `1 / inv_radius`: the
+    /// sum of the ends' directions, the normal of their difference, or minus their sum,
+    /// whichever is far from zero for this sweep.
+    fn bisector(&self, inv_radius: f64) -> Point {
         let v = if self.whole {
-            -a
-        } else if a.dot(b) >= -0.5 {
-            // Sweep within 2π/3 of 0 or of 2π.
-            if cross(a, b) >= 0.0 { a + b } else { -(a + b) }
+            -self.a.v
         } else {
-            // Sweep within π/3 of π.
-            let d = b - a;
-            Point::new(d.y, -d.x)
+            let (a, b) = (unit(self.a.v, inv_radius), unit(self.b.v, inv_radius));
+            if a.dot(b) >= -0.5 {
+                // Sweep within 2π/3 of 0 or of 2π.
+                if cross(a, b) >= 0.0 { a + b } else { -(a + b) }
+            } else {
+                // Sweep within π/3 of π.
+                let d = b - a;
+                Point::new(d.y, -d.x)
+            }
         };
         v * (1.0 / v.dot(v).sqrt())
     }
@@ -419,7 +410,7 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
             continue;
         };
         let (circle, on) = (circles[i], on(i));
-        let (n, gap) = order(&mut splits[i][..count[i]], &mut at, tol);
+        let (n, gap) = order(&splits[i][..count[i]], &mut at, tol);
         let ends = |k: usize| splits[i][usize::from(at[k])];
         // Which candidate circles' disks the current piece's midpoint lies in, kept by
         // counting crossings where that is certain (`None`: each piece is classified alone).
@@ -449,7 +440,7 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
                 },
             };
             if counting && k == 0 {
-                let mid = circle.center + piece.bisector() * circle.radius;
+                let mid = circle.center + piece.bisector(inv_radius[i]) * circle.radius;
                 inside = disks_holding(mid, i, fingers, snapped, bands, tol);
             } else if let Some(bits) = inside.as_mut() {
                 // Past a crossing with circle `source`, into or out of its disk.
@@ -476,15 +467,16 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
                 (false, true) => false,
                 _ => continue,
             };
-            let sweep = piece.sweep();
+            // Until the interior is proven, arcs are needed as the engine has them, to the
+            // bit, for its interior search; their angles give the sweep too.
+            let engine = (!has_interior).then(|| piece.angles());
+            let sweep = engine.map_or_else(|| piece.sweep(), |(a, b)| b - a);
             area += if forward {
                 green_term(&circle, sweep, piece.a.v, piece.b.v, origin)
             } else {
                 green_term(&circle, -sweep, piece.b.v, piece.a.v, origin)
             };
-            if !has_interior {
-                // The engine's arc, to the bit, for the engine's interior search.
-                let (a, b) = piece.angles();
+            if let Some((a, b)) = engine {
                 let (start, sweep) = if forward {
                     (a, b - a)
                 } else {
@@ -645,7 +637,7 @@ fn fate(circle: &Circle, on: u32, snapped: &[Circle], e: f64, tol: &Tolerance) -
 /// and the distance of every split from angle 0, is far above the tolerance (a gap in the
 /// pseudo-angle is at most the gap in angle): then the engine merges nothing. Otherwise the
 /// engine's angles are computed and its sort and merge done as it does them.
-fn order(splits: &mut [Split], at: &mut [u8], tol: &Tolerance) -> (usize, f64) {
+fn order(splits: &[Split], at: &mut [u8], tol: &Tolerance) -> (usize, f64) {
     let n = splits.len();
     // Sorted as integers: a key in [0, 4) orders as its bits do, and its last eight bits
     // (a few 1e-14 of a turn) carry the split's index instead. Keys that close, and a key of
@@ -679,10 +671,11 @@ fn order(splits: &mut [Split], at: &mut [u8], tol: &Tolerance) -> (usize, f64) {
             return (n, least);
         }
     }
-    for s in splits.iter_mut() {
-        s.angle = normalize(s.v.angle());
+    let mut angles = [0.0; MAX_SPLITS];
+    for (angle, s) in angles.iter_mut().zip(splits.iter()) {
+        *angle = s.angle();
     }
-    let angle = |k: u8| splits[usize::from(k)].angle;
+    let angle = |k: u8| angles[usize::from(k)];
     at[..n].sort_unstable_by(|&a, &b| angle(a).total_cmp(&angle(b)));
     let mut kept = usize::from(n > 0);
     for r in 1..n {
@@ -813,7 +806,7 @@ fn piece_sides(
     bands: &[Band],
     tol: &Tolerance,
 ) -> (bool, bool) {
-    let mid = circle.center + piece.bisector() * circle.radius;
+    let mid = circle.center + piece.bisector(1.0 / circle.radius) * circle.radius;
     beside_near(mid, on, fingers, snapped, bands, tol).unwrap_or_else(|| {
         // Some circle passes within `e` of the midpoint: decide as the engine does, at its
         // midpoint with its arithmetic.
