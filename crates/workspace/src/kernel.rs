@@ -1069,13 +1069,13 @@ mod tests {
                 };
                 angles.push(a);
             }
-            let mut splits: Vec<Split> = angles
+            let splits: Vec<Split> = angles
                 .iter()
                 .map(|&a| Split::at(&circle, 1.0 / circle.radius, circle.point_at(a), 0))
                 .collect();
             let engine = engine_order(splits.iter().map(Split::angle).collect(), &tol);
             let mut at = [0u8; MAX_SPLITS];
-            let (kept, _) = order(&mut splits, &mut at, &tol);
+            let (kept, _) = order(&splits, &mut at, &tol);
             let ours: Vec<f64> = at[..kept]
                 .iter()
                 .map(|&k| splits[usize::from(k)].angle())
