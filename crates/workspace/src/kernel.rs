@@ -54,7 +54,9 @@
 //!   and is not split at all; the pieces of the others are checked only against the annuli
 //!   whose verdict can vary along their circle;
 //! - pairs of circles that certainly neither cross nor touch (by the squared-distance test) are
-//!   not passed to [`intersect`], whose answer for them would add no split;
+//!   not passed to [`intersect`], whose answer for them would add no split; and two annuli
+//!   that certainly share no point (outer disks apart, or one inside the other's hole) end the
+//!   call at once with area 0, since the engine would reject every piece;
 //! - the engine builds the boundary and then searches it for an interior point; the kernel sums
 //!   each arc as it is found and stops the interior search at the first point that proves the
 //!   region has interior (the engine's test only asks whether such a point exists).
@@ -292,6 +294,9 @@ fn normalize(theta: f64) -> f64 {
 
 /// [`intersection_area`] for at most `C / 2` annuli, with `S ≥ 2(C − 1)`.
 fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Tolerance) -> f64 {
+    if apart(annuli, tol) {
+        return 0.0;
+    }
     let m = 2 * annuli.len();
     // Candidate circles, per finger outer then inner (as `annuli_circles`).
     let mut storage = [Circle::new(Point::default(), 0.0); C];
@@ -487,6 +492,28 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
         }
     }
     if has_interior { area.max(0.0) } else { 0.0 }
+}
+
+/// Whether two of the annuli certainly share no point: their outer disks lie apart, or one's
+/// outer disk lies inside the other's hole, by a margin far above any rounding of the
+/// engine's (whose midpoint tests then reject every piece of every circle, so that it finds
+/// no boundary and reports no area). Squared distances, no square root.
+fn apart(annuli: &[Annulus], tol: &Tolerance) -> bool {
+    let size = |a: &Annulus| a.center.x.abs() + a.center.y.abs() + a.outer;
+    annuli.iter().enumerate().any(|(k, a)| {
+        annuli[..k].iter().any(|b| {
+            let v = a.center - b.center;
+            let d2 = v.dot(v);
+            let margin = 1e-12 * (size(a) + size(b));
+            let reach = a.outer + b.outer + margin;
+            // Disk `inside` within the hole of `about`.
+            let in_hole = |inside: &Annulus, about: &Annulus| {
+                let room = about.inner - inside.outer - margin;
+                about.inner > tol.length && room > 0.0 && d2 < room * room
+            };
+            d2 > reach * reach || in_hole(a, b) || in_hole(b, a)
+        })
+    })
 }
 
 /// Relative margin for comparing distances through their squares: a thousand times the
@@ -1099,9 +1126,10 @@ mod tests {
 
     #[test]
     fn counting_crossings_decides_every_piece_as_its_midpoint_does() {
-        // Hands that strain the count: crossings with tiny chords (near tangency, either side
-        // of it), circles through nearly one point (splits close together), and holes from
-        // large to nearly none. Every counted piece is checked against the engine's midpoint
+        // Hands that strain the count (and the test for annuli that share no point): crossings
+        // with tiny chords (near tangency, either side of it), an outer disk grazing a hole,
+        // circles through nearly one point (splits close together), and holes from large to
+        // nearly none. Every counted piece is checked against the engine's midpoint
         // decision by the `debug_assert` in `area_fixed`; here the area is also checked
         // against the engine, and the count is made to have done most of the work.
         let mut rng = Rng(0x5EED_0000_0000_0005);
@@ -1110,7 +1138,7 @@ mod tests {
         for case in 0..6_000 {
             let scale = 10f64.powf(rng.range(-3.0, 3.0));
             let tiny = scale * 10f64.powf(rng.range(-14.0, -2.0));
-            let (annuli, tol) = match case % 4 {
+            let (annuli, tol) = match case % 5 {
                 0 => {
                     // Annulus 1's outer circle grazes annulus 0's, inside or out.
                     let r0 = scale * rng.range(0.5, 1.5);
@@ -1142,6 +1170,19 @@ mod tests {
                     });
                     let outer = centres.map(|c| (c - p).norm() + tiny * rng.range(-1.0, 1.0));
                     three(centres, outer, outer.map(|r| r * rng.range(0.0, 0.5)))
+                }
+                3 => {
+                    // Annulus 1's outer disk just inside, or just across, annulus 0's hole.
+                    let r0 = scale * rng.range(0.5, 1.5);
+                    let hole = r0 * rng.range(0.3, 0.9);
+                    let r1 = hole * rng.range(0.1, 0.9);
+                    let d = hole - r1 + tiny * rng.range(-1.0, 1.0);
+                    let c1 = Point::unit(rng.range(0.0, TAU)) * d;
+                    three(
+                        [Point::default(), c1, c1 * 0.5],
+                        [r0, r1, 2.0 * r0],
+                        [hole, 0.0, 0.0],
+                    )
                 }
                 2 => {
                     // A small annulus across the outer circle of a large one: its crossings
