@@ -517,11 +517,11 @@ fn apart(annuli: &[Annulus], tol: &Tolerance) -> bool {
 }
 
 /// Relative margin for comparing distances through their squares: a thousand times the
-/// rounding of `x² + y²` and of `hypot` (a few units in the last place, ~1e-16).
+/// rounding of `x² + y²` and of the norm (a few units in the last place, ~1e-16).
 const ROUNDING: f64 = 1e-13;
 
 /// The squared distances from a centre that are certainly below, or certainly above, a radius
-/// `r` as `hypot` sees it, for every point within `e` of the one measured:
+/// `r` as the norm sees it, for every point within `e` of the one measured:
 /// `(r − e − ROUNDING·r)²` and `(r + e + ROUNDING·r)²`.
 #[derive(Debug, Clone, Copy)]
 struct Band {
@@ -568,12 +568,12 @@ fn below(v: Point, r: f64, e: f64) -> Option<bool> {
     Band::new(r, e).compare(v)
 }
 
-/// Exactly the engine's `v.norm() <= r`, mostly without `hypot`.
+/// Exactly the engine's `v.norm() <= r`, mostly without its square root.
 fn norm_at_most(v: Point, r: f64) -> bool {
     below(v, r, 0.0).unwrap_or_else(|| v.norm() <= r)
 }
 
-/// Exactly the engine's `v.norm() >= r`, mostly without `hypot`.
+/// Exactly the engine's `v.norm() >= r`, mostly without its square root.
 fn norm_at_least(v: Point, r: f64) -> bool {
     if r <= 0.0 && v.x.is_finite() && v.y.is_finite() {
         return true;
