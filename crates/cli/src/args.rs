@@ -262,12 +262,12 @@ pub(crate) struct MobilityArgs {
     /// internal mobility beside Grübler's count.
     #[arg(long)]
     pub(crate) generic: bool,
-    /// Random instances the generic check draws, 1 to 1000.
-    #[arg(long, value_name = "K", default_value_t = 3, requires = "generic", value_parser = parse_trials, allow_hyphen_values = true)]
-    pub(crate) trials: u32,
-    /// Seed of the generic check's random instances.
-    #[arg(long, value_name = "S", default_value_t = 1, requires = "generic", value_parser = parse_seed, allow_hyphen_values = true)]
-    pub(crate) seed: u64,
+    /// Random instances the generic check draws, 1 to 1000 [default: 3]; only with --generic.
+    #[arg(long, value_name = "K", value_parser = parse_trials, allow_hyphen_values = true)]
+    pub(crate) trials: Option<u32>,
+    /// Seed of the generic check's random instances [default: 1]; only with --generic.
+    #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
+    pub(crate) seed: Option<u64>,
     #[command(flatten)]
     pub(crate) limits: LimitArgs,
 }
@@ -294,12 +294,13 @@ pub(crate) struct SynthesizeArgs {
     /// 20000 structures, and structures × trials at most 100000; not with --count).
     #[arg(long, conflicts_with = "count")]
     pub(crate) verify: bool,
-    /// Random instances --verify draws for each structure, 1 to 1000.
-    #[arg(long, value_name = "K", default_value_t = 3, requires = "verify", value_parser = parse_trials, allow_hyphen_values = true)]
-    pub(crate) trials: u32,
-    /// Seed of --verify's random instances.
-    #[arg(long, value_name = "S", default_value_t = 1, requires = "verify", value_parser = parse_seed, allow_hyphen_values = true)]
-    pub(crate) seed: u64,
+    /// Random instances --verify draws for each structure, 1 to 1000 [default: 3]; only with
+    /// --verify.
+    #[arg(long, value_name = "K", value_parser = parse_trials, allow_hyphen_values = true)]
+    pub(crate) trials: Option<u32>,
+    /// Seed of --verify's random instances [default: 1]; only with --verify.
+    #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
+    pub(crate) seed: Option<u64>,
     #[command(flatten)]
     pub(crate) limits: LimitArgs,
 }

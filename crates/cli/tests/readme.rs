@@ -54,11 +54,32 @@ fn run(args: &[String]) -> String {
         .args(args)
         .output()
         .expect("the binary runs");
+    remove_written(args);
     assert!(
         output.status.success(),
         "handsynth {args:?} failed: {output:?}"
     );
     String::from_utf8(output.stdout).expect("UTF-8 output")
+}
+
+/// Removes what an example wrote under `/tmp` (`--out DIR`, `--csv`/`--svg`/`--png FILE`), so
+/// that the test leaves nothing behind.
+fn remove_written(args: &[String]) {
+    for pair in args.windows(2) {
+        let (flag, path) = (pair[0].as_str(), std::path::Path::new(&pair[1]));
+        if !path.starts_with("/tmp/") {
+            continue;
+        }
+        match flag {
+            "--out" => {
+                let _ = std::fs::remove_dir_all(path);
+            }
+            "--csv" | "--svg" | "--png" => {
+                let _ = std::fs::remove_file(path);
+            }
+            _ => {}
+        }
+    }
 }
 
 #[test]

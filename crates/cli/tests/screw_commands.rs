@@ -239,13 +239,20 @@ fn bad_generic_input_is_refused_in_one_line() {
     );
     assert_refused(
         &[&m[..], &["--trials", "3"]].concat(),
-        &["required", "--generic"],
+        &["'3'", "--trials", "add --generic"],
     );
     assert_refused(
         &[&m[..], &["--seed", "3"]].concat(),
-        &["required", "--generic"],
+        &["'3'", "--seed", "add --generic"],
     );
-    assert_refused(&["synthesize", "--trials", "3"], &["required", "--verify"]);
+    assert_refused(
+        &["synthesize", "--trials", "3"],
+        &["'3'", "--trials", "add --verify"],
+    );
+    assert_refused(
+        &["synthesize", "--count", "--seed", "2"],
+        &["'2'", "--seed", "add --verify"],
+    );
     assert_refused(
         &["synthesize", "--verify", "--count"],
         &["--verify", "--count"],

@@ -24,6 +24,35 @@ pub(crate) fn options(seed: u64, trials: u32) -> Options {
     }
 }
 
+/// The check's options from `--seed` and `--trials` (defaults 1 and 3) when `switch` (the flag
+/// that asks for the check) is on; `None` when it is off, and an error naming the option when
+/// one of them is given without it.
+pub(crate) fn options_if(
+    on: bool,
+    switch: &str,
+    seed: Option<u64>,
+    trials: Option<u32>,
+) -> anyhow::Result<Option<Options>> {
+    if on {
+        return Ok(Some(options(seed.unwrap_or(1), trials.unwrap_or(3))));
+    }
+    let given = [
+        ("--trials", trials.map(u64::from), "counts"),
+        ("--seed", seed, "seeds"),
+    ];
+    match given
+        .into_iter()
+        .find_map(|(flag, v, does)| v.map(|v| (flag, v, does)))
+    {
+        Some((flag, v, does)) => Err(crate::bad_value(
+            flag,
+            v,
+            format!("it {does} the random instances of the screw-theory check; add {switch}"),
+        )),
+        None => Ok(None),
+    }
+}
+
 /// Runs the check; a system too large for it is the user's `--joints`.
 pub(crate) fn check(
     space: Space,

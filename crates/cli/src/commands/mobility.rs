@@ -57,7 +57,8 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
         .map(|(&j, &d)| Finger::new(j, d))
         .collect();
     let assessment = assess(space, &fingers, &limits);
-    let generic = if args.generic {
+    let options = generic::options_if(args.generic, "--generic", args.seed, args.trials)?;
+    let generic = if let Some(options) = options {
         let model: Vec<ModelFinger> = match &args.contact {
             Some(name) => {
                 let contact =
@@ -69,7 +70,6 @@ pub(crate) fn run(args: &MobilityArgs, format: Format) -> anyhow::Result<String>
             }
             None => model_fingers(space, &fingers)?,
         };
-        let options = generic::options(args.seed, args.trials);
         Some(generic::check(space, &model, &options)?)
     } else {
         None

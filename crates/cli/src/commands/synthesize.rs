@@ -188,6 +188,7 @@ fn explain(query: &Query, structures: &[Structure]) -> anyhow::Result<String> {
 
 pub(crate) fn run(args: &SynthesizeArgs, format: Format) -> anyhow::Result<String> {
     let query = query(args)?;
+    let verify = generic::options_if(args.verify, "--verify", args.seed, args.trials)?;
     let structures_for_explain;
     let explanation = if args.explain {
         structures_for_explain = enumerate(&query)?;
@@ -207,9 +208,6 @@ pub(crate) fn run(args: &SynthesizeArgs, format: Format) -> anyhow::Result<Strin
     if args.count {
         out.push_str(&counts(&query, format, explanation.as_deref())?);
     } else {
-        let verify = args
-            .verify
-            .then(|| generic::options(args.seed, args.trials));
         out.push_str(&listing(&query, format, explanation.as_deref(), verify)?);
     }
     Ok(out)
