@@ -605,9 +605,18 @@ fn may_meet(a: &Circle, b: &Circle, tol: &Tolerance) -> bool {
     let v = b.center - a.center;
     let t = tol.length;
     let (sum, gap) = (a.radius + b.radius, (a.radius - b.radius).abs());
-    let apart = below(v, sum + t, ROUNDING * (sum + t)) == Some(false);
+    if !(1e-140..1e140).contains(&(sum + t)) {
+        // (Where the squares below could overflow or underflow, let `intersect` decide.)
+        return true;
+    }
+    // Squared distances against the thresholds moved out (or in) by twice `ROUNDING`, as
+    // `Band` does.
+    let d2 = v.dot(v);
+    let reach = (sum + t) * (1.0 + 2.0 * ROUNDING);
+    let apart = d2 > reach * reach;
     // (Radii that differ by more than the tolerance are never `Coincident`.)
-    let inside = gap - t > 0.0 && below(v, gap - t, ROUNDING * gap) == Some(true);
+    let room = gap - t - 2.0 * ROUNDING * gap;
+    let inside = room > 0.0 && d2 < room * room;
     !(apart || inside)
 }
 
