@@ -39,16 +39,17 @@
 //!   it, so after the first piece the kernel keeps the set of disks holding the midpoint by
 //!   flipping one bit a split. This is used only where it is proven to give the engine's
 //!   decision at every midpoint, with room for every rounding (no coincident circles, no
-//!   tangency on the circle, splits far enough apart for how well their crossings are
-//!   conditioned: see `crossing_weight`); elsewhere each piece is classified alone. Test
-//!   builds check every counted piece against the midpoint classification;
+//!   tangency on the circle, a tolerance far above rounding, splits far enough apart for how
+//!   well their crossings are conditioned: see `crossing_weight`); elsewhere each piece is
+//!   classified alone. Test builds check every counted piece against the midpoint
+//!   classification;
 //! - the crossings on a circle are ordered by a pseudo-angle without trigonometry; the engine's
 //!   `atan2` angles are computed only where its merging of nearly equal angles could be at stake
 //!   (two crossings, or a crossing and angle 0, closer than 1e-6 rad), and for the first
 //!   boundary arc, which the interior test below needs to the bit;
-//! - an arc's Green's-theorem term takes `r·(cos, sin)` of its ends from the crossings
-//!   themselves, and its sweep from one `atan2(cross, dot)`. This changes the area by rounding
-//!   only (about 1e-16 of `scale²` per arc), never a decision;
+//! - an arc's Green's-theorem term takes `cos` and `sin` of its ends from the crossings'
+//!   offsets normalised, and its sweep from one `atan2(cross, dot)`. This changes the area by
+//!   rounding only (about 1e-16 of `scale²` per arc), never a decision;
 //! - a circle wholly outside some annulus (by the range `[|d − r|, d + r]` of its points'
 //!   distances from that annulus's centre, with a margin) has no piece the engine would keep,
 //!   and is not split at all; the pieces of the others are checked only against the annuli
@@ -405,8 +406,13 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
 
     // Counting crossings needs every circle to be its own group, every outer circle to be a
     // circle, not a point, and a size whose powers in `crossing_weight` stay in range.
-    let simple =
-        (1e-60..1e60).contains(&size) && (0..m).all(|i| group[i] == i && (i % 2 == 1 || live(i)));
+    // It also needs the engine's tolerance far above the midpoints' uncertainty (every pair of
+    // circles that does not cross is then apart by more than it), and holes no larger than
+    // their disks (an annulus's own circles hold each other's pieces; NaN fails too).
+    let simple = (1e-60..1e60).contains(&size)
+        && tol.length > 10.0 * e
+        && annuli.iter().all(|a| a.inner <= a.outer)
+        && (0..m).all(|i| group[i] == i && (i % 2 == 1 || live(i)));
     let origin = circles.first().map_or(Point::default(), |c| c.center);
     let mut area = 0.0;
     let mut has_interior = false;
@@ -762,7 +768,17 @@ const UNIT: f64 = 4e-15;
 ///
 /// So each crossing is weighed by `(d h / S²)²` (0 if it fails the first test), each circle
 /// keeps its lightest ([`COUNTING`] is the threshold for the second), and none of it needs a
-/// square root or a division.
+/// square root or a division. (The `r` in the second covers the rounding of adding the centre,
+/// about `u·S/r` in angle; and since the narrower arc of one crossing pair holds at least one
+/// gap, `G ≤ πh/r`, the second implies the first with 250 times to spare: the first is a cheap
+/// guard, not a further condition.)
+///
+/// The argument also takes for granted what `area_fixed` checks before counting: no coincident
+/// circles; every outer circle a circle; holes no larger than their disks; and the engine's
+/// tolerance far above the midpoints' uncertainty (`tol.length > 10e`), so that circles that
+/// do not cross are apart by more than it. An independent review found inputs breaking each of
+/// the last two before they were checked (`tests/kernel_counting.rs`); within them, 2 million
+/// adversarial hands gave no disagreement, and the thresholds hold with 1e8 to spare.
 fn crossing_weight(a: &Circle, b: &Circle, ps: [Point; 2], inv_size2: f64) -> f64 {
     let d2 = (b.center - a.center).dot(b.center - a.center) * inv_size2;
     let h2 = 0.25 * (ps[1] - ps[0]).dot(ps[1] - ps[0]) * inv_size2;
@@ -924,14 +940,19 @@ fn beside(point: Point, on: u32, snapped: &[Circle], tol: &Tolerance) -> (bool, 
 }
 
 /// Green's-theorem contribution `½ ∮ (x dy − y dx)` of the arc of `circle` through `sweep`
-/// from the end `centre + from` to the end `centre + to`, coordinates from `origin`: the
-/// formula of [`Arc::green_term`](crate::Arc::green_term), `½(r²·sweep + c × (to − from))`,
-/// with `r·(cos, sin)` of the ends read off the crossings themselves. (Both arcs that meet at
-/// a crossing then use the same point, so no rounding of a unit vector enters the sum.)
+/// from the direction of `from` to the direction of `to` (the ends' offsets from the centre),
+/// coordinates from `origin`: the formula of [`Arc::green_term`](crate::Arc::green_term),
+/// `½(r²·sweep + r·c × (u_to − u_from))`, with `cos` and `sin` of the ends read off the
+/// offsets normalised, as the engine's angles are. (Not off the offsets themselves: a crossing
+/// of nearly concentric circles lies off them by far more than rounding, ~1e-16·S²/d.)
 fn green_term(circle: &Circle, sweep: f64, from: Point, to: Point, origin: Point) -> f64 {
     let c = circle.center - origin;
     let r = circle.radius;
-    0.5 * (r * r * sweep + c.x * (to.y - from.y) - c.y * (to.x - from.x))
+    let (from, to) = (
+        from * (1.0 / from.dot(from).sqrt()),
+        to * (1.0 / to.dot(to).sqrt()),
+    );
+    0.5 * (r * r * sweep + r * c.x * (to.y - from.y) - r * c.y * (to.x - from.x))
 }
 
 /// Whether some point the engine's interior search would try along this boundary arc lies in
@@ -998,6 +1019,7 @@ mod tests {
     //! go: at the thresholds themselves.
     use super::*;
     use std::cell::Cell;
+    use std::f64::consts::PI;
 
     thread_local! {
         /// How many pieces this thread's kernel calls classified by counting crossings.
@@ -1229,6 +1251,69 @@ mod tests {
         }
         assert_eq!(COUNTED.with(Cell::get) - before, pieces);
         assert!(pieces > 20_000, "only {pieces} pieces were counted");
+    }
+
+    #[test]
+    fn counting_survives_crossings_that_rounding_places() {
+        // Where the thresholds of `crossing_weight` are what decide: nearly concentric,
+        // nearly internally tangent circles (whose crossings rounding places), small annuli
+        // through the touching point, at scales from 1e-4 to 1e4 and far from the origin.
+        // Decisions only (the `debug_assert` in `area_fixed`). With both thresholds 1e10 times
+        // weaker this fails; at 1e8 times weaker it still passes.
+        let mut rng = Rng(0x5EED_0000_0000_0006);
+        let before = COUNTED.with(Cell::get);
+        for _ in 0..20_000 {
+            let s = 10f64.powf(rng.range(-4.0, 4.0));
+            let r = s * rng.range(0.5, 1.5);
+            let d = s * 10f64.powf(rng.range(-9.0, -3.0));
+            let beta = rng.range(0.0, TAU);
+            let sign = if rng.unit() < 0.5 { 1.0 } else { -1.0 };
+            let r1 = r + sign * d * (1.0 - 10f64.powf(rng.range(-14.0, -1.0)));
+            let (h0, h1) = if rng.unit() < 0.3 {
+                (r, r1)
+            } else {
+                (r * rng.range(0.0, 0.9), r1 * rng.range(0.0, 0.9))
+            };
+            let grow = if h0 == r { 1.5 } else { 1.0 };
+            let mut annuli = vec![
+                Annulus {
+                    center: Point::default(),
+                    outer: r * grow,
+                    inner: h0,
+                },
+                Annulus {
+                    center: Point::unit(beta) * d,
+                    outer: r1 * grow,
+                    inner: h1,
+                },
+            ];
+            let touch = Point::unit(beta + if sign > 0.0 { PI } else { 0.0 }) * r;
+            for _ in 0..1 + (rng.unit() * 2.0) as usize {
+                let q = touch
+                    + Point::unit(rng.range(0.0, TAU)) * (r * 10f64.powf(rng.range(-6.0, -1.0)));
+                let c = q * rng.range(0.0, 0.7) + Point::unit(rng.range(0.0, TAU)) * (0.2 * r);
+                let outer = (q - c).norm();
+                annuli.push(Annulus {
+                    center: c,
+                    outer,
+                    inner: outer * rng.range(0.0, 0.45),
+                });
+            }
+            if rng.unit() < 0.4 {
+                let offset =
+                    Point::unit(rng.range(0.0, TAU)) * (s * 10f64.powf(rng.range(0.0, 7.0)));
+                for a in &mut annuli {
+                    a.center = a.center + offset;
+                }
+            }
+            let size = annuli
+                .iter()
+                .map(|a| a.outer + a.center.x.abs() + a.center.y.abs())
+                .fold(0.0, f64::max);
+            intersection_area(&annuli, &Tolerance::for_scale(size));
+        }
+        let counted = COUNTED.with(Cell::get) - before;
+        assert!(counted > 20_000, "only {counted} pieces were counted");
     }
 
     #[test]
