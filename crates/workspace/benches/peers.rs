@@ -288,7 +288,9 @@ fn human_time(s: f64) -> String {
 fn run(cases_path: &str, peers: &[String]) -> Result<()> {
     let cases = read_cases(cases_path)?;
     let n = cases.len();
-    let (ours, areas) = time_pass(&cases, 31, |c| symmetric_area(&c.hand, c.phi));
+    // The kernels' passes are short (about 10 ms): 101 of them, so that a few seconds of
+    // other activity on the machine cannot cover them all.
+    let (ours, areas) = time_pass(&cases, 101, |c| symmetric_area(&c.hand, c.phi));
     let regions = areas.iter().filter(|&&a| a > 0.0).count();
     let mut rows = vec![Row {
         name: "handsynth kernel::symmetric_area".into(),
@@ -296,7 +298,7 @@ fn run(cases_path: &str, peers: &[String]) -> Result<()> {
         areas: areas.clone(),
         note: "exact; from (hand, φ)".into(),
     }];
-    let (t, a) = time_pass(&cases, 31, |c| intersection_area(&c.annuli, &c.tol));
+    let (t, a) = time_pass(&cases, 101, |c| intersection_area(&c.annuli, &c.tol));
     rows.push(Row {
         name: "handsynth kernel::intersection_area".into(),
         seconds: t,
