@@ -696,22 +696,18 @@ fn order(splits: &[Split], at: &mut [u8], tol: &Tolerance) -> (usize, f64) {
     }
     let key = |k: usize| splits[usize::from(at[k])].key;
     let gap = 1e-6f64.max(2.0 * tol.angle);
-    if n < 2 {
-        // (One split, or none: nothing to merge, but maybe angle 0 to mind.)
-        if n == 0 || (key(0) >= gap && key(0) <= 4.0 - gap) {
-            return (n, 0.0);
-        }
-    } else {
-        // The least gap between neighbours, round the turn.
-        // (NaN, not `f64::min`'s silence, if any gap is NaN.)
-        let least = (1..n)
-            .map(|k| key(k) - key(k - 1))
-            .fold(key(0) + 4.0 - key(n - 1), |m, g| {
-                if g < m || g.is_nan() { g } else { m }
-            });
-        if key(0) >= gap && key(n - 1) <= 4.0 - gap && least >= gap {
-            return (n, least);
-        }
+    if n == 0 {
+        return (0, 0.0);
+    }
+    // The least gap between neighbours, round the turn (a lone split's is the whole turn).
+    // (NaN, not `f64::min`'s silence, if any gap is NaN.)
+    let least = (1..n)
+        .map(|k| key(k) - key(k - 1))
+        .fold(key(0) + 4.0 - key(n - 1), |m, g| {
+            if g < m || g.is_nan() { g } else { m }
+        });
+    if key(0) >= gap && key(n - 1) <= 4.0 - gap && least >= gap {
+        return (n, least);
     }
     let mut angles = [0.0; MAX_SPLITS];
     for (angle, s) in angles.iter_mut().zip(splits.iter()) {
