@@ -290,6 +290,11 @@ fn bad_input_is_refused_before_any_work() {
         ]
     };
     refused(&base("0.1..1.5", "0.1..1.5", "0"), &["--grid", "1 to 4000"]);
+    // The far corner of the grid too, not only the first design.
+    refused(
+        &base("0.1..1e200", "0.1..1.5", "3"),
+        &["l1 = 1e200", "1e-100 to 1e100"],
+    );
     refused(&base("0.1..1.5", "0.1..1.5", "4001"), &["--grid", "4001"]);
     refused(&base("0.1..1.5", "0.1..1.5", "-3"), &["--grid", "negative"]);
     refused(

@@ -9,18 +9,19 @@ use crate::tolerance::Tolerance;
 /// Bad input for a hand: the field and what was expected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum HandError {
-    /// A length that is negative, zero where it must be positive, or not finite.
-    #[error("{field} = {value}: expected a {expected} finite length")]
+    /// A length that is negative, zero where it must be positive, not finite, or beyond
+    /// 1e100 (or, for a non-zero length, below 1e-100).
+    #[error("{field} = {value:?}: expected {expected}")]
     BadLength {
         /// Which field, e.g. `finger 2 links[1]`.
         field: String,
         /// The value given.
         value: f64,
-        /// `positive` or `non-negative`.
+        /// What a length there must be, e.g. `a positive finite length`.
         expected: &'static str,
     },
-    /// A coordinate that is not finite.
-    #[error("{field} = {value}: expected a finite coordinate")]
+    /// A coordinate that is not finite, or of magnitude beyond 1e100.
+    #[error("{field} = {value:?}: expected a finite coordinate of magnitude at most 1e100")]
     BadCoordinate {
         /// Which field.
         field: String,
@@ -193,32 +194,49 @@ impl SymmetricHand {
     }
 }
 
+/// The largest magnitude of a hand's lengths and coordinates, and 1/it the smallest non-zero
+/// length: the geometry squares them (areas, squared distances), and the squares, with the
+/// tolerance's `1e-9` relative slack, must stay well inside f64's range. (A hand of size 1e300 overflowed
+/// to "empty"; one of size 1e-150 lost its area to underflow.)
+const MAGNITUDE: f64 = 1e100;
+
+/// Whether `value`'s magnitude is 0 or within `MAGNITUDE`'s range.
+fn in_range(value: f64) -> bool {
+    value == 0.0 || (1.0 / MAGNITUDE..=MAGNITUDE).contains(&value.abs())
+}
+
 fn positive(field: &str, value: f64) -> Result<f64, HandError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
+    let expected = if !(value.is_finite() && value > 0.0) {
+        "a positive finite length"
+    } else if !in_range(value) {
+        "a positive length from 1e-100 to 1e100"
     } else {
-        Err(HandError::BadLength {
-            field: field.to_owned(),
-            value,
-            expected: "positive",
-        })
-    }
+        return Ok(value);
+    };
+    Err(HandError::BadLength {
+        field: field.to_owned(),
+        value,
+        expected,
+    })
 }
 
 fn non_negative(field: &str, value: f64) -> Result<f64, HandError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
+    let expected = if !(value.is_finite() && value >= 0.0) {
+        "a non-negative finite length"
+    } else if !in_range(value) {
+        "0 or a length from 1e-100 to 1e100"
     } else {
-        Err(HandError::BadLength {
-            field: field.to_owned(),
-            value,
-            expected: "non-negative",
-        })
-    }
+        return Ok(value);
+    };
+    Err(HandError::BadLength {
+        field: field.to_owned(),
+        value,
+        expected,
+    })
 }
 
 fn finite(field: &str, value: f64) -> Result<f64, HandError> {
-    if value.is_finite() {
+    if value.is_finite() && value.abs() <= MAGNITUDE {
         Ok(value)
     } else {
         Err(HandError::BadCoordinate {
@@ -434,5 +452,39 @@ mod tests {
         let e = PlanarHand::from_toml(&ok[..ok.find("[[finger]]\nbase = [1.0").expect("two")])
             .expect_err("one finger");
         assert!(e.to_string().contains("expected at least 2"), "{e}");
+    }
+
+    #[test]
+    fn lengths_and_coordinates_whose_squares_leave_f64_are_refused() {
+        let hand = |base_side: f64, l2: f64, grasp_radius: f64| SymmetricHand {
+            base_side,
+            l1: 0.6,
+            l2,
+            grasp_radius,
+        };
+        assert_eq!(hand(1e100, 1e-100, 0.0).validate(), Ok(()));
+        let message = |h: SymmetricHand| h.validate().map_err(|e| e.to_string());
+        assert_eq!(
+            message(hand(1e300, 0.4, 0.3)),
+            Err("base side = 1e300: expected a positive length from 1e-100 to 1e100".into())
+        );
+        assert_eq!(
+            message(hand(1.0, 1e-120, 0.3)),
+            Err("l2 = 1e-120: expected a positive length from 1e-100 to 1e100".into())
+        );
+        assert_eq!(
+            message(hand(1.0, 0.4, 1e101)),
+            Err("grasp radius = 1e101: expected 0 or a length from 1e-100 to 1e100".into())
+        );
+        let mut far = hand(1.0, 0.4, 0.3).hand().expect("a hand");
+        far.fingers[1].base[0] = -1e200;
+        assert_eq!(
+            far.validate().map_err(|e| e.to_string()),
+            Err(
+                "finger 2 base[0] = -1e200: expected a finite coordinate of magnitude at most \
+                 1e100"
+                    .into()
+            )
+        );
     }
 }

@@ -282,9 +282,12 @@ pub(crate) fn run(args: &AtlasArgs, format: Format) -> anyhow::Result<String> {
         l2,
         grasp_radius: args.grasp_radius,
     };
-    design(args.l1.0, args.l2.0)
-        .validate()
-        .map_err(|e| BadInput(e.to_string()))?;
+    // Both corners: every design of the grid lies between them.
+    for (l1, l2) in [(args.l1.0, args.l2.0), (args.l1.1, args.l2.1)] {
+        design(l1, l2)
+            .validate()
+            .map_err(|e| BadInput(e.to_string()))?;
+    }
     let (l1s, l2s) = (axis(args.l1, n), axis(args.l2, n));
     exit_cleanly_on_interrupt();
 
