@@ -197,7 +197,7 @@ impl SymmetricHand {
 /// The largest magnitude of a hand's lengths and coordinates, and 1/it the smallest non-zero
 /// length: the geometry squares them (areas, squared distances), and the squares, with the
 /// tolerance's `1e-9` relative slack, must stay well inside f64's range. (A hand of size 1e300 overflowed
-/// to "empty"; one of size 1e-150 lost its area to underflow.)
+/// to "empty"; at size 1e-150 the tolerance's area slack, 1e-9·scale², is subnormal.)
 const MAGNITUDE: f64 = 1e100;
 
 /// Whether `value`'s magnitude is 0 or within `MAGNITUDE`'s range.
