@@ -34,9 +34,10 @@ use handsynth_workspace::criteria::{
     report_eq24, report_eq25,
 };
 
-use crate::axes;
-use crate::doc::Doc;
-use crate::text::{FONTS, escape, n, truncate, wrap};
+use crate::axes::{self, Axes, Tick};
+use crate::page::{self, Panel, REGION_FILL, REGION_STROKE, Rect};
+use crate::svg_writer::{SvgOptions, SvgWriter, n};
+use crate::text::{number, truncate, wrap};
 
 /// The width and height of every chart, pixels.
 pub const SIZE_PX: [u32; 2] = [960, 640];
@@ -56,13 +57,32 @@ const PLOT_H: f64 = 466.0;
 const PANEL_LEFT: f64 = 688.0;
 /// Width of the panel.
 const PANEL_W: f64 = 262.0;
+/// The plot area.
+const PLOT: Rect = Rect {
+    x: PLOT_LEFT,
+    y: PLOT_TOP,
+    w: PLOT_W,
+    h: PLOT_H,
+};
+/// The panel: beside the plot, as tall.
+const PANEL: Panel = Panel {
+    rect: Rect {
+        x: PANEL_LEFT,
+        y: PLOT_TOP,
+        w: PANEL_W,
+        h: PLOT_H,
+    },
+    chars: 36,
+};
+/// Width of the white halo behind labels, pixels.
+const HALO: f64 = 4.0;
 
 /// Fill of the exact feasible set (the workspace picture's region colour).
-const EXACT_FILL: &str = "#ffb000";
+const EXACT_FILL: &str = REGION_FILL;
 /// Opacity of that fill.
 const EXACT_OPACITY: f64 = 0.5;
 /// Outline of the exact set.
-const EXACT_STROKE: &str = "#a86f00";
+const EXACT_STROKE: &str = REGION_STROKE;
 /// The report's set: hatch and outline.
 const REPORT: &str = "#1f5fa8";
 /// What the exact set has beyond the report's.
@@ -308,31 +328,15 @@ fn phi_sets(plot: &Plot, k: f64, l1: f64, l2: f64) -> PhiSets {
 // ---------------------------------------------------------------------------------------------
 // Writing SVG.
 
-/// `v` to about four significant digits, trailing zeros dropped, a true minus sign.
+/// Below this magnitude a number of the chart is written 0. The closed form gives values that
+/// are zero in exact arithmetic (an `l3` range that starts at 0, the `l3` where a curve meets
+/// the design line at the origin) as rounding noise, about 10⁻¹⁶ times the lengths of the
+/// design; the lengths the charts are drawn for are far above this bound.
+const WRITTEN_AS_ZERO: f64 = 5e-13;
+
+/// A number of the chart: [`number`], with rounding noise below [`WRITTEN_AS_ZERO`] written 0.
 fn short(v: f64) -> String {
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    if v.abs() < 5e-13 {
-        return "0".to_owned();
-    }
-    let mag = v.abs().log10().floor();
-    let s = if (-3.0..6.0).contains(&mag) {
-        let decimals = (3.0 - mag).max(0.0) as usize;
-        let s = format!("{v:.decimals$}");
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_owned()
-        } else {
-            s
-        }
-    } else {
-        format!("{v:.3e}")
-    };
-    if s == "-0" {
-        "0".to_owned()
-    } else {
-        s.replacen('-', "\u{2212}", 1)
-    }
+    number(if v.abs() < WRITTEN_AS_ZERO { 0.0 } else { v })
 }
 
 /// `[a, b] ∪ [c, d]`, or `none`.
@@ -370,199 +374,66 @@ fn wrap_intervals(prefix: &str, set: &[Interval], width: usize) -> Vec<String> {
     lines
 }
 
-impl Doc {
-    /// The document's opening, background, title and subtitle lines.
-    fn new(title: &str, subtitle: &[String]) -> Doc {
-        let mut doc = Doc::with_halo(4.0);
-        let title = truncate(title.trim(), 130);
-        let _ = writeln!(
-            doc.out,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONTS}" font-size="12">"#,
-            w = WIDTH,
-            h = HEIGHT
-        );
-        let _ = writeln!(doc.out, "<title>{}</title>", escape(&title));
-        let _ = writeln!(
-            doc.out,
-            r##"<defs><clipPath id="plot-area"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath><pattern id="report-hatch" patternUnits="userSpaceOnUse" width="9" height="9" patternTransform="rotate(45)"><line x1="0" y1="0" x2="0" y2="9" stroke="{REPORT}" stroke-width="1.6" stroke-opacity="0.85"/></pattern></defs>"##,
-            n(PLOT_LEFT),
-            n(PLOT_TOP),
-            n(PLOT_W),
-            n(PLOT_H)
-        );
-        doc.push(r##"<rect x="0" y="0" width="100%" height="100%" fill="#ffffff"/>"##);
-        let chars = title.chars().count().max(1) as f64;
-        let size = 18f64.min(WIDTH * 1.6 / chars).max(9.0);
-        doc.text(
-            WIDTH / 2.0,
-            26.0,
-            &format!(
-                r#"text-anchor="middle" font-size="{}" font-weight="bold""#,
-                n(size)
-            ),
-            &title,
-        );
-        for (i, line) in subtitle.iter().take(2).enumerate() {
-            doc.text(
-                WIDTH / 2.0,
-                46.0 + 16.0 * i as f64,
-                r##"text-anchor="middle" font-size="12" fill="#444444""##,
-                &truncate(line, 150),
-            );
-        }
-        doc
-    }
-
-    /// A path of the world-coordinate `rings` (closed if `closed`).
-    fn path(&mut self, plot: &Plot, rings: &[Vec<(f64, f64)>], closed: bool, attrs: &str) {
-        let mut d = String::new();
-        for ring in rings.iter().filter(|r| r.len() > 1) {
-            for (i, &(x, y)) in ring.iter().enumerate() {
-                let (px, py) = plot.px(x, y);
-                if !(px.is_finite() && py.is_finite()) {
-                    continue;
-                }
-                let _ = write!(d, "{}{} {} ", if i == 0 { 'M' } else { 'L' }, n(px), n(py));
-            }
-            if closed {
-                d.push_str("Z ");
-            }
-        }
-        if !d.is_empty() {
-            let _ = writeln!(self.out, r#"<path d="{}" {attrs}/>"#, d.trim_end());
-        }
-    }
-
-    /// The frame of the plot area, over the drawing.
-    fn frame(&mut self) {
-        self.rect(
-            PLOT_LEFT,
-            PLOT_TOP,
-            PLOT_W,
-            PLOT_H,
-            r##"fill="none" stroke="#222222" stroke-width="1""##,
-        );
-    }
-
-    /// The panel's box.
-    fn panel(&mut self) {
-        self.rect(
-            PANEL_LEFT,
-            PLOT_TOP,
-            PANEL_W,
-            PLOT_H,
-            r##"fill="#fafafa" stroke="#bbbbbb" rx="4""##,
-        );
-    }
-
-    /// A bold heading in the panel at `y`.
-    fn heading(&mut self, y: f64, text: &str) {
-        self.text(
-            PANEL_LEFT + 10.0,
-            y,
-            r#"font-size="13" font-weight="bold""#,
-            text,
-        );
-    }
-
-    /// A plain panel line at `y`, indented by `indent` pixels.
-    fn note(&mut self, y: f64, indent: f64, attrs: &str, text: &str) {
-        self.text(
-            PANEL_LEFT + 10.0 + indent,
-            y,
-            &format!(r#"font-size="12" {attrs}"#),
-            &truncate(text, 36),
-        );
-    }
-
-    fn finish(mut self) -> String {
-        self.push("</svg>");
-        self.out
-    }
+/// The chart's document so far: its opening, definitions (the plot's clip path, the hatch of
+/// the report's sets), background, title and subtitle lines.
+fn open(title: &str, subtitle: &[String], options: &SvgOptions) -> SvgWriter {
+    let title = page::title_line(title, WIDTH);
+    let mut w = SvgWriter::open(WIDTH, HEIGHT, &title, options, HALO);
+    let clip = w.clip_rect("plot-area", PLOT.x, PLOT.y, PLOT.w, PLOT.h);
+    let hatch = format!(
+        r#"<pattern id="{}" patternUnits="userSpaceOnUse" width="9" height="9" patternTransform="rotate(45)"><line x1="0" y1="0" x2="0" y2="9" stroke="{REPORT}" stroke-width="1.6" stroke-opacity="0.85"/></pattern>"#,
+        w.id("report-hatch")
+    );
+    w.defs(&[clip, hatch]);
+    w.background();
+    let subtitle: Vec<&str> = subtitle.iter().map(String::as_str).collect();
+    page::heading(&mut w, &title, &subtitle);
+    w
 }
 
-/// One axis of ticks: positions (world), labels.
-struct Ticks {
-    values: Vec<f64>,
-    labels: Vec<String>,
+/// A path of the world-coordinate `rings` (closed if `closed`).
+fn rings_path(
+    w: &mut SvgWriter,
+    plot: &Plot,
+    rings: &[Vec<(f64, f64)>],
+    closed: bool,
+    attrs: &str,
+) {
+    let mut d = String::new();
+    for ring in rings.iter().filter(|r| r.len() > 1) {
+        for (i, &(x, y)) in ring.iter().enumerate() {
+            let (px, py) = plot.px(x, y);
+            if !(px.is_finite() && py.is_finite()) {
+                continue;
+            }
+            let _ = write!(d, "{}{} {} ", if i == 0 { 'M' } else { 'L' }, n(px), n(py));
+        }
+        if closed {
+            d.push_str("Z ");
+        }
+    }
+    w.path(d.trim_end(), attrs);
 }
 
-fn ticks(lo: f64, hi: f64, step: f64, suffix: &str) -> Ticks {
-    let values = axes::ticks(lo, hi, step, 60);
-    let decimals = axes::decimals(step);
-    let labels = values
-        .iter()
-        .map(|&v| format!("{}{suffix}", axes::label(v, decimals)))
-        .collect();
-    Ticks { values, labels }
+/// The ticks at the multiples of `step` in `[lo, hi]`, world values placed by `pixel`.
+fn ticks(lo: f64, hi: f64, step: f64, suffix: &str, pixel: impl Fn(f64) -> f64) -> Vec<Tick> {
+    axes::ticks_along(lo, hi, step, 60, suffix, |v| Some(pixel(v)))
 }
 
 /// Grid, ticks, tick labels and the axis names.
-fn draw_axes(doc: &mut Doc, plot: &Plot, xt: &Ticks, yt: &Ticks, x_name: &str, y_name: &str) {
-    let (right, bottom) = (PLOT_LEFT + PLOT_W, PLOT_TOP + PLOT_H);
-    for (&x, label) in xt.values.iter().zip(&xt.labels) {
-        let (px, _) = plot.px(x, plot.y0);
-        doc.line(
-            (px, PLOT_TOP),
-            (px, bottom),
-            r##"stroke="#e6e6e6" stroke-width="1""##,
-        );
-        doc.line((px, bottom), (px, bottom + 5.0), r##"stroke="#222222""##);
-        doc.text(
-            px,
-            bottom + 18.0,
-            r#"text-anchor="middle" font-size="11""#,
-            label,
-        );
-    }
-    for (&y, label) in yt.values.iter().zip(&yt.labels) {
-        let (_, py) = plot.px(plot.x0, y);
-        doc.line(
-            (PLOT_LEFT, py),
-            (right, py),
-            r##"stroke="#e6e6e6" stroke-width="1""##,
-        );
-        doc.line(
-            (PLOT_LEFT - 5.0, py),
-            (PLOT_LEFT, py),
-            r##"stroke="#222222""##,
-        );
-        doc.text(
-            PLOT_LEFT - 8.0,
-            py + 4.0,
-            r#"text-anchor="end" font-size="11""#,
-            label,
-        );
-    }
-    doc.text(
-        PLOT_LEFT + PLOT_W / 2.0,
-        bottom + 40.0,
-        r#"text-anchor="middle" font-size="14" font-style="italic""#,
-        x_name,
+fn draw_axes(doc: &mut SvgWriter, x: Vec<Tick>, y: Vec<Tick>, x_name: &str, y_name: &str) {
+    axes::draw(
+        doc,
+        &Axes {
+            plot: PLOT,
+            x,
+            y,
+            grid: true,
+            x_name,
+            y_name,
+            y_name_x: 24.0,
+        },
     );
-    let (cx, cy) = (24.0, PLOT_TOP + PLOT_H / 2.0);
-    doc.text(
-        cx,
-        cy,
-        &format!(
-            r#"text-anchor="middle" font-size="14" font-style="italic" transform="rotate(-90 {} {})""#,
-            n(cx),
-            n(cy)
-        ),
-        y_name,
-    );
-}
-
-/// A legend row: a sample drawn by `sample` at the left, `text` to its right.
-fn legend_row(doc: &mut Doc, y: f64, text: &str, sample: impl FnOnce(&mut Doc, f64, f64)) {
-    let x = PANEL_LEFT + 10.0;
-    sample(doc, x, y);
-    doc.note(y + 4.0, 40.0, "", text);
-}
-
-/// A filled legend swatch.
-fn swatch(doc: &mut Doc, x: f64, y: f64, attrs: &str) {
-    doc.rect(x, y - 7.0, 30.0, 14.0, attrs);
 }
 
 /// A nice upper end for an axis from 0 showing `max` with a little room.
@@ -578,8 +449,8 @@ fn nice_top(max: f64, target: f64) -> (f64, f64) {
 }
 
 /// A message in the middle of an empty plot.
-fn no_chart(doc: &mut Doc, why: &str) {
-    doc.frame();
+fn no_chart(doc: &mut SvgWriter, why: &str) {
+    page::plot_frame(doc, PLOT);
     doc.label(
         PLOT_LEFT + PLOT_W / 2.0,
         PLOT_TOP + PLOT_H / 2.0,
@@ -614,13 +485,25 @@ fn lengths_ok(values: &[f64]) -> bool {
 ///
 /// Never panics: lengths that are not finite and positive give a document that says so.
 pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
+    phi_chart_svg_with(base_side, l1, l2, title, &SvgOptions::default())
+}
+
+/// [`phi_chart_svg`] with `options`: its ids prefixed by [`SvgOptions::id_prefix`], for a page
+/// that holds several pictures.
+pub fn phi_chart_svg_with(
+    base_side: f64,
+    l1: f64,
+    l2: f64,
+    title: &str,
+    options: &SvgOptions,
+) -> String {
     let subtitle = vec![
         "Grasp radius l3 against object orientation φ: where the workspace of P is not empty"
             .to_owned(),
         "exact (closed form) beside the report's Eq. 20 test (circumcentre of C1C2C3 in every annulus)"
             .to_owned(),
     ];
-    let mut doc = Doc::new(title, &subtitle);
+    let mut doc = open(title, &subtitle, options);
     if !lengths_ok(&[base_side, l1, l2]) {
         no_chart(
             &mut doc,
@@ -636,27 +519,32 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
 
     draw_axes(
         &mut doc,
-        &plot,
-        &ticks(-180.0, 180.0, 30.0, "°"),
-        &ticks(0.0, top, ystep, ""),
+        ticks(-180.0, 180.0, 30.0, "°", |x| plot.px(x, 0.0).0),
+        ticks(0.0, top, ystep, "", |y| plot.px(0.0, y).1),
         "orientation φ of the object (degrees)",
         "grasp radius l3",
     );
 
-    let _ = writeln!(doc.out, r#"<g clip-path="url(#plot-area)">"#);
-    doc.path(
+    let hatch = doc.url("report-hatch");
+    doc.clipped("plot-area");
+    rings_path(
+        &mut doc,
         &plot,
         &sets.exact,
         true,
-        &format!(r#"fill="{EXACT_FILL}" fill-opacity="{EXACT_OPACITY}" fill-rule="evenodd" stroke="none""#),
+        &format!(
+            r#"fill="{EXACT_FILL}" fill-opacity="{EXACT_OPACITY}" fill-rule="evenodd" stroke="none""#
+        ),
     );
-    doc.path(
+    rings_path(
+        &mut doc,
         &plot,
         &sets.report,
         true,
-        r#"fill="url(#report-hatch)" fill-rule="evenodd" stroke="none""#,
+        &format!(r#"fill="{hatch}" fill-rule="evenodd" stroke="none""#),
     );
-    doc.path(
+    rings_path(
+        &mut doc,
         &plot,
         &sets.exact,
         true,
@@ -664,17 +552,21 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
             r#"fill="none" stroke="{EXACT_STROKE}" stroke-width="1.5" stroke-linejoin="round""#
         ),
     );
-    doc.path(
+    rings_path(
+        &mut doc,
         &plot,
         &sets.report,
         true,
         &format!(r#"fill="none" stroke="{REPORT}" stroke-width="2" stroke-linejoin="round""#),
     );
-    doc.path(
+    rings_path(
+        &mut doc,
         &plot,
         &sets.missed,
         true,
-        &format!(r#"fill="none" stroke="{MISSED}" stroke-width="2.2" stroke-dasharray="6 3" stroke-linejoin="round""#),
+        &format!(
+            r#"fill="none" stroke="{MISSED}" stroke-width="2.2" stroke-dasharray="6 3" stroke-linejoin="round""#
+        ),
     );
 
     // Guides: φ = 0 and ±180°, l3 = L/√3.
@@ -687,8 +579,8 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
         (PLOT_LEFT + PLOT_W, y_k),
         &format!(r#"stroke="{GUIDE}" stroke-width="1.2" stroke-dasharray="2 3""#),
     );
-    doc.push("</g>");
-    doc.frame();
+    doc.end_group();
+    page::plot_frame(&mut doc, PLOT);
     for x in [-180.0, 180.0] {
         let (px, _) = plot.px(x, 0.0);
         doc.line(
@@ -776,13 +668,12 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
     }
 
     // The panel.
-    doc.panel();
+    PANEL.draw(&mut doc);
     let mut y = PLOT_TOP + 22.0;
-    doc.heading(y, "Legend");
+    PANEL.heading(&mut doc, y, "Legend");
     y += 22.0;
-    legend_row(&mut doc, y, "exact: workspace not empty", |d, x, y| {
-        swatch(
-            d,
+    PANEL.row(&mut doc, y, "exact: workspace not empty", |d, x, y| {
+        page::swatch(d,
             x,
             y,
             &format!(
@@ -791,18 +682,20 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
         );
     });
     y += 22.0;
-    legend_row(&mut doc, y, "the report's Eq. 20 holds", |d, x, y| {
-        swatch(
+    PANEL.row(&mut doc, y, "the report's Eq. 20 holds", |d, x, y| {
+        page::swatch(
             d,
             x,
             y,
-            &format!(r#"fill="url(#report-hatch)" stroke="{REPORT}" stroke-width="2""#),
+            &format!(
+                r#"fill="{}" stroke="{REPORT}" stroke-width="2""#,
+                d.url("report-hatch")
+            ),
         );
     });
     y += 22.0;
-    legend_row(&mut doc, y, "exact only: Eq. 20 misses", |d, x, y| {
-        swatch(
-            d,
+    PANEL.row(&mut doc, y, "exact only: Eq. 20 misses", |d, x, y| {
+        page::swatch(d,
             x,
             y,
             &format!(
@@ -811,7 +704,7 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
         );
     });
     y += 22.0;
-    legend_row(&mut doc, y, "l3 = L/√3", |d, x, y| {
+    PANEL.row(&mut doc, y, "l3 = L/√3", |d, x, y| {
         d.line(
             (x, y),
             (x + 30.0, y),
@@ -819,14 +712,15 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
         );
     });
     y += 22.0;
-    legend_row(&mut doc, y, "φ = 0 and φ = ±π", |d, x, y| {
+    PANEL.row(&mut doc, y, "φ = 0 and φ = ±π", |d, x, y| {
         d.line((x, y), (x + 30.0, y), &guide);
     });
 
     y += 32.0;
-    doc.heading(y, "Design");
+    PANEL.heading(&mut doc, y, "Design");
     y += 19.0;
-    doc.note(
+    PANEL.note(
+        &mut doc,
         y,
         0.0,
         "",
@@ -838,14 +732,15 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
         ),
     );
     y += 17.0;
-    doc.note(
+    PANEL.note(
+        &mut doc,
         y,
         0.0,
         "",
         &format!("l1 + l2 = {}, |l1 − l2| = {}", short(big_r), short(r)),
     );
     y += 17.0;
-    doc.note(y, 0.0, "", &format!("L/√3 = {}", short(k)));
+    PANEL.note(&mut doc, y, 0.0, "", &format!("L/√3 = {}", short(k)));
 
     let exactpi = exact_l3_ranges(base_side, l1, l2, PI);
     let eq25 = report_eq25(base_side, l1, l2);
@@ -854,7 +749,7 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
         ("l3 ranges at φ = π", &exactpi, &eq25, "Eq. 25"),
     ] {
         y += 30.0;
-        doc.heading(y, head);
+        PANEL.heading(&mut doc, y, head);
         for (name, set, attrs) in [
             ("exact", exact.as_slice(), String::new()),
             (eq, report.as_slice(), format!(r#"fill="{REPORT}""#)),
@@ -862,7 +757,7 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
             let lines = wrap_intervals(&format!("{name}: "), set, 35);
             for (i, line) in lines.iter().enumerate() {
                 y += 17.0;
-                doc.note(y, if i == 0 { 0.0 } else { 14.0 }, &attrs, line);
+                PANEL.note(&mut doc, y, if i == 0 { 0.0 } else { 14.0 }, &attrs, line);
             }
         }
     }
@@ -877,12 +772,7 @@ pub fn phi_chart_svg(base_side: f64, l1: f64, l2: f64, title: &str) -> String {
         if y > PLOT_TOP + PLOT_H - 8.0 {
             break;
         }
-        doc.text(
-            PANEL_LEFT + 10.0,
-            y,
-            r##"font-size="11" fill="#555555""##,
-            &line,
-        );
+        PANEL.small(&mut doc, y, "#555555", &line);
         y += 14.0;
     }
     doc.finish()
@@ -920,7 +810,7 @@ fn phi_label(phi: f64) -> String {
 /// top edges, rotated with the curve and 5 px above it (the text ends there), clear of the
 /// vertical line at pixel `avoid` if there is one.
 fn curve_label(
-    doc: &mut Doc,
+    doc: &mut SvgWriter,
     plot: &Plot,
     curve: &[(f64, f64)],
     text: &str,
@@ -1014,6 +904,18 @@ pub fn reach_chart_svg(
     design: Option<[f64; 2]>,
     title: &str,
 ) -> String {
+    reach_chart_svg_with(base_side, phis, axis, design, title, &SvgOptions::default())
+}
+
+/// [`reach_chart_svg`] with `options`: its ids prefixed by [`SvgOptions::id_prefix`].
+pub fn reach_chart_svg_with(
+    base_side: f64,
+    phis: &[f64],
+    axis: ReachAxis,
+    design: Option<[f64; 2]>,
+    title: &str,
+    options: &SvgOptions,
+) -> String {
     let equation = match axis {
         ReachAxis::Sum => "Eq. 20a: (l1 + l2)² ≥ l3² + L²/3 − (2/√3)·l3·L·cos φ",
         ReachAxis::Difference => "Eq. 20b: (l1 − l2)² ≤ l3² + L²/3 − (2/√3)·l3·L·cos φ",
@@ -1027,7 +929,7 @@ pub fn reach_chart_svg(
             axis.equation()
         ),
     ];
-    let mut doc = Doc::new(title, &subtitle);
+    let mut doc = open(title, &subtitle, options);
     let design = design.filter(|d| lengths_ok(d));
     if !lengths_ok(&[base_side]) {
         no_chart(&mut doc, "no chart: L must be a finite positive length");
@@ -1052,12 +954,10 @@ pub fn reach_chart_svg(
         .max(extent);
     let (top, step) = nice_top(want, 8.0);
     let plot = Plot::new(0.0, top, 0.0, top);
-    let xt = ticks(0.0, top, step, "");
     draw_axes(
         &mut doc,
-        &plot,
-        &xt,
-        &ticks(0.0, top, step, ""),
+        ticks(0.0, top, step, "", |x| plot.px(x, 0.0).0),
+        ticks(0.0, top, step, "", |y| plot.px(0.0, y).1),
         &format!(
             "{} (the annuli's {} radius)",
             axis.label(),
@@ -1069,18 +969,20 @@ pub fn reach_chart_svg(
         "grasp radius l3",
     );
 
-    let _ = writeln!(doc.out, r#"<g clip-path="url(#plot-area)">"#);
+    let hatch_fill = doc.url("report-hatch");
+    doc.clipped("plot-area");
     // Where the inequality holds at φ = 0: x ≥ |l3 − k| (20a), x ≤ |l3 − k| (20b).
     let v = |l3: f64| (l3 - k).abs();
     let hatch = match axis {
         ReachAxis::Sum => between(&plot, 0.0, top, &v, &|_| top * 1.01),
         ReachAxis::Difference => between(&plot, 0.0, top, &|_| 0.0, &v),
     };
-    doc.path(
+    rings_path(
+        &mut doc,
         &plot,
         &[hatch],
         true,
-        r#"fill="url(#report-hatch)" fill-opacity="0.55" stroke="none""#,
+        &format!(r#"fill="{hatch_fill}" fill-opacity="0.55" stroke="none""#),
     );
 
     // The exact answer at φ = 0 for the design's other radius.
@@ -1114,7 +1016,8 @@ pub fn reach_chart_svg(
                 (region, vec![sample(&plot, a, b, 300, &|l3| (g(l3), l3))])
             }
         };
-        doc.path(
+        rings_path(
+            &mut doc,
             &plot,
             &[region],
             true,
@@ -1154,7 +1057,8 @@ pub fn reach_chart_svg(
         }
         let colour = phi_colour(phi);
         let straight = phi.sin().abs() < 1e-9;
-        doc.path(
+        rings_path(
+            &mut doc,
             &plot,
             std::slice::from_ref(&curve),
             false,
@@ -1166,11 +1070,14 @@ pub fn reach_chart_svg(
         drawn.push((phi, vec![format!("{}°", short(phi.to_degrees()))], curve));
     }
     if !exact_curve.is_empty() {
-        doc.path(
+        rings_path(
+            &mut doc,
             &plot,
             &exact_curve,
             false,
-            &format!(r#"fill="none" stroke="{EXACT_STROKE}" stroke-width="2.2" stroke-dasharray="7 4" stroke-linejoin="round""#),
+            &format!(
+                r#"fill="none" stroke="{EXACT_STROKE}" stroke-width="2.2" stroke-dasharray="7 4" stroke-linejoin="round""#
+            ),
         );
     }
     // The design line and where it meets the curves.
@@ -1200,8 +1107,8 @@ pub fn reach_chart_svg(
             crossings.push((phi, l3s));
         }
     }
-    doc.push("</g>");
-    doc.frame();
+    doc.end_group();
+    page::plot_frame(&mut doc, PLOT);
     // Each curve labelled along itself near its upper end, above it: the curves are nearly
     // parallel there (asymptotes of slope 1), so the labels stack without touching.
     for (phi, names, curve) in &drawn {
@@ -1225,20 +1132,23 @@ pub fn reach_chart_svg(
     }
 
     // The panel.
-    doc.panel();
+    PANEL.draw(&mut doc);
     let mut y = PLOT_TOP + 22.0;
-    doc.heading(y, "Legend");
+    PANEL.heading(&mut doc, y, "Legend");
     y += 22.0;
-    legend_row(
+    PANEL.row(
         &mut doc,
         y,
         &format!("{} holds at φ = 0", axis.equation()),
         |d, x, y| {
-            swatch(
+            page::swatch(
                 d,
                 x,
                 y,
-                r##"fill="url(#report-hatch)" stroke="#999999" stroke-width="1""##,
+                &format!(
+                    r##"fill="{}" stroke="#999999" stroke-width="1""##,
+                    d.url("report-hatch")
+                ),
             );
         },
     );
@@ -1248,7 +1158,7 @@ pub fn reach_chart_svg(
             ReachAxis::Difference => "l1 + l2",
         };
         y += 22.0;
-        legend_row(
+        PANEL.row(
             &mut doc,
             y,
             &format!("exact limit, φ = 0, {other_label} = {}", short(o)),
@@ -1263,8 +1173,8 @@ pub fn reach_chart_svg(
             },
         );
         y += 22.0;
-        legend_row(&mut doc, y, "exact admits, Eq. 20b fails", |d, x, y| {
-            swatch(
+        PANEL.row(&mut doc, y, "exact admits, Eq. 20b fails", |d, x, y| {
+            page::swatch(
                 d,
                 x,
                 y,
@@ -1272,7 +1182,7 @@ pub fn reach_chart_svg(
             );
         });
         y += 22.0;
-        legend_row(
+        PANEL.row(
             &mut doc,
             y,
             &format!("design {}", axis.label()),
@@ -1286,7 +1196,7 @@ pub fn reach_chart_svg(
         );
     }
     y += 26.0;
-    doc.heading(y, "Equality curves");
+    PANEL.heading(&mut doc, y, "Equality curves");
     let shown: Vec<f64> = phis.iter().copied().take(12).collect();
     for (i, &phi) in shown.iter().enumerate() {
         if i % 2 == 0 {
@@ -1303,7 +1213,8 @@ pub fn reach_chart_svg(
     }
     if phis.len() > shown.len() {
         y += 17.0;
-        doc.note(
+        PANEL.note(
+            &mut doc,
             y,
             0.0,
             "",
@@ -1311,7 +1222,8 @@ pub fn reach_chart_svg(
         );
     }
     y += 26.0;
-    doc.note(
+    PANEL.note(
+        &mut doc,
         y,
         0.0,
         r##"fill="#333333""##,
@@ -1319,12 +1231,14 @@ pub fn reach_chart_svg(
     );
     if let (Some(xd), Some([l1, l2])) = (x_design, design) {
         y += 28.0;
-        doc.heading(
+        PANEL.heading(
+            &mut doc,
             y,
             &format!("The design line {} = {}", axis.label(), short(xd)),
         );
         y += 17.0;
-        doc.note(
+        PANEL.note(
+            &mut doc,
             y,
             0.0,
             r##"fill="#333333""##,
@@ -1333,7 +1247,7 @@ pub fn reach_chart_svg(
         for (phi, l3s) in &crossings {
             if y > PLOT_TOP + PLOT_H - 26.0 {
                 y += 17.0;
-                doc.note(y, 0.0, "", "…");
+                PANEL.note(&mut doc, y, 0.0, "", "…");
                 break;
             }
             y += 17.0;
@@ -1345,7 +1259,7 @@ pub fn reach_chart_svg(
                     l3s.iter().map(|v| short(*v)).collect::<Vec<_>>().join(", ")
                 )
             };
-            doc.note(y, 0.0, "", &format!("{}: {at}", phi_label(*phi)));
+            PANEL.note(&mut doc, y, 0.0, "", &format!("{}: {at}", phi_label(*phi)));
         }
     }
     doc.finish()

@@ -9,14 +9,14 @@
 //! ([`heatmap_png`]) paints the cells straight into the pixmap at the plot's resolution and the
 //! rest of the document over them, so it does not depend on the rasteriser decoding images.
 
-use std::fmt::Write as _;
-
 use resvg::tiny_skia::{Color, Pixmap, PixmapPaint, Transform};
 
-use crate::axes;
+use crate::axes::{self, Axes};
 use crate::error::RenderError;
+use crate::page::{self, INK, Rect};
 use crate::raster::render_pixmap;
-use crate::text::{FONTS, escape, n, truncate};
+use crate::svg_writer::{SvgOptions, SvgWriter, n};
+use crate::text::{number, truncate};
 
 /// Document width, pixels.
 const WIDTH: f64 = 820.0;
@@ -32,6 +32,8 @@ const PLOT_SIZE: u32 = 520;
 const BAR_LEFT: f64 = 646.0;
 /// Width of the colour bar.
 const BAR_WIDTH: f64 = 22.0;
+/// Width of the white halo behind the best cell's label, pixels.
+const HALO: f64 = 3.5;
 
 /// Cells whose value is exactly zero, when the map gives zero a meaning of its own.
 const ZERO_COLOUR: [u8; 3] = [0xdc, 0xdc, 0xdc];
@@ -118,7 +120,13 @@ enum Layer {
 /// Never panics: a grid with fewer values than cells leaves the rest white, a degenerate range
 /// (one column, or equal ends) is widened to show its cells, non-finite numbers are left out.
 pub fn heatmap_svg(map: &HeatMap) -> String {
-    document(map, Layer::Whole)
+    heatmap_svg_with(map, &SvgOptions::default())
+}
+
+/// [`heatmap_svg`] with `options`: its ids prefixed by [`SvgOptions::id_prefix`], for a page
+/// that holds several pictures.
+pub fn heatmap_svg_with(map: &HeatMap, options: &SvgOptions) -> String {
+    document(map, Layer::Whole, options)
 }
 
 /// The heat map as PNG: the document of [`heatmap_svg`] rasterised at its own size
@@ -129,7 +137,7 @@ pub fn heatmap_svg(map: &HeatMap) -> String {
 ///
 /// [`RenderError`] if the document does not rasterise or the PNG encoder fails.
 pub fn heatmap_png(map: &HeatMap) -> Result<Vec<u8>, RenderError> {
-    let overlay = render_pixmap(&document(map, Layer::Overlay))?;
+    let overlay = render_pixmap(&document(map, Layer::Overlay, &SvgOptions::default()))?;
     let mut canvas =
         Pixmap::new(overlay.width(), overlay.height()).ok_or(RenderError::ZeroSize {
             width: overlay.width(),
@@ -262,29 +270,6 @@ fn base64(bytes: &[u8]) -> String {
     out
 }
 
-/// `v` to about four significant digits, trailing zeros dropped, true minus sign.
-fn significant(v: f64) -> String {
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    if v == 0.0 {
-        return "0".to_owned();
-    }
-    let mag = v.abs().log10().floor();
-    let s = if (-3.0..6.0).contains(&mag) {
-        let decimals = (3.0 - mag).max(0.0) as usize;
-        let s = format!("{v:.decimals$}");
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_owned()
-        } else {
-            s
-        }
-    } else {
-        format!("{v:.3e}")
-    };
-    s.replacen('-', "\u{2212}", 1)
-}
-
 /// Data-to-pixel map of one axis: the cells' centres `lo..hi` of `count` cells, each cell a
 /// `1/count` of the plot's side.
 #[derive(Debug, Clone, Copy)]
@@ -335,66 +320,41 @@ impl Axis {
     }
 }
 
-fn document(map: &HeatMap, layer: Layer) -> String {
-    let (left, top, size) = (
-        f64::from(PLOT_LEFT),
-        f64::from(PLOT_TOP),
-        f64::from(PLOT_SIZE),
-    );
-    let (right, bottom) = (left + size, top + size);
+fn document(map: &HeatMap, layer: Layer, options: &SvgOptions) -> String {
+    let plot = Rect {
+        x: f64::from(PLOT_LEFT),
+        y: f64::from(PLOT_TOP),
+        w: f64::from(PLOT_SIZE),
+        h: f64::from(PLOT_SIZE),
+    };
+    let (left, top, size) = (plot.x, plot.y, plot.w);
+    let (right, bottom) = (plot.right(), plot.bottom());
     let xs = Axis::new(map.x_range, map.columns);
     let ys = Axis::new(map.y_range, map.rows);
     let px = |x: f64| left + xs.frac(x) * size;
     let py = |y: f64| bottom - ys.frac(y) * size;
     let (lo, hi) = scale(map.values);
 
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONTS}" font-size="12">"#,
-        w = WIDTH,
-        h = HEIGHT
-    );
-    let title = truncate(map.title.trim(), 110);
-    let _ = writeln!(out, "<title>{}</title>", escape(&title));
-    let _ = writeln!(
-        out,
-        r#"<defs><linearGradient id="colour-bar" x1="0" y1="1" x2="0" y2="0">{}</linearGradient></defs>"#,
+    let title = page::title_line(map.title, WIDTH);
+    let mut w = SvgWriter::open(WIDTH, HEIGHT, &title, options, HALO);
+    let gradient = format!(
+        r#"<linearGradient id="{}" x1="0" y1="1" x2="0" y2="0">{}</linearGradient>"#,
+        w.id("colour-bar"),
         VIRIDIS
             .iter()
             .enumerate()
             .map(|(i, c)| format!(
-                r##"<stop offset="{}" stop-color="#{:02x}{:02x}{:02x}"/>"##,
+                r#"<stop offset="{}" stop-color="{}"/>"#,
                 n(i as f64 / (VIRIDIS.len() - 1) as f64),
-                c[0],
-                c[1],
-                c[2]
+                hex(*c)
             ))
             .collect::<String>()
     );
+    w.defs(&[gradient]);
     if layer == Layer::Whole {
-        out.push_str(r##"<rect x="0" y="0" width="100%" height="100%" fill="#ffffff"/>"##);
-        out.push('\n');
+        w.background();
     }
-
-    // Title and subtitle.
-    let chars = title.chars().count().max(1) as f64;
-    let title_size = 17.0f64.min(WIDTH * 1.75 / chars).max(9.0);
-    let _ = writeln!(
-        out,
-        r#"<text x="{}" y="28" text-anchor="middle" font-size="{}" font-weight="bold">{}</text>"#,
-        n(WIDTH / 2.0),
-        n(title_size),
-        escape(&title)
-    );
-    if !map.subtitle.trim().is_empty() {
-        let _ = writeln!(
-            out,
-            r##"<text x="{}" y="50" text-anchor="middle" font-size="12" fill="#444444">{}</text>"##,
-            n(WIDTH / 2.0),
-            escape(&truncate(map.subtitle.trim(), 130))
-        );
-    }
+    page::heading(&mut w, &title, &[map.subtitle]);
 
     // The cells.
     if layer == Layer::Whole {
@@ -402,98 +362,74 @@ fn document(map: &HeatMap, layer: Layer) -> String {
         // `pixelated`) still show sharp cells.
         if let Some(png) = cell_pixmap(map, PLOT_SIZE, PLOT_SIZE).and_then(|p| p.encode_png().ok())
         {
-            let _ = writeln!(
-                out,
-                r#"<image x="{left}" y="{top}" width="{size}" height="{size}" preserveAspectRatio="none" image-rendering="optimizeSpeed" style="image-rendering:pixelated" href="data:image/png;base64,{}"/>"#,
-                base64(&png)
+            w.image(
+                left,
+                top,
+                size,
+                size,
+                r#"preserveAspectRatio="none" image-rendering="optimizeSpeed" style="image-rendering:pixelated""#,
+                &format!("data:image/png;base64,{}", base64(&png)),
             );
         }
     }
     if map.columns == 0 || map.rows == 0 {
-        let _ = writeln!(
-            out,
-            r##"<text x="{}" y="{}" text-anchor="middle" font-size="14" fill="#c00000">no designs</text>"##,
-            n(left + size / 2.0),
-            n(top + size / 2.0)
+        let (cx, cy) = plot.centre();
+        w.text(
+            cx,
+            cy,
+            r##"text-anchor="middle" font-size="14" fill="#c00000""##,
+            "no designs",
         );
     }
 
     // Axes: ticks and their labels outside the plot, the names under and beside it.
-    let tick = r##"stroke="#222222" stroke-width="1""##;
-    for (axis, horizontal) in [(xs, true), (ys, false)] {
-        let Some(step) = axes::nice_step(axis.span(), 7.0) else {
-            continue;
-        };
-        let decimals = axes::decimals(step);
-        for v in axes::ticks(axis.start, axis.end, step, 40) {
-            let label = escape(&axes::label(v, decimals));
-            if horizontal {
-                let x = px(v);
-                let _ = writeln!(
-                    out,
-                    r#"<line x1="{x}" y1="{b}" x2="{x}" y2="{b5}" {tick}/><text x="{x}" y="{by}" text-anchor="middle" font-size="11">{label}</text>"#,
-                    x = n(x),
-                    b = n(bottom),
-                    b5 = n(bottom + 5.0),
-                    by = n(bottom + 18.0),
-                );
-            } else {
-                let y = py(v);
-                let _ = writeln!(
-                    out,
-                    r#"<line x1="{l5}" y1="{y}" x2="{l}" y2="{y}" {tick}/><text x="{lx}" y="{y4}" text-anchor="end" font-size="11">{label}</text>"#,
-                    y = n(y),
-                    l = n(left),
-                    l5 = n(left - 5.0),
-                    lx = n(left - 8.0),
-                    y4 = n(y + 4.0),
-                );
-            }
-        }
-    }
-    let _ = writeln!(
-        out,
-        r#"<text x="{}" y="{}" text-anchor="middle" font-size="13" font-style="italic">{}</text>"#,
-        n(left + size / 2.0),
-        n(bottom + 40.0),
-        escape(&truncate(map.x_label, 70))
+    let axis_ticks = |axis: Axis, pixel: &dyn Fn(f64) -> f64| {
+        axes::nice_step(axis.span(), 7.0)
+            .map(|step| axes::ticks_along(axis.start, axis.end, step, 40, "", |v| Some(pixel(v))))
+            .unwrap_or_default()
+    };
+    let x_name = truncate(map.x_label, 70);
+    let y_name = truncate(map.y_label, 70);
+    axes::draw(
+        &mut w,
+        &Axes {
+            plot,
+            x: axis_ticks(xs, &px),
+            y: axis_ticks(ys, &py),
+            grid: false,
+            x_name: &x_name,
+            y_name: &y_name,
+            y_name_x: left - 52.0,
+        },
     );
-    let (yx, yy) = (left - 52.0, top + size / 2.0);
-    let _ = writeln!(
-        out,
-        r#"<text x="{x}" y="{y}" transform="rotate(-90 {x} {y})" text-anchor="middle" font-size="13" font-style="italic">{}</text>"#,
-        escape(&truncate(map.y_label, 70)),
-        x = n(yx),
-        y = n(yy),
-    );
-    let _ = writeln!(
-        out,
-        r##"<rect x="{left}" y="{top}" width="{size}" height="{size}" fill="none" stroke="#222222" stroke-width="1"/>"##
-    );
+    page::plot_frame(&mut w, plot);
 
     // The colour bar, lo at the bottom.
-    let _ = writeln!(
-        out,
-        r##"<rect x="{}" y="{top}" width="{}" height="{size}" fill="url(#colour-bar)" stroke="#222222" stroke-width="1"/>"##,
-        n(BAR_LEFT),
-        n(BAR_WIDTH)
+    let ink = format!(r#"stroke="{INK}" stroke-width="1""#);
+    w.rect(
+        BAR_LEFT,
+        top,
+        BAR_WIDTH,
+        size,
+        &format!(r#"fill="{}" {ink}"#, w.url("colour-bar")),
     );
     let mut widest = 0usize;
     if let Some(step) = axes::nice_step(hi - lo, 6.0) {
-        let decimals = axes::decimals(step);
-        for v in axes::ticks(lo, hi, step, 40) {
-            let y = bottom - (v - lo) / (hi - lo) * size;
-            let label = axes::label(v, decimals);
-            widest = widest.max(label.chars().count());
-            let _ = writeln!(
-                out,
-                r#"<line x1="{x0}" y1="{y}" x2="{x1}" y2="{y}" {tick}/><text x="{tx}" y="{y4}" font-size="11">{}</text>"#,
-                escape(&label),
-                x0 = n(BAR_LEFT + BAR_WIDTH),
-                x1 = n(BAR_LEFT + BAR_WIDTH + 5.0),
-                tx = n(BAR_LEFT + BAR_WIDTH + 8.0),
-                y = n(y),
-                y4 = n(y + 4.0),
+        let ticks = axes::ticks_along(lo, hi, step, 40, "", |v| {
+            Some(bottom - (v - lo) / (hi - lo) * size)
+        });
+        for t in ticks {
+            widest = widest.max(t.label.chars().count());
+            w.line(
+                (BAR_LEFT + BAR_WIDTH, t.at),
+                (BAR_LEFT + BAR_WIDTH + 5.0, t.at),
+                &ink,
+            );
+            w.text(
+                BAR_LEFT + BAR_WIDTH + 8.0,
+                t.at + 4.0,
+                r#"font-size="11""#,
+                &t.label,
             );
         }
     }
@@ -501,27 +437,30 @@ fn document(map: &HeatMap, layer: Layer) -> String {
         (BAR_LEFT + BAR_WIDTH + 22.0 + 7.0 * widest as f64).min(WIDTH - 12.0),
         top + size / 2.0,
     );
-    let _ = writeln!(
-        out,
-        r#"<text x="{x}" y="{y}" transform="rotate(-90 {x} {y})" text-anchor="middle" font-size="13">{}</text>"#,
-        escape(&truncate(map.metric_label, 70)),
-        x = n(mx),
-        y = n(my),
+    w.text(
+        mx,
+        my,
+        &format!(
+            r#"transform="rotate(-90 {} {})" text-anchor="middle" font-size="13""#,
+            n(mx),
+            n(my)
+        ),
+        &truncate(map.metric_label, 70),
     );
     if let Some(zero) = map.zero_label {
         let y = bottom + 12.0;
-        let _ = writeln!(
-            out,
-            r##"<rect x="{}" y="{}" width="{}" height="12" fill="#{:02x}{:02x}{:02x}" stroke="#222222" stroke-width="1"/><text x="{}" y="{}" font-size="11">0: {}</text>"##,
-            n(BAR_LEFT),
-            n(y),
-            n(BAR_WIDTH),
-            ZERO_COLOUR[0],
-            ZERO_COLOUR[1],
-            ZERO_COLOUR[2],
-            n(BAR_LEFT + BAR_WIDTH + 6.0),
-            n(y + 10.5),
-            escape(&truncate(zero, 22))
+        w.rect(
+            BAR_LEFT,
+            y,
+            BAR_WIDTH,
+            12.0,
+            &format!(r#"fill="{}" {ink}"#, hex(ZERO_COLOUR)),
+        );
+        w.text(
+            BAR_LEFT + BAR_WIDTH + 6.0,
+            y + 10.5,
+            r#"font-size="11""#,
+            &format!("0: {}", truncate(zero, 22)),
         );
     }
 
@@ -530,11 +469,10 @@ fn document(map: &HeatMap, layer: Layer) -> String {
         let (cx, cy) = (px(bx), py(by));
         if (left - 1.0..=right + 1.0).contains(&cx) && (top - 1.0..=bottom + 1.0).contains(&cy) {
             for (colour, width) in [("#ffffff", 4.5), ("#000000", 2.0)] {
-                let _ = writeln!(
-                    out,
-                    r#"<circle cx="{}" cy="{}" r="8" fill="none" stroke="{colour}" stroke-width="{width}"/>"#,
-                    n(cx),
-                    n(cy)
+                w.circle(
+                    (cx, cy),
+                    8.0,
+                    &format!(r#"fill="none" stroke="{colour}" stroke-width="{width}""#),
                 );
             }
             // The label goes inwards from the ring, so it stays in the plot.
@@ -544,38 +482,40 @@ fn document(map: &HeatMap, layer: Layer) -> String {
                 (13.0, "start")
             };
             let dy = if cy < top + 24.0 { 18.0 } else { -8.0 };
-            let _ = writeln!(
-                out,
-                r##"<text x="{}" y="{}" text-anchor="{anchor}" font-size="12" font-weight="bold" stroke="#ffffff" stroke-width="3.5" stroke-linejoin="round" paint-order="stroke">best: {}</text>"##,
-                n(cx + dx),
-                n(cy + dy),
-                escape(&significant(bv))
+            w.label(
+                cx + dx,
+                cy + dy,
+                &format!(r#"text-anchor="{anchor}" font-size="12" font-weight="bold""#),
+                &format!("best: {}", number(bv)),
             );
         }
         let caption = format!(
             "Best design (ringed): {} = {}, {} = {} — {}: {}",
             truncate(map.x_label, 20),
-            significant(bx),
+            number(bx),
             truncate(map.y_label, 20),
-            significant(by),
+            number(by),
             truncate(map.metric_label, 60),
-            significant(bv)
+            number(bv)
         );
         let note = truncate(map.best_note.trim(), 110);
         for (line, dy) in [(caption, 60.0), (note, 76.0)] {
             if !line.is_empty() {
-                let _ = writeln!(
-                    out,
-                    r#"<text x="{}" y="{}" text-anchor="middle" font-size="12">{}</text>"#,
-                    n(WIDTH / 2.0),
-                    n(bottom + dy),
-                    escape(&line)
+                w.text(
+                    WIDTH / 2.0,
+                    bottom + dy,
+                    r#"text-anchor="middle" font-size="12""#,
+                    &line,
                 );
             }
         }
     }
-    out.push_str("</svg>\n");
-    out
+    w.finish()
+}
+
+/// `#rrggbb`.
+fn hex(c: [u8; 3]) -> String {
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
 #[cfg(test)]

@@ -8,14 +8,28 @@
 //!
 //! # Map
 //!
-//! | task | items |
+//! What the crate draws, and the functions that draw it. Every picture is a standalone SVG
+//! document; each function has a `_with` twin that takes [`SvgOptions`] (an id prefix, for a
+//! page that holds several pictures).
+//!
+//! | task | items | file |
+//! |---|---|---|
+//! | one constant-orientation workspace, with the hand holding the object | [`workspace_svg`], [`workspace_svg_with`] | `workspace_picture.rs` |
+//! | a total-orientation workspace (every φ of a range) the same way | [`total_workspace_svg`], [`total_workspace_svg_with`] | `workspace_picture.rs` |
+//! | design charts: `l3` against `φ` (exact and Eq. 20 sets), against `l1 + l2` or `\|l1 − l2\|` (Eq. 20 hyperbolas) | [`phi_chart_svg`], [`reach_chart_svg`] (and `_with`), [`ReachAxis`] | `chart.rs` |
+//! | a heat map of a grid of values (an atlas of designs), SVG or PNG | [`heatmap_svg`], [`heatmap_svg_with`], [`heatmap_png`] ← [`HeatMap`] | `heatmap.rs` |
+//! | the orientation profile: workspace area against φ | [`profile_svg`], [`profile_svg_with`] | `profile.rs` |
+//! | any SVG document rasterised to PNG bytes, and what can go wrong | [`svg_to_png`], [`RenderError`] | `raster.rs`, `error.rs` |
+//! | numbers and markup for a reader, the same everywhere (true minus sign, no `−0`) | [`text::number`], [`text::number_with`], [`text::escape_xml`], [`text::escape_xml_lines`] | `text.rs` |
+//!
+//! How the pictures are made, inside the crate:
+//!
+//! | part | file |
 //! |---|---|
-//! | one constant-orientation workspace as a standalone SVG document | [`workspace_svg`] |
-//! | a total-orientation workspace (every φ of a range) the same way | [`total_workspace_svg`] |
-//! | a heat map of a grid of values (an atlas of designs), SVG or PNG | [`heatmap_svg`], [`heatmap_png`] ← [`HeatMap`] |
-//! | design charts: `l3` against `φ` (exact and Eq. 20 sets), against `l1 + l2` or `\|l1 − l2\|` (Eq. 20 hyperbolas) | [`phi_chart_svg`], [`reach_chart_svg`], [`ReachAxis`] |
-//! | any SVG document rasterised to PNG bytes | [`svg_to_png`] |
-//! | what can go wrong while rasterising | [`RenderError`] |
+//! | the one SVG writer: elements, coordinates, escaped text with its symbols (`l1`, `L`) in serif italic, ids with their prefix | `svg_writer.rs` |
+//! | the furniture every page shares: heading, plot frame, panel, legend rows, shared colours | `page.rs` |
+//! | axes: nice steps, ticks and their labels, grid and axis names | `axes.rs` |
+//! | placing point labels clear of each other and of the drawing | `label_placement.rs` |
 //!
 //! ```
 //! use handsynth_workspace::{SymmetricHand, constant_orientation};
@@ -32,18 +46,24 @@
 
 mod axes;
 pub mod chart;
-mod doc;
 mod error;
 pub mod heatmap;
-mod labels;
+mod label_placement;
+mod page;
 pub mod profile;
 mod raster;
-mod svg;
-mod text;
+mod svg_writer;
+pub mod text;
+mod workspace_picture;
 
-pub use chart::{ReachAxis, phi_chart_svg, reach_chart_svg};
+pub use chart::{
+    ReachAxis, phi_chart_svg, phi_chart_svg_with, reach_chart_svg, reach_chart_svg_with,
+};
 pub use error::RenderError;
-pub use heatmap::{HeatMap, heatmap_png, heatmap_svg};
-pub use profile::profile_svg;
+pub use heatmap::{HeatMap, heatmap_png, heatmap_svg, heatmap_svg_with};
+pub use profile::{profile_svg, profile_svg_with};
 pub use raster::svg_to_png;
-pub use svg::{total_workspace_svg, workspace_svg};
+pub use svg_writer::SvgOptions;
+pub use workspace_picture::{
+    total_workspace_svg, total_workspace_svg_with, workspace_svg, workspace_svg_with,
+};

@@ -1,21 +1,42 @@
 //! The orientation profile: workspace area against the object's orientation φ, with the
 //! feasible orientations shaded.
 
-use crate::axes::{decimals, label, nice_step, ticks};
-use crate::svg::REGION_FILL;
-use crate::text::{FONTS, escape};
+use crate::axes::{self, Axes};
+use crate::page::{self, REGION_FILL, Rect};
+use crate::svg_writer::{SvgOptions, SvgWriter};
 
+/// Document width, pixels.
 const WIDTH: f64 = 800.0;
+/// Document height, pixels.
 const HEIGHT: f64 = 420.0;
-const LEFT: f64 = 80.0;
-const RIGHT: f64 = 30.0;
-const TOP: f64 = 60.0;
-const BOTTOM: f64 = 70.0;
+/// The plot area.
+const PLOT: Rect = Rect {
+    x: 80.0,
+    y: 60.0,
+    w: WIDTH - 80.0 - 30.0,
+    h: HEIGHT - 60.0 - 70.0,
+};
+/// Fill of the feasible orientations.
+const FEASIBLE: &str = "#7fbf7f";
+/// Outline of a feasible orientation that is a single φ.
+const FEASIBLE_STROKE: &str = "#2e7d32";
 
-/// An SVG chart of `area` against φ (a title `"A — B"` is drawn as a title A over a subtitle B) (`points` are `(φ in degrees, area)`, ascending φ within
+/// An SVG chart of `area` against φ (`points` are `(φ in degrees, area)`, ascending φ within
 /// −180..180) with the `intervals` (degrees) where the workspace is non-empty shaded, a title,
-/// axes with ticks and a legend. Non-finite values are skipped.
+/// axes with ticks and a legend: a standalone document, 800 × 420 px. A title `"A — B"` is
+/// drawn as a title A over a subtitle B. Non-finite values are skipped.
 pub fn profile_svg(points: &[(f64, f64)], intervals: &[[f64; 2]], title: &str) -> String {
+    profile_svg_with(points, intervals, title, &SvgOptions::default())
+}
+
+/// [`profile_svg`] with `options` (the same for every picture of the crate; this one has no
+/// ids, so the document is the same whatever the prefix).
+pub fn profile_svg_with(
+    points: &[(f64, f64)],
+    intervals: &[[f64; 2]],
+    title: &str,
+    options: &SvgOptions,
+) -> String {
     let (x0, x1) = (-180.0, 180.0);
     let top = points
         .iter()
@@ -23,102 +44,84 @@ pub fn profile_svg(points: &[(f64, f64)], intervals: &[[f64; 2]], title: &str) -
         .filter(|a| a.is_finite())
         .fold(0.0f64, f64::max);
     let y1 = if top > 0.0 { top * 1.08 } else { 1.0 };
-    let (pw, ph) = (WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM);
+    let sx = |x: f64| PLOT.x + (x - x0) / (x1 - x0) * PLOT.w;
+    let sy = |y: f64| PLOT.bottom() - y / y1 * PLOT.h;
+
+    let whole = page::title_line(title, WIDTH);
+    let mut w = SvgWriter::open(WIDTH, HEIGHT, &whole, options, 3.5);
+    w.background();
     // "Title — what it is of": the second part goes on a line of its own.
-    let (head, rest) = title.split_once(" — ").unwrap_or((title, ""));
-    let sx = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
-    let sy = |y: f64| TOP + ph - y / y1 * ph;
-    let mut s = format!(
-        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" font-family="{FONTS}">
-<rect width="100%" height="100%" fill="#ffffff"/>
-<text x="{x}" y="24" font-size="15" font-weight="bold" text-anchor="middle">{}</text>
-<text x="{x}" y="44" font-size="12" text-anchor="middle" fill="#444444">{}</text>
-"##,
-        escape(head),
-        escape(rest),
-        x = WIDTH / 2.0,
-    );
+    let (head, rest) = whole.split_once(" — ").unwrap_or((&whole, ""));
+    page::heading(&mut w, head, &[rest]);
+
     // Feasible orientations, shaded (a zero-width interval as a line).
     for &[a, b] in intervals
         .iter()
         .filter(|i| i[0].is_finite() && i[1].is_finite())
     {
         let (xa, xb) = (sx(a.max(x0)), sx(b.min(x1)));
-        s.push_str(&format!(
-            r##"<rect x="{xa:.2}" y="{TOP}" width="{:.2}" height="{ph}" fill="#7fbf7f" fill-opacity="0.35" stroke="#2e7d32" stroke-width="{}"/>
-"##,
+        w.rect(
+            xa,
+            PLOT.y,
             (xb - xa).max(0.0),
-            if xb - xa < 1.0 { 1.5 } else { 0.0 }
-        ));
+            PLOT.h,
+            &format!(
+                r#"fill="{FEASIBLE}" fill-opacity="0.35" stroke="{FEASIBLE_STROKE}" stroke-width="{}""#,
+                if xb - xa < 1.0 { 1.5 } else { 0.0 }
+            ),
+        );
     }
+
     // Axes and ticks.
-    s.push_str(&format!(
-        r##"<rect x="{LEFT}" y="{TOP}" width="{pw}" height="{ph}" fill="none" stroke="#333333"/>
-"##
-    ));
-    for x in ticks(x0, x1, 45.0, 20) {
-        s.push_str(&format!(
-            r##"<line x1="{0:.2}" y1="{1}" x2="{0:.2}" y2="{2}" stroke="#dddddd"/><text x="{0:.2}" y="{3}" font-size="12" text-anchor="middle">{4}°</text>
-"##,
-            sx(x),
-            TOP,
-            TOP + ph,
-            TOP + ph + 18.0,
-            label(x, 0)
-        ));
-    }
-    let step = nice_step(y1, 5.0).unwrap_or(y1);
-    let digits = decimals(step);
-    for y in ticks(0.0, y1, step, 30) {
-        s.push_str(&format!(
-            r##"<line x1="{0}" y1="{1:.2}" x2="{2}" y2="{1:.2}" stroke="#eeeeee"/><text x="{3}" y="{4:.2}" font-size="12" text-anchor="end">{5}</text>
-"##,
-            LEFT,
-            sy(y),
-            LEFT + pw,
-            LEFT - 6.0,
-            sy(y) + 4.0,
-            label(y, digits)
-        ));
-    }
-    s.push_str(&format!(
-        r##"<text x="{}" y="{}" font-size="13" text-anchor="middle">object orientation φ (degrees)</text>
-<text x="18" y="{}" font-size="13" text-anchor="middle" transform="rotate(-90 18 {})">workspace area</text>
-"##,
-        LEFT + pw / 2.0,
-        HEIGHT - 28.0,
-        TOP + ph / 2.0,
-        TOP + ph / 2.0
-    ));
+    let step = axes::nice_step(y1, 5.0).unwrap_or(y1);
+    axes::draw(
+        &mut w,
+        &Axes {
+            plot: PLOT,
+            x: axes::ticks_along(x0, x1, 45.0, 20, "°", |x| Some(sx(x))),
+            y: axes::ticks_along(0.0, y1, step, 30, "", |y| Some(sy(y))),
+            grid: true,
+            x_name: "object orientation φ (degrees)",
+            y_name: "workspace area",
+            y_name_x: 18.0,
+        },
+    );
+
     // The area curve.
-    let path: Vec<String> = points
+    let curve: Vec<(f64, f64)> = points
         .iter()
         .filter(|p| p.0.is_finite() && p.1.is_finite())
-        .map(|&(x, y)| format!("{:.2},{:.2}", sx(x), sy(y)))
+        .map(|&(x, y)| (sx(x), sy(y)))
         .collect();
-    if !path.is_empty() {
-        s.push_str(&format!(
-            r##"<polyline points="{}" fill="none" stroke="{REGION_FILL}" stroke-width="2"/>
-"##,
-            path.join(" ")
-        ));
-    }
-    // Legend.
+    w.poly(
+        &curve,
+        false,
+        &format!(r#"fill="none" stroke="{REGION_FILL}" stroke-width="2""#),
+    );
+    page::plot_frame(&mut w, PLOT);
+
+    // Legend, under the axis name.
     let ly = HEIGHT - 12.0;
-    s.push_str(&format!(
-        r##"<rect x="{LEFT}" y="{}" width="14" height="10" fill="#7fbf7f" fill-opacity="0.5"/><text x="{}" y="{ly}" font-size="12">orientations where the object can be held (exact intervals)</text>
-<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{REGION_FILL}" stroke-width="2"/><text x="{}" y="{ly}" font-size="12">area at sampled φ</text>
-"##,
-        ly - 9.0,
-        LEFT + 20.0,
-        LEFT + 470.0,
+    page::swatch(
+        &mut w,
+        PLOT.x,
         ly - 4.0,
-        LEFT + 490.0,
+        &format!(r#"fill="{FEASIBLE}" fill-opacity="0.5""#),
+    );
+    w.text(
+        PLOT.x + 36.0,
+        ly,
+        r#"font-size="12""#,
+        "orientations where the object can be held (exact intervals)",
+    );
+    page::line_sample(
+        &mut w,
+        PLOT.x + 470.0,
         ly - 4.0,
-        LEFT + 496.0
-    ));
-    s.push_str("</svg>\n");
-    s
+        &format!(r#"stroke="{REGION_FILL}" stroke-width="2""#),
+    );
+    w.text(PLOT.x + 506.0, ly, r#"font-size="12""#, "area at sampled φ");
+    w.finish()
 }
 
 #[cfg(test)]

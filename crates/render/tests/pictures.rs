@@ -134,3 +134,101 @@ fn odd_input_gives_valid_svg() {
     let svg = workspace_svg(&empty, &ws, "");
     parses(&svg);
 }
+
+/// The `id`s a document defines, and the ids its `url(#…)` and `href="#…"` refer to.
+fn ids_and_references(svg: &str) -> (Vec<String>, Vec<String>) {
+    let after = |marker: &str, end: char| -> Vec<String> {
+        svg.split(marker)
+            .skip(1)
+            .filter_map(|rest| rest.split(end).next())
+            .map(str::to_owned)
+            .collect()
+    };
+    let ids = after(" id=\"", '"');
+    let mut refs = after("url(#", ')');
+    refs.extend(after("href=\"#", '"'));
+    (ids, refs)
+}
+
+/// Every picture drawn twice with different id prefixes: the two documents share no id, every
+/// reference points at an id of its own document, and the default options give the document
+/// of the function without `_with`.
+#[test]
+fn pictures_with_different_id_prefixes_share_no_id() {
+    use handsynth_render::{
+        HeatMap, ReachAxis, SvgOptions, heatmap_svg, heatmap_svg_with, phi_chart_svg,
+        phi_chart_svg_with, profile_svg, profile_svg_with, reach_chart_svg, reach_chart_svg_with,
+        total_workspace_svg, total_workspace_svg_with, workspace_svg_with,
+    };
+    let (hand, ws) = symmetric();
+    let total = handsynth_workspace::total_orientation(&hand, 0.0, 0.3).expect("valid range");
+    let values = [0.0, 1.0, 2.0, 3.0];
+    let map = HeatMap {
+        values: &values,
+        columns: 2,
+        rows: 2,
+        x_range: [0.1, 1.5],
+        y_range: [0.2, 1.0],
+        x_label: "l1",
+        y_label: "l2",
+        metric_label: "area",
+        zero_label: Some("empty workspace"),
+        best: Some([1.5, 1.0, 3.0]),
+        best_note: "",
+        title: "atlas",
+        subtitle: "",
+    };
+    let profile = [(-180.0, 0.5), (0.0, 1.0), (180.0, 0.5)];
+    let draw = |options: &SvgOptions| {
+        vec![
+            workspace_svg_with(&hand, &ws, "w", options),
+            total_workspace_svg_with(&hand, &total, "t", options),
+            phi_chart_svg_with(1.0, 1.25, 0.75, "phi", options),
+            reach_chart_svg_with(
+                1.0,
+                &[0.0, 1.0],
+                ReachAxis::Sum,
+                Some([1.25, 0.75]),
+                "r",
+                options,
+            ),
+            heatmap_svg_with(&map, options),
+            profile_svg_with(&profile, &[[-90.0, 90.0]], "p", options),
+        ]
+    };
+    let defaults = vec![
+        workspace_svg(&hand, &ws, "w"),
+        total_workspace_svg(&hand, &total, "t"),
+        phi_chart_svg(1.0, 1.25, 0.75, "phi"),
+        reach_chart_svg(1.0, &[0.0, 1.0], ReachAxis::Sum, Some([1.25, 0.75]), "r"),
+        heatmap_svg(&map),
+        profile_svg(&profile, &[[-90.0, 90.0]], "p"),
+    ];
+    assert_eq!(draw(&SvgOptions::default()), defaults);
+
+    let first = draw(&SvgOptions::with_id_prefix("fig1"));
+    let second = draw(&SvgOptions::with_id_prefix("fig2"));
+    let mut all_first = Vec::new();
+    let mut all_second = Vec::new();
+    for (a, b) in first.iter().zip(&second) {
+        parses(a);
+        for (svg, prefix, all) in [(a, "fig1-", &mut all_first), (b, "fig2-", &mut all_second)] {
+            let (ids, refs) = ids_and_references(svg);
+            for id in &ids {
+                assert!(
+                    id.starts_with(prefix),
+                    "{id} in a picture prefixed {prefix}"
+                );
+            }
+            for r in &refs {
+                assert!(ids.contains(r), "#{r} refers to no id of its document");
+            }
+            all.extend(ids);
+        }
+    }
+    // The pictures that have ids (the plot's clip path, the hatch, the colour bar).
+    assert!(all_first.len() >= 6, "{all_first:?}");
+    for id in &all_first {
+        assert!(!all_second.contains(id), "{id} is in both");
+    }
+}

@@ -1,4 +1,5 @@
-//! The SVG picture of one constant-orientation workspace.
+//! The workspace picture: the SVG drawing of one constant-orientation workspace (or a
+//! total-orientation one) with the hand that holds the object.
 //!
 //! World coordinates (the hand frame, y up) map to the square plot area on the left with one
 //! scale for both axes; the legend and the numbers sit in a panel on the right, outside the
@@ -12,10 +13,11 @@ use handsynth_workspace::{
     Arc, CircleKind, Outcome, PlanarHand, Point, RuledOut, TotalWorkspace, Workspace, forward,
 };
 
-use crate::axes;
-use crate::doc::Doc;
-use crate::labels::Placer;
-use crate::text::{FONTS, escape, n, truncate, wrap};
+use crate::axes::{self, Axes};
+use crate::label_placement::Placer;
+use crate::page::{self, INK, Panel, REGION_FILL, REGION_OPACITY, REGION_STROKE, Rect};
+use crate::svg_writer::{SvgOptions, SvgWriter, n};
+use crate::text::{number, truncate, wrap};
 
 /// Document width, pixels.
 pub(crate) const WIDTH: f64 = 800.0;
@@ -31,13 +33,26 @@ const PLOT_SIZE: f64 = 516.0;
 const PANEL_LEFT: f64 = 596.0;
 /// Width of the legend panel.
 const PANEL_WIDTH: f64 = 196.0;
+/// The plot area.
+const PLOT: Rect = Rect {
+    x: PLOT_LEFT,
+    y: PLOT_TOP,
+    w: PLOT_SIZE,
+    h: PLOT_SIZE,
+};
+/// The panel: beside the plot, as tall.
+const PANEL: Panel = Panel {
+    rect: Rect {
+        x: PANEL_LEFT,
+        y: PLOT_TOP,
+        w: PANEL_WIDTH,
+        h: PLOT_SIZE,
+    },
+    chars: 30,
+};
+/// Width of the white halo behind labels, pixels.
+const HALO: f64 = 3.5;
 
-/// Fill of the workspace region.
-pub(crate) const REGION_FILL: &str = "#ffb000";
-/// Opacity of that fill.
-pub(crate) const REGION_OPACITY: f64 = 0.45;
-/// Outline of the workspace region.
-const REGION_STROKE: &str = "#a86f00";
 /// The object (grasp polygon, P).
 const OBJECT: &str = "#000000";
 /// The base polygon and base joints.
@@ -180,76 +195,39 @@ fn finger_points(
         .unwrap_or_default()
 }
 
-/// `v` to about four significant digits, trailing zeros dropped.
-fn short(v: f64) -> String {
-    if !v.is_finite() {
-        return format!("{v}");
+/// The marker of the object's reference point P: a ring with four ticks, the centre left open
+/// so that what lies under P stays visible.
+fn p_marker(w: &mut SvgWriter, c: (f64, f64)) {
+    w.circle(
+        c,
+        5.5,
+        &format!(r#"fill="none" stroke="{OBJECT}" stroke-width="2""#),
+    );
+    for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+        w.line(
+            (c.0 + 5.5 * dx, c.1 + 5.5 * dy),
+            (c.0 + 10.0 * dx, c.1 + 10.0 * dy),
+            &format!(r#"stroke="{OBJECT}" stroke-width="2""#),
+        );
     }
-    if v == 0.0 {
-        return "0".to_owned();
-    }
-    let mag = v.abs().log10().floor();
-    if !(-3.0..6.0).contains(&mag) {
-        return format!("{v:.3e}");
-    }
-    let decimals = (3.0 - mag).max(0.0) as usize;
-    let s = format!("{v:.decimals$}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        s
-    };
-    if s == "-0" { "0".to_owned() } else { s }
 }
 
-impl Doc {
-    /// A polyline (or closed polygon) through `points`.
-    fn poly(&mut self, points: &[(f64, f64)], closed: bool, attrs: &str) {
-        if points.len() < 2 {
-            return;
-        }
-        let list: Vec<String> = points
-            .iter()
-            .map(|p| format!("{},{}", n(p.0), n(p.1)))
-            .collect();
-        let tag = if closed { "polygon" } else { "polyline" };
-        let _ = writeln!(self.out, r#"<{tag} points="{}" {attrs}/>"#, list.join(" "));
-    }
+/// A "+" marker.
+fn cross(w: &mut SvgWriter, c: (f64, f64), size: f64, colour: &str) {
+    let attrs = format!(r#"stroke="{colour}" stroke-width="2""#);
+    w.line((c.0 - size, c.1), (c.0 + size, c.1), &attrs);
+    w.line((c.0, c.1 - size), (c.0, c.1 + size), &attrs);
+}
 
-    /// The marker of the object's reference point P: a ring with four ticks, the centre left
-    /// open so that what lies under P stays visible.
-    fn p_marker(&mut self, c: (f64, f64)) {
-        self.circle(
-            c,
-            5.5,
-            &format!(r#"fill="none" stroke="{OBJECT}" stroke-width="2""#),
-        );
-        for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
-            self.line(
-                (c.0 + 5.5 * dx, c.1 + 5.5 * dy),
-                (c.0 + 10.0 * dx, c.1 + 10.0 * dy),
-                &format!(r#"stroke="{OBJECT}" stroke-width="2""#),
-            );
-        }
-    }
-
-    /// A "+" marker.
-    fn cross(&mut self, c: (f64, f64), size: f64, colour: &str) {
-        let attrs = format!(r#"stroke="{colour}" stroke-width="2""#);
-        self.line((c.0 - size, c.1), (c.0 + size, c.1), &attrs);
-        self.line((c.0, c.1 - size), (c.0, c.1 + size), &attrs);
-    }
-
-    /// A filled square marker (a base joint).
-    fn square(&mut self, c: (f64, f64), half: f64, colour: &str) {
-        self.rect(
-            c.0 - half,
-            c.1 - half,
-            2.0 * half,
-            2.0 * half,
-            &format!(r##"fill="{colour}" stroke="#ffffff" stroke-width="1""##),
-        );
-    }
+/// A filled square marker (a base joint).
+fn square(w: &mut SvgWriter, c: (f64, f64), half: f64, colour: &str) {
+    w.rect(
+        c.0 - half,
+        c.1 - half,
+        2.0 * half,
+        2.0 * half,
+        &format!(r##"fill="{colour}" stroke="#ffffff" stroke-width="1""##),
+    );
 }
 
 /// The SVG path data of the region bounded by `arcs` (each with the region on its left), built
@@ -343,27 +321,50 @@ fn region_path(arcs: &[Arc], frame: &Frame) -> Option<String> {
 ///
 /// The panel on the right holds the legend, the colour of each finger, the outcome (φ, area,
 /// `P`) and a scale bar. The title (XML-escaped) is at the top. Text uses the families
-/// "DejaVu Sans, Arial, Helvetica, sans-serif".
+/// "DejaVu Sans, Arial, Helvetica, sans-serif", with the symbols `l1`, `l2`, `l3`, `L` in a
+/// serif italic ("DejaVu Serif, …"), and numbers with a true minus sign
+/// ([`crate::text::number`]).
 ///
 /// Never panics: non-finite coordinates are left out, and a hand and workspace that do not
 /// belong together are drawn as far as they agree.
 pub fn workspace_svg(hand: &PlanarHand, workspace: &Workspace, title: &str) -> String {
-    let phi = short(workspace.phi.to_degrees());
+    workspace_svg_with(hand, workspace, title, &SvgOptions::default())
+}
+
+/// [`workspace_svg`] with `options`: its ids prefixed by [`SvgOptions::id_prefix`], for a page
+/// that holds several pictures.
+pub fn workspace_svg_with(
+    hand: &PlanarHand,
+    workspace: &Workspace,
+    title: &str,
+    options: &SvgOptions,
+) -> String {
+    let phi = number(workspace.phi.to_degrees());
     let orientation = Orientation {
         subtitle: format!(
             "Where the object's reference point P can be at orientation φ = {phi}° (hand frame, y up)"
         ),
         panel: format!("φ = {phi}°"),
     };
-    draw_workspace(hand, workspace, title, &orientation)
+    draw_workspace(hand, workspace, title, &orientation, options)
 }
 
 /// The total-orientation workspace over `[A, B]`: as [`workspace_svg`], with the region of the
 /// points from which the object turns through the whole range, the annuli drawn at `φ = A` and
 /// the fingers holding the witness at `φ = A`.
 pub fn total_workspace_svg(hand: &PlanarHand, total: &TotalWorkspace, title: &str) -> String {
+    total_workspace_svg_with(hand, total, title, &SvgOptions::default())
+}
+
+/// [`total_workspace_svg`] with `options`: its ids prefixed by [`SvgOptions::id_prefix`].
+pub fn total_workspace_svg_with(
+    hand: &PlanarHand,
+    total: &TotalWorkspace,
+    title: &str,
+    options: &SvgOptions,
+) -> String {
     let (a, b) = total.phi_range;
-    let (a_deg, b_deg) = (short(a.to_degrees()), short(b.to_degrees()));
+    let (a_deg, b_deg) = (number(a.to_degrees()), number(b.to_degrees()));
     let at_start = Workspace {
         phi: a,
         outcome: total.outcome,
@@ -379,7 +380,7 @@ pub fn total_workspace_svg(hand: &PlanarHand, total: &TotalWorkspace, title: &st
         ),
         panel: format!("φ ∈ [{a_deg}°, {b_deg}°]"),
     };
-    draw_workspace(hand, &at_start, title, &orientation)
+    draw_workspace(hand, &at_start, title, &orientation, options)
 }
 
 /// How the picture names the orientation: under the title, and in the panel.
@@ -393,133 +394,46 @@ fn draw_workspace(
     workspace: &Workspace,
     title: &str,
     orientation: &Orientation,
+    options: &SvgOptions,
 ) -> String {
     let frame = frame_for(hand, workspace);
-    let mut doc = Doc::with_halo(3.5);
-    let title_text = truncate(title.trim(), 120);
-    let _ = writeln!(
-        doc.out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONTS}" font-size="12">"#,
-        w = WIDTH,
-        h = HEIGHT
-    );
-    let _ = writeln!(doc.out, "<title>{}</title>", escape(&title_text));
-    let _ = writeln!(
-        doc.out,
-        r#"<defs><clipPath id="plot-area"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath></defs>"#,
-        n(PLOT_LEFT),
-        n(PLOT_TOP),
-        n(PLOT_SIZE),
-        n(PLOT_SIZE)
-    );
-    doc.push(r##"<rect x="0" y="0" width="100%" height="100%" fill="#ffffff"/>"##);
-
-    // Title and subtitle.
-    let chars = title_text.chars().count().max(1) as f64;
-    let title_size = (18.0f64).min(WIDTH * 1.7 / chars).max(9.0);
-    doc.text(
-        WIDTH / 2.0,
-        26.0,
-        &format!(
-            r#"text-anchor="middle" font-size="{}" font-weight="bold""#,
-            n(title_size)
-        ),
-        &title_text,
-    );
-    doc.text(
-        WIDTH / 2.0,
-        46.0,
-        r##"text-anchor="middle" font-size="12" fill="#444444""##,
-        &orientation.subtitle,
-    );
+    let title = page::title_line(title, WIDTH);
+    let mut w = SvgWriter::open(WIDTH, HEIGHT, &title, options, HALO);
+    let clip = w.clip_rect("plot-area", PLOT.x, PLOT.y, PLOT.w, PLOT.h);
+    w.defs(&[clip]);
+    w.background();
+    page::heading(&mut w, &title, &[&orientation.subtitle]);
 
     let step = axes::nice_step(frame.span(), 9.0);
-    draw_axes(&mut doc, &frame, step);
-
-    let _ = writeln!(doc.out, r#"<g clip-path="url(#plot-area)">"#);
-    draw_plot(&mut doc, hand, workspace, &frame);
-    doc.push("</g>");
-    // The frame of the plot area, over the drawing.
-    let _ = writeln!(
-        doc.out,
-        r##"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#222222" stroke-width="1"/>"##,
-        n(PLOT_LEFT),
-        n(PLOT_TOP),
-        n(PLOT_SIZE),
-        n(PLOT_SIZE)
-    );
-
-    draw_panel(&mut doc, hand, workspace, &frame, step, &orientation.panel);
-    doc.push("</svg>");
-    doc.out
-}
-
-/// Grid, ticks, tick labels and axis names.
-fn draw_axes(doc: &mut Doc, frame: &Frame, step: Option<f64>) {
-    let Some(step) = step else { return };
-    let decimals = axes::decimals(step);
-    let (right, bottom) = (PLOT_LEFT + PLOT_SIZE, PLOT_TOP + PLOT_SIZE);
-    let span = frame.span();
-    for x in axes::ticks(frame.x0, frame.x0 + span, step, 40) {
-        let Some((px, _)) = frame.px(Point::new(x, frame.y0)) else {
-            continue;
-        };
-        let colour = if axes::label(x, decimals) == axes::label(0.0, decimals) {
-            "#b0b0b0"
-        } else {
-            "#e4e4e4"
-        };
-        doc.line(
-            (px, PLOT_TOP),
-            (px, bottom),
-            &format!(r#"stroke="{colour}" stroke-width="1""#),
-        );
-        doc.line((px, bottom), (px, bottom + 5.0), r##"stroke="#222222""##);
-        doc.text(
-            px,
-            bottom + 18.0,
-            r#"text-anchor="middle" font-size="11""#,
-            &axes::label(x, decimals),
+    if let Some(step) = step {
+        let span = frame.span();
+        let x = axes::ticks_along(frame.x0, frame.x0 + span, step, 40, "", |x| {
+            frame.px(Point::new(x, frame.y0)).map(|p| p.0)
+        });
+        let y = axes::ticks_along(frame.y0, frame.y0 + span, step, 40, "", |y| {
+            frame.px(Point::new(frame.x0, y)).map(|p| p.1)
+        });
+        axes::draw(
+            &mut w,
+            &Axes {
+                plot: PLOT,
+                x,
+                y,
+                grid: true,
+                x_name: "x",
+                y_name: "y",
+                y_name_x: 16.0,
+            },
         );
     }
-    for y in axes::ticks(frame.y0, frame.y0 + span, step, 40) {
-        let Some((_, py)) = frame.px(Point::new(frame.x0, y)) else {
-            continue;
-        };
-        let colour = if axes::label(y, decimals) == axes::label(0.0, decimals) {
-            "#b0b0b0"
-        } else {
-            "#e4e4e4"
-        };
-        doc.line(
-            (PLOT_LEFT, py),
-            (right, py),
-            &format!(r#"stroke="{colour}" stroke-width="1""#),
-        );
-        doc.line(
-            (PLOT_LEFT - 5.0, py),
-            (PLOT_LEFT, py),
-            r##"stroke="#222222""##,
-        );
-        doc.text(
-            PLOT_LEFT - 8.0,
-            py + 4.0,
-            r#"text-anchor="end" font-size="11""#,
-            &axes::label(y, decimals),
-        );
-    }
-    doc.text(
-        PLOT_LEFT + PLOT_SIZE / 2.0,
-        bottom + 38.0,
-        r#"text-anchor="middle" font-size="13" font-style="italic""#,
-        "x",
-    );
-    doc.text(
-        16.0,
-        PLOT_TOP + PLOT_SIZE / 2.0 + 4.0,
-        r#"text-anchor="middle" font-size="13" font-style="italic""#,
-        "y",
-    );
+
+    w.clipped("plot-area");
+    draw_plot(&mut w, hand, workspace, &frame);
+    w.end_group();
+    page::plot_frame(&mut w, PLOT);
+
+    draw_panel(&mut w, hand, workspace, &frame, step, &orientation.panel);
+    w.finish()
 }
 
 /// A unit direction for a label of point `p` of a group with centroid `centroid`: away from
@@ -543,8 +457,8 @@ fn centroid(points: &[Point]) -> Point {
 }
 
 /// Writes a bold point label centred at `c` (from [`Placer::place`]).
-fn point_label(doc: &mut Doc, c: (f64, f64), font: f64, colour: &str, text: &str) {
-    doc.label(
+fn point_label(w: &mut SvgWriter, c: (f64, f64), font: f64, colour: &str, text: &str) {
+    w.label(
         c.0,
         c.1 + 0.36 * font,
         &format!(
@@ -578,7 +492,7 @@ fn region_is_small(workspace: &Workspace, frame: &Frame) -> bool {
 }
 
 /// Everything inside the plot area.
-fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Frame) {
+fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame: &Frame) {
     let tiny = 1e-6 * frame.span();
     let highlighted = |finger: usize, kind: CircleKind| {
         workspace.ruled_out_by.as_ref().is_some_and(|r: &RuledOut| {
@@ -597,9 +511,11 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
     // The region, under everything else.
     if workspace.outcome == Outcome::Region {
         if let Some(d) = region_path(&workspace.region.arcs, frame) {
-            let _ = writeln!(
-                doc.out,
-                r#"<path d="{d}" fill="{REGION_FILL}" fill-opacity="{REGION_OPACITY}" fill-rule="nonzero" stroke="{REGION_STROKE}" stroke-width="1.5" stroke-linejoin="round"/>"#
+            w.path(
+                &d,
+                &format!(
+                    r#"fill="{REGION_FILL}" fill-opacity="{REGION_OPACITY}" fill-rule="nonzero" stroke="{REGION_STROKE}" stroke-width="1.5" stroke-linejoin="round""#
+                ),
             );
         }
         if region_is_small(workspace, frame)
@@ -610,7 +526,7 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
             let ring = format!(
                 r#"fill="none" stroke="{REGION_STROKE}" stroke-width="2" stroke-dasharray="3 3""#
             );
-            doc.circle(c, r, &ring);
+            w.circle(c, r, &ring);
             placer.obstacle(c, r + 1.0);
         }
     }
@@ -651,7 +567,7 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
                 11 * turn
             ),
         };
-        doc.circle(
+        w.circle(
             c,
             r,
             &format!(
@@ -664,7 +580,7 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
     // The base polygon.
     let bases: Vec<Point> = hand.fingers.iter().map(|f| f.base_point()).collect();
     let base_px: Vec<(f64, f64)> = bases.iter().filter_map(|&p| frame.px(p)).collect();
-    doc.poly(
+    w.poly(
         &base_px,
         base_px.len() > 2,
         &format!(r#"fill="none" stroke="{BASE}" stroke-width="2" stroke-linejoin="round""#),
@@ -682,29 +598,33 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
     edges(&mut placer, &base_px, true, 2.0);
 
     // The object and the fingers in the witness pose.
-    if let Some(w) = &workspace.witness {
+    if let Some(witness) = &workspace.witness {
         if workspace.outcome == Outcome::Point
-            && let Some(c) = frame.px(w.point)
+            && let Some(c) = frame.px(witness.point)
         {
             let dot = format!(
                 r#"fill="{REGION_FILL}" fill-opacity="0.8" stroke="{REGION_STROKE}" stroke-width="1.5""#
             );
-            doc.circle(c, 9.0, &dot);
+            w.circle(c, 9.0, &dot);
         }
-        let tips: Vec<(f64, f64)> = w.fingers.iter().filter_map(|f| frame.px(f.tip)).collect();
-        doc.poly(
+        let tips: Vec<(f64, f64)> = witness
+            .fingers
+            .iter()
+            .filter_map(|f| frame.px(f.tip))
+            .collect();
+        w.poly(
             &tips,
             tips.len() > 2,
             &format!(r#"fill="none" stroke="{OBJECT}" stroke-width="2.2" stroke-linejoin="round""#),
         );
         edges(&mut placer, &tips, true, 2.0);
-        for pose in &w.fingers {
+        for pose in &witness.fingers {
             let colour = finger_colour(pose.finger.saturating_sub(1));
             let joints: Vec<(f64, f64)> = finger_points(hand, pose)
                 .into_iter()
                 .filter_map(|p| frame.px(p))
                 .collect();
-            doc.poly(
+            w.poly(
                 &joints,
                 false,
                 &format!(
@@ -714,7 +634,7 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
             edges(&mut placer, &joints, false, 3.5);
             // Joints between links (not the base, not the tip).
             for &j in joints.iter().skip(1).take(joints.len().saturating_sub(2)) {
-                doc.circle(
+                w.circle(
                     j,
                     4.0,
                     &format!(r##"fill="#ffffff" stroke="{colour}" stroke-width="2""##),
@@ -723,7 +643,7 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
             }
         }
         for &t in &tips {
-            doc.circle(t, 3.5, &format!(r#"fill="{OBJECT}""#));
+            w.circle(t, 3.5, &format!(r#"fill="{OBJECT}""#));
             placer.obstacle(t, 4.5);
         }
     }
@@ -732,35 +652,38 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
     let centres: Vec<Point> = workspace.annuli.iter().map(|a| a.center).collect();
     for (i, &c) in centres.iter().enumerate() {
         if let Some(p) = frame.px(c) {
-            doc.cross(p, 5.0, finger_colour(i));
+            cross(w, p, 5.0, finger_colour(i));
             placer.obstacle(p, 6.0);
         }
     }
     for &p in &base_px {
-        doc.square(p, 5.0, BASE);
+        square(w, p, 5.0, BASE);
         placer.obstacle(p, 7.0);
     }
 
     // P, over everything but the labels.
-    let p_px = workspace.witness.as_ref().and_then(|w| frame.px(w.point));
+    let p_px = workspace
+        .witness
+        .as_ref()
+        .and_then(|witness| frame.px(witness.point));
     if let Some(c) = p_px {
-        doc.p_marker(c);
+        p_marker(w, c);
         placer.obstacle(c, 11.0);
     }
 
     // Labels: P first, then the contacts, the bases and the centres.
     if let Some(c) = p_px {
         let at = placer.place(c, (1.0, -1.0), 9.0, 1, 14.0);
-        point_label(doc, at, 14.0, OBJECT, "P");
+        point_label(w, at, 14.0, OBJECT, "P");
     }
-    if let Some(w) = &workspace.witness {
-        let count = w.fingers.len();
-        for (k, pose) in w.fingers.iter().enumerate() {
+    if let Some(witness) = &workspace.witness {
+        let count = witness.fingers.len();
+        for (k, pose) in witness.fingers.iter().enumerate() {
             if let Some(p) = frame.px(pose.tip) {
-                let dir = screen(away(pose.tip, w.point, k, count, tiny));
+                let dir = screen(away(pose.tip, witness.point, k, count, tiny));
                 let text = format!("B{}", pose.finger);
                 let at = placer.place(p, dir, 5.0, text.chars().count(), 13.0);
-                point_label(doc, at, 13.0, OBJECT, &text);
+                point_label(w, at, 13.0, OBJECT, &text);
             }
         }
     }
@@ -770,7 +693,7 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
             let dir = screen(away(b, base_mid, i, bases.len(), tiny));
             let text = format!("E{}", i + 1);
             let at = placer.place(p, dir, 7.0, text.chars().count(), 13.0);
-            point_label(doc, at, 13.0, BASE, &text);
+            point_label(w, at, 13.0, BASE, &text);
         }
     }
     let centre_mid = centroid(&centres);
@@ -779,11 +702,11 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
             let dir = screen(away(c, centre_mid, i, centres.len(), tiny));
             let text = format!("C{}", i + 1);
             let at = placer.place(p, dir, 5.0, text.chars().count(), 13.0);
-            point_label(doc, at, 13.0, finger_colour(i), &text);
+            point_label(w, at, 13.0, finger_colour(i), &text);
         }
     }
     if workspace.outcome == Outcome::Empty {
-        doc.label(
+        w.label(
             PLOT_LEFT + PLOT_SIZE / 2.0,
             PLOT_TOP + 28.0,
             &format!(r#"text-anchor="middle" font-size="18" font-weight="bold" fill="{WARN}""#),
@@ -794,35 +717,19 @@ fn draw_plot(doc: &mut Doc, hand: &PlanarHand, workspace: &Workspace, frame: &Fr
 
 /// The legend, the finger colours, the result and the scale bar.
 fn draw_panel(
-    doc: &mut Doc,
+    w: &mut SvgWriter,
     hand: &PlanarHand,
     workspace: &Workspace,
     frame: &Frame,
     step: Option<f64>,
     orientation: &str,
 ) {
-    let x = PANEL_LEFT;
-    let sym = x + 10.0;
-    let txt = x + 48.0;
-    let _ = writeln!(
-        doc.out,
-        r##"<rect x="{}" y="{}" width="{}" height="{}" fill="#fafafa" stroke="#bbbbbb" rx="4"/>"##,
-        n(x),
-        n(PLOT_TOP),
-        n(PANEL_WIDTH),
-        n(PLOT_SIZE)
-    );
+    let panel = PANEL;
+    let x = panel.left();
+    PANEL.draw(w);
     let mut y = PLOT_TOP + 20.0;
-    doc.text(
-        x + 10.0,
-        y,
-        r#"font-size="13" font-weight="bold""#,
-        "Legend",
-    );
+    panel.heading(w, y, "Legend");
     y += 20.0;
-    let row = |doc: &mut Doc, y: f64, text: &str| {
-        doc.text(txt, y + 4.0, r#"font-size="12""#, text);
-    };
 
     // Region.
     let region_text = match workspace.outcome {
@@ -830,82 +737,81 @@ fn draw_panel(
         Outcome::Point => "workspace: one point",
         Outcome::Empty => "workspace (empty)",
     };
-    let _ = writeln!(
-        doc.out,
-        r#"<rect x="{}" y="{}" width="30" height="14" fill="{REGION_FILL}" fill-opacity="{REGION_OPACITY}" stroke="{REGION_STROKE}" stroke-width="1.5"/>"#,
-        n(sym),
-        n(y - 7.0)
-    );
-    row(doc, y, region_text);
+    panel.row(w, y, region_text, |w, x, y| {
+        page::swatch(
+            w,
+            x,
+            y,
+            &format!(
+                r#"fill="{REGION_FILL}" fill-opacity="{REGION_OPACITY}" stroke="{REGION_STROKE}" stroke-width="1.5""#
+            ),
+        );
+    });
     y += 21.0;
-    doc.line(
-        (sym, y),
-        (sym + 30.0, y),
-        &format!(r#"stroke="{NEUTRAL}" stroke-width="1.5""#),
-    );
-    row(doc, y, "outer circle (reach)");
+    panel.row(w, y, "outer circle (reach)", |w, x, y| {
+        page::line_sample(
+            w,
+            x,
+            y,
+            &format!(r#"stroke="{NEUTRAL}" stroke-width="1.5""#),
+        );
+    });
     y += 21.0;
-    doc.line(
-        (sym, y),
-        (sym + 30.0, y),
-        &format!(r#"stroke="{NEUTRAL}" stroke-width="1.5" stroke-dasharray="7 4""#),
-    );
-    row(doc, y, "inner circle");
+    panel.row(w, y, "inner circle", |w, x, y| {
+        page::line_sample(
+            w,
+            x,
+            y,
+            &format!(r#"stroke="{NEUTRAL}" stroke-width="1.5" stroke-dasharray="7 4""#),
+        );
+    });
     y += 21.0;
-    doc.cross((sym + 15.0, y), 5.0, NEUTRAL);
-    row(doc, y, "Ci  annulus centre");
+    panel.row(w, y, "Ci  annulus centre", |w, x, y| {
+        cross(w, (x + 15.0, y), 5.0, NEUTRAL);
+    });
     y += 21.0;
-    doc.line(
-        (sym, y),
-        (sym + 30.0, y),
-        &format!(r#"stroke="{BASE}" stroke-width="2""#),
-    );
-    doc.square((sym + 2.0, y), 4.5, BASE);
-    doc.square((sym + 28.0, y), 4.5, BASE);
-    row(doc, y, "Ei  base, base polygon");
+    panel.row(w, y, "Ei  base, base polygon", |w, x, y| {
+        page::line_sample(w, x, y, &format!(r#"stroke="{BASE}" stroke-width="2""#));
+        square(w, (x + 2.0, y), 4.5, BASE);
+        square(w, (x + 28.0, y), 4.5, BASE);
+    });
     if workspace.witness.is_some() {
         y += 21.0;
-        doc.line(
-            (sym, y + 3.0),
-            (sym + 30.0, y - 3.0),
-            &format!(r#"stroke="{NEUTRAL}" stroke-width="5" stroke-linecap="round""#),
-        );
-        doc.circle(
-            (sym + 15.0, y),
-            4.0,
-            &format!(r##"fill="#ffffff" stroke="{NEUTRAL}" stroke-width="2""##),
-        );
-        row(doc, y, "finger (a pose at P)");
+        panel.row(w, y, "finger (a pose at P)", |w, x, y| {
+            w.line(
+                (x, y + 3.0),
+                (x + 30.0, y - 3.0),
+                &format!(r#"stroke="{NEUTRAL}" stroke-width="5" stroke-linecap="round""#),
+            );
+            w.circle(
+                (x + 15.0, y),
+                4.0,
+                &format!(r##"fill="#ffffff" stroke="{NEUTRAL}" stroke-width="2""##),
+            );
+        });
         y += 21.0;
-        doc.line(
-            (sym, y),
-            (sym + 30.0, y),
-            &format!(r#"stroke="{OBJECT}" stroke-width="2.2""#),
-        );
-        doc.circle((sym, y), 3.5, &format!(r#"fill="{OBJECT}""#));
-        doc.circle((sym + 30.0, y), 3.5, &format!(r#"fill="{OBJECT}""#));
-        row(doc, y, "object, contacts Bi");
+        panel.row(w, y, "object, contacts Bi", |w, x, y| {
+            page::line_sample(w, x, y, &format!(r#"stroke="{OBJECT}" stroke-width="2.2""#));
+            w.circle((x, y), 3.5, &format!(r#"fill="{OBJECT}""#));
+            w.circle((x + 30.0, y), 3.5, &format!(r#"fill="{OBJECT}""#));
+        });
         y += 21.0;
-        doc.p_marker((sym + 15.0, y));
-        row(doc, y, "P  object's ref. point");
+        panel.row(w, y, "P  object's ref. point", |w, x, y| {
+            p_marker(w, (x + 15.0, y));
+        });
     }
 
     // Finger colours.
     y += 28.0;
-    doc.text(
-        x + 10.0,
-        y,
-        r#"font-size="13" font-weight="bold""#,
-        "Fingers",
-    );
+    panel.heading(w, y, "Fingers");
     let count = hand.fingers.len().max(workspace.annuli.len());
     let shown = count.min(12);
     for i in 0..shown {
         if i % 4 == 0 {
             y += 20.0;
         }
-        let cx = x + 10.0 + (i % 4) as f64 * 46.0;
-        doc.line(
+        let cx = x + (i % 4) as f64 * 46.0;
+        w.line(
             (cx, y),
             (cx + 20.0, y),
             &format!(
@@ -913,7 +819,7 @@ fn draw_panel(
                 finger_colour(i)
             ),
         );
-        doc.text(
+        w.text(
             cx + 25.0,
             y + 4.0,
             r#"font-size="12""#,
@@ -922,73 +828,62 @@ fn draw_panel(
     }
     if count > shown {
         y += 18.0;
-        doc.text(
-            x + 10.0,
-            y,
-            r#"font-size="11""#,
-            &format!("… and {} more", count - shown),
-        );
+        panel.small(w, y, "#000000", &format!("… and {} more", count - shown));
     }
 
     // Result.
     y += 30.0;
-    doc.text(
-        x + 10.0,
-        y,
-        r#"font-size="13" font-weight="bold""#,
-        "Result",
-    );
-    let line = |doc: &mut Doc, y: &mut f64, attrs: &str, text: &str| {
+    panel.heading(w, y, "Result");
+    let line = |w: &mut SvgWriter, y: &mut f64, attrs: &str, text: &str| {
         *y += 17.0;
-        doc.text(x + 10.0, *y, attrs, text);
+        panel.note(w, *y, 0.0, attrs, text);
     };
-    line(doc, &mut y, r#"font-size="12""#, orientation);
+    line(w, &mut y, "", orientation);
     match workspace.outcome {
         Outcome::Region => {
-            line(doc, &mut y, r#"font-size="12""#, "outcome: region");
+            line(w, &mut y, "", "outcome: region");
             if region_is_small(workspace, frame) {
-                line(
-                    doc,
-                    &mut y,
-                    r#"font-size="12""#,
-                    "(small at this scale: ringed)",
-                );
+                line(w, &mut y, "", "(small at this scale: ringed)");
             }
             line(
-                doc,
+                w,
                 &mut y,
-                r#"font-size="12""#,
-                &format!("area = {}", short(workspace.region.area)),
+                "",
+                &format!("area = {}", number(workspace.region.area)),
             );
         }
         Outcome::Point => {
-            line(doc, &mut y, r#"font-size="12""#, "outcome: a single point");
-            line(doc, &mut y, r#"font-size="12""#, "area = 0");
+            line(w, &mut y, "", "outcome: a single point");
+            line(w, &mut y, "", "area = 0");
         }
         Outcome::Empty => {
             line(
-                doc,
+                w,
                 &mut y,
-                &format!(r#"font-size="12" font-weight="bold" fill="{WARN}""#),
+                &format!(r#"font-weight="bold" fill="{WARN}""#),
                 "outcome: empty",
             );
         }
     }
-    if let Some(w) = &workspace.witness {
+    if let Some(witness) = &workspace.witness {
         line(
-            doc,
+            w,
             &mut y,
-            r#"font-size="12""#,
-            &format!("P = ({}, {})", short(w.point.x), short(w.point.y)),
+            "",
+            &format!(
+                "P = ({}, {})",
+                number(witness.point.x),
+                number(witness.point.y)
+            ),
         );
     }
     if let Some(r) = &workspace.ruled_out_by {
         let fingers: Vec<String> = r.fingers.iter().map(ToString::to_string).collect();
         line(
-            doc,
+            w,
             &mut y,
-            r#"font-size="12""#,
-            &truncate(&format!("ruled out by fingers {}:", fingers.join(", ")), 30),
+            "",
+            &format!("ruled out by fingers {}:", fingers.join(", ")),
         );
         let bottom = PLOT_TOP + PLOT_SIZE - 56.0;
         let lines = wrap(&r.reason, 29);
@@ -1002,16 +897,11 @@ fn draw_panel(
                 l.clone()
             };
             y += 15.0;
-            doc.text(x + 10.0, y, r##"font-size="11" fill="#333333""##, &text);
+            panel.small(w, y, "#333333", &text);
         }
         if y + 15.0 <= bottom {
             y += 15.0;
-            doc.text(
-                x + 10.0,
-                y,
-                r##"font-size="11" fill="#333333""##,
-                "(those circles drawn thick)",
-            );
+            panel.small(w, y, "#333333", "(those circles drawn thick)");
         }
     }
 
@@ -1022,18 +912,19 @@ fn draw_panel(
             .filter(|&l| l > 2.0 && l <= PANEL_WIDTH - 20.0)
     {
         let by = PLOT_TOP + PLOT_SIZE - 22.0;
-        let attrs = r##"stroke="#222222" stroke-width="2""##;
-        let (x0, x1) = (x + 10.0, x + 10.0 + len);
-        doc.line((x0, by), (x1, by), attrs);
-        doc.line((x0, by - 5.0), (x0, by + 5.0), attrs);
-        doc.line((x1, by - 5.0), (x1, by + 5.0), attrs);
-        doc.text(
-            x + 10.0,
+        let attrs = format!(r#"stroke="{INK}" stroke-width="2""#);
+        let (x0, x1) = (x, x + len);
+        w.line((x0, by), (x1, by), &attrs);
+        w.line((x0, by - 5.0), (x0, by + 5.0), &attrs);
+        w.line((x1, by - 5.0), (x1, by + 5.0), &attrs);
+        panel.note(
+            w,
             by - 10.0,
-            r#"font-size="12""#,
+            0.0,
+            "",
             &format!(
                 "scale: {} length unit{}",
-                short(step),
+                number(step),
                 if step == 1.0 { "" } else { "s" }
             ),
         );
@@ -1044,17 +935,21 @@ fn draw_panel(
 mod tests {
     use super::*;
 
+    /// The checks of the helpers this module had (`escape`, `wrap`, `short`, `n`,
+    /// `truncate`), on the shared ones that replaced them; `short`'s ASCII minus and untrimmed
+    /// exponent are now the shared formatter's true minus and trimmed exponent.
     #[test]
     fn escaping_and_wrapping() {
-        assert_eq!(escape("a<b & \"c\"\u{1}"), "a&lt;b &amp; &quot;c&quot;");
+        use crate::text::escape_xml;
+        assert_eq!(escape_xml("a<b & \"c\"\u{1}"), "a&lt;b &amp; &quot;c&quot;");
         assert_eq!(
             wrap("one two three four", 9),
             vec!["one two", "three", "four"]
         );
-        assert_eq!(short(10.503_61), "10.5");
-        assert_eq!(short(0.0), "0");
-        assert_eq!(short(-0.000_01), "-1.000e-5");
-        assert_eq!(short(123.0), "123");
+        assert_eq!(number(10.503_61), "10.5");
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(-0.000_01), "\u{2212}1e\u{2212}5");
+        assert_eq!(number(123.0), "123");
         assert_eq!(n(-0.001), "0.00");
         assert_eq!(truncate("abcdef", 4), "abc…");
     }
