@@ -41,8 +41,8 @@
 //!   decision at every midpoint, with room for every rounding (no coincident circles, no
 //!   tangency on the circle, a tolerance far above rounding, splits far enough apart for how
 //!   well their crossings are conditioned: see `crossing_weight`); elsewhere each piece is
-//!   classified alone. Test builds check every counted piece against the midpoint
-//!   classification;
+//!   classified alone. Debug builds check every counted piece against the midpoint
+//!   classification, and so does `intersection_area_checked` (for tests) in any build;
 //! - the crossings on a circle are ordered by a pseudo-angle without trigonometry; the engine's
 //!   `atan2` angles are computed only where its merging of nearly equal angles could be at stake
 //!   (two crossings, or a crossing and angle 0, closer than 1e-6 rad), and for the first
@@ -96,12 +96,51 @@ pub fn intersection_area(annuli: &[Annulus], tol: &Tolerance) -> f64 {
     // The storage is sized by the number of circles `C` (two per finger) and the most split
     // angles one circle can have, `S = 2(C − 1)` (two crossings with every other circle).
     // Small hands get small arrays, so that zeroing them costs next to nothing.
+    area_sized::<false>(annuli, tol, &mut CountingCheck::default())
+}
+
+/// [`intersection_area`] with every piece classified by counting crossings checked against
+/// its classification at its midpoint, in any build profile: for tests (the kernel's own code
+/// path does this in debug builds only, as a `debug_assert`). `area` is what
+/// [`intersection_area`] returns.
+#[doc(hidden)]
+pub fn intersection_area_checked(annuli: &[Annulus], tol: &Tolerance) -> CountingCheck {
+    let mut check = CountingCheck::default();
+    check.area = area_sized::<true>(annuli, tol, &mut check);
+    check
+}
+
+/// What [`intersection_area_checked`] saw (for tests).
+#[doc(hidden)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CountingCheck {
+    /// The area, as [`intersection_area`] returns it.
+    pub area: f64,
+    /// How many pieces of circles were classified, by either method.
+    pub pieces: usize,
+    /// How many of them were classified by counting crossings.
+    pub counted: usize,
+    /// How many counted pieces the midpoint classification puts on other sides.
+    pub disagreements: usize,
+    /// The first of them: `(circle, piece)`, its index among the candidate circles (outer
+    /// then inner, per finger) and among that circle's pieces.
+    pub first_disagreement: Option<(usize, usize)>,
+}
+
+/// The storage sized for the number of annuli; `CHECK` as in [`area_fixed`]. (Inlined, so
+/// that [`intersection_area`] is the kernel itself, not a jump to it.)
+#[inline(always)]
+fn area_sized<const CHECK: bool>(
+    annuli: &[Annulus],
+    tol: &Tolerance,
+    check: &mut CountingCheck,
+) -> f64 {
     match annuli.len() {
-        0..=2 => area_fixed::<4, 6>(annuli, tol),
-        3 => area_fixed::<6, 10>(annuli, tol),
-        4 => area_fixed::<8, 14>(annuli, tol),
-        5 | 6 => area_fixed::<12, 22>(annuli, tol),
-        7 | 8 => area_fixed::<16, 30>(annuli, tol),
+        0..=2 => area_fixed::<4, 6, CHECK>(annuli, tol, check),
+        3 => area_fixed::<6, 10, CHECK>(annuli, tol, check),
+        4 => area_fixed::<8, 14, CHECK>(annuli, tol, check),
+        5 | 6 => area_fixed::<12, 22, CHECK>(annuli, tol, check),
+        7 | 8 => area_fixed::<16, 30, CHECK>(annuli, tol, check),
         _ => classify(annuli, tol).1.area,
     }
 }
@@ -293,8 +332,14 @@ fn normalize(theta: f64) -> f64 {
     if t >= TAU { 0.0 } else { t }
 }
 
-/// [`intersection_area`] for at most `C / 2` annuli, with `S ≥ 2(C − 1)`.
-fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Tolerance) -> f64 {
+/// [`intersection_area`] for at most `C / 2` annuli, with `S ≥ 2(C − 1)`. With `CHECK`, every
+/// counted piece is also classified at its midpoint and `check` told of it (the kernel's own
+/// instance, without, does no more than a `debug_assert`).
+fn area_fixed<const C: usize, const S: usize, const CHECK: bool>(
+    annuli: &[Annulus],
+    tol: &Tolerance,
+    check: &mut CountingCheck,
+) -> f64 {
     if apart(annuli, tol) {
         return 0.0;
     }
@@ -457,20 +502,29 @@ fn area_fixed<const C: usize, const S: usize>(annuli: &[Annulus], tol: &Toleranc
                 // Past a crossing with circle `source`, into or out of its disk.
                 *bits ^= 1 << piece.a.source;
             }
+            let at_midpoint = || piece_sides(&circle, &piece, on, fingers, snapped, bands, tol);
             let sides = match inside {
                 Some(bits) => {
-                    #[cfg(test)]
-                    tests::COUNTED.with(|n| n.set(n.get() + 1));
                     let sides = counted_sides(bits, i, fingers, snapped, tol);
                     debug_assert_eq!(
                         sides,
-                        piece_sides(&circle, &piece, on, fingers, snapped, bands, tol),
+                        at_midpoint(),
                         "counting crossings disagrees with the midpoint on circle {i}, piece {k}"
                     );
+                    if CHECK {
+                        check.counted += 1;
+                        if sides != at_midpoint() {
+                            check.disagreements += 1;
+                            check.first_disagreement.get_or_insert((i, k));
+                        }
+                    }
                     sides
                 }
-                None => piece_sides(&circle, &piece, on, fingers, snapped, bands, tol),
+                None => at_midpoint(),
             };
+            if CHECK {
+                check.pieces += 1;
+            }
             // The arc with the region on its left: counter-clockwise where the region is
             // inside the circle, clockwise where it is outside.
             let forward = match sides {
@@ -1014,40 +1068,25 @@ mod tests {
     //! The shortcuts against what they stand for, where the integration tests' hands seldom
     //! go: at the thresholds themselves.
     use super::*;
-    use std::cell::Cell;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
     use std::f64::consts::PI;
 
-    thread_local! {
-        /// How many pieces this thread's kernel calls classified by counting crossings.
-        pub(super) static COUNTED: Cell<usize> = const { Cell::new(0) };
-    }
-
-    /// xorshift64*, seeded: the same cases on every run.
-    struct Rng(u64);
-
-    impl Rng {
-        fn unit(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        }
-
-        fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * self.unit()
-        }
+    /// A seeded generator: the same cases on every run.
+    fn rng(seed: u64) -> ChaCha8Rng {
+        ChaCha8Rng::seed_from_u64(seed)
     }
 
     #[test]
     fn distance_tests_are_the_engines_even_at_the_threshold() {
-        let mut rng = Rng(0x5EED_0000_0000_0001);
+        let mut rng = rng(0x5EED_0000_0000_0001);
         for _ in 0..20_000 {
-            let r = rng.range(1e-3, 10.0);
-            let t = r * rng.range(1e-10, 1e-2);
-            let theta = rng.range(0.0, TAU);
+            let r = rng.random_range(1e-3..10.0);
+            let t = r * rng.random_range(1e-10..1e-2);
+            let theta = rng.random_range(0.0..TAU);
             // On the circle of radius r, r ± t, and a few units in the last place off them.
-            let base = [r, r + t, r - t][(rng.unit() * 3.0) as usize];
-            let d = base * (1.0 + rng.range(-4.0, 4.0) * f64::EPSILON);
+            let base = [r, r + t, r - t][rng.random_range(0..3)];
+            let d = base * (1.0 + rng.random_range(-4.0..4.0) * f64::EPSILON);
             let v = Point::unit(theta) * d;
             assert_eq!(norm_at_most(v, r), v.norm() <= r, "{v:?} {r}");
             assert_eq!(norm_at_least(v, r), v.norm() >= r, "{v:?} {r}");
@@ -1062,7 +1101,7 @@ mod tests {
 
     #[test]
     fn normalize_is_normalize_angle_to_the_bit() {
-        let mut rng = Rng(0x5EED_0000_0000_0002);
+        let mut rng = rng(0x5EED_0000_0000_0002);
         let edges = [
             0.0,
             -0.0,
@@ -1075,7 +1114,7 @@ mod tests {
             std::f64::consts::PI,
             -std::f64::consts::PI,
         ];
-        let random = (0..10_000).map(|_| rng.range(-2.0 * TAU, 3.0 * TAU));
+        let random = (0..10_000).map(|_| rng.random_range(-2.0 * TAU..3.0 * TAU));
         for theta in edges.into_iter().chain(random) {
             assert_eq!(
                 normalize(theta).to_bits(),
@@ -1097,29 +1136,29 @@ mod tests {
 
     #[test]
     fn order_is_the_engines_with_clusters_and_near_zero() {
-        let mut rng = Rng(0x5EED_0000_0000_0003);
+        let mut rng = rng(0x5EED_0000_0000_0003);
         let tol = Tolerance::for_scale(1.0);
         let circle = Circle::new(Point::new(0.3, -0.2), 0.7);
         for _ in 0..5_000 {
-            let n = 1 + (rng.unit() * 10.0) as usize;
+            let n = rng.random_range(1..=10);
             let mut angles: Vec<f64> = Vec::new();
             for _ in 0..n {
-                let a = match (rng.unit() * 7.0) as usize {
+                let a = match rng.random_range(0..7) {
                     // Near angle 0, either side.
-                    0 => rng.range(-3e-9, 3e-9),
+                    0 => rng.random_range(-3e-9..3e-9),
                     // Near an earlier one: within, about, or beyond the tolerance.
                     1 if !angles.is_empty() => {
-                        angles[angles.len() - 1] + rng.range(-2.0, 2.0) * tol.angle
+                        angles[angles.len() - 1] + rng.random_range(-2.0..2.0) * tol.angle
                     }
                     // An earlier one again, or a few units in the last place from it (the
                     // same key, or keys that differ only in the bits the sort gives the index).
                     2 if !angles.is_empty() => {
-                        let earlier = angles[(rng.unit() * angles.len() as f64) as usize];
-                        earlier * (1.0 + rng.range(-8.0, 8.0).round() * f64::EPSILON)
+                        let earlier = angles[rng.random_range(0..angles.len())];
+                        earlier * (1.0 + rng.random_range(-8.0f64..8.0).round() * f64::EPSILON)
                     }
                     // Angle 0 itself.
                     3 => 0.0,
-                    _ => rng.range(-std::f64::consts::PI, std::f64::consts::PI),
+                    _ => rng.random_range(-PI..PI),
                 };
                 angles.push(a);
             }
@@ -1151,60 +1190,85 @@ mod tests {
         (annuli, Tolerance::for_scale(size))
     }
 
+    /// The kernel with every counted piece checked against its midpoint classification, in any
+    /// build: panics on a disagreement, or on an area other than [`intersection_area`]'s.
+    fn checked(annuli: &[Annulus], tol: &Tolerance) -> CountingCheck {
+        let check = intersection_area_checked(annuli, tol);
+        assert_eq!(
+            check.disagreements, 0,
+            "counting crossings disagrees with the midpoint (first on (circle, piece) {:?}): \
+             {annuli:?}",
+            check.first_disagreement
+        );
+        assert_eq!(
+            check.area.to_bits(),
+            intersection_area(annuli, tol).to_bits(),
+            "{annuli:?}"
+        );
+        check
+    }
+
     #[test]
     fn counting_crossings_decides_every_piece_as_its_midpoint_does() {
         // Hands that strain the count (and the test for annuli that share no point): crossings
         // with tiny chords (near tangency, either side of it), an outer disk grazing a hole,
         // circles through nearly one point (splits close together), and holes from large to
         // nearly none. Every counted piece is checked against the engine's midpoint
-        // decision by the `debug_assert` in `area_fixed`; here the area is also checked
-        // against the engine, and the count is made to have done most of the work.
-        let mut rng = Rng(0x5EED_0000_0000_0005);
-        let before = COUNTED.with(Cell::get);
-        let mut pieces = 0;
+        // decision (`checked`, in any build); here the area is also checked against the
+        // engine, and the count is made to have done most of the work.
+        let mut rng = rng(0x5EED_0000_0000_0005);
+        let (mut pieces, mut counted) = (0, 0);
         for case in 0..6_000 {
-            let scale = 10f64.powf(rng.range(-3.0, 3.0));
-            let tiny = scale * 10f64.powf(rng.range(-14.0, -2.0));
+            let scale = 10f64.powf(rng.random_range(-3.0..3.0));
+            let tiny = scale * 10f64.powf(rng.random_range(-14.0..-2.0));
             let (annuli, tol) = match case % 5 {
                 0 => {
                     // Annulus 1's outer circle grazes annulus 0's, inside or out.
-                    let r0 = scale * rng.range(0.5, 1.5);
-                    let r1 = scale * rng.range(0.5, 1.5);
-                    let theta = rng.range(0.0, TAU);
-                    let sign = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
-                    let d = if rng.unit() < 0.5 {
+                    let r0 = scale * rng.random_range(0.5..1.5);
+                    let r1 = scale * rng.random_range(0.5..1.5);
+                    let theta = rng.random_range(0.0..TAU);
+                    let sign = if rng.random_bool(0.5) { -1.0 } else { 1.0 };
+                    let d = if rng.random_bool(0.5) {
                         r0 + r1
                     } else {
                         (r0 - r1).abs()
                     };
                     let c1 = Point::unit(theta) * (d + sign * tiny);
-                    let c2 = Point::new(rng.range(-0.5, 0.5), rng.range(-0.5, 0.5)) * scale;
+                    let c2 = Point::new(rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5))
+                        * scale;
                     three(
                         [Point::default(), c1, c2],
-                        [r0, r1, scale * rng.range(0.8, 2.0)],
+                        [r0, r1, scale * rng.random_range(0.8..2.0)],
                         [
-                            r0 * rng.range(0.0, 0.9),
-                            r1 * rng.range(0.0, 0.9),
+                            r0 * rng.random_range(0.0..0.9),
+                            r1 * rng.random_range(0.0..0.9),
                             0.3 * scale,
                         ],
                     )
                 }
                 1 => {
                     // Three outer circles through nearly the same point.
-                    let p = Point::new(rng.range(-0.2, 0.2), rng.range(-0.2, 0.2)) * scale;
+                    let p = Point::new(rng.random_range(-0.2..0.2), rng.random_range(-0.2..0.2))
+                        * scale;
                     let centres = [0, 1, 2].map(|_| {
-                        p + Point::unit(rng.range(0.0, TAU)) * (scale * rng.range(0.5, 1.5))
+                        p + Point::unit(rng.random_range(0.0..TAU))
+                            * (scale * rng.random_range(0.5..1.5))
                     });
-                    let outer = centres.map(|c| (c - p).norm() + tiny * rng.range(-1.0, 1.0));
-                    three(centres, outer, outer.map(|r| r * rng.range(0.0, 0.5)))
+                    let outer =
+                        centres.map(|c| (c - p).norm() + tiny * rng.random_range(-1.0..1.0));
+                    three(
+                        centres,
+                        outer,
+                        outer.map(|r| r * rng.random_range(0.0..0.5)),
+                    )
                 }
                 3 => {
                     // Annulus 1's outer disk just inside, or just across, annulus 0's hole.
-                    let r0 = scale * rng.range(0.5, 1.5);
-                    let hole = r0 * rng.range(0.3, 0.9);
-                    let r1 = hole * rng.range(0.1, 0.9);
-                    let d = hole - r1 + tiny * rng.range(-1.0, 1.0);
-                    let c1 = Point::unit(rng.range(0.0, TAU)) * d;
+                    let r0 = scale * rng.random_range(0.5..1.5);
+                    let hole = r0 * rng.random_range(0.3..0.9);
+                    let r1 = hole * rng.random_range(0.1..0.9);
+                    let d = hole - r1 + tiny * rng.random_range(-1.0..1.0);
+                    let c1 = Point::unit(rng.random_range(0.0..TAU)) * d;
                     three(
                         [Point::default(), c1, c1 * 0.5],
                         [r0, r1, 2.0 * r0],
@@ -1214,29 +1278,37 @@ mod tests {
                 2 => {
                     // A small annulus across the outer circle of a large one: its crossings
                     // split the large circle close together.
-                    let r0 = scale * rng.range(0.5, 1.5);
-                    let small = scale * 10f64.powf(rng.range(-6.5, -3.0));
-                    let theta = rng.range(0.0, TAU);
-                    let c1 = Point::unit(theta) * (r0 + small * rng.range(-0.9, 0.9));
-                    let c2 = c1 + Point::unit(rng.range(0.0, TAU)) * (small * rng.range(0.0, 1.5));
+                    let r0 = scale * rng.random_range(0.5..1.5);
+                    let small = scale * 10f64.powf(rng.random_range(-6.5..-3.0));
+                    let theta = rng.random_range(0.0..TAU);
+                    let c1 = Point::unit(theta) * (r0 + small * rng.random_range(-0.9..0.9));
+                    let c2 = c1
+                        + Point::unit(rng.random_range(0.0..TAU))
+                            * (small * rng.random_range(0.0..1.5));
                     three(
                         [Point::default(), c1, c2],
-                        [r0, small, small * rng.range(0.5, 1.5)],
-                        [r0 * rng.range(0.0, 0.9), small * rng.range(0.0, 0.5), 0.0],
+                        [r0, small, small * rng.random_range(0.5..1.5)],
+                        [
+                            r0 * rng.random_range(0.0..0.9),
+                            small * rng.random_range(0.0..0.5),
+                            0.0,
+                        ],
                     )
                 }
                 _ => {
                     // Generic hands, holes from none to nearly the outer circle.
-                    let centres = [0, 1, 2]
-                        .map(|_| Point::new(rng.range(-0.6, 0.6), rng.range(-0.6, 0.6)) * scale);
-                    let outer = centres.map(|_| scale * rng.range(0.4, 1.4));
+                    let centres = [0, 1, 2].map(|_| {
+                        Point::new(rng.random_range(-0.6..0.6), rng.random_range(-0.6..0.6)) * scale
+                    });
+                    let outer = centres.map(|_| scale * rng.random_range(0.4..1.4));
                     let inner = outer.map(|r| r * [0.0, 1e-7, 0.5, 0.999_999][case % 4]);
                     three(centres, outer, inner)
                 }
             };
-            let counted = COUNTED.with(Cell::get);
-            let area = intersection_area(&annuli, &tol);
-            pieces += COUNTED.with(Cell::get) - counted;
+            let check = checked(&annuli, &tol);
+            let area = check.area;
+            pieces += check.pieces;
+            counted += check.counted;
             let (_, region, _) = classify(&annuli, &tol);
             let allowed = 1e-12 * region.area.max(tol.scale * tol.scale);
             assert!(
@@ -1245,8 +1317,11 @@ mod tests {
                 region.area
             );
         }
-        assert_eq!(COUNTED.with(Cell::get) - before, pieces);
-        assert!(pieces > 20_000, "only {pieces} pieces were counted");
+        assert!(
+            2 * counted > pieces,
+            "only {counted} of {pieces} pieces were counted"
+        );
+        assert!(counted > 20_000, "only {counted} pieces were counted");
     }
 
     #[test]
@@ -1254,21 +1329,24 @@ mod tests {
         // Where the thresholds of `crossing_weight` are what decide: nearly concentric,
         // nearly internally tangent circles (whose crossings rounding places), small annuli
         // through the touching point, at scales from 1e-4 to 1e4 and far from the origin.
-        // Decisions only (the `debug_assert` in `area_fixed`). With both thresholds 1e10 times
-        // weaker this fails; at 1e8 times weaker it still passes.
-        let mut rng = Rng(0x5EED_0000_0000_0006);
-        let before = COUNTED.with(Cell::get);
+        // Decisions (`checked`, in any build), and the area against the engine's. With both
+        // thresholds 1e10 times weaker this fails; at 1e8 times weaker it still passes.
+        let mut rng = rng(0x5EED_0000_0000_0006);
+        let mut counted = 0;
         for _ in 0..20_000 {
-            let s = 10f64.powf(rng.range(-4.0, 4.0));
-            let r = s * rng.range(0.5, 1.5);
-            let d = s * 10f64.powf(rng.range(-9.0, -3.0));
-            let beta = rng.range(0.0, TAU);
-            let sign = if rng.unit() < 0.5 { 1.0 } else { -1.0 };
-            let r1 = r + sign * d * (1.0 - 10f64.powf(rng.range(-14.0, -1.0)));
-            let (h0, h1) = if rng.unit() < 0.3 {
+            let s = 10f64.powf(rng.random_range(-4.0..4.0));
+            let r = s * rng.random_range(0.5..1.5);
+            let d = s * 10f64.powf(rng.random_range(-9.0..-3.0));
+            let beta = rng.random_range(0.0..TAU);
+            let sign = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+            let r1 = r + sign * d * (1.0 - 10f64.powf(rng.random_range(-14.0..-1.0)));
+            let (h0, h1) = if rng.random_bool(0.3) {
                 (r, r1)
             } else {
-                (r * rng.range(0.0, 0.9), r1 * rng.range(0.0, 0.9))
+                (
+                    r * rng.random_range(0.0..0.9),
+                    r1 * rng.random_range(0.0..0.9),
+                )
             };
             let grow = if h0 == r { 1.5 } else { 1.0 };
             let mut annuli = vec![
@@ -1284,20 +1362,22 @@ mod tests {
                 },
             ];
             let touch = Point::unit(beta + if sign > 0.0 { PI } else { 0.0 }) * r;
-            for _ in 0..1 + (rng.unit() * 2.0) as usize {
+            for _ in 0..rng.random_range(1..=2) {
                 let q = touch
-                    + Point::unit(rng.range(0.0, TAU)) * (r * 10f64.powf(rng.range(-6.0, -1.0)));
-                let c = q * rng.range(0.0, 0.7) + Point::unit(rng.range(0.0, TAU)) * (0.2 * r);
+                    + Point::unit(rng.random_range(0.0..TAU))
+                        * (r * 10f64.powf(rng.random_range(-6.0..-1.0)));
+                let c = q * rng.random_range(0.0..0.7)
+                    + Point::unit(rng.random_range(0.0..TAU)) * (0.2 * r);
                 let outer = (q - c).norm();
                 annuli.push(Annulus {
                     center: c,
                     outer,
-                    inner: outer * rng.range(0.0, 0.45),
+                    inner: outer * rng.random_range(0.0..0.45),
                 });
             }
-            if rng.unit() < 0.4 {
-                let offset =
-                    Point::unit(rng.range(0.0, TAU)) * (s * 10f64.powf(rng.range(0.0, 7.0)));
+            if rng.random_bool(0.4) {
+                let offset = Point::unit(rng.random_range(0.0..TAU))
+                    * (s * 10f64.powf(rng.random_range(0.0..7.0)));
                 for a in &mut annuli {
                     a.center = a.center + offset;
                 }
@@ -1306,9 +1386,17 @@ mod tests {
                 .iter()
                 .map(|a| a.outer + a.center.x.abs() + a.center.y.abs())
                 .fold(0.0, f64::max);
-            intersection_area(&annuli, &Tolerance::for_scale(size));
+            let tol = Tolerance::for_scale(size);
+            let check = checked(&annuli, &tol);
+            counted += check.counted;
+            let engine = classify(&annuli, &tol).1.area;
+            let allowed = 1e-12 * engine.max(tol.scale * tol.scale);
+            assert!(
+                (check.area - engine).abs() <= allowed,
+                "kernel {}, engine {engine}, {annuli:?}",
+                check.area
+            );
         }
-        let counted = COUNTED.with(Cell::get) - before;
         assert!(counted > 20_000, "only {counted} pieces were counted");
     }
 
@@ -1316,11 +1404,11 @@ mod tests {
     fn a_midpoint_near_a_circle_is_decided_as_the_engine_decides_it() {
         // Annulus 0 passes through the points tried, within a few rounding units, so the
         // shortcut must give up and the engine's arithmetic decide.
-        let mut rng = Rng(0x5EED_0000_0000_0004);
+        let mut rng = rng(0x5EED_0000_0000_0004);
         let mut gave_up = 0;
         for _ in 0..5_000 {
-            let r = rng.range(0.5, 2.0);
-            let c = Point::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0));
+            let r = rng.random_range(0.5..2.0);
+            let c = Point::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
             let snapped = [
                 Circle::new(c, r),
                 Circle::new(c, 0.5 * r),
@@ -1330,8 +1418,8 @@ mod tests {
             let tol = Tolerance::for_scale(5.0);
             let e = MIDPOINT * 5.0;
             let bands: Vec<Band> = snapped.iter().map(|s| Band::new(s.radius, e)).collect();
-            let theta = rng.range(0.0, TAU);
-            let p = c + Point::unit(theta) * (r * (1.0 + rng.range(-1e-13, 1e-13)));
+            let theta = rng.random_range(0.0..TAU);
+            let p = c + Point::unit(theta) * (r * (1.0 + rng.random_range(-1e-13..1e-13)));
             // The point lies on circle 2 (`on`), or on none.
             for on in [0u32, 1 << 2] {
                 let exact = beside(p, on, &snapped, &tol);

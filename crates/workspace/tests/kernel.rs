@@ -168,7 +168,7 @@ fn random_hand(rng: &mut Rng, n: usize, phi: f64, anchored: bool) -> PlanarHand 
 #[test]
 fn symmetric_hands_match_the_engine() {
     let _serial = serial();
-    let mut rng = Rng(0x5EED_4B45_524E_0001);
+    let mut rng = Rng::new(0x5EED_4B45_524E_0001);
     let mut tally = Tally::default();
     for k in 0..2000 {
         let l = rng.range(0.5, 2.0);
@@ -233,7 +233,7 @@ fn the_design_notes_cases_match_the_engine() {
 #[test]
 fn random_hands_of_three_to_eight_fingers_match_the_engine() {
     let _serial = serial();
-    let mut rng = Rng(0x5EED_4B45_524E_0002);
+    let mut rng = Rng::new(0x5EED_4B45_524E_0002);
     let mut tally = Tally::default();
     for k in 0..3000 {
         let n = rng.count(3, MAX_FINGERS);
@@ -254,7 +254,7 @@ fn random_hands_of_three_to_eight_fingers_match_the_engine() {
 #[test]
 fn degenerate_arrangements_match_the_engine() {
     let _serial = serial();
-    let mut rng = Rng(0x5EED_4B45_524E_0003);
+    let mut rng = Rng::new(0x5EED_4B45_524E_0003);
     let mut tally = Tally::default();
     let tol = Tolerance::for_scale(4.0);
     for k in 0..3000 {
@@ -354,7 +354,7 @@ fn degenerate_arrangements_match_the_engine() {
 #[test]
 fn more_fingers_than_the_stack_holds_fall_back_to_the_engine() {
     let _serial = serial();
-    let mut rng = Rng(0x5EED_4B45_524E_0004);
+    let mut rng = Rng::new(0x5EED_4B45_524E_0004);
     let mut tally = Tally::default();
     for k in 0..40 {
         let n = rng.count(MAX_FINGERS + 1, MAX_FINGERS + 4);
@@ -399,7 +399,7 @@ fn the_kernel_does_not_allocate() {
     // The counter works: a Vec allocates.
     assert!(fewest_allocations(|| drop(black_box(vec![1u8; 16]))) >= 1);
 
-    let mut rng = Rng(0x5EED_4B45_524E_0005);
+    let mut rng = Rng::new(0x5EED_4B45_524E_0005);
     let k = 1.0 / 3f64.sqrt();
     let hands: Vec<SymmetricHand> = [
         symmetric(1.0, 0.6, 0.4, 0.3),

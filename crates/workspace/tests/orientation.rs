@@ -1,8 +1,11 @@
 //! Orientation intervals against the symmetric hand's closed form, against dense sampling for
 //! random hands, and on intervals far narrower than any sampling step.
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 
+use common::Rng;
 use handsynth_workspace::criteria::exact_rho_set;
 use handsynth_workspace::{
     Outcome, PlanarFinger, PlanarHand, SymmetricHand, classify, feasible_orientations,
@@ -80,22 +83,6 @@ fn symmetric_hands_match_the_closed_form() {
     assert_eq!(checked, 576);
 }
 
-/// A tiny seeded generator, so the random hands are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
-
 fn random_hand(rng: &mut Rng, fingers: usize) -> PlanarHand {
     PlanarHand {
         fingers: (0..fingers)
@@ -110,7 +97,7 @@ fn random_hand(rng: &mut Rng, fingers: usize) -> PlanarHand {
 
 #[test]
 fn random_hands_agree_with_dense_sampling() {
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     let samples = 720;
     for case in 0..24 {
         let hand = random_hand(&mut rng, 3 + case % 2);

@@ -9,8 +9,11 @@
 //! reproducible: the seed is fixed unless `PROPTEST_RNG_SEED` is set; `PROPTEST_CASES` asks for
 //! a longer run.
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 
+use common::Rng;
 use handsynth_workspace::{
     Annulus, Arc, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, Tolerance, Workspace,
     classify, constant_orientation, forward, inverse,
@@ -169,25 +172,6 @@ fn winding(arcs: &[Arc], q: Point) -> f64 {
     arcs.iter().map(|a| turn(a, q)).sum::<f64>() / TAU
 }
 
-/// A tiny deterministic generator (xorshift64*) for the many sample points of one case.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn in_box(&mut self, b: [f64; 4]) -> Point {
-        Point::new(
-            b[0] + (b[2] - b[0]) * self.unit(),
-            b[1] + (b[3] - b[1]) * self.unit(),
-        )
-    }
-}
-
 /// `b` grown by `k` of its size and `pad` on every side.
 fn grown(b: [f64; 4], k: f64, pad: f64) -> [f64; 4] {
     let (dx, dy) = (k * (b[2] - b[0]) + pad, k * (b[3] - b[1]) + pad);
@@ -198,7 +182,7 @@ fn grown(b: [f64; 4], k: f64, pad: f64) -> [f64; 4] {
 /// the region's box, on both sides of every arc at several distances, and around every
 /// vertex of the arrangement.
 fn sample_points(w: &Workspace, scale: f64, seed: u64) -> Vec<Point> {
-    let mut rng = Rng(seed | 1);
+    let mut rng = Rng::new(seed);
     let mut common = [
         f64::NEG_INFINITY,
         f64::NEG_INFINITY,

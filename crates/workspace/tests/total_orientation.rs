@@ -2,8 +2,11 @@
 //! constant-orientation regions (sandwiched by a bound on what lies between the samples), point
 //! membership by dense sampling of φ, a full turn's annuli, and a zero-length range.
 
+mod common;
+
 use std::f64::consts::{PI, TAU};
 
+use common::Rng;
 use handsynth_workspace::region::{Membership, trace_with};
 use handsynth_workspace::total::{SweptAnnulus, SweptMembership, swept_circle_ref, swept_circles};
 use handsynth_workspace::workspace::classify_traced;
@@ -11,23 +14,6 @@ use handsynth_workspace::{
     Annulus, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, classify,
     constant_orientation, total_orientation,
 };
-
-/// A small deterministic generator (SplitMix64), so the hands are the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
 
 /// A three-finger hand that usually has a workspace: bases near a unit triangle, long links,
 /// contacts within 0.4 of `P`.
@@ -99,7 +85,7 @@ fn sampling_slack(hand: &PlanarHand, swept: &[SweptAnnulus], h: f64) -> (f64, f6
 
 #[test]
 fn the_exact_region_is_sandwiched_by_many_constant_orientation_regions() {
-    let mut rng = Rng(7);
+    let mut rng = Rng::new(7);
     let mut checked = 0;
     for case in 0..24 {
         let hand = random_hand(&mut rng);
@@ -150,7 +136,7 @@ fn the_exact_region_is_sandwiched_by_many_constant_orientation_regions() {
 
 #[test]
 fn membership_agrees_with_dense_sampling_of_the_orientations() {
-    let mut rng = Rng(11);
+    let mut rng = Rng::new(11);
     let (mut inside, mut outside) = (0, 0);
     for _ in 0..12 {
         let hand = random_hand(&mut rng);
@@ -193,7 +179,7 @@ fn membership_agrees_with_dense_sampling_of_the_orientations() {
 
 #[test]
 fn the_distance_range_to_the_arc_of_centres_is_its_extremes() {
-    let mut rng = Rng(3);
+    let mut rng = Rng::new(3);
     for _ in 0..2000 {
         let s = SweptAnnulus {
             base: Point::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)),
@@ -224,7 +210,7 @@ fn the_distance_range_to_the_arc_of_centres_is_its_extremes() {
 
 #[test]
 fn a_zero_length_range_is_the_constant_orientation_workspace() {
-    let mut rng = Rng(5);
+    let mut rng = Rng::new(5);
     for _ in 0..30 {
         let hand = random_hand(&mut rng);
         let phi = rng.range(-PI, PI);
@@ -243,7 +229,7 @@ fn a_zero_length_range_is_the_constant_orientation_workspace() {
 
 #[test]
 fn a_tiny_range_is_close_to_the_constant_orientation_workspace() {
-    let mut rng = Rng(9);
+    let mut rng = Rng::new(9);
     for _ in 0..20 {
         let hand = random_hand(&mut rng);
         let phi = rng.range(-PI, PI);
@@ -401,7 +387,7 @@ fn bad_ranges_are_refused() {
 
 #[test]
 fn moving_and_turning_the_hand_moves_the_region_and_shifts_the_range() {
-    let mut rng = Rng(13);
+    let mut rng = Rng::new(13);
     for _ in 0..30 {
         let hand = random_hand(&mut rng);
         let (a, b) = {
