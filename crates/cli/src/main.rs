@@ -1,13 +1,19 @@
 //! `handsynth`: structural synthesis and workspace analysis of multi-fingered hands.
 //!
-//! This crate is glue: it parses arguments ([`args`]), builds library queries, calls the
-//! library crates and formats what they return ([`output`]). Nothing here is needed by a
-//! library user.
+//! This crate is glue: it parses arguments ([`args`]), turns them into requests of the command
+//! layer ([`handsynth_commands`], in [`run`]), prints the answers and writes the files they
+//! name ([`files`]), with progress on a terminal ([`progress`]). `report` and `serve` are its
+//! own commands: the report ([`handsynth_report`]) is a folder of files, `serve` the web page
+//! ([`handsynth_web`]). Nothing here is needed by a library user.
 
 mod args;
-mod commands;
-mod output;
+mod atlas;
+mod files;
+mod progress;
 mod report;
+mod report_command;
+mod run;
+mod serve;
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -42,7 +48,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(err) => return clap_failure(&err),
     };
-    let text = match commands::run(&cli) {
+    let text = match run::run(&cli) {
         Ok(text) => text,
         Err(err) => {
             eprintln!("error: {}", error_line(&err));
@@ -69,6 +75,9 @@ fn main() -> ExitCode {
 pub(crate) fn is_bad_input(err: &anyhow::Error) -> bool {
     err.downcast_ref::<BadInput>().is_some()
         || err.downcast_ref::<handsynth_synthesis::Error>().is_some()
+        || err
+            .downcast_ref::<handsynth_commands::Error>()
+            .is_some_and(handsynth_commands::Error::is_bad_input)
 }
 
 /// A command's failure in one line, without the `error: ` prefix.

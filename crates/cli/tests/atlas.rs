@@ -312,9 +312,6 @@ fn bad_input_is_refused_before_any_work() {
     refused(&base("", "0.1..1.5", "3"), &["--l1", "got nothing"]);
     refused(&base("0.1", "0.1..1.5", "3"), &["--l1", "not a range"]);
     refused(&base("0..1.5", "0.1..1.5", "3"), &["--l1", "positive"]);
-    let mut no_csv = base("0.1..1.5", "0.1..1.5", "3");
-    no_csv.truncate(no_csv.len() - 2);
-    refused(&no_csv, &["--csv"]);
     let mut no_folder = base("0.1..1.5", "0.1..1.5", "3");
     *no_folder.last_mut().expect("a path") = "no/such/folder/a.csv";
     refused(&no_folder, &["--csv", "does not exist"]);
@@ -366,4 +363,44 @@ fn ctrl_c_leaves_no_file() {
     assert_eq!(out.status.code(), Some(130), "{stderr}");
     assert!(stderr.contains("interrupted: no file written"), "{stderr}");
     assert!(names(&dir).is_empty(), "left {:?}", names(&dir));
+}
+
+/// Issue 11: an atlas needs no CSV file (a picture alone, or the summary alone), and `--csv -`
+/// writes the table to standard output in place of the summary.
+#[test]
+fn the_table_is_optional_and_can_go_to_standard_output() {
+    let dir = folder("optional-csv");
+    let args = [
+        "atlas",
+        "--base-side",
+        "1",
+        "--grasp-radius",
+        "0.3",
+        "--l1",
+        "0.1..1.5",
+        "--l2",
+        "0.1..1.5",
+        "--grid",
+        "3",
+    ];
+    let out = handsynth()
+        .current_dir(&dir)
+        .args(args)
+        .args(["--svg", "a.svg"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(0), "{out:?}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("Wrote:  a.svg (heat map, SVG)"), "{text}");
+    assert_eq!(names(&dir), ["a.svg"]);
+    let out = handsynth()
+        .current_dir(&dir)
+        .args(args)
+        .args(["--csv", "-"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(0), "{out:?}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.starts_with("l1,l2,area\n"), "{text}");
+    assert_eq!(text.lines().count(), 10, "{text}");
 }

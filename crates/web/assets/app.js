@@ -25,7 +25,10 @@ function query(params) {
 /** Fetches `path?params` (POSTing `body` when given); resolves to the text, or throws the
  * API's one-line error. */
 async function call(path, params, body) {
-  const init = body == null ? {} : { method: "POST", body, headers: { "content-type": "text/plain" } };
+  const headers = { "content-type": "text/plain" };
+  // The server names an uploaded hand by its own file name, in titles and messages.
+  if (body != null && handFile) headers["x-hand-name"] = handFile.name;
+  const init = body == null ? {} : { method: "POST", body, headers };
   const response = await fetch(`${path}?${query(params)}`, init);
   const text = await response.text();
   if (!response.ok) {
@@ -41,6 +44,9 @@ async function call(path, params, body) {
 }
 
 const api = async (command, params, body) => JSON.parse(await call(`/api/${command}`, params, body));
+
+/** The answer and the picture of one computation: `{answer, svg}`. */
+const view = async (command, params, body) => JSON.parse(await call(`/view/${command}`, params, body));
 
 /** Number formatting that keeps small values readable. */
 function fmt(x, digits = 6) {
@@ -226,10 +232,7 @@ const redrawWorkspace = latestWins(async () => {
   const body = handFile ? handFile.text : null;
   const started = performance.now();
   try {
-    const [answer, svg] = await Promise.all([
-      api("workspace", params, body),
-      call("/svg/workspace", params, body),
-    ]);
+    const { answer, svg } = await view("workspace", params, body);
     const ms = performance.now() - started;
     showError("");
     $("plot").innerHTML = svg;
@@ -264,10 +267,7 @@ async function redrawProfile(params, body) {
   const { phi, ...hand } = params;
   const key = JSON.stringify(hand) + (body || "");
   if (key === profileKey) return;
-  const [answer, svg] = await Promise.all([
-    api("orientation", hand, body),
-    call("/svg/orientation", hand, body),
-  ]);
+  const { answer, svg } = await view("orientation", hand, body);
   profileKey = key;
   $("profile").innerHTML = svg;
   const intervals = answer.intervals_deg.map(([a, b]) => `[${fmt(a, 5)}°, ${fmt(b, 5)}°]`);

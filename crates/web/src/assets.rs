@@ -9,6 +9,8 @@ const PAGE: &str = include_str!("../assets/index.html");
 const SCRIPT: &str = include_str!("../assets/app.js");
 /// Its style sheet.
 const STYLE: &str = include_str!("../assets/style.css");
+/// Its icon.
+const FAVICON: &str = include_str!("../assets/favicon.svg");
 
 fn asset(content_type: &'static str, body: &'static str) -> Response {
     ([(header::CONTENT_TYPE, content_type)], body).into_response()
@@ -24,4 +26,8 @@ pub(crate) fn script() -> Response {
 
 pub(crate) fn style() -> Response {
     asset("text/css; charset=utf-8", STYLE)
+}
+
+pub(crate) fn favicon() -> Response {
+    asset("image/svg+xml", FAVICON)
 }

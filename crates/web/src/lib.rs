@@ -1,15 +1,17 @@
-//! The handsynth web page and its JSON API, mirroring the command line.
+//! The handsynth web page and its JSON API, over the command layer.
 //!
-//! This crate computes nothing itself: every answer comes from a [`Runner`] that the binary
-//! supplies — a function that runs one command line (`["workspace", "--phi=20", …,
-//! "--format", "json"]`) and returns what the command prints. So `GET /api/workspace?phi=20&…`
-//! returns exactly what `handsynth workspace --phi 20 … --format json` prints, by construction.
+//! A request's query string (and an uploaded hand file) becomes a typed request of
+//! [`handsynth_commands`] ([`Request::from_query`]), the same request the command line builds
+//! from its arguments; the answer is the same typed answer, rendered as JSON, SVG or CSV. So
+//! `GET /api/workspace?phi=20&…` returns exactly what `handsynth workspace --phi 20 …
+//! --format json` prints, by construction: no command line is built and no file is written.
 //!
 //! # Map
-//! - [`router`]: the routes, for serving or for calling in-process (tests).
+//! - [`router`], [`router_with`]: the routes, for serving or for calling in-process (tests).
 //! - [`serve`], [`serve_blocking`]: serve the router on a listener until told to stop.
-//! - [`Runner`], [`ApiError`]: what the binary supplies, and how its failures are told apart.
+//! - [`Executor`]: what answers a request (the command layer's [`handsynth_commands::run`]).
 //! - [`Limits`]: what bounds the work of one request (time, concurrency, sizes).
+//! - [`openapi`]: the API's OpenAPI document, generated from the command layer's options.
 //!
 //! # Routes
 //! | route | answer |
@@ -18,7 +20,8 @@
 //! | `GET /api/<command>?<option>=<value>&…` | the command's `--format json` output |
 //! | `GET /svg/<command>?…` | the SVG that the command's `--svg FILE` writes |
 //! | `GET /csv/atlas?…` | the CSV that `atlas --csv FILE` writes |
-//! | `POST` to any of these | the same, with a hand file (TOML) as the body, passed as `--hand` |
+//! | `POST` to any of these | the same, with a hand file (TOML) as the body, as `--hand`; its name in the `X-Hand-Name` header |
+//! | `GET /api/openapi.json` | the OpenAPI document of the API |
 //!
 //! Options are the command's long options without the dashes; a boolean flag takes `true` or
 //! `false`. Failures are JSON `{"error": "…"}` in one line: 400 for bad input (the command
@@ -26,13 +29,12 @@
 //! large, 503 when the server is busy or a request runs out of time, 500 for anything else.
 
 mod assets;
-mod commands;
+mod bounds;
+pub mod openapi;
 mod query;
 
 use std::future::Future;
-use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
 use axum::Router;
@@ -41,22 +43,11 @@ use axum::extract::{Path as UrlPath, RawQuery, State};
 use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodRouter, get};
+use handsynth_commands::{Answer, Error, Format, HandFile, Request};
 use tokio::sync::Semaphore;
 
-use crate::commands::CommandSpec;
-
-/// Runs one command line (without the program's name) and returns what it prints.
-pub type Runner = Arc<dyn Fn(Vec<String>) -> Result<String, ApiError> + Send + Sync>;
-
-/// Why a command line failed.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum ApiError {
-    /// The input makes no sense (the command line's exit code 2): HTTP 400, with this one-line
-    /// message.
-    BadInput(String),
-    /// Anything else (exit code 1): HTTP 500, with this one-line message.
-    Internal(String),
-}
+/// Answers one request: [`handsynth_commands::run`], or a stand-in in tests.
+pub type Executor = Arc<dyn Fn(&Request) -> Result<Answer, Error> + Send + Sync>;
 
 /// What bounds one request's work, so that no request can tie the server up.
 #[derive(Debug, Clone)]
@@ -110,16 +101,21 @@ impl Default for Limits {
 
 /// What the routes share.
 struct App {
-    runner: Runner,
+    executor: Executor,
     limits: Limits,
     slots: Arc<Semaphore>,
 }
 
-/// The routes of the page and the API (see the crate's docs), answering with `runner`.
-pub fn router(runner: Runner, limits: Limits) -> Router {
+/// The routes of the page and the API (see the crate's docs), answered by the command layer.
+pub fn router(limits: Limits) -> Router {
+    router_with(Arc::new(handsynth_commands::run), limits)
+}
+
+/// [`router`], answered by `executor`.
+pub fn router_with(executor: Executor, limits: Limits) -> Router {
     let slots = Arc::new(Semaphore::new(limits.max_concurrent.max(1)));
     let app = Arc::new(App {
-        runner,
+        executor,
         limits,
         slots,
     });
@@ -127,9 +123,12 @@ pub fn router(runner: Runner, limits: Limits) -> Router {
         .route("/", get(|| async { assets::page() }))
         .route("/app.js", get(|| async { assets::script() }))
         .route("/style.css", get(|| async { assets::style() }))
+        .route("/favicon.svg", get(|| async { assets::favicon() }))
+        .route("/api/openapi.json", get(|| async { openapi::response() }))
         .route("/api/{command}", command_route(Want::Json))
         .route("/svg/{command}", command_route(Want::Svg))
         .route("/csv/{command}", command_route(Want::Csv))
+        .route("/view/{command}", command_route(Want::View))
         .fallback(|method: Method, uri: axum::http::Uri| async move {
             failure(
                 StatusCode::NOT_FOUND,
@@ -142,15 +141,14 @@ pub fn router(runner: Runner, limits: Limits) -> Router {
         .with_state(app)
 }
 
-/// Serves `router(runner, limits)` on `listener` until `shutdown` completes, then lets the
+/// Serves `router(limits)` on `listener` until `shutdown` completes, then lets the
 /// requests in flight finish.
 pub async fn serve(
     listener: tokio::net::TcpListener,
-    runner: Runner,
     limits: Limits,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
-    axum::serve(listener, router(runner, limits))
+    axum::serve(listener, router(limits))
         .with_graceful_shutdown(shutdown)
         .await
 }
@@ -159,7 +157,6 @@ pub async fn serve(
 /// hang-up) arrives on `stop`.
 pub fn serve_blocking(
     listener: std::net::TcpListener,
-    runner: Runner,
     limits: Limits,
     stop: std::sync::mpsc::Receiver<()>,
 ) -> std::io::Result<()> {
@@ -172,7 +169,7 @@ pub fn serve_blocking(
         let stopped = async move {
             let _ = tokio::task::spawn_blocking(move || stop.recv()).await;
         };
-        serve(listener, runner, limits, stopped).await
+        serve(listener, limits, stopped).await
     })
 }
 
@@ -185,22 +182,35 @@ enum Want {
     Svg,
     /// The table its `--csv FILE` writes.
     Csv,
+    /// The JSON and the picture together, `{"answer": …, "svg": "…"}`: what the page draws
+    /// from one computation.
+    View,
 }
 
 /// GET and POST of `/<kind>/{command}`, answering with what `want` names.
 fn command_route(want: Want) -> MethodRouter<Arc<App>> {
-    let handler =
-        move |State(app): State<Arc<App>>,
-              UrlPath(command): UrlPath<String>,
-              RawQuery(query): RawQuery,
-              method: Method,
-              body: Body| async move { answer(app, want, &command, query, method, body).await };
+    let handler = move |State(app): State<Arc<App>>,
+                        UrlPath(command): UrlPath<String>,
+                        RawQuery(query): RawQuery,
+                        method: Method,
+                        headers: axum::http::HeaderMap,
+                        body: Body| async move {
+        answer(app, want, &command, query, method, headers, body).await
+    };
     get(handler).post(handler)
+}
+
+/// The body of every failure.
+#[derive(serde::Serialize)]
+struct Failure<'a> {
+    /// One line: what was wrong, naming the value.
+    error: &'a str,
 }
 
 /// `{"error": message}` with `status`.
 fn failure(status: StatusCode, message: &str) -> Response {
-    let body = serde_json::json!({ "error": message }).to_string();
+    let body = serde_json::to_string(&Failure { error: message })
+        .unwrap_or_else(|_| "{\"error\": \"internal error\"}".to_owned());
     (status, [(header::CONTENT_TYPE, "application/json")], body).into_response()
 }
 
@@ -211,12 +221,25 @@ fn bad(message: impl Into<String>) -> Refused {
     Refused(StatusCode::BAD_REQUEST, message.into())
 }
 
+/// The name an uploaded hand goes by: its `X-Hand-Name` header (a file name, path dropped),
+/// or `hand.toml`.
+fn hand_name(headers: &axum::http::HeaderMap) -> String {
+    headers
+        .get("x-hand-name")
+        .and_then(|v| v.to_str().ok())
+        .map(|v| v.rsplit(['/', '\\']).next().unwrap_or(v).trim())
+        .filter(|v| !v.is_empty() && v.len() <= 128 && !v.chars().any(char::is_control))
+        .unwrap_or("hand.toml")
+        .to_owned()
+}
+
 async fn answer(
     app: Arc<App>,
     want: Want,
     command: &str,
     query: Option<String>,
     method: Method,
+    headers: axum::http::HeaderMap,
     body: Body,
 ) -> Response {
     let limits = &app.limits;
@@ -236,8 +259,8 @@ async fn answer(
     } else {
         None
     };
-    let job = match plan(want, command, query.as_deref(), hand, limits) {
-        Ok(job) => job,
+    let request = match plan(want, command, query.as_deref(), hand, &headers, limits) {
+        Ok(request) => request,
         Err(Refused(status, message)) => return failure(status, &message),
     };
 
@@ -250,11 +273,11 @@ async fn answer(
             &format!("the server is busy: no slot became free within {seconds} s; try again"),
         );
     };
-    let runner = app.runner.clone();
+    let executor = app.executor.clone();
     let max_answer = limits.max_answer_bytes;
     // The slot goes with the work: a command that outlives its request keeps it until done.
     let task = tokio::task::spawn_blocking(move || {
-        let result = job.run(&*runner, max_answer);
+        let result = respond(&*executor, &request, want, max_answer);
         drop(slot);
         result
     });
@@ -269,8 +292,8 @@ async fn answer(
             StatusCode::INTERNAL_SERVER_ERROR,
             "internal error: the command stopped unexpectedly",
         ),
-        Ok(Ok(Err(ApiError::BadInput(message)))) => failure(StatusCode::BAD_REQUEST, &message),
-        Ok(Ok(Err(ApiError::Internal(message)))) => {
+        Ok(Ok(Err(Error::BadInput(message)))) => failure(StatusCode::BAD_REQUEST, &message),
+        Ok(Ok(Err(Error::Internal(message)))) => {
             failure(StatusCode::INTERNAL_SERVER_ERROR, &message)
         }
         Ok(Ok(Ok((content_type, bytes)))) => {
@@ -283,24 +306,16 @@ async fn answer(
     }
 }
 
-/// One command line to run, with the folder of the files it reads and writes.
-struct Job {
-    argv: Vec<String>,
-    /// The request's own folder, removed when the job is dropped.
-    folder: Option<Folder>,
-    /// The file to answer with instead of the JSON, and its content type.
-    answer_file: Option<(PathBuf, &'static str)>,
-}
-
-/// Checks the request against the allow-list and the limits and builds its command line.
+/// Checks the request against the command's options and the limits, and builds it.
 fn plan(
     want: Want,
     command: &str,
     query: Option<&str>,
     hand: Option<Bytes>,
+    headers: &axum::http::HeaderMap,
     limits: &Limits,
-) -> Result<Job, Refused> {
-    let spec: &CommandSpec = commands::find(command).map_err(bad)?;
+) -> Result<Request, Refused> {
+    let spec = handsynth_commands::command(command).map_err(|_| bad(unknown_command(command)))?;
     let query = query.unwrap_or("");
     if query.len() > limits.max_query_bytes {
         return Err(bad(format!(
@@ -309,12 +324,12 @@ fn plan(
         )));
     }
     match want {
-        Want::Svg if !spec.draws_svg => {
+        Want::Svg | Want::View if !spec.draws => {
             return Err(bad(format!(
                 "'{command}' draws no picture: use /api/{command}"
             )));
         }
-        Want::Csv if spec.required_files().iter().all(|(o, _)| *o != "csv") => {
+        Want::Csv if !spec.tabulates => {
             return Err(bad(format!(
                 "'{command}' writes no CSV: use /api/{command}"
             )));
@@ -322,61 +337,49 @@ fn plan(
         _ => {}
     }
     let pairs = query::parse(query).map_err(bad)?;
-    let mut argv = spec.argv(&pairs, limits).map_err(bad)?;
-
-    let needs_folder = hand.is_some() || want != Want::Json || !spec.required_files().is_empty();
-    let folder = if needs_folder {
-        Some(Folder::new().map_err(|e| {
-            Refused(
-                StatusCode::INTERNAL_SERVER_ERROR,
-                format!("cannot make a temporary folder: {e}"),
-            )
-        })?)
-    } else {
-        None
-    };
-    let mut answer_file = None;
-    if let Some(folder) = &folder {
-        if let Some(text) = hand {
-            if !spec.takes_hand {
-                return Err(bad(format!(
-                    "'{command}' takes no hand file: send a GET request without a body"
-                )));
-            }
-            check_hand(&text, limits).map_err(bad)?;
-            let path = folder.path.join("hand.toml");
-            std::fs::write(&path, &text).map_err(|e| {
-                Refused(
-                    StatusCode::INTERNAL_SERVER_ERROR,
-                    format!("cannot store the hand file: {e}"),
-                )
-            })?;
-            argv.push(format!("--hand={}", path.display()));
+    for (name, value) in &pairs {
+        if name == "hand" && spec.takes_hand {
+            return Err(bad(format!(
+                "unknown option 'hand' for '{command}' (upload a hand file with POST, its TOML as the request body)"
+            )));
         }
-        for (option, name) in spec.required_files() {
-            let path = folder.path.join(name);
-            argv.push(format!("--{option}={}", path.display()));
-            if want == Want::Csv && *option == "csv" {
-                answer_file = Some((path, "text/csv; charset=utf-8"));
-            }
-        }
-        if want == Want::Svg {
-            let path = folder.path.join("picture.svg");
-            argv.push(format!("--svg={}", path.display()));
-            answer_file = Some((path, "image/svg+xml"));
+        if value.len() > limits.max_value_bytes {
+            return Err(bad(format!(
+                "invalid value for '--{name}': longer than {} bytes",
+                limits.max_value_bytes
+            )));
         }
     }
-    argv.extend(["--format".to_owned(), "json".to_owned()]);
-    Ok(Job {
-        argv,
-        folder,
-        answer_file,
-    })
+    let hand = match hand {
+        None => None,
+        Some(_) if !spec.takes_hand => {
+            return Err(bad(format!(
+                "'{command}' takes no hand file: send a GET request without a body"
+            )));
+        }
+        Some(bytes) => Some(check_hand(&bytes, hand_name(headers), limits).map_err(bad)?),
+    };
+    let request =
+        Request::from_query(command, &pairs, hand).map_err(|e| bad(e.message().to_owned()))?;
+    bounds::check(&request, limits).map_err(bad)?;
+    Ok(request)
+}
+
+/// `unknown command 'x': expected one of …`, naming what the web offers.
+fn unknown_command(name: &str) -> String {
+    let names: Vec<&str> = handsynth_commands::COMMANDS
+        .iter()
+        .map(|c| c.name)
+        .collect();
+    format!(
+        "unknown command '{name}': expected one of {}",
+        names.join(", ")
+    )
 }
 
 /// An uploaded hand: UTF-8 TOML with at most `max_fingers` `[[finger]]` tables. Everything else
-/// about it is the command line's to check.
-fn check_hand(text: &[u8], limits: &Limits) -> Result<(), String> {
+/// about it is the command layer's to check.
+fn check_hand(text: &[u8], name: String, limits: &Limits) -> Result<HandFile, String> {
     let text = std::str::from_utf8(text).map_err(|_| "the hand file is not UTF-8".to_owned())?;
     let value: toml::Table =
         toml::from_str(text).map_err(|e| format!("hand file: {}", one_line(&e.to_string())))?;
@@ -390,7 +393,10 @@ fn check_hand(text: &[u8], limits: &Limits) -> Result<(), String> {
             limits.max_fingers
         ));
     }
-    Ok(())
+    Ok(HandFile {
+        name,
+        text: text.to_owned(),
+    })
 }
 
 fn one_line(text: &str) -> String {
@@ -401,57 +407,48 @@ fn one_line(text: &str) -> String {
         .join(" ")
 }
 
-impl Job {
-    /// Runs the command line and returns the answer's content type and bytes. Paths inside the
-    /// request's folder are left out of messages and answers (`hand.toml`, not
-    /// `/tmp/…/hand.toml`).
-    fn run(
-        self,
-        runner: &(dyn Fn(Vec<String>) -> Result<String, ApiError> + Send + Sync),
-        max_answer: usize,
-    ) -> Result<(&'static str, Vec<u8>), ApiError> {
-        let hide = |message: String| match &self.folder {
-            Some(folder) => message.replace(&format!("{}/", folder.path.display()), ""),
-            None => message,
-        };
-        let json = runner(self.argv.clone()).map_err(|e| match e {
-            ApiError::BadInput(m) => ApiError::BadInput(hide(m)),
-            ApiError::Internal(m) => ApiError::Internal(hide(m)),
-        })?;
-        let (content_type, bytes) =
-            match &self.answer_file {
-                None => ("application/json", hide(json).into_bytes()),
-                Some((path, content_type)) => std::fs::read(path)
-                    .map(|bytes| (*content_type, bytes))
-                    .map_err(|e| ApiError::Internal(format!("the command wrote no file: {e}")))?,
+/// The `{"answer": …, "svg": "…"}` of [`Want::View`].
+#[derive(serde::Serialize)]
+struct View<'a> {
+    answer: &'a Answer,
+    svg: String,
+}
+
+/// Runs the request and renders what `want` asks for: its content type and bytes.
+fn respond(
+    executor: &(dyn Fn(&Request) -> Result<Answer, Error> + Send + Sync),
+    request: &Request,
+    want: Want,
+    max_answer: usize,
+) -> Result<(&'static str, Vec<u8>), Error> {
+    let answer = executor(request)?;
+    let no_picture = || Error::Internal("the command drew no picture".to_owned());
+    let (content_type, text) = match want {
+        Want::Json => ("application/json", answer.render(Format::Json)?),
+        Want::Svg => ("image/svg+xml", answer.svg().ok_or_else(no_picture)?),
+        Want::Csv => (
+            "text/csv; charset=utf-8",
+            answer
+                .table_csv()
+                .ok_or_else(|| Error::Internal("the command has no table".to_owned()))?,
+        ),
+        Want::View => {
+            let svg = answer.svg().ok_or_else(no_picture)?;
+            let view = View {
+                answer: &answer,
+                svg,
             };
-        if bytes.len() > max_answer {
-            return Err(ApiError::BadInput(format!(
-                "the answer is {} bytes, more than the web page's {max_answer}: narrow the query (or ask for --count)",
-                bytes.len()
-            )));
+            (
+                "application/json",
+                serde_json::to_string(&view).map_err(|e| Error::Internal(e.to_string()))?,
+            )
         }
-        Ok((content_type, bytes))
+    };
+    if text.len() > max_answer {
+        return Err(Error::BadInput(format!(
+            "the answer is {} bytes, more than the web page's {max_answer}: narrow the query (or ask for --count)",
+            text.len()
+        )));
     }
-}
-
-/// A request's own temporary folder, removed with everything in it when dropped.
-struct Folder {
-    path: PathBuf,
-}
-
-impl Folder {
-    fn new() -> std::io::Result<Folder> {
-        static NEXT: AtomicU64 = AtomicU64::new(0);
-        let n = NEXT.fetch_add(1, Ordering::Relaxed);
-        let path = std::env::temp_dir().join(format!("handsynth-web-{}-{n}", std::process::id()));
-        std::fs::create_dir(&path)?;
-        Ok(Folder { path })
-    }
-}
-
-impl Drop for Folder {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.path);
-    }
+    Ok((content_type, text.into_bytes()))
 }

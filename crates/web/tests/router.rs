@@ -1,47 +1,48 @@
-//! The router in-process, with a stand-in runner: how requests become command lines, what is
-//! refused before anything runs, and how the runner's answers and failures are told.
+//! The router in-process, with a recording stand-in for the command layer: how requests
+//! become typed requests, what is refused before anything runs, and how answers and failures
+//! are told.
 
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use axum::body::Body;
 use axum::http::{Request, StatusCode, header};
-use handsynth_web::{ApiError, Limits, Runner, router};
+use handsynth_commands::{
+    Error, HandFile, HandOptions, Request as Command, SynthesizeRequest, WorkspaceRequest,
+};
+use handsynth_web::{Executor, Limits, router, router_with};
 use tower::ServiceExt;
 
-/// A runner that records every command line and answers `{"argv": [...]}`; it writes the files
-/// that `--svg=`/`--csv=` name, reads the hand file `--hand=` names into the answer, fails on
-/// `--phi=bad` (bad input) and `--phi=boom` (internal), and sleeps on `--phi=slow`.
-fn recording() -> (Runner, Arc<Mutex<Vec<Vec<String>>>>) {
+/// The orientation that makes the stand-in fail as the command layer would on bad input.
+const BAD_PHI: f64 = 111.0;
+/// The orientation that makes it fail otherwise (HTTP 500).
+const BROKEN_PHI: f64 = 222.0;
+/// The orientation that makes it sleep for 600 ms.
+const SLOW_PHI: f64 = 333.0;
+
+/// An executor that records every request and answers with the command layer, except for the
+/// orientations above.
+fn recording() -> (Executor, Arc<Mutex<Vec<Command>>>) {
     let seen = Arc::new(Mutex::new(Vec::new()));
     let log = seen.clone();
-    let runner: Runner = Arc::new(move |argv: Vec<String>| {
-        log.lock().expect("not poisoned").push(argv.clone());
-        let mut hand = None;
-        for arg in &argv {
-            if let Some(path) = arg.strip_prefix("--svg=") {
-                std::fs::write(path, "<svg>picture</svg>").expect("writable");
+    let executor: Executor = Arc::new(move |request: &Command| {
+        log.lock().expect("not poisoned").push(request.clone());
+        if let Command::Workspace(w) = request {
+            if w.phi == BAD_PHI {
+                return Err(Error::BadInput(
+                    "invalid value '111' for '--phi': refused".to_owned(),
+                ));
             }
-            if let Some(path) = arg.strip_prefix("--csv=") {
-                std::fs::write(path, "l1,l2,area\n0.5,0.5,1\n").expect("writable");
+            if w.phi == BROKEN_PHI {
+                return Err(Error::Internal("it broke".to_owned()));
             }
-            if let Some(path) = arg.strip_prefix("--hand=") {
-                hand = Some(std::fs::read_to_string(path).expect("the hand file exists"));
-            }
-            match arg.as_str() {
-                "--phi=bad" => {
-                    return Err(ApiError::BadInput(
-                        "invalid value 'bad' for '--phi': not a number".to_owned(),
-                    ));
-                }
-                "--phi=boom" => return Err(ApiError::Internal("it broke".to_owned())),
-                "--phi=slow" => std::thread::sleep(Duration::from_millis(600)),
-                _ => {}
+            if w.phi == SLOW_PHI {
+                std::thread::sleep(Duration::from_millis(600));
             }
         }
-        Ok(serde_json::json!({ "argv": argv, "hand": hand }).to_string())
+        handsynth_commands::run(request)
     });
-    (runner, seen)
+    (executor, seen)
 }
 
 async fn send(app: &axum::Router, request: Request<Body>) -> (StatusCode, String, String) {
@@ -76,49 +77,62 @@ fn error_of(body: &str) -> String {
     v["error"].as_str().expect("an error message").to_owned()
 }
 
+const SYMMETRIC: &str = "base-side=1&links=0.6%2C0.4&grasp-radius=0.3";
+
 #[tokio::test]
-async fn a_query_runs_as_the_command_line_with_json_output() {
-    let (runner, seen) = recording();
-    let app = router(runner, Limits::default());
-    let (status, content_type, body) = get(
-        &app,
-        "/api/workspace?base-side=1&links=0.6%2C0.4&grasp-radius=0.3&phi=-20",
-    )
-    .await;
+async fn a_query_becomes_the_typed_request_with_json_output() {
+    let (executor, seen) = recording();
+    let app = router_with(executor, Limits::default());
+    let (status, content_type, body) =
+        get(&app, &format!("/api/workspace?{SYMMETRIC}&phi=-20")).await;
     assert_eq!(status, StatusCode::OK, "{body}");
     assert_eq!(content_type, "application/json");
-    let argv = seen.lock().expect("not poisoned")[0].clone();
+    let request = seen.lock().expect("not poisoned")[0].clone();
     assert_eq!(
-        argv,
-        [
-            "workspace",
-            "--base-side=1",
-            "--links=0.6,0.4",
-            "--grasp-radius=0.3",
-            "--phi=-20",
-            "--format",
-            "json"
-        ]
+        request,
+        Command::Workspace(WorkspaceRequest {
+            hand: HandOptions {
+                base_side: Some(1.0),
+                links: Some(vec![0.6, 0.4]),
+                grasp_radius: Some(0.3),
+                file: None,
+            },
+            phi: -20.0,
+            phi_range: None,
+        })
     );
+    // The JSON is the command line's.
+    let answer: serde_json::Value = serde_json::from_str(&body).expect("JSON");
+    assert_eq!(answer["phi_deg"], -20.0);
+    assert_eq!(answer["outcome"], "region");
 }
 
 #[tokio::test]
-async fn flags_become_bare_switches() {
-    let (runner, seen) = recording();
-    let app = router(runner, Limits::default());
+async fn flags_take_true_or_false() {
+    let (executor, seen) = recording();
+    let app = router_with(executor, Limits::default());
     let (status, _, body) = get(&app, "/api/synthesize?planar=true&mixed=false&count").await;
     assert_eq!(status, StatusCode::OK, "{body}");
-    let argv = seen.lock().expect("not poisoned")[0].clone();
-    assert_eq!(
-        argv,
-        ["synthesize", "--planar", "--count", "--format", "json"]
-    );
+    let request = seen.lock().expect("not poisoned")[0].clone();
+    let Command::Synthesize(SynthesizeRequest {
+        count,
+        mixed,
+        limits,
+        ..
+    }) = request
+    else {
+        panic!("not a synthesis: {request:?}");
+    };
+    assert!(count && !mixed && limits.planar);
+    let (status, _, body) = get(&app, "/api/synthesize?planar=yes").await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert!(error_of(&body).contains("'yes' for '--planar'"), "{body}");
 }
 
 #[tokio::test]
 async fn unknown_commands_options_and_routes_are_refused_without_running() {
-    let (runner, seen) = recording();
-    let app = router(runner, Limits::default());
+    let (executor, seen) = recording();
+    let app = router_with(executor, Limits::default());
     for (uri, status, needle) in [
         (
             "/api/serve",
@@ -156,6 +170,11 @@ async fn unknown_commands_options_and_routes_are_refused_without_running() {
             "percent escape",
         ),
         (
+            "/api/workspace?phi=1&phi-range=0..10",
+            StatusCode::BAD_REQUEST,
+            "cannot be used with",
+        ),
+        (
             "/svg/criteria?base-side=1",
             StatusCode::BAD_REQUEST,
             "draws no picture",
@@ -178,8 +197,8 @@ async fn unknown_commands_options_and_routes_are_refused_without_running() {
 
 #[tokio::test]
 async fn requests_over_the_limits_are_refused() {
-    let (runner, seen) = recording();
-    let app = router(runner, Limits::default());
+    let (executor, seen) = recording();
+    let app = router_with(executor, Limits::default());
     let long = format!("/api/workspace?phi={}", "1".repeat(300));
     let huge_query = format!("/api/contacts?{}", "a=1&".repeat(600));
     for (uri, needle) in [
@@ -205,29 +224,32 @@ async fn requests_over_the_limits_are_refused() {
 }
 
 #[tokio::test]
-async fn the_runners_failures_become_400_and_500() {
-    let (runner, _) = recording();
-    let app = router(runner, Limits::default());
+async fn bad_values_and_failures_become_400_and_500() {
+    let (executor, _) = recording();
+    let app = router_with(executor, Limits::default());
     let (status, _, body) = get(&app, "/api/workspace?phi=bad").await;
     assert_eq!(status, StatusCode::BAD_REQUEST);
     assert_eq!(
         error_of(&body),
-        "invalid value 'bad' for '--phi': not a number"
+        "invalid value 'bad' for '--phi': 'bad' is not a number: expected an angle in degrees"
     );
-    let (status, _, body) = get(&app, "/api/workspace?phi=boom").await;
+    let (status, _, body) = get(&app, &format!("/api/workspace?phi={BAD_PHI}")).await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert_eq!(error_of(&body), "invalid value '111' for '--phi': refused");
+    let (status, _, body) = get(&app, &format!("/api/workspace?phi={BROKEN_PHI}")).await;
     assert_eq!(status, StatusCode::INTERNAL_SERVER_ERROR);
     assert_eq!(error_of(&body), "it broke");
 }
 
 #[tokio::test]
 async fn an_answer_over_the_size_limit_is_refused() {
-    let (runner, _) = recording();
+    let (executor, _) = recording();
     let limits = Limits {
-        max_answer_bytes: 60,
+        max_answer_bytes: 1000,
         ..Limits::default()
     };
-    let app = router(runner, limits);
-    let (status, _, body) = get(&app, "/api/contacts").await;
+    let app = router_with(executor, limits);
+    let (status, _, body) = get(&app, "/api/criteria?base-side=1&links=0.6,0.4").await;
     assert_eq!(status, StatusCode::OK, "{body}");
     let (status, _, body) = get(&app, "/api/synthesize?fingers=3..8&mobility=0..12").await;
     assert_eq!(status, StatusCode::BAD_REQUEST, "{body}");
@@ -236,79 +258,99 @@ async fn an_answer_over_the_size_limit_is_refused() {
 
 #[tokio::test]
 async fn a_request_past_its_time_is_answered_503_and_the_slot_is_kept() {
-    let (runner, _) = recording();
+    let (executor, _) = recording();
     let limits = Limits {
         timeout: Duration::from_millis(150),
         max_concurrent: 1,
         ..Limits::default()
     };
-    let app = router(runner, limits);
+    let app = router_with(executor, limits);
     let started = std::time::Instant::now();
-    let (status, _, body) = get(&app, "/api/workspace?phi=slow").await;
+    let (status, _, body) = get(&app, &format!("/api/workspace?{SYMMETRIC}&phi={SLOW_PHI}")).await;
     assert_eq!(status, StatusCode::SERVICE_UNAVAILABLE, "{body}");
     assert!(error_of(&body).contains("took longer than"), "{body}");
     assert!(started.elapsed() < Duration::from_millis(500));
     // The slow command still holds the only slot: the next request finds the server busy.
-    let (status, _, body) = get(&app, "/api/workspace?phi=1").await;
+    let (status, _, body) = get(&app, &format!("/api/workspace?{SYMMETRIC}&phi=1")).await;
     assert_eq!(status, StatusCode::SERVICE_UNAVAILABLE, "{body}");
     assert!(error_of(&body).contains("busy"), "{body}");
     // Once it is done, requests run again.
     tokio::time::sleep(Duration::from_millis(600)).await;
-    let (status, _, body) = get(&app, "/api/workspace?phi=1").await;
+    let (status, _, body) = get(&app, &format!("/api/workspace?{SYMMETRIC}&phi=1")).await;
     assert_eq!(status, StatusCode::OK, "{body}");
 }
 
 #[tokio::test]
-async fn pictures_and_tables_come_from_the_files_the_command_writes() {
-    let (runner, seen) = recording();
-    let app = router(runner, Limits::default());
-    let (status, content_type, body) = get(&app, "/svg/workspace?phi=3").await;
+async fn pictures_and_tables_come_from_the_answer_with_no_file_written() {
+    let app = router(Limits::default());
+    let before: Vec<_> = std::fs::read_dir(std::env::temp_dir())
+        .expect("a temporary folder")
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().starts_with("handsynth-web"))
+        .collect();
+    let (status, content_type, body) =
+        get(&app, &format!("/svg/workspace?{SYMMETRIC}&phi=3")).await;
     assert_eq!(status, StatusCode::OK, "{body}");
     assert_eq!(content_type, "image/svg+xml");
-    assert_eq!(body, "<svg>picture</svg>");
-    let (status, content_type, body) = get(&app, "/csv/atlas?grid=2").await;
+    assert!(body.starts_with("<svg"), "{body}");
+    let (status, content_type, body) = get(
+        &app,
+        "/csv/atlas?grid=2&l1=0.5..1&l2=0.5..1&base-side=1&grasp-radius=0.3",
+    )
+    .await;
     assert_eq!(status, StatusCode::OK, "{body}");
     assert!(content_type.starts_with("text/csv"));
-    assert_eq!(body, "l1,l2,area\n0.5,0.5,1\n");
-    // The temporary files are gone once answered.
-    for argv in seen.lock().expect("not poisoned").iter() {
-        for arg in argv {
-            if let Some((_, path)) = arg
-                .split_once('=')
-                .filter(|(k, _)| k.starts_with("--s") || k.starts_with("--c"))
-            {
-                assert!(!std::path::Path::new(path).exists(), "{path} left behind");
-            }
-        }
-    }
+    assert!(body.starts_with("l1,l2,area\n0.5,0.5,"), "{body}");
+    assert_eq!(body.lines().count(), 5, "{body}");
+    // One request gives the page the answer and the picture of one computation.
+    let (status, _, body) = get(&app, &format!("/view/workspace?{SYMMETRIC}&phi=3")).await;
+    assert_eq!(status, StatusCode::OK, "{body}");
+    let view: serde_json::Value = serde_json::from_str(&body).expect("JSON");
+    assert_eq!(view["answer"]["phi_deg"], 3.0);
+    assert!(view["svg"].as_str().is_some_and(|s| s.starts_with("<svg")));
+    let after = std::fs::read_dir(std::env::temp_dir())
+        .expect("a temporary folder")
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().starts_with("handsynth-web"))
+        .count();
+    assert_eq!(after, before.len(), "the server wrote temporary files");
 }
 
 #[tokio::test]
-async fn an_uploaded_hand_is_passed_as_a_file_and_bounded() {
-    let (runner, seen) = recording();
+async fn an_uploaded_hand_goes_by_its_own_name_and_is_bounded() {
+    let (executor, seen) = recording();
     let limits = Limits {
         max_body_bytes: 4096,
         ..Limits::default()
     };
-    let app = router(runner, limits);
-    let hand = "[[finger]]\nbase = [0, 0]\nlinks = [1, 1]\ncontact = [0, 0]\n";
+    let app = router_with(executor, limits);
+    let finger = "[[finger]]\nbase = [0, 0]\nlinks = [1, 1]\ncontact = [0, 0]\n";
+    let hand = finger.repeat(2);
     let request = Request::post("/api/workspace?phi=10")
-        .body(Body::from(hand))
+        .header("x-hand-name", "my-hand.toml")
+        .body(Body::from(hand.clone()))
         .expect("a request");
     let (status, _, body) = send(&app, request).await;
     assert_eq!(status, StatusCode::OK, "{body}");
-    let answer: serde_json::Value = serde_json::from_str(&body).expect("JSON");
-    assert_eq!(answer["hand"], hand);
-    // The request's folder is not shown: the answer names the file as the user would.
-    assert!(body.contains("\"--hand=hand.toml\""), "{body}");
-    let argv = seen.lock().expect("not poisoned")[0].clone();
-    let path = argv
-        .iter()
-        .find_map(|a| a.strip_prefix("--hand="))
-        .expect("--hand passed");
-    assert!(!std::path::Path::new(path).exists(), "{path} left behind");
+    let Command::Workspace(w) = seen.lock().expect("not poisoned")[0].clone() else {
+        panic!("not a workspace");
+    };
+    assert_eq!(
+        w.hand.file,
+        Some(HandFile {
+            name: "my-hand.toml".to_owned(),
+            text: hand.clone()
+        })
+    );
+    // Without a name it is `hand.toml`, in messages too.
+    let request = Request::post("/api/workspace")
+        .body(Body::from("[[finger]]\nbase = [0, 0]\n"))
+        .expect("a request");
+    let (status, _, body) = send(&app, request).await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert!(error_of(&body).contains("hand file 'hand.toml'"), "{body}");
 
-    let nine = hand.repeat(9);
+    let nine = finger.repeat(9);
     let request = Request::post("/api/workspace")
         .body(Body::from(nine))
         .expect("a request");
@@ -324,7 +366,7 @@ async fn an_uploaded_hand_is_passed_as_a_file_and_bounded() {
     assert!(error_of(&body).contains("larger than 4096 bytes"), "{body}");
 
     let request = Request::post("/api/criteria")
-        .body(Body::from(hand))
+        .body(Body::from(hand.clone()))
         .expect("a request");
     let (status, _, body) = send(&app, request).await;
     assert_eq!(status, StatusCode::BAD_REQUEST);
@@ -332,17 +374,37 @@ async fn an_uploaded_hand_is_passed_as_a_file_and_bounded() {
 }
 
 #[tokio::test]
-async fn the_page_and_its_assets_are_served() {
-    let (runner, _) = recording();
-    let app = router(runner, Limits::default());
+async fn the_page_its_assets_and_the_api_document_are_served() {
+    let app = router(Limits::default());
     for (uri, kind, needle) in [
         ("/", "text/html", "id=\"error\""),
-        ("/app.js", "text/javascript", "/svg/workspace"),
+        ("/app.js", "text/javascript", "view(\"workspace\""),
         ("/style.css", "text/css", "#error"),
+        ("/favicon.svg", "image/svg+xml", "<svg"),
+        (
+            "/api/openapi.json",
+            "application/json",
+            "\"/api/workspace\"",
+        ),
     ] {
         let (status, content_type, body) = get(&app, uri).await;
         assert_eq!(status, StatusCode::OK, "{uri}");
         assert!(content_type.starts_with(kind), "{uri}: {content_type}");
         assert!(body.contains(needle), "{uri}");
+    }
+}
+
+#[tokio::test]
+async fn the_api_document_lists_every_option_of_every_command() {
+    let document: serde_json::Value =
+        serde_json::to_value(handsynth_web::openapi::document()).expect("JSON");
+    for command in handsynth_commands::COMMANDS {
+        let path = &document["paths"][format!("/api/{}", command.name)]["get"];
+        let names: Vec<&str> = path["parameters"]
+            .as_array()
+            .map(|p| p.iter().filter_map(|p| p["name"].as_str()).collect())
+            .unwrap_or_default();
+        let expected: Vec<&str> = command.options().map(|o| o.name).collect();
+        assert_eq!(names, expected, "{}", command.name);
     }
 }

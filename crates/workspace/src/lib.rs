@@ -20,9 +20,12 @@
 //! | its area alone, fast and allocation-free | [`kernel::intersection_area`], [`kernel::symmetric_area`] |
 //! | where the object can turn through a whole range of orientations, exactly | [`total_orientation`] → [`TotalWorkspace`] |
 //! | the orientations at which the object can be held, as exact intervals | [`orientation`], [`feasible_orientations`] |
+//! | the area against φ, sampled (for pictures) | [`area_profile`] → [`ProfileSample`] |
+//! | a metric over a grid of designs, on all cores, and its best design | [`atlas::atlas_grid`] → [`atlas::AtlasGrid`] |
 //! | the report's Eq. 19–25 and the exact answer for the symmetric hand | [`criteria`] |
 //! | bad input | [`HandError`] |
 
+pub mod atlas;
 pub mod criteria;
 pub mod geometry;
 pub mod hand;
@@ -37,7 +40,7 @@ pub mod workspace;
 pub use geometry::{Circle, CircleIntersection, Point, Which, intersect};
 pub use hand::{Annulus, HandError, PlanarFinger, PlanarHand, SymmetricHand};
 pub use kinematics::{Configuration, forward, inverse};
-pub use orientation::{OrientationSet, feasible_orientations};
+pub use orientation::{OrientationSet, ProfileSample, area_profile, feasible_orientations};
 pub use region::{Arc, ArcRegion, Membership, Side, Tangency, trace, trace_with};
 pub use tolerance::Tolerance;
 pub use total::{SweptAnnulus, SweptCircle, TotalWorkspace, total_orientation};

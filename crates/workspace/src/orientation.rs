@@ -385,6 +385,31 @@ pub fn feasible_orientations(hand: &PlanarHand) -> Result<OrientationSet, HandEr
     })
 }
 
+/// The workspace's area at one orientation of an [`area_profile`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ProfileSample {
+    /// The orientation, in degrees: the profile's samples are round numbers of degrees, and
+    /// converting them to radians and back would not give them again.
+    pub phi_deg: f64,
+    /// The area of the constant-orientation workspace there.
+    pub area: f64,
+}
+
+/// The workspace's area at `n` orientations spread evenly over (−180°, 180°]: the `k`-th
+/// (`k = 1..=n`) at `−180° + 360°·k/n`. Each area is the arc engine's, exact (the same as
+/// [`crate::constant_orientation`]'s); the samples only say where to look, never whether an
+/// orientation is feasible ([`feasible_orientations`] does that without sampling).
+pub fn area_profile(hand: &PlanarHand, n: u32) -> Vec<ProfileSample> {
+    let tol = hand.tolerance();
+    (1..=n)
+        .map(|k| {
+            let phi_deg = -180.0 + 360.0 * f64::from(k) / f64::from(n);
+            let area = classify(&hand.annuli(phi_deg.to_radians()), &tol).1.area;
+            ProfileSample { phi_deg, area }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

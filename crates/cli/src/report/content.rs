@@ -18,8 +18,8 @@ use handsynth_workspace::{
 
 use super::{Block, Cell, Document, Figure, Section, Table};
 use crate::BadInput;
-use crate::commands::hand::ChosenHand;
-use crate::output::{intervals, num, tuple};
+use handsynth_commands::ChosenHand;
+use handsynth_commands::table::{intervals, num, tuple};
 
 /// The report, as it asks to be cited.
 pub(crate) const CITATION: &str = "Structural Synthesis and Geometry Analysis for Multi-Finger \

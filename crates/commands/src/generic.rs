@@ -8,8 +8,8 @@ use handsynth_screw::{
 use handsynth_synthesis::{Finger, Space};
 use rayon::prelude::*;
 
-use crate::bad_value;
-use crate::output::{Table, tuple, wrap_after};
+use crate::error::{Error, Result, bad_value};
+use crate::table::{Table, signed, tuple, wrap_after};
 
 /// The most structures `synthesize --verify` checks.
 pub(crate) const MAX_VERIFIED: usize = 20_000;
@@ -32,7 +32,7 @@ pub(crate) fn options_if(
     switch: &str,
     seed: Option<u64>,
     trials: Option<u32>,
-) -> anyhow::Result<Option<Options>> {
+) -> Result<Option<Options>> {
     if on {
         return Ok(Some(options(seed.unwrap_or(1), trials.unwrap_or(3))));
     }
@@ -44,7 +44,7 @@ pub(crate) fn options_if(
         .into_iter()
         .find_map(|(flag, v, does)| v.map(|v| (flag, v, does)))
     {
-        Some((flag, v, does)) => Err(crate::bad_value(
+        Some((flag, v, does)) => Err(bad_value(
             flag,
             v,
             format!("it {does} the random instances of the screw-theory check; add {switch}"),
@@ -58,7 +58,7 @@ pub(crate) fn check(
     space: Space,
     fingers: &[ModelFinger],
     options: &Options,
-) -> anyhow::Result<GenericReport> {
+) -> Result<GenericReport> {
     generic_check_model(space, fingers, options).map_err(|e| match e {
         ScrewError::TooLarge { .. } => {
             let joints: Vec<u32> = fingers.iter().map(|f| f.joints).collect();
@@ -68,7 +68,7 @@ pub(crate) fn check(
                 format!("the generic check: {e}"),
             )
         }
-        other => anyhow::Error::new(other).context("the generic check"),
+        other => Error::internal("the generic check", other),
     })
 }
 
@@ -77,7 +77,7 @@ pub(crate) fn check_all(
     space: Space,
     structures: &[&[Finger]],
     options: &Options,
-) -> anyhow::Result<Vec<GenericReport>> {
+) -> Result<Vec<GenericReport>> {
     structures
         .par_iter()
         .map(|fingers| {
@@ -127,7 +127,7 @@ pub(crate) fn nearest_text(n: &Nearest) -> String {
 pub(crate) fn verdict_text(r: &GenericReport) -> String {
     let mut out = format!(
         "Grübler F = {}; generic total {}, object {}, internal {}: ",
-        super::signed(r.grubler),
+        signed(r.grubler),
         r.total,
         r.object,
         r.internal

@@ -5,10 +5,11 @@ use std::path::Path;
 
 use clap::ValueEnum;
 
-use super::hand::choose;
+use handsynth_commands::choose;
+
 use crate::args::{Format, HandArgs, ReportArgs};
 use crate::bad_value;
-use crate::output::write_atomically;
+use crate::files::write_atomically;
 use crate::report::{self, content::DEFAULT_HAND};
 
 /// The page's file name in `--out`, per form.
@@ -81,7 +82,7 @@ pub(crate) fn run(args: &ReportArgs, format: Format) -> anyhow::Result<String> {
             ));
         }
     };
-    let chosen = choose(&with_defaults(&args.hand))?;
+    let chosen = choose(&crate::run::hand(&with_defaults(&args.hand))?)?;
     prepare(&args.out)?;
     let doc = report::content::document(&chosen)?;
     // No sizes or timings in the line: it is shown in the README, which the tests re-run.

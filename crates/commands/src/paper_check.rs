@@ -1,20 +1,21 @@
-//! `handsynth paper-check`: the report's Tables 2-4 beside the computed ones.
+//! `paper-check`: the report's Tables 2-4 beside the computed ones.
 
 use handsynth_synthesis::paper::{self, CellComparison, Difference, DifferenceKind, TableCheck};
 
 use handsynth_workspace::criteria::{CriterionSurvey, EQ19A_TYPO, EQ24C_NOTE, SurveyGrid, survey};
 use handsynth_workspace::{Outcome, SymmetricHand, constant_orientation};
 
-use crate::args::Format;
-use crate::output::{Table, json, list, num, tuple, wrap_after};
-
-use super::generic;
+use crate::Format;
+use crate::error::Result;
+use crate::generic;
+use crate::options::CommandSpec;
+use crate::table::{Table, json_sorted, list, num, tuple, wrap_after};
 use handsynth_screw::{GenericReport, Nearest, Options};
 use handsynth_synthesis::{Finger, Query, Space, enumerate};
 use serde::Serialize;
 
 /// The generic check over one of the report's ranges.
-#[derive(Serialize)]
+#[derive(Debug, Clone, Serialize)]
 struct RangeCheck {
     space: &'static str,
     mixed: bool,
@@ -28,7 +29,7 @@ struct RangeCheck {
 /// The generic half: every admissible structure of the report's ranges (spatial and planar,
 /// uniform and mixed contacts), one random instance each, and an inadmissible hand for
 /// contrast.
-#[derive(Serialize)]
+#[derive(Debug, Clone, Serialize)]
 struct GenericCheck {
     seed: u64,
     trials: u32,
@@ -38,7 +39,7 @@ struct GenericCheck {
     contrast: GenericReport,
 }
 
-fn generic_check() -> anyhow::Result<GenericCheck> {
+fn generic_check() -> Result<GenericCheck> {
     // One instance a structure: 16 779 structures, and a draw is generic with probability 1.
     let options: Options = generic::options(1, 1);
     let mut ranges = Vec::new();
@@ -308,6 +309,7 @@ fn comparison_table(t: &TableCheck) -> Table {
 }
 
 /// The workspace half: the report's criteria over a grid, and its Eq. 24c claim tried.
+#[derive(Debug, Clone)]
 struct WorkspaceCheck {
     grid: SurveyGrid,
     surveys: Vec<CriterionSurvey>,
@@ -315,7 +317,7 @@ struct WorkspaceCheck {
     eq24c: (SymmetricHand, Outcome, f64),
 }
 
-fn workspace_check() -> anyhow::Result<WorkspaceCheck> {
+fn workspace_check() -> Result<WorkspaceCheck> {
     let grid = SurveyGrid::default();
     let s = SymmetricHand {
         base_side: 1.0,
@@ -323,7 +325,9 @@ fn workspace_check() -> anyhow::Result<WorkspaceCheck> {
         l2: 0.4,
         grasp_radius: 1.0 / 3f64.sqrt(),
     };
-    let w = constant_orientation(&s.hand()?, 0.0)?;
+    let internal =
+        |e: handsynth_workspace::HandError| crate::Error::internal("Eq. 24c's design", e);
+    let w = constant_orientation(&s.hand().map_err(internal)?, 0.0).map_err(internal)?;
     Ok(WorkspaceCheck {
         grid,
         surveys: survey(&grid),
@@ -430,125 +434,192 @@ The largest workspaces the report's criteria call infeasible:
     out
 }
 
-pub(crate) fn run(format: Format) -> anyhow::Result<String> {
-    let check = paper::check_all();
-    let ws = workspace_check()?;
-    let screw = generic_check()?;
-    let n_diff = check.differences().count();
-    Ok(match format {
-        Format::Json => json(&serde_json::json!({
-            "differences": check.differences().collect::<Vec<_>>(),
-            "inconsistencies": check.inconsistencies,
-            "tables": check.tables,
-            "generic": screw,
-            "workspace": {
-                "grid": ws.grid,
-                "criteria": ws.surveys,
-                "eq24c": {
-                    "base_side": ws.eq24c.0.base_side,
-                    "l1": ws.eq24c.0.l1,
-                    "l2": ws.eq24c.0.l2,
-                    "l3": ws.eq24c.0.grasp_radius,
-                    "outcome": ws.eq24c.1,
-                    "area": ws.eq24c.2,
-                    "note": EQ24C_NOTE,
+/// `paper-check` takes no options.
+pub const PAPER_CHECK: CommandSpec = CommandSpec {
+    name: "paper-check",
+    about: "The report's Tables 2-4 beside the computed ones, and its workspace criteria against the exact answer.",
+    groups: &[],
+    takes_hand: false,
+    draws: false,
+    tabulates: false,
+};
+
+/// The report's tables, its ranges on generic geometry and its workspace criteria, each
+/// beside the computation. Its JSON keys are in alphabetical order, as they have always been.
+#[derive(Debug, Clone)]
+pub struct PaperCheckAnswer {
+    check: paper::PaperCheck,
+    ws: WorkspaceCheck,
+    screw: GenericCheck,
+}
+
+/// The JSON of [`PaperCheckAnswer`].
+#[derive(Serialize)]
+struct PaperCheckJson<'a> {
+    differences: Vec<&'a Difference>,
+    inconsistencies: &'a [paper::Inconsistency],
+    tables: &'a [TableCheck],
+    generic: &'a GenericCheck,
+    workspace: WorkspaceJson<'a>,
+}
+
+#[derive(Serialize)]
+struct WorkspaceJson<'a> {
+    grid: SurveyGrid,
+    criteria: &'a [CriterionSurvey],
+    eq24c: Eq24cJson,
+    eq19a: &'static str,
+}
+
+/// Eq. 24c's design tried.
+#[derive(Serialize)]
+struct Eq24cJson {
+    base_side: f64,
+    l1: f64,
+    l2: f64,
+    l3: f64,
+    outcome: Outcome,
+    area: f64,
+    note: &'static str,
+}
+
+impl Serialize for PaperCheckAnswer {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let (s, outcome, area) = self.ws.eq24c;
+        PaperCheckJson {
+            differences: self.check.differences().collect(),
+            inconsistencies: &self.check.inconsistencies,
+            tables: &self.check.tables,
+            generic: &self.screw,
+            workspace: WorkspaceJson {
+                grid: self.ws.grid,
+                criteria: &self.ws.surveys,
+                eq24c: Eq24cJson {
+                    base_side: s.base_side,
+                    l1: s.l1,
+                    l2: s.l2,
+                    l3: s.grasp_radius,
+                    outcome,
+                    area,
+                    note: EQ24C_NOTE,
                 },
-                "eq19a": EQ19A_TYPO,
+                eq19a: EQ19A_TYPO,
             },
-        }))?,
-        Format::Csv => differences_table(&check).to_csv()?,
-        Format::Md => {
-            let mut out = String::from("# The report's tables against the computation\n\n");
-            for t in &check.tables {
+        }
+        .serialize(serializer)
+    }
+}
+
+/// The report's tables and criteria against the computation.
+pub fn paper_check() -> Result<PaperCheckAnswer> {
+    Ok(PaperCheckAnswer {
+        check: paper::check_all(),
+        ws: workspace_check()?,
+        screw: generic_check()?,
+    })
+}
+
+impl PaperCheckAnswer {
+    /// The answer in `format`.
+    pub fn render(&self, format: Format) -> Result<String> {
+        let (check, ws, screw) = (&self.check, &self.ws, &self.screw);
+        let n_diff = check.differences().count();
+        Ok(match format {
+            Format::Json => json_sorted(self)?,
+            Format::Csv => differences_table(check).to_csv()?,
+            Format::Md => {
+                let mut out = String::from("# The report's tables against the computation\n\n");
+                for t in &check.tables {
+                    out.push_str(&format!(
+                        "## Table {}. {}\n\n{}\n",
+                        t.table,
+                        t.title,
+                        comparison_table(t).to_markdown()
+                    ));
+                }
                 out.push_str(&format!(
-                    "## Table {}. {}\n\n{}\n",
-                    t.table,
-                    t.title,
-                    comparison_table(t).to_markdown()
+                    "## Differences ({n_diff})\n\n{}\n",
+                    differences_table(check).to_markdown()
                 ));
-            }
-            out.push_str(&format!(
-                "## Differences ({n_diff})\n\n{}\n",
-                differences_table(&check).to_markdown()
-            ));
-            out.push_str(&format!(
-                "## The report's tables against each other ({})\n\n{}",
-                check.inconsistencies.len(),
-                inconsistencies_table(&check).to_markdown()
-            ));
-            out.push_str(&format!(
-                "\n## The report's ranges on generic geometry\n\n{}\n{}",
-                generic_table(&screw).to_markdown(),
-                generic_verdict(&screw).replace('\n', "  \n")
-            ));
-            out.push_str(&format!(
+                out.push_str(&format!(
+                    "## The report's tables against each other ({})\n\n{}",
+                    check.inconsistencies.len(),
+                    inconsistencies_table(check).to_markdown()
+                ));
+                out.push_str(&format!(
+                    "\n## The report's ranges on generic geometry\n\n{}\n{}",
+                    generic_table(screw).to_markdown(),
+                    generic_verdict(screw).replace('\n', "  \n")
+                ));
+                out.push_str(&format!(
                 "\n## The report's workspace criteria against the exact answer\n\n{}\n\
                  Largest workspaces the criteria call infeasible:\n\n{}\n{EQ24C_NOTE}\n\n{EQ19A_TYPO}\n",
-                survey_table(&ws).to_markdown(),
-                worst_table(&ws).to_markdown()
+                survey_table(ws).to_markdown(),
+                worst_table(ws).to_markdown()
             ));
-            out
-        }
-        Format::Tex => {
-            let mut out = String::new();
-            for t in &check.tables {
-                out.push_str(&format!(
-                    "% Table {}. {}\n{}\n",
-                    t.table,
-                    t.title,
-                    comparison_table(t).to_tex()
-                ));
+                out
             }
-            out.push_str(&format!(
-                "% Differences\n{}\n",
-                differences_table(&check).to_tex()
-            ));
-            out.push_str(&format!(
-                "% The report's tables against each other\n{}",
-                inconsistencies_table(&check).to_tex()
-            ));
-            out.push_str(&format!(
-                "% The report's ranges on generic geometry\n{}",
-                generic_table(&screw).to_tex()
-            ));
-            out.push_str(&format!(
-                "% The report's workspace criteria against the exact answer\n{}",
-                survey_table(&ws).to_tex()
-            ));
-            out
-        }
-        Format::Text => {
-            let mut out = String::from(
-                "The report's Tables 2-4 beside the enumeration (spatial, uniform contacts)\n\n",
-            );
-            for t in &check.tables {
-                out.push_str(&table_text(t));
+            Format::Tex => {
+                let mut out = String::new();
+                for t in &check.tables {
+                    out.push_str(&format!(
+                        "% Table {}. {}\n{}\n",
+                        t.table,
+                        t.title,
+                        comparison_table(t).to_tex()
+                    ));
+                }
+                out.push_str(&format!(
+                    "% Differences\n{}\n",
+                    differences_table(check).to_tex()
+                ));
+                out.push_str(&format!(
+                    "% The report's tables against each other\n{}",
+                    inconsistencies_table(check).to_tex()
+                ));
+                out.push_str(&format!(
+                    "% The report's ranges on generic geometry\n{}",
+                    generic_table(screw).to_tex()
+                ));
+                out.push_str(&format!(
+                    "% The report's workspace criteria against the exact answer\n{}",
+                    survey_table(ws).to_tex()
+                ));
+                out
+            }
+            Format::Text => {
+                let mut out = String::from(
+                    "The report's Tables 2-4 beside the enumeration (spatial, uniform contacts)\n\n",
+                );
+                for t in &check.tables {
+                    out.push_str(&table_text(t));
+                    out.push('\n');
+                }
+                out.push_str(&format!("Differences from the computation ({n_diff}):\n"));
+                for d in check.differences() {
+                    out.push_str(&difference_text(d));
+                }
+                out.push_str(&format!(
+                    "\nThe report's tables against each other ({}):\n",
+                    check.inconsistencies.len()
+                ));
+                for i in &check.inconsistencies {
+                    out.push_str(&format!(
+                        "  F={} n={} f={}  {}  listed in Table {}, absent from Table {}\n",
+                        i.cell.mobility,
+                        i.cell.fingers,
+                        i.cell.contact_dof,
+                        tuple(&i.joints),
+                        i.listed_in,
+                        i.absent_from
+                    ));
+                }
                 out.push('\n');
+                out.push_str(&generic_text(screw));
+                out.push('\n');
+                out.push_str(&workspace_text(ws));
+                out
             }
-            out.push_str(&format!("Differences from the computation ({n_diff}):\n"));
-            for d in check.differences() {
-                out.push_str(&difference_text(d));
-            }
-            out.push_str(&format!(
-                "\nThe report's tables against each other ({}):\n",
-                check.inconsistencies.len()
-            ));
-            for i in &check.inconsistencies {
-                out.push_str(&format!(
-                    "  F={} n={} f={}  {}  listed in Table {}, absent from Table {}\n",
-                    i.cell.mobility,
-                    i.cell.fingers,
-                    i.cell.contact_dof,
-                    tuple(&i.joints),
-                    i.listed_in,
-                    i.absent_from
-                ));
-            }
-            out.push('\n');
-            out.push_str(&generic_text(&screw));
-            out.push('\n');
-            out.push_str(&workspace_text(&ws));
-            out
-        }
-    })
+        })
+    }
 }

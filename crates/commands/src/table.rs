@@ -1,32 +1,39 @@
-//! Rendering: one [`Table`] type written as aligned text, CSV, Markdown or LaTeX, and JSON.
+//! The renderings every answer shares: one [`Table`] type written as aligned text, CSV,
+//! Markdown or LaTeX; JSON; and the number and list formats of the text.
 
 use serde::Serialize;
 
+use crate::error::{Error, Result};
+
 /// Terminal width the text layouts keep to.
-pub(crate) const TEXT_WIDTH: usize = 80;
+pub const TEXT_WIDTH: usize = 80;
 
 /// A table of strings with a header row.
 #[derive(Debug, Clone, Default)]
-pub(crate) struct Table {
-    pub(crate) headers: Vec<String>,
-    pub(crate) rows: Vec<Vec<String>>,
+pub struct Table {
+    /// The header row.
+    pub headers: Vec<String>,
+    /// The rows, each as long as the header.
+    pub rows: Vec<Vec<String>>,
 }
 
 impl Table {
-    pub(crate) fn new(headers: &[&str]) -> Table {
+    /// A table with these headers and no rows.
+    pub fn new(headers: &[&str]) -> Table {
         Table {
             headers: headers.iter().map(|h| (*h).to_owned()).collect(),
             rows: Vec::new(),
         }
     }
 
-    pub(crate) fn push(&mut self, row: Vec<String>) {
+    /// Adds a row.
+    pub fn push(&mut self, row: Vec<String>) {
         debug_assert_eq!(row.len(), self.headers.len());
         self.rows.push(row);
     }
 
     /// Columns padded to their widest cell, two spaces apart, a rule under the header.
-    pub(crate) fn to_text(&self) -> String {
+    pub fn to_text(&self) -> String {
         let widths: Vec<usize> = (0..self.headers.len())
             .map(|i| {
                 std::iter::once(&self.headers[i])
@@ -57,16 +64,21 @@ impl Table {
         out
     }
 
-    pub(crate) fn to_csv(&self) -> anyhow::Result<String> {
+    /// The table as CSV, a header row first.
+    pub fn to_csv(&self) -> Result<String> {
         let mut writer = csv::Writer::from_writer(Vec::new());
         writer.write_record(&self.headers)?;
         for row in &self.rows {
             writer.write_record(row)?;
         }
-        Ok(String::from_utf8(writer.into_inner()?)?)
+        let bytes = writer
+            .into_inner()
+            .map_err(|e| Error::internal("writing CSV", e))?;
+        String::from_utf8(bytes).map_err(|e| Error::internal("writing CSV", e))
     }
 
-    pub(crate) fn to_markdown(&self) -> String {
+    /// The table as a Markdown table.
+    pub fn to_markdown(&self) -> String {
         let escape = |c: &String| c.replace('|', "\\|");
         let mut out = format!(
             "| {} |\n|{}|\n",
@@ -90,7 +102,8 @@ impl Table {
         out
     }
 
-    pub(crate) fn to_tex(&self) -> String {
+    /// The table as a LaTeX `tabular`.
+    pub fn to_tex(&self) -> String {
         let row = |cells: &[String]| {
             cells
                 .iter()
@@ -114,7 +127,7 @@ impl Table {
 }
 
 /// Escapes LaTeX's special characters and spells the Unicode the tables use as math.
-pub(crate) fn tex_escape(text: &str) -> String {
+pub fn tex_escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for ch in text.chars() {
         match ch {
@@ -140,7 +153,7 @@ pub(crate) fn tex_escape(text: &str) -> String {
 }
 
 /// `text` as LaTeX comment lines (`% …`, a bare `%` for a blank line).
-pub(crate) fn tex_comment(text: &str) -> String {
+pub fn tex_comment(text: &str) -> String {
     text.lines()
         .map(|l| {
             if l.is_empty() {
@@ -152,42 +165,8 @@ pub(crate) fn tex_comment(text: &str) -> String {
         .collect()
 }
 
-/// Writes `bytes` to `path` whole or not at all: into a temporary file beside it, then renamed
-/// over it, so that an error or an interruption never leaves half a file.
-pub(crate) fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> anyhow::Result<()> {
-    use anyhow::Context;
-    let name = path
-        .file_name()
-        .ok_or_else(|| crate::BadInput(format!("'{}' is not a file name", path.display())))?;
-    let mut temp_name = std::ffi::OsString::from(".");
-    temp_name.push(name);
-    temp_name.push(format!(".{}.tmp", std::process::id()));
-    let temp = path.with_file_name(temp_name);
-    std::fs::write(&temp, bytes).with_context(|| format!("writing '{}'", path.display()))?;
-    std::fs::rename(&temp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&temp);
-        anyhow::anyhow!("writing '{}': {e}", path.display())
-    })
-}
-
-/// Refuses, before any work, an output path whose folder does not exist.
-pub(crate) fn check_writable(flag: &str, path: &std::path::Path) -> anyhow::Result<()> {
-    let folder = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => std::path::Path::new("."),
-    };
-    if !folder.is_dir() {
-        return Err(crate::bad_value(
-            flag,
-            path.display(),
-            format!("the folder '{}' does not exist", folder.display()),
-        ));
-    }
-    Ok(())
-}
-
 /// A number for text: up to `digits` decimals, trailing zeros trimmed, true minus sign.
-pub(crate) fn num(value: f64, digits: usize) -> String {
+pub fn num(value: f64, digits: usize) -> String {
     let mut s = format!("{value:.digits$}");
     if s.contains('.') {
         while s.ends_with('0') {
@@ -204,7 +183,7 @@ pub(crate) fn num(value: f64, digits: usize) -> String {
 }
 
 /// `[a, b] ∪ [c, d]`, or `∅`.
-pub(crate) fn intervals(set: &[[f64; 2]], digits: usize) -> String {
+pub fn intervals(set: &[[f64; 2]], digits: usize) -> String {
     if set.is_empty() {
         return "∅ (none)".to_owned();
     }
@@ -215,12 +194,32 @@ pub(crate) fn intervals(set: &[[f64; 2]], digits: usize) -> String {
 }
 
 /// Pretty JSON with a final newline.
-pub(crate) fn json(value: &impl Serialize) -> anyhow::Result<String> {
+pub fn json(value: &impl Serialize) -> Result<String> {
     Ok(serde_json::to_string_pretty(value)? + "\n")
 }
 
+/// Pretty JSON with its keys in alphabetical order at every level, and a final newline: the
+/// answers that have always been written that way keep it.
+pub fn json_sorted(value: &impl Serialize) -> Result<String> {
+    json(&serde_json::to_value(value)?)
+}
+
+/// An integer with a true minus sign, as the rest of the text writes it.
+pub fn signed(value: i64) -> String {
+    if value < 0 {
+        format!("−{}", value.unsigned_abs())
+    } else {
+        value.to_string()
+    }
+}
+
+/// `spatial (λ = 6)`.
+pub fn space_label(space: handsynth_synthesis::Space) -> String {
+    format!("{} (λ = {})", space.name(), space.lambda())
+}
+
 /// `(3,6,6)`.
-pub(crate) fn tuple(values: &[u32]) -> String {
+pub fn tuple(values: &[u32]) -> String {
     format!(
         "({})",
         values
@@ -232,7 +231,7 @@ pub(crate) fn tuple(values: &[u32]) -> String {
 }
 
 /// `3,6,6`.
-pub(crate) fn list(values: &[u32]) -> String {
+pub fn list(values: &[u32]) -> String {
     values
         .iter()
         .map(u32::to_string)
@@ -242,7 +241,7 @@ pub(crate) fn list(values: &[u32]) -> String {
 
 /// Writes `items` after `prefix`, separated by `sep`, wrapping at [`TEXT_WIDTH`] with
 /// continuation lines indented to the prefix's width (or by four spaces if the prefix is wide).
-pub(crate) fn wrap_after(prefix: &str, items: &[String], sep: &str) -> String {
+pub fn wrap_after(prefix: &str, items: &[String], sep: &str) -> String {
     let prefix_width = prefix.chars().count();
     let indent = if prefix_width > TEXT_WIDTH / 2 {
         4

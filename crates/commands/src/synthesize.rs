@@ -1,4 +1,4 @@
-//! `handsynth synthesize`: every admissible structure, or the counts per cell.
+//! `synthesize`: every admissible structure, or the counts per cell.
 
 use handsynth_screw::{GenericReport, Options};
 use handsynth_synthesis::{
@@ -6,13 +6,112 @@ use handsynth_synthesis::{
 };
 use serde::Serialize;
 
-use super::{contact_dof, generic, limits, space, space_label};
-use crate::args::{Format, SynthesizeArgs};
-use crate::bad_value;
-use crate::output::{Table, json, list, tex_comment, tuple, wrap_after};
+use crate::Format;
+use crate::error::{Result, bad, bad_value};
+use crate::generic;
+use crate::limits::{LIMIT_OPTIONS, LimitOptions, contact_dof, limits, space};
+use crate::options::{CommandSpec, OptionSpec, Query as OptionQuery, ValueKind};
+use crate::table::{Table, json_sorted, list, space_label, tex_comment, tuple, wrap_after};
+use crate::values::{parse_range, parse_seed, parse_trials};
+
+/// The options of `synthesize`.
+const SYNTHESIZE_OWN: [OptionSpec; 8] = [
+    OptionSpec::new(
+        "contact-dof",
+        ValueKind::Range,
+        "Contact freedoms f to consider: N or A..B (default: every f of Table 1).",
+    ),
+    OptionSpec::new(
+        "contact",
+        ValueKind::Name,
+        "Only this contact type, by its Table 1 name (see `handsynth contacts`).",
+    ),
+    OptionSpec::new(
+        "mixed",
+        ValueKind::Flag,
+        "Let the fingers of one hand have different contacts (structures are multisets of (contact DOF, joints) pairs).",
+    ),
+    OptionSpec::new(
+        "count",
+        ValueKind::Flag,
+        "Count the structures of each (F, n, f) cell instead of listing them.",
+    ),
+    OptionSpec::new(
+        "explain",
+        ValueKind::Flag,
+        "State the closed form of the admissible set and its derivation, and check it live.",
+    ),
+    OptionSpec::new(
+        "verify",
+        ValueKind::Flag,
+        "Check every structure listed with screw theory on random generic geometry (at most 20000 structures, and structures × trials at most 100000; not with --count).",
+    ),
+    OptionSpec::new(
+        "trials",
+        ValueKind::Count,
+        "Random instances --verify draws for each structure, 1 to 1000 [default: 3]; only with --verify.",
+    ),
+    OptionSpec::new(
+        "seed",
+        ValueKind::Seed,
+        "Seed of --verify's random instances [default: 1]; only with --verify.",
+    ),
+];
+
+/// `synthesize`: its options.
+pub const SYNTHESIZE: CommandSpec = CommandSpec {
+    name: "synthesize",
+    about: "Enumerate every admissible hand structure. With no options: the report's Table 4.",
+    groups: &[&SYNTHESIZE_OWN, &LIMIT_OPTIONS],
+    takes_hand: false,
+    draws: false,
+    tabulates: false,
+};
+
+/// Which structures to list or count.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SynthesizeRequest {
+    /// Contact freedoms to consider (default: every f of Table 1).
+    pub contact_dof: Option<IntRange>,
+    /// Only this contact type, by its Table 1 name.
+    pub contact: Option<String>,
+    /// Fingers of one hand may have different contacts.
+    pub mixed: bool,
+    /// Count the structures of each cell instead of listing them.
+    pub count: bool,
+    /// State the closed form and check it against the search.
+    pub explain: bool,
+    /// Check every structure by screw theory on generic geometry.
+    pub verify: bool,
+    /// Random instances of `verify` (default 3).
+    pub trials: Option<u32>,
+    /// Seed of `verify` (default 1).
+    pub seed: Option<u64>,
+    /// The bounds of admissibility.
+    pub limits: LimitOptions,
+}
+
+impl SynthesizeRequest {
+    /// The request a query describes.
+    pub fn from_query(query: &OptionQuery) -> Result<SynthesizeRequest> {
+        query.conflict("contact-dof", "contact")?;
+        query.conflict("verify", "count")?;
+        Ok(SynthesizeRequest {
+            contact_dof: query.value("contact-dof", parse_range)?,
+            contact: query.value("contact", |t| Ok(t.to_owned()))?,
+            mixed: query.flag("mixed")?,
+            count: query.flag("count")?,
+            explain: query.flag("explain")?,
+            verify: query.flag("verify")?,
+            trials: query.value("trials", parse_trials)?,
+            seed: query.value("seed", parse_seed)?,
+            limits: LimitOptions::from_query(query)?,
+        })
+    }
+}
 
 /// The query that the options describe.
-fn query(args: &SynthesizeArgs) -> anyhow::Result<Query> {
+fn query(args: &SynthesizeRequest) -> Result<Query> {
     let space = space(args.limits.planar);
     let contact_dofs = match (&args.contact_dof, &args.contact) {
         (_, Some(name)) => IntRange::single(contact_dof(name, space)?),
@@ -42,21 +141,22 @@ struct Group<T> {
     items: Vec<T>,
 }
 
-fn group_structures(structures: &[Structure]) -> Vec<Group<Vec<u32>>> {
+fn group_structures(structures: &[StructureRow]) -> Vec<Group<Vec<u32>>> {
     let mut groups: Vec<Group<Vec<u32>>> = Vec::new();
     for s in structures {
-        let dofs = s.contact_dofs();
         match groups.last_mut() {
             Some(g)
-                if g.mobility == s.mobility && g.fingers == s.fingers.len() && g.dofs == dofs =>
+                if g.mobility == s.mobility
+                    && g.fingers == s.fingers
+                    && g.dofs == s.contact_dof =>
             {
-                g.items.push(s.joints());
+                g.items.push(s.joints.clone());
             }
             _ => groups.push(Group {
                 mobility: s.mobility,
-                fingers: s.fingers.len(),
-                dofs,
-                items: vec![s.joints()],
+                fingers: s.fingers,
+                dofs: s.contact_dof.clone(),
+                items: vec![s.joints.clone()],
             }),
         }
     }
@@ -150,26 +250,61 @@ fn describe(query: &Query) -> String {
     text
 }
 
-#[derive(Serialize)]
-struct StructureRow {
-    mobility: u32,
-    fingers: usize,
-    contact_dof: Vec<u32>,
-    joints: Vec<u32>,
+/// One admissible structure.
+#[derive(Debug, Clone, Serialize)]
+pub struct StructureRow {
+    /// Its mobility F.
+    pub mobility: u32,
+    /// Its number of fingers n.
+    pub fingers: usize,
+    /// Contact freedom of each finger.
+    pub contact_dof: Vec<u32>,
+    /// Joints of each finger, in the same order.
+    pub joints: Vec<u32>,
+    /// The screw-theory check, with `verify`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    generic: Option<GenericReport>,
+    pub generic: Option<GenericReport>,
 }
 
-#[derive(Serialize)]
-struct CountRow<'a> {
-    mobility: u32,
-    fingers: u32,
-    contact_dof: &'a [u32],
-    count: u64,
+/// The number of structures of one (F, n, f) cell.
+#[derive(Debug, Clone, Serialize)]
+pub struct CountRow {
+    /// The cell's mobility F.
+    pub mobility: u32,
+    /// Its number of fingers n.
+    pub fingers: u32,
+    /// Its contact freedoms.
+    pub contact_dof: Vec<u32>,
+    /// How many structures it holds.
+    pub count: u64,
+}
+
+/// The admissible structures (or their counts per cell) of a query. Its JSON keys are in
+/// alphabetical order, as they have always been.
+#[derive(Debug, Clone, Serialize)]
+pub struct SynthesizeAnswer {
+    /// `spatial` or `planar`.
+    pub space: &'static str,
+    /// Whether fingers may have different contacts.
+    pub mixed: bool,
+    /// Every structure, unless counted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub structures: Option<Vec<StructureRow>>,
+    /// The count of each cell, when counted.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cells: Option<Vec<CountRow>>,
+    /// The number of structures.
+    pub total: u64,
+    /// The closed form and its check, with `explain`.
+    pub explanation: Option<String>,
+    #[serde(skip)]
+    query: Query,
+    #[serde(skip)]
+    verify: Option<Options>,
 }
 
 /// The `--explain` text: the closed form, and whether it reproduces the search on this query.
-fn explain(query: &Query, structures: &[Structure]) -> anyhow::Result<String> {
+fn explain(query: &Query, structures: &[Structure]) -> Result<String> {
     let from_formula = closed_form(query)?;
     let verdict = if from_formula == structures {
         format!(
@@ -186,31 +321,91 @@ fn explain(query: &Query, structures: &[Structure]) -> anyhow::Result<String> {
     Ok(format!("{}\n{verdict}", explanation(query.space)))
 }
 
-pub(crate) fn run(args: &SynthesizeArgs, format: Format) -> anyhow::Result<String> {
+/// Every admissible structure of the request, or the counts of its cells.
+pub fn synthesize(args: &SynthesizeRequest) -> Result<SynthesizeAnswer> {
+    if args.verify && args.count {
+        return Err(bad("the argument '--verify' cannot be used with '--count'"));
+    }
     let query = query(args)?;
     let verify = generic::options_if(args.verify, "--verify", args.seed, args.trials)?;
-    let structures_for_explain;
     let explanation = if args.explain {
-        structures_for_explain = enumerate(&query)?;
-        Some(explain(&query, &structures_for_explain)?)
+        Some(explain(&query, &enumerate(&query)?)?)
     } else {
         None
     };
-    let mut out = String::new();
-    if let Some(text) = &explanation {
-        match format {
-            Format::Text => out.push_str(&format!("{text}\n")),
-            Format::Md => out.push_str(&format!("```text\n{text}```\n\n")),
-            Format::Tex => out.push_str(&tex_comment(text)),
-            Format::Json | Format::Csv => {}
-        }
-    }
+    let mut answer = SynthesizeAnswer {
+        space: query.space.name(),
+        mixed: query.mixed,
+        structures: None,
+        cells: None,
+        total: 0,
+        explanation,
+        query,
+        verify,
+    };
     if args.count {
-        out.push_str(&counts(&query, format, explanation.as_deref())?);
+        let cells: Vec<CellCount> = count(&answer.query)?;
+        answer.total = cells.iter().map(|c| c.count).sum();
+        answer.cells = Some(
+            cells
+                .into_iter()
+                .map(|c| CountRow {
+                    mobility: c.mobility,
+                    fingers: c.fingers,
+                    contact_dof: c.contact_dofs,
+                    count: c.count,
+                })
+                .collect(),
+        );
     } else {
-        out.push_str(&listing(&query, format, explanation.as_deref(), verify)?);
+        let structures = enumerate(&answer.query)?;
+        let reports = match &answer.verify {
+            Some(options) => Some(verify_all(&answer.query, &structures, options)?),
+            None => None,
+        };
+        let mut generic_reports = reports.into_iter().flatten();
+        let rows: Vec<StructureRow> = structures
+            .iter()
+            .map(|s| StructureRow {
+                mobility: s.mobility,
+                fingers: s.fingers.len(),
+                contact_dof: s.contact_dofs(),
+                joints: s.joints(),
+                generic: generic_reports.next(),
+            })
+            .collect();
+        answer.total = rows.len() as u64;
+        answer.structures = Some(rows);
     }
-    Ok(out)
+    Ok(answer)
+}
+
+impl SynthesizeAnswer {
+    /// The answer in `format`.
+    pub fn render(&self, format: Format) -> Result<String> {
+        let mut out = String::new();
+        if let Some(text) = &self.explanation {
+            match format {
+                Format::Text => out.push_str(&format!("{text}\n")),
+                Format::Md => out.push_str(&format!("```text\n{text}```\n\n")),
+                Format::Tex => out.push_str(&tex_comment(text)),
+                Format::Json | Format::Csv => {}
+            }
+        }
+        if format == Format::Json {
+            return json_sorted(self);
+        }
+        match (&self.cells, &self.structures) {
+            (Some(cells), _) => out.push_str(&counts(&self.query, cells, self.total, format)?),
+            (None, rows) => out.push_str(&listing(
+                &self.query,
+                rows.as_deref().unwrap_or_default(),
+                format,
+                self.verify.as_ref(),
+            )?),
+        }
+        Ok(out)
+    }
 }
 
 /// The generic check of every structure, refused before any work if there are too many.
@@ -218,19 +413,18 @@ fn verify_all(
     query: &Query,
     structures: &[Structure],
     options: &Options,
-) -> anyhow::Result<Vec<GenericReport>> {
+) -> Result<Vec<GenericReport>> {
     let n = structures.len();
     let checks = n as u64 * u64::from(options.trials);
     if n > generic::MAX_VERIFIED || checks > generic::MAX_VERIFIED_TRIALS {
-        return Err(crate::BadInput(format!(
+        return Err(bad(format!(
             "--verify would check {n} structures × {} trials = {checks} instances: expected at \
              most {} structures and {} instances (narrow --mobility, --fingers or \
              --contact-dof, or lower --trials)",
             options.trials,
             generic::MAX_VERIFIED,
             generic::MAX_VERIFIED_TRIALS
-        ))
-        .into());
+        )));
     }
     let fingers: Vec<&[handsynth_synthesis::Finger]> =
         structures.iter().map(|s| s.fingers.as_slice()).collect();
@@ -296,30 +490,12 @@ fn verified_summary(reports: &[GenericReport], options: &Options) -> String {
 
 fn listing(
     query: &Query,
+    rows: &[StructureRow],
     format: Format,
-    explanation: Option<&str>,
-    verify: Option<Options>,
-) -> anyhow::Result<String> {
-    let structures = enumerate(query)?;
-    let reports = match &verify {
-        Some(options) => Some(verify_all(query, &structures, options)?),
-        None => None,
-    };
-    let verified_text = match (&reports, &verify) {
-        (Some(r), Some(o)) => Some(verified_summary(r, o)),
-        _ => None,
-    };
-    let mut generic_reports = reports.into_iter().flatten();
-    let rows: Vec<StructureRow> = structures
-        .iter()
-        .map(|s| StructureRow {
-            mobility: s.mobility,
-            fingers: s.fingers.len(),
-            contact_dof: s.contact_dofs(),
-            joints: s.joints(),
-            generic: generic_reports.next(),
-        })
-        .collect();
+    verify: Option<&Options>,
+) -> Result<String> {
+    let reports: Vec<GenericReport> = rows.iter().filter_map(|r| r.generic.clone()).collect();
+    let verified_text = verify.map(|o| verified_summary(&reports, o));
     let mut headers = vec!["mobility", "fingers", "contact_dof", "joints"];
     if verify.is_some() {
         headers.extend([
@@ -330,7 +506,7 @@ fn listing(
         ]);
     }
     let mut table = Table::new(&headers);
-    for r in &rows {
+    for r in rows {
         let mut row = vec![
             r.mobility.to_string(),
             r.fingers.to_string(),
@@ -347,7 +523,7 @@ fn listing(
         }
         table.push(row);
     }
-    let groups = group_structures(&structures);
+    let groups = group_structures(rows);
     let cells_table = || {
         let mut t = Table::new(&["F", "n", "f", "structures"]);
         for g in &groups {
@@ -364,14 +540,10 @@ fn listing(
         }
         t
     };
-    let summary = format!(
-        "{} structures in {} cells.\n",
-        structures.len(),
-        groups.len()
-    );
+    let summary = format!("{} structures in {} cells.\n", rows.len(), groups.len());
     if let Some(verified) = &verified_text {
         // JSON and CSV carry the check in their rows; the other formats get a row a structure.
-        let t = verified_table(&rows, query.mixed);
+        let t = verified_table(rows, query.mixed);
         match format {
             Format::Md => {
                 return Ok(format!(
@@ -400,13 +572,7 @@ fn listing(
         }
     }
     Ok(match format {
-        Format::Json => json(&serde_json::json!({
-            "space": query.space.name(),
-            "mixed": query.mixed,
-            "structures": rows,
-            "total": rows.len(),
-            "explanation": explanation,
-        }))?,
+        Format::Json => unreachable!("JSON is the answer's own"),
         Format::Csv => table.to_csv()?,
         Format::Md => format!(
             "## Admissible structures\n\n{}\n\n{}\n{summary}",
@@ -418,7 +584,7 @@ fn listing(
             tex_comment(&describe(query)),
             cells_table().to_tex()
         ),
-        Format::Text if structures.is_empty() => {
+        Format::Text if rows.is_empty() => {
             format!(
                 "Admissible structures — {}\n\nNo admissible structures.\n",
                 describe(query)
@@ -439,40 +605,23 @@ fn listing(
     })
 }
 
-fn counts(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::Result<String> {
-    let cells: Vec<CellCount> = count(query)?;
-    let total: u64 = cells.iter().map(|c| c.count).sum();
-    let rows: Vec<CountRow> = cells
-        .iter()
-        .map(|c| CountRow {
-            mobility: c.mobility,
-            fingers: c.fingers,
-            contact_dof: &c.contact_dofs,
-            count: c.count,
-        })
-        .collect();
+fn counts(query: &Query, rows: &[CountRow], total: u64, format: Format) -> Result<String> {
     let mut table = Table::new(&["mobility", "fingers", "contact_dof", "count"]);
-    for r in &rows {
+    for r in rows {
         table.push(vec![
             r.mobility.to_string(),
             r.fingers.to_string(),
             if query.mixed {
-                list(r.contact_dof)
+                list(&r.contact_dof)
             } else {
-                dof_label(r.contact_dof, false)
+                dof_label(&r.contact_dof, false)
             },
             r.count.to_string(),
         ]);
     }
-    let summary = format!("{total} structures in {} cells.\n", cells.len());
+    let summary = format!("{total} structures in {} cells.\n", rows.len());
     Ok(match format {
-        Format::Json => json(&serde_json::json!({
-            "space": query.space.name(),
-            "mixed": query.mixed,
-            "cells": rows,
-            "total": total,
-            "explanation": explanation,
-        }))?,
+        Format::Json => unreachable!("JSON is the answer's own"),
         Format::Csv => table.to_csv()?,
         Format::Md => format!(
             "## Admissible structures per cell\n\n{}\n\n{}\n{summary}",
@@ -485,12 +634,12 @@ fn counts(query: &Query, format: Format, explanation: Option<&str>) -> anyhow::R
             table.to_tex()
         ),
         Format::Text => {
-            let groups: Vec<Group<u64>> = cells
+            let groups: Vec<Group<u64>> = rows
                 .iter()
                 .map(|c| Group {
                     mobility: c.mobility,
                     fingers: c.fingers as usize,
-                    dofs: c.contact_dofs.clone(),
+                    dofs: c.contact_dof.clone(),
                     items: vec![c.count],
                 })
                 .collect();

@@ -1,0 +1,540 @@
+//! `atlas`: a metric of the report's symmetric hand for every design of an N × N grid of link
+//! lengths (l1, l2) ([`handsynth_workspace::atlas`]), as a table of designs and a heat map.
+
+use std::fmt::Write as _;
+use std::time::Instant;
+
+use handsynth_render::HeatMap;
+use handsynth_workspace::atlas::{
+    AtlasGrid, AtlasMetric, AtlasSpec, AtlasSummary, BestDesign, atlas_grid,
+};
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::Format;
+use crate::error::{Error, Result, bad_value};
+use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
+use crate::table::{Table, json, num, tex_comment};
+use crate::values::{parse_angle, parse_count, parse_length, parse_length_range};
+
+/// The largest `--grid`.
+pub const MAX_GRID: u32 = 4000;
+
+/// The words `--metric` takes.
+const METRICS: [&str; 2] = ["area", "orientation"];
+
+const ATLAS_OWN: [OptionSpec; 7] = [
+    OptionSpec::new(
+        "base-side",
+        ValueKind::Length,
+        "Side L of the base triangle.",
+    ),
+    OptionSpec::new(
+        "grasp-radius",
+        ValueKind::Length,
+        "Circumradius l3 of the grasp triangle.",
+    ),
+    OptionSpec::new(
+        "l1",
+        ValueKind::LengthRange,
+        "Range of the proximal link l1, A..B: N evenly spaced values, both ends included.",
+    ),
+    OptionSpec::new(
+        "l2",
+        ValueKind::LengthRange,
+        "Range of the distal link l2, A..B: N evenly spaced values, both ends included.",
+    ),
+    OptionSpec::new(
+        "grid",
+        ValueKind::Count,
+        "Values per axis: N × N designs, N from 1 to 4000.",
+    ),
+    OptionSpec::new(
+        "metric",
+        ValueKind::Choice(&METRICS),
+        "What to compute for every design.",
+    )
+    .with_default("area"),
+    OptionSpec::new(
+        "phi",
+        ValueKind::Angle,
+        "Orientation φ of the object for the area metric, degrees [default: 0].",
+    ),
+];
+
+/// `atlas`: its options.
+pub const ATLAS: CommandSpec = CommandSpec {
+    name: "atlas",
+    about: "An atlas of designs: a metric of the report's symmetric hand over an N × N grid of (l1, l2), as CSV and a heat map.",
+    groups: &[&ATLAS_OWN],
+    takes_hand: false,
+    draws: true,
+    tabulates: true,
+};
+
+/// `area` or `orientation`.
+pub fn parse_metric(text: &str) -> Result<AtlasMetric, String> {
+    match text.trim() {
+        "area" => Ok(AtlasMetric::Area),
+        "orientation" => Ok(AtlasMetric::Orientation),
+        other => Err(format!(
+            "'{other}' is not a metric: expected area or orientation"
+        )),
+    }
+}
+
+/// The CSV column and JSON name of a metric.
+fn column(metric: AtlasMetric) -> &'static str {
+    match metric {
+        AtlasMetric::Area => "area",
+        AtlasMetric::Orientation => "orientation_deg",
+    }
+}
+
+/// What a metric's values are, for people.
+fn label(metric: AtlasMetric, phi_deg: f64) -> String {
+    match metric {
+        AtlasMetric::Area => format!("workspace area at φ = {}°", num(phi_deg, 6)),
+        AtlasMetric::Orientation => "total orientation range, degrees".to_owned(),
+    }
+}
+
+/// What a zero means.
+fn zero_label(metric: AtlasMetric) -> &'static str {
+    match metric {
+        AtlasMetric::Area => "empty workspace",
+        AtlasMetric::Orientation => "no orientation",
+    }
+}
+
+/// A grid of designs of the report's symmetric hand.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AtlasRequest {
+    /// Side L of the base triangle.
+    pub base_side: f64,
+    /// Circumradius l3 of the grasp triangle.
+    pub grasp_radius: f64,
+    /// The range of l1.
+    pub l1: (f64, f64),
+    /// The range of l2.
+    pub l2: (f64, f64),
+    /// Values per axis.
+    pub grid: u32,
+    /// What to compute.
+    pub metric: AtlasMetric,
+    /// The orientation of the area metric, degrees (default 0).
+    pub phi: Option<f64>,
+}
+
+impl AtlasRequest {
+    /// The request a query describes.
+    pub fn from_query(query: &Query) -> Result<AtlasRequest> {
+        Ok(AtlasRequest {
+            base_side: query.required("base-side", parse_length)?,
+            grasp_radius: query.required("grasp-radius", parse_length)?,
+            l1: query.required("l1", parse_length_range)?,
+            l2: query.required("l2", parse_length_range)?,
+            grid: query.required("grid", parse_count)?,
+            metric: query.value_or("metric", parse_metric)?,
+            phi: query.value("phi", parse_angle)?,
+        })
+    }
+
+    /// Checks what one value cannot tell alone, and both corners of the grid: before any work.
+    pub fn validate(&self) -> Result<()> {
+        if self.grid == 0 || self.grid > MAX_GRID {
+            return Err(bad_value(
+                "--grid",
+                self.grid,
+                format!("expected 1 to {MAX_GRID} values per axis"),
+            ));
+        }
+        if self.base_side <= 0.0 {
+            return Err(bad_value(
+                "--base-side",
+                self.base_side,
+                "expected a positive length",
+            ));
+        }
+        for (flag, (a, b)) in [("--l1", self.l1), ("--l2", self.l2)] {
+            if a <= 0.0 {
+                return Err(bad_value(
+                    flag,
+                    format!("{a}..{b}"),
+                    "links must be positive: expected A > 0",
+                ));
+            }
+        }
+        if self.metric != AtlasMetric::Area
+            && let Some(phi) = self.phi
+        {
+            return Err(bad_value(
+                "--phi",
+                phi,
+                "--phi applies to --metric area only (the orientation metric covers every φ)",
+            ));
+        }
+        self.spec()
+            .validate()
+            .map_err(|e| Error::BadInput(e.to_string()))
+    }
+
+    fn spec(&self) -> AtlasSpec {
+        AtlasSpec {
+            base_side: self.base_side,
+            grasp_radius: self.grasp_radius,
+            l1: [self.l1.0, self.l1.1],
+            l2: [self.l2.0, self.l2.1],
+            n: self.grid as usize,
+            metric: self.metric,
+            phi: self.phi.unwrap_or(0.0).to_radians(),
+        }
+    }
+}
+
+/// Where the caller wrote the atlas.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct AtlasFiles {
+    /// The table of designs.
+    pub csv: Option<String>,
+    /// The heat map, PNG.
+    pub png: Option<String>,
+    /// The heat map, SVG.
+    pub svg: Option<String>,
+}
+
+/// An atlas: every design's value ([`AtlasAnswer::table_csv`]), the best, and how long it took.
+#[derive(Debug, Clone, Serialize)]
+pub struct AtlasAnswer {
+    /// `area` or `orientation_deg`.
+    pub metric: &'static str,
+    /// The orientation of the area metric, degrees.
+    pub phi_deg: Option<f64>,
+    /// Side L of the base triangle.
+    pub base_side: f64,
+    /// Circumradius l3 of the grasp triangle.
+    pub grasp_radius: f64,
+    /// Values per axis.
+    pub grid: usize,
+    /// Designs in all.
+    pub designs: usize,
+    /// The range of l1.
+    pub l1: [f64; 2],
+    /// The range of l2.
+    pub l2: [f64; 2],
+    /// `null` when every design's value is 0.
+    pub best: Option<BestDesign>,
+    /// How many designs reach the best value (the best is the first of them in CSV order).
+    pub best_count: usize,
+    /// Designs whose value is not 0.
+    pub nonzero: usize,
+    /// Time to evaluate the designs.
+    pub seconds: f64,
+    /// Designs evaluated a second.
+    pub designs_per_second: f64,
+    /// Time of the whole run, files included ([`AtlasAnswer::finished`]).
+    pub total_seconds: f64,
+    /// Threads used.
+    pub threads: usize,
+    /// The files the caller wrote.
+    pub files: AtlasFiles,
+    #[serde(skip)]
+    values: AtlasGrid,
+    #[serde(skip)]
+    kind: AtlasMetric,
+    #[serde(skip)]
+    started: Instant,
+}
+
+/// The atlas a request asks for; `progress(k)` is told each time `k` more designs are done.
+pub fn atlas(args: &AtlasRequest, progress: &(dyn Fn(usize) + Sync)) -> Result<AtlasAnswer> {
+    let started = Instant::now();
+    args.validate()?;
+    let n = args.grid as usize;
+    let phi_deg = args.phi.unwrap_or(0.0);
+    let spec = args.spec();
+    let compute = Instant::now();
+    let values = atlas_grid(&spec, progress).map_err(|e| Error::BadInput(e.to_string()))?;
+    let seconds = compute.elapsed().as_secs_f64();
+    let AtlasSummary {
+        best,
+        best_count,
+        nonzero,
+    } = values.summary();
+    let designs = n * n;
+    Ok(AtlasAnswer {
+        metric: column(args.metric),
+        phi_deg: (args.metric == AtlasMetric::Area).then_some(phi_deg),
+        base_side: args.base_side,
+        grasp_radius: args.grasp_radius,
+        grid: n,
+        designs,
+        l1: spec.l1,
+        l2: spec.l2,
+        best,
+        best_count,
+        nonzero,
+        seconds,
+        designs_per_second: designs as f64 / seconds.max(1e-9),
+        total_seconds: started.elapsed().as_secs_f64(),
+        threads: rayon::current_num_threads(),
+        files: AtlasFiles::default(),
+        values,
+        kind: args.metric,
+        started,
+    })
+}
+
+impl AtlasAnswer {
+    /// Every design as CSV, `l1,l2,<metric>`, one row a design (l1, then l2, ascending), at full
+    /// precision. Rows are formatted on all cores.
+    pub fn table_csv(&self) -> String {
+        let header = format!("l1,l2,{}\n", self.metric);
+        let n = self.grid;
+        // Each l2 is written n times: format it once.
+        let l2_text: Vec<String> = self.values.l2.iter().map(f64::to_string).collect();
+        let columns: Vec<String> = self
+            .values
+            .l1
+            .par_iter()
+            .enumerate()
+            .map(|(i, l1)| {
+                let mut csv = String::with_capacity(n * 48);
+                let l1_text = format!("{l1},");
+                for (l2_text, v) in l2_text.iter().zip(&self.values.values[i * n..(i + 1) * n]) {
+                    csv.push_str(&l1_text);
+                    csv.push_str(l2_text);
+                    let _ = writeln!(csv, ",{v}");
+                }
+                csv
+            })
+            .collect();
+        let mut csv =
+            String::with_capacity(header.len() + columns.iter().map(String::len).sum::<usize>());
+        csv.push_str(&header);
+        for column in columns {
+            csv.push_str(&column);
+        }
+        csv
+    }
+
+    /// The heat map with the best design marked, for [`handsynth_render`].
+    fn heat_map<T>(&self, draw: impl FnOnce(&HeatMap) -> T) -> T {
+        let n = self.grid;
+        let label = label(self.kind, self.phi_deg.unwrap_or(0.0));
+        let title = format!("Atlas of the report's symmetric hand: {label}");
+        let subtitle = format!(
+            "L = {}, l3 = {}; {n} × {n} designs, l1 (proximal link) {} .. {}, l2 (distal link) {} .. {}",
+            self.base_side, self.grasp_radius, self.l1[0], self.l1[1], self.l2[0], self.l2[1]
+        );
+        let best_note = if self.best_count > 1 {
+            format!(
+                "(the first of {} with this value)",
+                designs(self.best_count)
+            )
+        } else {
+            String::new()
+        };
+        let grid = self.values.transposed();
+        let map = HeatMap {
+            values: &grid,
+            columns: n,
+            rows: n,
+            x_range: [self.values.l1[0], self.values.l1[n - 1]],
+            y_range: [self.values.l2[0], self.values.l2[n - 1]],
+            x_label: "l1",
+            y_label: "l2",
+            metric_label: &label,
+            zero_label: Some(zero_label(self.kind)),
+            best: self.best.map(|b| [b.l1, b.l2, b.value]),
+            best_note: &best_note,
+            title: &title,
+            subtitle: &subtitle,
+        };
+        draw(&map)
+    }
+
+    /// The heat map as an SVG document.
+    pub fn svg(&self) -> String {
+        self.heat_map(handsynth_render::heatmap_svg)
+    }
+
+    /// The heat map as PNG (drawn at a pixel a design, not through the SVG).
+    pub fn png(&self) -> Result<Vec<u8>> {
+        Ok(self.heat_map(handsynth_render::heatmap_png)?)
+    }
+
+    /// Says where the caller wrote the files and when it finished, for the text and JSON.
+    pub fn finished(&mut self, files: AtlasFiles) {
+        self.files = files;
+        self.total_seconds = self.started.elapsed().as_secs_f64();
+    }
+
+    /// The answer in `format`.
+    pub fn render(&self, format: Format) -> Result<String> {
+        let label = label(self.kind, self.phi_deg.unwrap_or(0.0));
+        Ok(match format {
+            Format::Json => json(self)?,
+            Format::Text => text(self, &label),
+            Format::Md => format!(
+                "```text\n{}```\n\n{}",
+                text(self, &label),
+                table(self).to_markdown()
+            ),
+            Format::Csv => table(self).to_csv()?,
+            Format::Tex => format!(
+                "{}{}",
+                tex_comment(&text(self, &label)),
+                table(self).to_tex()
+            ),
+        })
+    }
+}
+
+/// `1234567` as `1 234 567`.
+fn count(v: usize) -> String {
+    let digits = v.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// `1 design`, `1 000 designs`.
+fn designs(v: usize) -> String {
+    format!("{} design{}", count(v), if v == 1 { "" } else { "s" })
+}
+
+/// `0.356 ms`, `745 ms`, `2.41 s`.
+fn duration(seconds: f64) -> String {
+    if seconds < 1.0 {
+        format!(
+            "{} ms",
+            num(seconds * 1e3, if seconds < 0.01 { 3 } else { 0 })
+        )
+    } else {
+        format!("{} s", num(seconds, 2))
+    }
+}
+
+/// The text answer: every line but those naming files within 80 columns.
+fn text(a: &AtlasAnswer, label: &str) -> String {
+    const INDENT: &str = "        ";
+    let mut out = format!(
+        "Atlas: {label}\nThe report's symmetric hand, L = {}, l3 = {}\n",
+        a.base_side, a.grasp_radius
+    );
+    out.push_str(&format!(
+        "Grid:   {g} × {g} = {}\n",
+        designs(a.designs),
+        g = a.grid
+    ));
+    for (name, r) in [("l1", a.l1), ("l2", a.l2)] {
+        if a.grid > 1 {
+            out.push_str(&format!(
+                "{INDENT}{name} = {} .. {}, step {}\n",
+                r[0],
+                r[1],
+                num((r[1] - r[0]) / (a.grid - 1) as f64, 9)
+            ));
+        } else {
+            out.push_str(&format!(
+                "{INDENT}{name} = {} (a grid of 1: the range's start)\n",
+                r[0]
+            ));
+        }
+    }
+    match &a.best {
+        Some(b) => {
+            out.push_str(&format!(
+                "Best:   {} = {}\n{INDENT}at l1 = {}, l2 = {}\n",
+                a.metric,
+                num(b.value, 9),
+                b.l1,
+                b.l2
+            ));
+            if a.best_count > 1 {
+                out.push_str(&format!(
+                    "{INDENT}(the first, by l1 then l2, of {} with this value)\n",
+                    designs(a.best_count)
+                ));
+            }
+        }
+        None => out.push_str(&format!(
+            "Best:   none — every design has {} = 0\n",
+            a.metric
+        )),
+    }
+    out.push_str(&format!(
+        "Non-zero {}: {} of {} ({} %)\n",
+        a.metric,
+        count(a.nonzero),
+        designs(a.designs),
+        num(100.0 * a.nonzero as f64 / a.designs as f64, 2)
+    ));
+    out.push_str(&format!(
+        "Time:   {} on {} thread{}, {} designs/s ({} in all)\n",
+        duration(a.seconds),
+        a.threads,
+        if a.threads == 1 { "" } else { "s" },
+        count(a.designs_per_second.round() as usize),
+        duration(a.total_seconds)
+    ));
+    let mut lead = "Wrote:  ";
+    if let Some(csv) = &a.files.csv {
+        out.push_str(&format!(
+            "{lead}{csv} (CSV: l1,l2,{}, a row a design)\n",
+            a.metric
+        ));
+        lead = INDENT;
+    }
+    for (path, kind) in [(&a.files.svg, "SVG"), (&a.files.png, "PNG")] {
+        if let Some(p) = path {
+            out.push_str(&format!("{lead}{p} (heat map, {kind})\n"));
+            lead = INDENT;
+        }
+    }
+    out
+}
+
+fn table(a: &AtlasAnswer) -> Table {
+    let mut t = Table::new(&["quantity", "value"]);
+    let mut row = |k: &str, v: String| t.push(vec![k.to_owned(), v]);
+    row("metric", a.metric.to_owned());
+    if let Some(phi) = a.phi_deg {
+        row("phi_deg", phi.to_string());
+    }
+    row("base_side", a.base_side.to_string());
+    row("grasp_radius", a.grasp_radius.to_string());
+    row("grid", a.grid.to_string());
+    row("designs", a.designs.to_string());
+    row("l1", format!("{}..{}", a.l1[0], a.l1[1]));
+    row("l2", format!("{}..{}", a.l2[0], a.l2[1]));
+    if let Some(b) = &a.best {
+        row("best_l1", b.l1.to_string());
+        row("best_l2", b.l2.to_string());
+        row(&format!("best_{}", a.metric), b.value.to_string());
+        row("best_count", a.best_count.to_string());
+    }
+    row("nonzero", a.nonzero.to_string());
+    row("seconds", a.seconds.to_string());
+    row(
+        "designs_per_second",
+        a.designs_per_second.round().to_string(),
+    );
+    row("threads", a.threads.to_string());
+    if let Some(p) = &a.files.csv {
+        row("csv", p.clone());
+    }
+    if let Some(p) = &a.files.svg {
+        row("svg", p.clone());
+    }
+    if let Some(p) = &a.files.png {
+        row("png", p.clone());
+    }
+    t
+}

@@ -1,0 +1,259 @@
+//! The handsynth command layer: every command as a typed request and a typed answer, and the
+//! answer's renderings beside it. The command line, the web page and the Python package are
+//! thin shells over it: each maps its own input (clap arguments, a query string, keyword
+//! arguments) to a request, calls the command, and shows the answer.
+//!
+//! # Map
+//!
+//! | task | items |
+//! |---|---|
+//! | every command, by name, with its options | [`COMMANDS`], [`CommandSpec`], [`OptionSpec`], [`ValueKind`] |
+//! | a request from name/value pairs (the web's query string) | [`Request::from_query`], [`Query`] |
+//! | a request from typed values (the command line, Python) | the `*Request` structs below |
+//! | run any request; its answer in any format, its picture, its data table | [`run`] → [`Answer`], [`Answer::render`], [`Answer::svg`], [`Answer::table_csv`] |
+//! | the values options take, parsed from text | [`values`] |
+//! | how a command fails | [`Error`] |
+//!
+//! | command | request → answer | function |
+//! |---|---|---|
+//! | `contacts` (Table 1) | — → [`ContactsAnswer`] | [`contacts()`] |
+//! | `mobility` | [`MobilityRequest`] → [`MobilityAnswer`] | [`mobility()`] |
+//! | `synthesize` | [`SynthesizeRequest`] → [`SynthesizeAnswer`] | [`synthesize()`] |
+//! | `paper-check` | — → [`PaperCheckAnswer`] | [`paper_check()`] |
+//! | `workspace` | [`WorkspaceRequest`] → [`WorkspaceAnswer`] | [`workspace()`] |
+//! | `criteria` | [`CriteriaRequest`] → [`CriteriaAnswer`] | [`criteria()`] |
+//! | `chart` | [`ChartRequest`] → [`ChartAnswer`] | [`chart()`] |
+//! | `orientation` | [`OrientationRequest`] → [`OrientationAnswer`] | [`orientation()`] |
+//! | `atlas` | [`AtlasRequest`] → [`AtlasAnswer`] | [`atlas()`] |
+//!
+//! Every answer is `serde::Serialize`: its JSON is [`Format::Json`]'s rendering. Files are the
+//! caller's: an answer gives its picture as SVG text (PNG through
+//! [`handsynth_render::svg_to_png`]) and its data table as CSV text, and the caller writes them
+//! where it likes.
+
+mod atlas;
+mod chart;
+mod contacts;
+mod criteria;
+mod error;
+mod generic;
+mod hand;
+mod limits;
+mod mobility;
+mod options;
+mod orientation;
+mod paper_check;
+mod synthesize;
+pub mod table;
+pub mod values;
+mod workspace;
+
+pub use atlas::{ATLAS, AtlasAnswer, AtlasFiles, AtlasRequest, MAX_GRID, atlas, parse_metric};
+pub use chart::{CHART, ChartAnswer, ChartAxis, ChartRequest, Curve, Written, chart};
+pub use contacts::{CONTACTS, ContactRow, ContactsAnswer, contacts};
+pub use criteria::{CRITERIA, CriteriaAnswer, CriteriaRequest, criteria};
+pub use error::{Error, Result};
+pub use hand::{ChosenHand, HandFile, HandOptions, choose, symmetric};
+pub use limits::LimitOptions;
+pub use mobility::{MOBILITY, MobilityAnswer, MobilityRequest, mobility};
+pub use options::{CommandSpec, OptionSpec, Query, ValueKind};
+pub use orientation::{
+    MAX_PROFILE, ORIENTATION, OrientationAnswer, OrientationRequest, orientation,
+};
+pub use paper_check::{PAPER_CHECK, PaperCheckAnswer, paper_check};
+pub use synthesize::{
+    CountRow, SYNTHESIZE, StructureRow, SynthesizeAnswer, SynthesizeRequest, synthesize,
+};
+pub use workspace::{
+    ConstantWorkspaceAnswer, TotalWorkspaceAnswer, WORKSPACE, WorkspaceAnswer, WorkspaceRequest,
+    workspace,
+};
+
+use serde::Serialize;
+
+/// How an answer is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Format {
+    /// Aligned text for a terminal, laid out like the report's tables.
+    #[default]
+    Text,
+    /// JSON, with the field names of ARCHITECTURE.md's contract.
+    Json,
+    /// Comma-separated values with a header row.
+    Csv,
+    /// Markdown tables.
+    Md,
+    /// LaTeX `tabular` environments.
+    Tex,
+}
+
+/// Every command of the layer, in the order the command line lists them. `report` (a folder of
+/// files) and `serve` (the web server) are the command line's own and are not here.
+pub const COMMANDS: [&CommandSpec; 9] = [
+    &CONTACTS,
+    &MOBILITY,
+    &SYNTHESIZE,
+    &PAPER_CHECK,
+    &WORKSPACE,
+    &CRITERIA,
+    &CHART,
+    &ORIENTATION,
+    &ATLAS,
+];
+
+/// The command called `name`.
+pub fn command(name: &str) -> Result<&'static CommandSpec> {
+    COMMANDS
+        .iter()
+        .copied()
+        .find(|c| c.name == name)
+        .ok_or_else(|| {
+            let names: Vec<&str> = COMMANDS.iter().map(|c| c.name).collect();
+            Error::BadInput(format!(
+                "unknown command '{name}': expected one of {}",
+                names.join(", ")
+            ))
+        })
+}
+
+/// Any command's request.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Request {
+    /// `contacts`.
+    Contacts,
+    /// `mobility`.
+    Mobility(MobilityRequest),
+    /// `synthesize`.
+    Synthesize(SynthesizeRequest),
+    /// `paper-check`.
+    PaperCheck,
+    /// `workspace`.
+    Workspace(WorkspaceRequest),
+    /// `criteria`.
+    Criteria(CriteriaRequest),
+    /// `chart`.
+    Chart(ChartRequest),
+    /// `orientation`.
+    Orientation(OrientationRequest),
+    /// `atlas`.
+    Atlas(AtlasRequest),
+}
+
+impl Request {
+    /// The request for `command` that `pairs` (option name without dashes, value as text)
+    /// describe, with an uploaded hand file for the commands that take one. Bad values are
+    /// refused in the command line's own words.
+    pub fn from_query(
+        command: &str,
+        pairs: &[(String, String)],
+        hand: Option<HandFile>,
+    ) -> Result<Request> {
+        let spec = self::command(command)?;
+        if hand.is_some() && !spec.takes_hand {
+            return Err(Error::BadInput(format!("'{command}' takes no hand file")));
+        }
+        let query = Query::new(spec, pairs)?;
+        Ok(match spec.name {
+            "contacts" => Request::Contacts,
+            "mobility" => Request::Mobility(MobilityRequest::from_query(&query)?),
+            "synthesize" => Request::Synthesize(SynthesizeRequest::from_query(&query)?),
+            "paper-check" => Request::PaperCheck,
+            "workspace" => Request::Workspace(WorkspaceRequest::from_query(&query, hand)?),
+            "criteria" => Request::Criteria(CriteriaRequest::from_query(&query)?),
+            "chart" => Request::Chart(ChartRequest::from_query(&query)?),
+            "orientation" => Request::Orientation(OrientationRequest::from_query(&query, hand)?),
+            _ => Request::Atlas(AtlasRequest::from_query(&query)?),
+        })
+    }
+
+    /// Its command.
+    pub fn spec(&self) -> &'static CommandSpec {
+        match self {
+            Request::Contacts => &CONTACTS,
+            Request::Mobility(_) => &MOBILITY,
+            Request::Synthesize(_) => &SYNTHESIZE,
+            Request::PaperCheck => &PAPER_CHECK,
+            Request::Workspace(_) => &WORKSPACE,
+            Request::Criteria(_) => &CRITERIA,
+            Request::Chart(_) => &CHART,
+            Request::Orientation(_) => &ORIENTATION,
+            Request::Atlas(_) => &ATLAS,
+        }
+    }
+}
+
+/// Any command's answer. Its JSON is the inner answer's.
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+#[allow(clippy::large_enum_variant)]
+pub enum Answer {
+    /// `contacts`.
+    Contacts(ContactsAnswer),
+    /// `mobility`.
+    Mobility(MobilityAnswer),
+    /// `synthesize`.
+    Synthesize(SynthesizeAnswer),
+    /// `paper-check`.
+    PaperCheck(PaperCheckAnswer),
+    /// `workspace`.
+    Workspace(WorkspaceAnswer),
+    /// `criteria`.
+    Criteria(CriteriaAnswer),
+    /// `chart`.
+    Chart(ChartAnswer),
+    /// `orientation`.
+    Orientation(OrientationAnswer),
+    /// `atlas`.
+    Atlas(AtlasAnswer),
+}
+
+/// Runs any request (an atlas without progress reports).
+pub fn run(request: &Request) -> Result<Answer> {
+    Ok(match request {
+        Request::Contacts => Answer::Contacts(contacts()),
+        Request::Mobility(r) => Answer::Mobility(mobility(r)?),
+        Request::Synthesize(r) => Answer::Synthesize(synthesize(r)?),
+        Request::PaperCheck => Answer::PaperCheck(paper_check()?),
+        Request::Workspace(r) => Answer::Workspace(workspace(r)?),
+        Request::Criteria(r) => Answer::Criteria(criteria(r)?),
+        Request::Chart(r) => Answer::Chart(chart(r)?),
+        Request::Orientation(r) => Answer::Orientation(orientation(r)?),
+        Request::Atlas(r) => Answer::Atlas(atlas(r, &|_| {})?),
+    })
+}
+
+impl Answer {
+    /// The answer in `format`.
+    pub fn render(&self, format: Format) -> Result<String> {
+        match self {
+            Answer::Contacts(a) => a.render(format),
+            Answer::Mobility(a) => a.render(format),
+            Answer::Synthesize(a) => a.render(format),
+            Answer::PaperCheck(a) => a.render(format),
+            Answer::Workspace(a) => a.render(format),
+            Answer::Criteria(a) => a.render(format),
+            Answer::Chart(a) => a.render(format),
+            Answer::Orientation(a) => a.render(format),
+            Answer::Atlas(a) => a.render(format),
+        }
+    }
+
+    /// Its picture as an SVG document, for the commands that draw one.
+    pub fn svg(&self) -> Option<String> {
+        match self {
+            Answer::Workspace(a) => Some(a.svg()),
+            Answer::Chart(a) => Some(a.svg()),
+            Answer::Orientation(a) => Some(a.svg()),
+            Answer::Atlas(a) => Some(a.svg()),
+            _ => None,
+        }
+    }
+
+    /// Its data table as CSV, for the commands that have one beside their answer (`atlas`).
+    pub fn table_csv(&self) -> Option<String> {
+        match self {
+            Answer::Atlas(a) => Some(a.table_csv()),
+            _ => None,
+        }
+    }
+}

@@ -1,0 +1,125 @@
+//! What the web page adds to the command layer's own checks: bounds on the work one request
+//! may ask for (fingers, mobility, joints, trials, grid sides, profile samples), in the command
+//! line's wording. The command line allows more.
+
+use handsynth_commands::Request;
+
+use crate::Limits;
+
+/// `invalid value 'VALUE' for '--NAME': the web page allows WHAT LIMIT (the command line allows
+/// more)`.
+fn too_large(name: &str, value: impl std::fmt::Display, what: &str, limit: u32) -> String {
+    format!(
+        "invalid value '{value}' for '--{name}': the web page allows {what} {limit} (the command line allows more)"
+    )
+}
+
+fn list(values: &[u32]) -> String {
+    values
+        .iter()
+        .map(u32::to_string)
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+fn at_most(name: &str, value: Option<u32>, limit: u32) -> Result<(), String> {
+    match value {
+        Some(v) if v > limit => Err(too_large(name, v, "at most", limit)),
+        _ => Ok(()),
+    }
+}
+
+fn items_at_most(name: &str, values: Option<&[u32]>, limit: u32) -> Result<(), String> {
+    match values {
+        Some(v) if v.len() > limit as usize => {
+            Err(too_large(name, list(v), "at most", limit) + " (one value a finger)")
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The bounds of the admissibility options.
+fn limits(l: &handsynth_commands::LimitOptions, limits: &Limits) -> Result<(), String> {
+    for (name, range, limit) in [
+        ("mobility", l.mobility, limits.max_mobility),
+        ("fingers", l.fingers, limits.max_fingers),
+    ] {
+        if range.max() > limit {
+            return Err(too_large(name, range, "an upper end of at most", limit));
+        }
+    }
+    at_most("min-joints", Some(l.min_joints), limits.max_joints)?;
+    at_most("max-joints", l.max_joints, limits.max_joints)
+}
+
+/// Checks `request` against the web's `limits`.
+pub(crate) fn check(request: &Request, limits: &Limits) -> Result<(), String> {
+    match request {
+        Request::Mobility(r) => {
+            items_at_most("joints", Some(&r.joints), limits.max_fingers)?;
+            items_at_most("contact-dof", r.contact_dof.as_deref(), limits.max_fingers)?;
+            at_most("trials", r.trials, limits.max_trials)?;
+            self::limits(&r.limits, limits)
+        }
+        Request::Synthesize(r) => {
+            if r.verify {
+                // Its work grows with the number of structures, which only the enumeration
+                // knows (up to 100000 screw-theory instances, tens of seconds).
+                return Err(
+                    "unknown option 'verify' for 'synthesize': the web page does not offer it (the command line does)"
+                        .to_owned(),
+                );
+            }
+            self::limits(&r.limits, limits)
+        }
+        Request::Orientation(r) => at_most("profile", r.profile, limits.max_profile),
+        Request::Atlas(r) => at_most("grid", Some(r.grid), limits.max_atlas_grid),
+        _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn request(command: &str, pairs: &[(&str, &str)]) -> Request {
+        let pairs: Vec<(String, String)> = pairs
+            .iter()
+            .map(|(n, v)| ((*n).to_owned(), (*v).to_owned()))
+            .collect();
+        Request::from_query(command, &pairs, None).expect("a valid request")
+    }
+
+    #[test]
+    fn requests_over_the_web_limits_are_refused() {
+        let limits = Limits::default();
+        let e = check(
+            &request(
+                "atlas",
+                &[
+                    ("grid", "41"),
+                    ("base-side", "1"),
+                    ("grasp-radius", "0.3"),
+                    ("l1", "0.1..1"),
+                    ("l2", "0.1..1"),
+                ],
+            ),
+            &limits,
+        )
+        .expect_err("refused");
+        assert!(e.contains("'41' for '--grid'"), "{e}");
+        let e =
+            check(&request("synthesize", &[("fingers", "3..9")]), &limits).expect_err("refused");
+        assert!(e.contains("'3..9' for '--fingers'"), "{e}");
+        let e = check(
+            &request(
+                "mobility",
+                &[("joints", "1,1,1,1,1,1,1,1,1"), ("contact-dof", "3")],
+            ),
+            &limits,
+        )
+        .expect_err("refused");
+        assert!(e.contains("'--joints'"), "{e}");
+        assert!(check(&request("synthesize", &[("fingers", "3..8")]), &limits).is_ok());
+    }
+}

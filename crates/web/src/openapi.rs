@@ -1,0 +1,168 @@
+//! The API's OpenAPI 3.1 document, generated from the command layer's description of every
+//! command and option ([`handsynth_commands::COMMANDS`]), so that it cannot drift from what
+//! the routes accept. Served at `/api/openapi.json`.
+
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use handsynth_commands::{COMMANDS, CommandSpec, OptionSpec, ValueKind};
+use utoipa::openapi::path::{
+    HttpMethod, OperationBuilder, ParameterBuilder, ParameterIn, PathItem, PathsBuilder,
+};
+use utoipa::openapi::request_body::RequestBodyBuilder;
+use utoipa::openapi::schema::{ObjectBuilder, Type};
+use utoipa::openapi::{
+    Content, InfoBuilder, OpenApi, OpenApiBuilder, Required, ResponseBuilder, ResponsesBuilder,
+};
+
+/// The schema of an option's value: a boolean for a switch, a non-negative integer for a count,
+/// a string (checked by the command layer) for the rest.
+fn value_schema(option: &OptionSpec) -> ObjectBuilder {
+    let schema = ObjectBuilder::new();
+    match option.kind {
+        ValueKind::Flag => schema.schema_type(Type::Boolean),
+        ValueKind::Count => schema.schema_type(Type::Integer).minimum(Some(0)),
+        ValueKind::Choice(words) => schema
+            .schema_type(Type::String)
+            .enum_values(Some(words.iter().copied())),
+        _ => schema.schema_type(Type::String),
+    }
+}
+
+/// `{"error": "…"}`, the body of every failure.
+fn error_schema() -> ObjectBuilder {
+    ObjectBuilder::new()
+        .schema_type(Type::Object)
+        .property(
+            "error",
+            ObjectBuilder::new()
+                .schema_type(Type::String)
+                .description(Some("One line: what was wrong, naming the value.")),
+        )
+        .required("error")
+}
+
+/// One operation: the command's options as query parameters, its answer as `content_type`.
+fn operation(
+    command: &CommandSpec,
+    method: HttpMethod,
+    content_type: &str,
+    answer: ObjectBuilder,
+) -> PathItem {
+    let mut op = OperationBuilder::new()
+        .summary(Some(command.about))
+        .operation_id(Some(format!(
+            "{}_{}_{}",
+            match method {
+                HttpMethod::Post => "post",
+                _ => "get",
+            },
+            content_type
+                .split('/')
+                .nth(1)
+                .unwrap_or("json")
+                .split(';')
+                .next()
+                .unwrap_or(""),
+            command.name.replace('-', "_")
+        )));
+    for option in command.options() {
+        let mut description = option.help.to_owned();
+        if let Some(default) = option.default {
+            description.push_str(&format!(" [default: {default}]"));
+        }
+        op = op.parameter(
+            ParameterBuilder::new()
+                .name(option.name)
+                .parameter_in(ParameterIn::Query)
+                .required(Required::False)
+                .description(Some(description))
+                .schema(Some(value_schema(option))),
+        );
+    }
+    if method == HttpMethod::Post {
+        op = op.request_body(Some(
+            RequestBodyBuilder::new()
+                .description(Some(
+                    "A hand file: TOML, [[finger]] tables of base, links and contact (the command line's --hand FILE).",
+                ))
+                .content("application/toml", Content::new(Some(ObjectBuilder::new().schema_type(Type::String))))
+                .required(Some(Required::True))
+                .build(),
+        ));
+    }
+    let failure = |what: &str| {
+        ResponseBuilder::new()
+            .description(what)
+            .content("application/json", Content::new(Some(error_schema())))
+            .build()
+    };
+    let mut responses = ResponsesBuilder::new()
+        .response(
+            "200",
+            ResponseBuilder::new()
+                .description("The answer, as the command line gives it.")
+                .content(content_type, Content::new(Some(answer)))
+                .build(),
+        )
+        .response(
+            "400",
+            failure("Bad input: the command line's own one-line message."),
+        )
+        .response("503", failure("Busy, or the request ran out of time."));
+    if method == HttpMethod::Post {
+        responses = responses.response("413", failure("The hand file is too large."));
+    }
+    PathItem::new(method, op.responses(responses.build()))
+}
+
+/// The whole document.
+pub fn document() -> OpenApi {
+    let mut paths = PathsBuilder::new();
+    // Whether the answer is JSON (an object) or text (SVG, CSV).
+    let (json, text) = (true, false);
+    for command in COMMANDS {
+        let mut routes = vec![(format!("/api/{}", command.name), "application/json", json)];
+        if command.draws {
+            routes.push((format!("/svg/{}", command.name), "image/svg+xml", text));
+            routes.push((format!("/view/{}", command.name), "application/json", json));
+        }
+        if command.tabulates {
+            routes.push((format!("/csv/{}", command.name), "text/csv", text));
+        }
+        for (path, content_type, answer) in routes {
+            let answer = || {
+                ObjectBuilder::new().schema_type(if answer { Type::Object } else { Type::String })
+            };
+            paths = paths.path(
+                &path,
+                operation(command, HttpMethod::Get, content_type, answer()),
+            );
+            if command.takes_hand {
+                paths = paths.path(
+                    &path,
+                    operation(command, HttpMethod::Post, content_type, answer()),
+                );
+            }
+        }
+    }
+    OpenApiBuilder::new()
+        .info(
+            InfoBuilder::new()
+                .title("handsynth")
+                .version(env!("CARGO_PKG_VERSION"))
+                .description(Some(
+                    "Structural synthesis and workspace analysis of multi-fingered robot hands: every command of the handsynth command line, its options as query parameters.",
+                ))
+                .build(),
+        )
+        .paths(paths.build())
+        .build()
+}
+
+/// `GET /api/openapi.json`.
+pub(crate) fn response() -> Response {
+    match document().to_pretty_json() {
+        Ok(body) => ([(header::CONTENT_TYPE, "application/json")], body).into_response(),
+        Err(e) => (StatusCode::INTERNAL_SERVER_ERROR, e.to_string()).into_response(),
+    }
+}
