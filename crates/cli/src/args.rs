@@ -309,3 +309,51 @@ pub(crate) struct SynthesizeArgs {
     #[command(flatten)]
     pub(crate) limits: LimitArgs,
 }
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    use super::Cli;
+
+    /// The options that are the command line's own: files it writes, and `--hand FILE` (the web
+    /// takes the file as its request body).
+    const FILE_OPTIONS: [&str; 5] = ["svg", "png", "csv", "hand", "out"];
+
+    /// Every option of every command of the layer is an option of the command line of the same
+    /// name and kind, and the reverse: the web, the OpenAPI document and the command line accept
+    /// one set of options.
+    #[test]
+    fn the_command_line_and_the_command_layer_have_the_same_options() {
+        let cli = Cli::command();
+        for spec in handsynth_commands::COMMANDS {
+            let sub = cli
+                .find_subcommand(spec.name)
+                .unwrap_or_else(|| panic!("no subcommand {}", spec.name));
+            let mut from_cli: Vec<(String, bool)> = sub
+                .get_arguments()
+                .filter_map(|a| {
+                    a.get_long()
+                        .map(|l| (l.to_owned(), !a.get_action().takes_values()))
+                })
+                .filter(|(l, _)| {
+                    !FILE_OPTIONS.contains(&l.as_str()) && l != "format" && l != "help"
+                })
+                .collect();
+            let mut from_layer: Vec<(String, bool)> = spec
+                .options()
+                .map(|o| {
+                    (
+                        o.name.to_owned(),
+                        o.kind == handsynth_commands::ValueKind::Flag,
+                    )
+                })
+                .collect();
+            from_cli.sort();
+            from_layer.sort();
+            assert_eq!(from_cli, from_layer, "{}", spec.name);
+            let takes_hand = sub.get_arguments().any(|a| a.get_long() == Some("hand"));
+            assert_eq!(takes_hand, spec.takes_hand, "{}", spec.name);
+        }
+    }
+}
