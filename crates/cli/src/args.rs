@@ -28,7 +28,7 @@ pub(crate) struct Cli {
 pub(crate) enum Format {
     /// Aligned text for a terminal, laid out like the report's tables.
     Text,
-    /// JSON, with the field names fixed in the design notes.
+    /// JSON, with the field names fixed in ARCHITECTURE.md (the JSON contract).
     Json,
     /// Comma-separated values with a header row.
     Csv,

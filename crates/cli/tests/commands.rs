@@ -1,12 +1,12 @@
 //! End-to-end tests of every `handsynth` command in every output format: the built binary is
 //! run with `assert_cmd`, its exit status and stderr are checked, each format is checked to be
 //! well formed (JSON parses, CSV is rectangular with a header row, Markdown and LaTeX hold
-//! tables), and the answers are checked against the numbers and field names of DESIGN.md §3.
+//! tables), and the answers are checked against the numbers and field names of ARCHITECTURE.md (the JSON contract).
 
 use assert_cmd::Command;
 use serde_json::{Value, json};
 
-/// The formats every command takes (DESIGN.md §3).
+/// The formats every command takes (ARCHITECTURE.md (the JSON contract)).
 const FORMATS: [&str; 5] = ["text", "json", "csv", "md", "tex"];
 
 /// Widest line the text layouts may print.
@@ -354,7 +354,7 @@ fn synthesize_json_is_table_4() {
     assert_eq!(structures.len(), 120);
     assert_eq!(answer["total"], 120);
     let first = &structures[0];
-    // The field names of DESIGN.md §3, spelled exactly.
+    // The field names of ARCHITECTURE.md (the JSON contract), spelled exactly.
     assert_eq!(field(first, "mobility"), &json!(3));
     assert_eq!(field(first, "fingers"), &json!(3));
     assert_eq!(field(first, "contact_dof"), &json!([0, 0, 0]));
@@ -500,7 +500,7 @@ fn paper_check_json_lists_six_differences_and_one_inconsistency() {
             "unknown kind {kind}"
         );
     }
-    // The example of DESIGN.md §3 is the first difference.
+    // The example of ARCHITECTURE.md (the JSON contract) is the first difference.
     let first = &differences[0];
     assert_eq!(first["table"], 4);
     assert_eq!(first["mobility"], 5);

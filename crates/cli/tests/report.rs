@@ -199,7 +199,7 @@ fn html_report_is_one_self_contained_page_with_every_section_and_difference() {
         );
     }
     assert!(page.contains(&html_escape(handsynth_workspace::criteria::EQ19A_TYPO)));
-    // The counterexample of the design notes, and the survey counts.
+    // The counterexample to Eq. 23a (ARCHITECTURE.md), and the survey counts.
     assert!(page.contains("L = 1, l1 = 1.25, l2 = 0.75, l3 = 1/√3 + 0.1"));
     assert!(page.contains("area 10.48"));
     assert!(

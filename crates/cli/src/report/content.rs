@@ -45,7 +45,7 @@ const PROFILE_SAMPLES: u32 = 360;
 /// The orientations of the Eq. 20 curves on the reach charts (as `handsynth chart`), degrees.
 const REACH_PHIS: [f64; 5] = [0.0, 60.0, 90.0, 120.0, 180.0];
 
-/// The design DESIGN.md gives as the counterexample to Eq. 23a: `L = 1`, `l1 = 1.25`,
+/// The counterexample to Eq. 23a (ARCHITECTURE.md, the report and its criteria): `L = 1`, `l1 = 1.25`,
 /// `l2 = 0.75`, `l3 = 1/√3 + 0.1`, `φ = 0`.
 fn counterexample_hand() -> SymmetricHand {
     SymmetricHand {
