@@ -1,6 +1,6 @@
 //! Bad input to `handsynth`: every value a user can mistype must be refused with exit code 2,
 //! one line on stderr that starts with `error: ` and names the value, nothing on stdout, and
-//! never a panic (DESIGN.md §3). Also: a closed stdout pipe (`handsynth synthesize | head -1`)
+//! never a panic (ARCHITECTURE.md, the JSON and CSV contract). Also: a closed stdout pipe (`handsynth synthesize | head -1`)
 //! is not an error.
 
 use std::io::{BufRead, BufReader};

@@ -332,6 +332,24 @@ mod tests {
         assert_eq!(markup("E1 C1C2C3"), "E1 C1C2C3");
     }
 
+    /// The rasteriser honours the symbols' font: `l1` through [`SvgWriter::text`] is not the
+    /// sans-serif `l1` (whose `l` is a bare stroke, like `I` and `|`).
+    #[test]
+    fn the_symbols_font_reaches_the_pixels() {
+        let picture = |write: &dyn Fn(&mut SvgWriter)| {
+            let mut w = SvgWriter::open(80.0, 60.0, "l", &SvgOptions::default(), 1.0);
+            w.background();
+            write(&mut w);
+            let pixmap = crate::raster::render_pixmap(&w.finish()).expect("renders");
+            pixmap.data().to_vec()
+        };
+        let marked = picture(&|w| w.text(10.0, 45.0, r#"font-size="40""#, "l1"));
+        let plain = picture(&|w| w.push(r#"<text x="10" y="45" font-size="40">l1</text>"#));
+        let blank = picture(&|_| {});
+        assert_ne!(plain, blank, "the text is drawn at all");
+        assert_ne!(marked, plain, "the symbol's l is set in another font");
+    }
+
     #[test]
     fn ids_carry_the_prefix_as_an_xml_name() {
         assert_eq!(SvgOptions::default().id("plot-area"), "plot-area");

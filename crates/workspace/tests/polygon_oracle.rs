@@ -317,7 +317,7 @@ fn the_design_notes_cases_agree_with_the_polygon_oracle() {
     let mut stats = Stats::default();
     let k = 1.0 / 3f64.sqrt();
     for (l1, l2, l3, phi) in [
-        // The design notes' counterexample: area ≈ 10.5.
+        // The counterexample to the report's Eq. 23a (ARCHITECTURE.md): area ≈ 10.5.
         (1.25, 0.75, k + 0.1, 0.0),
         // Coincident centres: the whole annulus.
         (0.7, 0.4, k, 0.0),

@@ -1,4 +1,4 @@
-//! Property tests of the constant-orientation workspace (design notes §4): invariance under
+//! Property tests of the constant-orientation workspace (ARCHITECTURE.md, tests by layer): invariance under
 //! moving, turning and renumbering the hand; the area bounded by the smallest annulus and
 //! growing with a finger's reach; witnesses and sampled points checked by kinematics; and the
 //! traced boundary checked on its own — a point-in-region test from the oriented arcs alone
@@ -793,7 +793,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
             None,
         ),
         (
-            "design notes' counterexample",
+            "the counterexample to Eq. 23a",
             symmetric(1.0, 1.25, 0.75, k + 0.1),
             0.0,
             None,
