@@ -10,7 +10,6 @@ mod args;
 mod atlas;
 mod files;
 mod progress;
-mod report;
 mod report_command;
 mod run;
 mod serve;

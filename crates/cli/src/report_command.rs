@@ -10,7 +10,7 @@ use handsynth_commands::choose;
 use crate::args::{Format, HandArgs, ReportArgs};
 use crate::bad_value;
 use crate::files::write_atomically;
-use crate::report::{self, content::DEFAULT_HAND};
+use handsynth_report::{self as report, content::DEFAULT_HAND};
 
 /// The page's file name in `--out`, per form.
 const HTML_FILE: &str = "index.html";

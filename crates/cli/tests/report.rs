@@ -270,6 +270,42 @@ fn a_hand_file_gets_the_sections_that_apply_to_it() {
     assert!(page.contains("the hand from the file is not one"));
 }
 
+/// Issue 11: a hand of four fingers is worded as one, not as the report's three-fingered hand.
+#[test]
+fn a_four_finger_hand_is_worded_for_its_fingers() {
+    let tmp = TempDir::new("four");
+    let hand = tmp.path().join("four.toml");
+    let finger = |x: f64, y: f64, cx: f64, cy: f64| {
+        format!(
+            "[[finger]]\nbase = [{x:?}, {y:?}]\nlinks = [0.6, 0.4]\ncontact = [{cx:?}, {cy:?}]\n"
+        )
+    };
+    let text = [
+        finger(0.0, 0.0, -0.1, -0.1),
+        finger(1.0, 0.0, 0.1, -0.1),
+        finger(1.0, 1.0, 0.1, 0.1),
+        finger(0.0, 1.0, -0.1, 0.1),
+    ]
+    .concat();
+    std::fs::write(&hand, text).expect("hand file");
+    let out_dir = tmp.path().join("out");
+    run_ok(&[
+        "report",
+        "--hand",
+        hand.to_str().expect("UTF-8"),
+        "--out",
+        out_dir.to_str().expect("UTF-8"),
+    ]);
+    let page = std::fs::read_to_string(out_dir.join("index.html")).expect("the page");
+    parse(&page);
+    assert!(
+        page.contains("Workspace of the four-fingered planar hand"),
+        "{page}"
+    );
+    assert!(page.contains("intersection of the four annuli"));
+    assert!(!page.contains("Workspace of the three-fingered"));
+}
+
 /// Refused as bad input: exit code 2, one line on stderr naming `name`, nothing on stdout.
 fn assert_refused(args: &[&str], name: &str) {
     let out = handsynth(args);

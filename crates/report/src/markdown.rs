@@ -1,10 +1,10 @@
 //! The document as Markdown (CommonMark with GitHub's tables), its pictures as SVG files
 //! beside it, linked by relative paths.
 
-use super::{Block, Document, Table};
+use crate::{Block, Document, Table};
 
 /// Text made literal in Markdown: the punctuation that could start markup is backslashed.
-pub(crate) fn escape(text: &str) -> String {
+pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
@@ -45,7 +45,7 @@ fn table(t: &Table) -> String {
 }
 
 /// The Markdown text, and the SVG files it links to: `(file name, contents)`.
-pub(crate) fn render(doc: &Document) -> (String, Vec<(String, String)>) {
+pub fn render(doc: &Document) -> (String, Vec<(String, String)>) {
     let mut out = format!("# {}\n\n", escape(&doc.title));
     for line in &doc.subtitle {
         out.push_str(&format!("{}  \n", escape(line)));

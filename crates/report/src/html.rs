@@ -2,7 +2,7 @@
 //! fetched. The page is also well-formed XML (every element closed, only XML's own entities),
 //! so that the tests can parse it whole.
 
-use super::{Block, Document, Figure, Table};
+use crate::{Block, Document, Figure, Table};
 
 /// The style sheet, inline. No `<` or `&` in it (it sits in an XML-parsable page).
 const STYLE: &str = "
@@ -30,7 +30,7 @@ footer { margin-top: 3rem; font-size: 0.85rem; color: #555; }
 ";
 
 /// Text made safe for HTML (and XML) content and attribute values.
-pub(crate) fn escape(text: &str) -> String {
+pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         match c {
@@ -48,7 +48,7 @@ pub(crate) fn escape(text: &str) -> String {
 
 /// `svg` with every element id, and every reference to one, prefixed by `prefix-`: the
 /// pictures share one page, and each has its own `plot-area` clip path.
-pub(crate) fn scope_ids(svg: &str, prefix: &str) -> String {
+pub fn scope_ids(svg: &str, prefix: &str) -> String {
     let mut ids: Vec<&str> = Vec::new();
     let mut rest = svg;
     while let Some(at) = rest.find(" id=\"") {
@@ -111,7 +111,7 @@ fn figure(f: &Figure) -> String {
 }
 
 /// The page.
-pub(crate) fn render(doc: &Document) -> String {
+pub fn render(doc: &Document) -> String {
     let mut out = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n\

@@ -16,20 +16,19 @@ use handsynth_workspace::{
     Outcome, PlanarHand, SymmetricHand, classify, constant_orientation, feasible_orientations,
 };
 
-use super::{Block, Cell, Document, Figure, Section, Table};
-use crate::BadInput;
-use handsynth_commands::ChosenHand;
+use crate::{Block, Cell, Document, Figure, Section, Table};
 use handsynth_commands::table::{intervals, num, tuple};
+use handsynth_commands::{ChosenHand, Error, Result};
 
 /// The report, as it asks to be cited.
-pub(crate) const CITATION: &str = "Structural Synthesis and Geometry Analysis for Multi-Finger \
+pub const CITATION: &str = "Structural Synthesis and Geometry Analysis for Multi-Finger \
      Hands, NSC 89-2212-E-002-015, National Taiwan University, 2000 (journal version: Lee & \
      Tsai, ASME J. Mech. Des., 2002)";
 
 /// The hand the page shows when none is given: the report draws its symmetric hand (Fig. 2)
 /// without numbers; `L = 1` as in its coordinates, two links a finger, and a grasp triangle
 /// whose workspace shrinks as the object turns and is gone before φ = ±180°.
-pub(crate) const DEFAULT_HAND: SymmetricHand = SymmetricHand {
+pub const DEFAULT_HAND: SymmetricHand = SymmetricHand {
     base_side: 1.0,
     l1: 0.6,
     l2: 0.4,
@@ -37,7 +36,7 @@ pub(crate) const DEFAULT_HAND: SymmetricHand = SymmetricHand {
 };
 
 /// The orientations of the report's Fig. 2 made real, degrees.
-pub(crate) const FIGURE_PHIS: [f64; 4] = [0.0, 60.0, 120.0, 180.0];
+pub const FIGURE_PHIS: [f64; 4] = [0.0, 60.0, 120.0, 180.0];
 
 /// Samples of the orientation profile over (−180°, 180°] (as `handsynth orientation --svg`).
 const PROFILE_SAMPLES: u32 = 360;
@@ -56,12 +55,12 @@ fn counterexample_hand() -> SymmetricHand {
     }
 }
 
-fn bad(e: impl std::fmt::Display) -> anyhow::Error {
-    BadInput(e.to_string()).into()
+fn bad(e: impl std::fmt::Display) -> Error {
+    Error::BadInput(e.to_string())
 }
 
 /// The whole page for the hand `chosen`.
-pub(crate) fn document(chosen: &ChosenHand) -> anyhow::Result<Document> {
+pub fn document(chosen: &ChosenHand) -> Result<Document> {
     let check = paper::check_all();
     let grid = SurveyGrid::default();
     let surveys = survey(&grid);
@@ -95,6 +94,17 @@ pub(crate) fn document(chosen: &ChosenHand) -> anyhow::Result<Document> {
         ],
         sections,
     })
+}
+
+/// `three`, as a word up to twelve (hands have few fingers), digits beyond.
+fn count_word(n: usize) -> String {
+    const WORDS: [&str; 13] = [
+        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+        "eleven", "twelve",
+    ];
+    WORDS
+        .get(n)
+        .map_or_else(|| n.to_string(), |w| (*w).to_owned())
 }
 
 fn about(chosen: &ChosenHand) -> Section {
@@ -424,7 +434,7 @@ fn paper_table(t: &TableCheck, inconsistencies: &[paper::Inconsistency]) -> Sect
     }
 }
 
-fn closed_form_section() -> anyhow::Result<Section> {
+fn closed_form_section() -> Result<Section> {
     let query = Query::report(Space::Spatial);
     let searched = enumerate(&query)?;
     let formula = closed_form(&query)?;
@@ -528,7 +538,7 @@ fn yes_no(b: bool) -> &'static str {
     if b { "non-empty" } else { "empty" }
 }
 
-fn workspace_section(chosen: &ChosenHand) -> anyhow::Result<Section> {
+fn workspace_section(chosen: &ChosenHand) -> Result<Section> {
     let mut headers = vec!["φ", "outcome", "area"];
     if chosen.symmetric.is_some() {
         headers.extend([
@@ -585,13 +595,18 @@ fn workspace_section(chosen: &ChosenHand) -> anyhow::Result<Section> {
             caption,
         }));
     }
-    let mut blocks = vec![Block::Para(
-        "The report's Fig. 2: for a fixed orientation φ of the grasp triangle, finger i keeps \
+    let fingers = count_word(chosen.hand.fingers.len());
+    let grasp = if chosen.hand.fingers.len() == 3 {
+        "grasp triangle"
+    } else {
+        "object"
+    };
+    let mut blocks = vec![Block::Para(format!(
+        "The report's Fig. 2: for a fixed orientation φ of the {grasp}, finger i keeps \
          P in an annulus about C_i (kinematic inversion), and the workspace of P is the \
-         intersection of the three annuli. Here it is computed exactly and drawn, at four \
+         intersection of the {fingers} annuli. Here it is computed exactly and drawn, at four \
          orientations."
-            .to_owned(),
-    )];
+    ))];
     blocks.push(Block::Table(table));
     if chosen.symmetric.is_some() {
         blocks.push(Block::Para(
@@ -605,12 +620,12 @@ fn workspace_section(chosen: &ChosenHand) -> anyhow::Result<Section> {
     blocks.extend(figures);
     Ok(Section {
         id: "workspace",
-        title: "Workspace of the three-fingered planar hand (Fig. 2)".to_owned(),
+        title: format!("Workspace of the {fingers}-fingered planar hand (Fig. 2)"),
         blocks,
     })
 }
 
-fn orientation_section(chosen: &ChosenHand) -> anyhow::Result<Section> {
+fn orientation_section(chosen: &ChosenHand) -> Result<Section> {
     let set = feasible_orientations(&chosen.hand).map_err(bad)?;
     let degrees: Vec<Interval> = set
         .intervals
@@ -677,7 +692,7 @@ fn in_any(set: &[Interval], x: f64) -> bool {
     set.iter().any(|i| i[0] <= x && x <= i[1])
 }
 
-fn charts_section(chosen: &ChosenHand) -> anyhow::Result<Section> {
+fn charts_section(chosen: &ChosenHand) -> Result<Section> {
     let id = "design-charts";
     let title = "Design charts: the report's Eq. 20, 24 and 25 beside the exact sets".to_owned();
     let Some(s) = &chosen.symmetric else {
@@ -850,10 +865,7 @@ fn survey_tables(surveys: &[CriterionSurvey]) -> (Table, Table) {
     (counts, worst)
 }
 
-fn counterexamples_section(
-    grid: &SurveyGrid,
-    surveys: &[CriterionSurvey],
-) -> anyhow::Result<Section> {
+fn counterexamples_section(grid: &SurveyGrid, surveys: &[CriterionSurvey]) -> Result<Section> {
     let s = counterexample_hand();
     let hand: PlanarHand = s.hand().map_err(bad)?;
     let w = constant_orientation(&hand, 0.0).map_err(bad)?;
