@@ -32,6 +32,8 @@ pub(crate) const FONTS: &str = "DejaVu Sans, Arial, Helvetica, sans-serif";
 
 /// The font families of the symbols set in italic in the pictures' text (`l1`, `L`, …): a serif
 /// italic, whose `l` has a tail and cannot be read as `I`, `1` or `|` (see the SVG writer).
+/// DejaVu Serif Italic is in Debian's `fonts-dejavu-extra`; with `fonts-dejavu-core` alone the
+/// rasteriser takes the upright DejaVu Serif, whose `l` has serifs and is as unambiguous.
 pub(crate) const SYMBOL_FONTS: &str = "DejaVu Serif, Georgia, Times New Roman, serif";
 
 /// How many digits [`number_with`] writes.
