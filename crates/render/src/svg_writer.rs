@@ -27,9 +27,11 @@ pub struct SvgOptions {
     /// `fig2-plot-area`. Ids are global to an HTML page, so pictures that share one need
     /// different prefixes. Empty (the default): the ids as they are.
     ///
-    /// So that every id stays an XML name, characters other than ASCII letters, digits, `-`,
-    /// `_` and `.` are written `_`, and a prefix that does not start with an ASCII letter or
-    /// `_` gets a `_` in front (`2` gives `_2-plot-area`).
+    /// So that every id stays an XML name, each character other than ASCII letters, digits,
+    /// `-`, `_` and `.` is written `_x` and its code point in hex and `_` (the prefix
+    /// `phi-−45` gives `phi-_x2212_45-plot-area`), and a prefix that does not start with an
+    /// ASCII letter or `_` gets a `_` in front (`2` gives `_2-plot-area`). Different prefixes
+    /// give different ids.
     pub id_prefix: String,
 }
 
@@ -53,13 +55,13 @@ impl SvgOptions {
         {
             id.push('_');
         }
-        id.extend(self.id_prefix.chars().map(|c| {
+        for c in self.id_prefix.chars() {
             if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
-                c
+                id.push(c);
             } else {
-                '_'
+                let _ = write!(id, "_x{:04x}_", u32::from(c));
             }
-        }));
+        }
         id.push('-');
         id.push_str(name);
         id
@@ -357,7 +359,18 @@ mod tests {
             SvgOptions::with_id_prefix("fig2").id("plot-area"),
             "fig2-plot-area"
         );
-        assert_eq!(SvgOptions::with_id_prefix("2 <x>").id("a"), "_2__x_-a");
+        assert_eq!(
+            SvgOptions::with_id_prefix("2 <x>").id("a"),
+            "_2_x0020__x003c_x_x003e_-a"
+        );
+        assert_eq!(
+            SvgOptions::with_id_prefix("phi-\u{2212}45").id("plot-area"),
+            "phi-_x2212_45-plot-area"
+        );
+        assert_ne!(
+            SvgOptions::with_id_prefix("a+b").id("c"),
+            SvgOptions::with_id_prefix("a\u{2212}b").id("c")
+        );
         let w = SvgWriter::open(10.0, 10.0, "t", &SvgOptions::with_id_prefix("p"), 1.0);
         assert_eq!(w.url("clip"), "url(#p-clip)");
     }
