@@ -85,7 +85,7 @@ fn operation(
                 .description(Some(
                     "A hand file: TOML, [[finger]] tables of base, links and contact (the command line's --hand FILE).",
                 ))
-                .content("application/toml", Content::new(Some(ObjectBuilder::new().schema_type(Type::String))))
+                .content("text/plain", Content::new(Some(ObjectBuilder::new().schema_type(Type::String))))
                 .required(Some(Required::True))
                 .build(),
         ));
