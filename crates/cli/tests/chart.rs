@@ -209,8 +209,15 @@ fn reach_charts_mark_the_design_on_every_curve() {
         "--format",
         "csv",
     ]);
-    assert!(csv.starts_with("phi,"), "{csv}");
-    assert_eq!(csv.lines().count(), 6, "{csv}");
+    // One interval a row (issue 11): every curve's ranges, all five default orientations.
+    assert!(csv.starts_with("phi_deg,kind,lo,hi\n"), "{csv}");
+    let mut phis: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split(',').next())
+        .collect();
+    phis.dedup();
+    assert_eq!(phis, ["0", "60", "90", "120", "180"], "{csv}");
     std::fs::remove_dir_all(&dir).expect("clean up");
 }
 

@@ -87,7 +87,11 @@ fn text_csv_and_pictures() {
     assert!(text.lines().all(|l| l.chars().count() <= 80), "{text}");
     let csv = handsynth(&with(&["--phi-range", "-10..10", "--format", "csv"]));
     assert!(csv.status.success());
-    assert!(String::from_utf8_lossy(&csv.stdout).starts_with("finger,circle,centre"));
+    // One value a cell (issue 11): the centre as two numbers, angles without units.
+    assert!(
+        String::from_utf8_lossy(&csv.stdout)
+            .starts_with("finger,circle,cx,cy,radius,from_deg,to_deg\n")
+    );
 
     let dir = std::env::temp_dir().join(format!("handsynth-total-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");

@@ -14,7 +14,7 @@ use serde::Serialize;
 use crate::Format;
 use crate::error::{Error, Result, bad_value};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
-use crate::table::{Table, json, num, tex_comment};
+use crate::table::{Table, json, markdown_text, num, tex_comment};
 use crate::values::{parse_angle, parse_count, parse_length, parse_length_range};
 
 /// The largest `--grid`.
@@ -377,11 +377,18 @@ impl AtlasAnswer {
             Format::Json => json(self)?,
             Format::Text => text(self, &label),
             Format::Md => format!(
-                "```text\n{}```\n\n{}",
-                text(self, &label),
+                "{}\n{}",
+                markdown_text(&text(self, &label)),
                 table(self).to_markdown()
             ),
-            Format::Csv => table(self).to_csv()?,
+            Format::Csv => {
+                // One row: the quantities are the columns, so that a program reads them typed.
+                let t = table(self);
+                let headers: Vec<&str> = t.rows.iter().map(|r| r[0].as_str()).collect();
+                let mut wide = Table::new(&headers);
+                wide.push(t.rows.iter().map(|r| r[1].clone()).collect());
+                wide.to_csv()?
+            }
             Format::Tex => format!(
                 "{}{}",
                 tex_comment(&text(self, &label)),
@@ -512,8 +519,10 @@ fn table(a: &AtlasAnswer) -> Table {
     row("grasp_radius", a.grasp_radius.to_string());
     row("grid", a.grid.to_string());
     row("designs", a.designs.to_string());
-    row("l1", format!("{}..{}", a.l1[0], a.l1[1]));
-    row("l2", format!("{}..{}", a.l2[0], a.l2[1]));
+    row("l1_from", a.l1[0].to_string());
+    row("l1_to", a.l1[1].to_string());
+    row("l2_from", a.l2[0].to_string());
+    row("l2_to", a.l2[1].to_string());
     if let Some(b) = &a.best {
         row("best_l1", b.l1.to_string());
         row("best_l2", b.l2.to_string());

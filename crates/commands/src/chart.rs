@@ -12,7 +12,7 @@ use crate::Format;
 use crate::error::{Error, Result, bad_value};
 use crate::hand::symmetric;
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
-use crate::table::{Table, intervals, json_sorted, num, tex_comment, wrap_after};
+use crate::table::{Table, intervals, json_sorted, num, ranges_csv, tex_comment, wrap_after};
 use crate::values::{parse_angle, parse_length, parse_lengths};
 
 /// The orientations of the Eq. 20 curves when `--phis` is not given, degrees.
@@ -341,10 +341,39 @@ impl ChartAnswer {
         };
         Ok(match format {
             Format::Json | Format::Text => text,
-            Format::Csv => table.to_csv()?,
+            Format::Csv => self.csv()?,
             Format::Md => format!("{}{}", written_text(files), table.to_markdown()),
             Format::Tex => format!("{}{}", tex_comment(&written_text(files)), table.to_tex()),
         })
+    }
+
+    /// The numbers behind the chart as CSV, one interval a row: the φ chart's
+    /// [`ranges_csv`]; a reach chart's `phi_deg,kind,lo,hi` with `kind` `report_eq20`, `exact`
+    /// or `design_meets` (where the design line meets the curve: `lo = hi`).
+    fn csv(&self) -> Result<String> {
+        if let (Some(phi0), Some(phipi)) = (&self.phi0, &self.phipi) {
+            return ranges_csv(&[(0.0, phi0, Vec::new()), (180.0, phipi, Vec::new())], &[]);
+        }
+        let mut t = Table::new(&["phi_deg", "kind", "lo", "hi"]);
+        for c in self.curves.as_deref().unwrap_or_default() {
+            let phi = c.phi_deg.to_string();
+            let meets = c.design_meets_at_l3.iter().map(|&v| [v, v]);
+            let rows = c
+                .report_eq20
+                .iter()
+                .map(|i| ("report_eq20", *i))
+                .chain(c.exact.iter().map(|i| ("exact", *i)))
+                .chain(meets.map(|i| ("design_meets", i)));
+            for (kind, [lo, hi]) in rows {
+                t.push(vec![
+                    phi.clone(),
+                    kind.to_owned(),
+                    lo.to_string(),
+                    hi.to_string(),
+                ]);
+            }
+        }
+        t.to_csv()
     }
 
     /// The φ chart's table and text.

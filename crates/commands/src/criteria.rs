@@ -7,7 +7,7 @@ use crate::Format;
 use crate::error::Result;
 use crate::hand::symmetric;
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
-use crate::table::{Table, intervals, json_sorted, num, wrap_after};
+use crate::table::{Table, intervals, json_sorted, num, ranges_csv, wrap_after};
 use crate::values::{parse_length, parse_lengths};
 
 /// The relative step the engine checks the exact range endpoints at.
@@ -172,7 +172,17 @@ impl CriteriaAnswer {
         };
         Ok(match format {
             Format::Json => json_sorted(self)?,
-            Format::Csv => table.to_csv()?,
+            Format::Csv => ranges_csv(
+                &[
+                    (0.0, &phi0.ranges, vec![phi0.engine_confirms.to_string()]),
+                    (
+                        180.0,
+                        &phipi.ranges,
+                        vec![phipi.engine_confirms.to_string()],
+                    ),
+                ],
+                &["engine_confirms"],
+            )?,
             Format::Md => format!("{}\n\n{TYPO}\n", table.to_markdown()),
             Format::Tex => format!("% {TYPO}\n{}", table.to_tex()),
             Format::Text => text(),

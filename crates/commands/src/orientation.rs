@@ -8,7 +8,7 @@ use crate::Format;
 use crate::error::{Error, Result};
 use crate::hand::{ChosenHand, HAND_OPTIONS, HandFile, HandOptions, choose};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
-use crate::table::{Table, json, num, tex_comment};
+use crate::table::{Table, json, markdown_text, num, tex_comment};
 use crate::values::parse_count;
 
 /// The most samples of `--profile`.
@@ -161,6 +161,41 @@ impl OrientationAnswer {
         out
     }
 
+    /// The intervals as CSV, `from_deg,to_deg,width_deg`; with a profile, one table of both in
+    /// long form, `kind,from_deg,to_deg,width_deg,phi_deg,area` (`kind` is `interval` or
+    /// `profile`; the cells a kind has no value for are empty).
+    fn csv(&self) -> Result<String> {
+        let Some(points) = &self.profile else {
+            let mut table = Table::new(&["from_deg", "to_deg", "width_deg"]);
+            for [a, b] in &self.intervals_deg {
+                table.push(vec![a.to_string(), b.to_string(), (b - a).to_string()]);
+            }
+            return table.to_csv();
+        };
+        let mut table = Table::new(&["kind", "from_deg", "to_deg", "width_deg", "phi_deg", "area"]);
+        for [a, b] in &self.intervals_deg {
+            table.push(vec![
+                "interval".to_owned(),
+                a.to_string(),
+                b.to_string(),
+                (b - a).to_string(),
+                String::new(),
+                String::new(),
+            ]);
+        }
+        for p in points {
+            table.push(vec![
+                "profile".to_owned(),
+                String::new(),
+                String::new(),
+                String::new(),
+                p.phi_deg.to_string(),
+                p.area.to_string(),
+            ]);
+        }
+        table.to_csv()
+    }
+
     /// The answer in `format`.
     pub fn render(&self, format: Format) -> Result<String> {
         let mut table = Table::new(&["from_deg", "to_deg", "width_deg"]);
@@ -169,8 +204,8 @@ impl OrientationAnswer {
         }
         Ok(match format {
             Format::Json => json(self)?,
-            Format::Csv => table.to_csv()?,
-            Format::Md => format!("```text\n{}```\n", self.text()),
+            Format::Csv => self.csv()?,
+            Format::Md => format!("{}\n{}", markdown_text(&self.text()), table.to_markdown()),
             Format::Tex => format!("{}{}", tex_comment(&self.text()), table.to_tex()),
             Format::Text => self.text(),
         })

@@ -11,7 +11,9 @@ use crate::error::{Result, bad, bad_value};
 use crate::generic;
 use crate::limits::{LIMIT_OPTIONS, LimitOptions, contact_dof, limits, space};
 use crate::options::{CommandSpec, OptionSpec, Query as OptionQuery, ValueKind};
-use crate::table::{Table, json_sorted, list, space_label, tex_comment, tuple, wrap_after};
+use crate::table::{
+    Table, json_sorted, list, markdown_text, space_label, tex_comment, tuple, wrap_after,
+};
 use crate::values::{parse_range, parse_seed, parse_trials};
 
 /// The options of `synthesize`.
@@ -387,7 +389,7 @@ impl SynthesizeAnswer {
         if let Some(text) = &self.explanation {
             match format {
                 Format::Text => out.push_str(&format!("{text}\n")),
-                Format::Md => out.push_str(&format!("```text\n{text}```\n\n")),
+                Format::Md => out.push_str(&format!("{}\n", markdown_text(text))),
                 Format::Tex => out.push_str(&tex_comment(text)),
                 Format::Json | Format::Csv => {}
             }

@@ -126,7 +126,9 @@ impl Table {
     }
 }
 
-/// Escapes LaTeX's special characters and spells the Unicode the tables use as math.
+/// Escapes LaTeX's special characters and spells the Unicode the tables use as math, so that
+/// every table is ASCII and compiles with plain pdflatex. A character with no spelling here is
+/// written `[U+XXXX]`: visible, never dropped.
 pub fn tex_escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for ch in text.chars() {
@@ -138,16 +140,113 @@ pub fn tex_escape(text: &str) -> String {
             }
             '~' => out.push_str("\\textasciitilde{}"),
             '^' => out.push_str("\\textasciicircum{}"),
-            '≤' => out.push_str("$\\le$"),
-            '≥' => out.push_str("$\\ge$"),
-            'λ' => out.push_str("$\\lambda$"),
-            'Σ' => out.push_str("$\\Sigma$"),
-            '−' => out.push_str("$-$"),
             '…' => out.push_str("\\ldots{}"),
             '—' => out.push_str("---"),
             '–' => out.push_str("--"),
-            _ => out.push(ch),
+            c if c.is_ascii() => out.push(c),
+            c => match tex_math(c) {
+                Some(math) => {
+                    out.push('$');
+                    out.push_str(math);
+                    out.push('$');
+                }
+                None => out.push_str(&format!("[U+{:04X}]", u32::from(c))),
+            },
         }
+    }
+    out
+}
+
+/// The math-mode spelling of a character the tables print.
+fn tex_math(c: char) -> Option<&'static str> {
+    Some(match c {
+        '≤' => "\\le",
+        '≥' => "\\ge",
+        '≠' => "\\ne",
+        '≈' => "\\approx",
+        '±' => "\\pm",
+        '−' => "-",
+        '×' => "\\times",
+        '·' => "\\cdot",
+        '°' => "^\\circ",
+        '∪' => "\\cup",
+        '∩' => "\\cap",
+        '∅' => "\\emptyset",
+        '∈' => "\\in",
+        '∞' => "\\infty",
+        '√' => "\\surd",
+        '→' => "\\to",
+        '²' => "^2",
+        '³' => "^3",
+        'λ' => "\\lambda",
+        'Σ' => "\\Sigma",
+        'π' => "\\pi",
+        'φ' => "\\varphi",
+        'ρ' => "\\rho",
+        'σ' => "\\sigma",
+        'θ' => "\\theta",
+        'ψ' => "\\psi",
+        _ => return None,
+    })
+}
+
+/// The `l3` ranges of the report and the exact ones as CSV, one interval a row:
+/// `phi_deg,kind,lo,hi` (`kind`: `report`, `exact`, `missed_by_report`,
+/// `wrongly_admitted_by_report`; an empty set has no row), and `extra` columns with the same
+/// value on every row of an orientation.
+pub fn ranges_csv(
+    sides: &[(f64, &handsynth_workspace::criteria::RangePair, Vec<String>)],
+    extra: &[&str],
+) -> Result<String> {
+    let mut headers = vec!["phi_deg", "kind", "lo", "hi"];
+    headers.extend_from_slice(extra);
+    let mut t = Table::new(&headers);
+    for (phi_deg, r, more) in sides {
+        for (kind, set) in [
+            ("report", &r.seed),
+            ("exact", &r.exact),
+            ("missed_by_report", &r.missed_by_seed),
+            ("wrongly_admitted_by_report", &r.wrongly_admitted_by_seed),
+        ] {
+            for [lo, hi] in set {
+                let mut row = vec![
+                    phi_deg.to_string(),
+                    kind.to_owned(),
+                    lo.to_string(),
+                    hi.to_string(),
+                ];
+                row.extend(more.iter().cloned());
+                t.push(row);
+            }
+        }
+    }
+    t.to_csv()
+}
+
+/// Plain text as Markdown, line for line: each line ends in a hard break, a blank line starts a
+/// new paragraph, leading spaces are kept (as no-break spaces, so that an indented line is not a
+/// code block), and the characters Markdown would read as markup are escaped.
+pub fn markdown_text(text: &str) -> String {
+    let mut out = String::new();
+    for line in text.lines() {
+        if line.trim().is_empty() {
+            out.push('\n');
+            continue;
+        }
+        let body = line.trim_start();
+        for _ in 0..(line.len() - body.len()) {
+            out.push_str("&nbsp;");
+        }
+        for ch in body.chars() {
+            if matches!(
+                ch,
+                '\\' | '`' | '*' | '_' | '[' | ']' | '<' | '>' | '#' | '|'
+            ) {
+                out.push('\\');
+            }
+            out.push(ch);
+        }
+        out.push_str("  \n");
     }
     out
 }
@@ -301,6 +400,10 @@ mod tests {
         assert_eq!(
             tex_escape("a_b & 50% ≤ λ"),
             "a\\_b \\& 50\\% $\\le$ $\\lambda$"
+        );
+        assert_eq!(
+            tex_escape("[0, 1] ∪ ∅, π, 30°, ρ, σ, φ, ✓"),
+            "[0, 1] $\\cup$ $\\emptyset$, $\\pi$, 30$^\\circ$, $\\rho$, $\\sigma$, $\\varphi$, [U+2713]"
         );
     }
 }

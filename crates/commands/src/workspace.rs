@@ -10,7 +10,7 @@ use crate::Format;
 use crate::error::{Error, Result};
 use crate::hand::{ChosenHand, HAND_OPTIONS, HandFile, HandOptions, choose};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
-use crate::table::{Table, json, num, tex_comment};
+use crate::table::{Table, json, markdown_text, num, tex_comment};
 use crate::values::{parse_angle, parse_angle_range};
 
 mod total;
@@ -311,11 +311,17 @@ impl ConstantWorkspaceAnswer {
 
     /// The answer in `format`.
     pub fn render(&self, format: Format) -> Result<String> {
-        formatted(format, self, &text(&self.chosen, self), &arc_table(self))
+        formatted(
+            format,
+            self,
+            text(&self.chosen, self),
+            &arc_table(self),
+            &arc_csv(self),
+        )
     }
 }
 
-fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> String {
+fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> (String, String) {
     let mut out = format!(
         "Workspace of P at φ = {}°\n{}\n\n",
         num(a.phi_deg, 6),
@@ -356,14 +362,14 @@ fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> String {
         }
         out.push_str(&line);
     }
+    let mut boundary = String::new();
     if !a.arcs.is_empty() {
-        out.push_str(&format!(
+        boundary.push_str(&format!(
             "\nBoundary: {} arcs, region on the left (outer circles counter-clockwise,\ninner clockwise)\n",
             a.arcs.len()
         ));
-        out.push_str(&arc_table(a).to_text());
     }
-    out
+    (out, boundary)
 }
 
 /// The `Outcome:` line (with `said`, what empty and point mean here) and, for a region, its
@@ -415,18 +421,49 @@ fn arc_table(a: &ConstantWorkspaceAnswer) -> Table {
     t
 }
 
-/// The answer in `format`: JSON of `answer`, the arc table as CSV, or the text with the table.
+/// The boundary as CSV: one arc a row, one value a cell, numbers at full precision.
+fn arc_csv(a: &ConstantWorkspaceAnswer) -> Table {
+    let mut t = Table::new(&[
+        "finger", "circle", "cx", "cy", "radius", "from_deg", "to_deg",
+    ]);
+    for r in &a.arcs {
+        t.push(vec![
+            r.finger.to_string(),
+            match r.side {
+                handsynth_workspace::CircleKind::Outer => "outer",
+                handsynth_workspace::CircleKind::Inner => "inner",
+            }
+            .to_owned(),
+            r.center.x.to_string(),
+            r.center.y.to_string(),
+            r.radius.to_string(),
+            r.start_deg.to_string(),
+            r.end_deg.to_string(),
+        ]);
+    }
+    t
+}
+
+/// The answer in `format`: JSON of `answer`; the arcs as CSV; or the summary, the boundary's
+/// heading and the arc table as text, Markdown or LaTeX.
 pub(crate) fn formatted(
     format: Format,
     answer: &impl Serialize,
-    text: &str,
+    (summary, boundary): (String, String),
     arcs: &Table,
+    csv: &Table,
 ) -> Result<String> {
     Ok(match format {
         Format::Json => json(answer)?,
-        Format::Csv => arcs.to_csv()?,
-        Format::Md => format!("```text\n{text}```\n\n{}", arcs.to_markdown()),
-        Format::Tex => format!("{}{}", tex_comment(text), arcs.to_tex()),
-        Format::Text => text.to_owned(),
+        Format::Csv => csv.to_csv()?,
+        Format::Md => format!(
+            "{}\n{}\n{}",
+            markdown_text(&summary),
+            markdown_text(&boundary),
+            arcs.to_markdown()
+        ),
+        Format::Tex => format!("{}{}", tex_comment(&(summary + &boundary)), arcs.to_tex()),
+        Format::Text if boundary.is_empty() => summary,
+        Format::Text => format!("{summary}{boundary}{}", arcs.to_text()),
     })
 }

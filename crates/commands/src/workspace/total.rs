@@ -148,7 +148,7 @@ fn answer(chosen: ChosenHand, w: TotalWorkspace, range_deg: [f64; 2]) -> TotalWo
     }
 }
 
-fn text(chosen: &ChosenHand, a: &TotalWorkspaceAnswer) -> String {
+fn text(chosen: &ChosenHand, a: &TotalWorkspaceAnswer) -> (String, String) {
     let [lo, hi] = a.phi_range_deg.map(|d| num(d, 6));
     let mut out = format!(
         "Total-orientation workspace of P for φ in [{lo}°, {hi}°]{}\n{}\n\n",
@@ -176,16 +176,40 @@ fn text(chosen: &ChosenHand, a: &TotalWorkspaceAnswer) -> String {
         out.push_str(&format!("and at φ = {hi}°:\n"));
         out.push_str(&pose_lines(&wit.at_end));
     }
+    let mut boundary = String::new();
     if !a.arcs.is_empty() {
-        out.push_str(&format!(
+        boundary.push_str(&format!(
             "\nBoundary: {} arcs, region on the left. Circles of radius R, r (outer and inner\n\
              reach) about c_A, c_B (the annulus centres at φ = {lo}° and {hi}°), and R − ρ,\n\
              ρ + r, ρ − r about the base E (ρ = |p|, the contact's distance from P)\n",
             a.arcs.len()
         ));
-        out.push_str(&arc_table(a).to_text());
     }
-    out
+    (out, boundary)
+}
+
+/// The boundary as CSV: one arc a row, one value a cell, numbers at full precision; the circle
+/// by its JSON name (`outer_at_start`, …).
+fn arc_csv(a: &TotalWorkspaceAnswer) -> Table {
+    let mut t = Table::new(&[
+        "finger", "circle", "cx", "cy", "radius", "from_deg", "to_deg",
+    ]);
+    for r in &a.arcs {
+        let circle = serde_json::to_value(r.circle)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_owned))
+            .unwrap_or_else(|| r.circle.describe().to_owned());
+        t.push(vec![
+            r.finger.to_string(),
+            circle,
+            r.center.x.to_string(),
+            r.center.y.to_string(),
+            r.radius.to_string(),
+            r.start_deg.to_string(),
+            r.end_deg.to_string(),
+        ]);
+    }
+    t
 }
 
 fn arc_table(a: &TotalWorkspaceAnswer) -> Table {
@@ -225,6 +249,12 @@ impl TotalWorkspaceAnswer {
 
     /// The answer in `format`.
     pub fn render(&self, format: Format) -> Result<String> {
-        formatted(format, self, &text(&self.chosen, self), &arc_table(self))
+        formatted(
+            format,
+            self,
+            text(&self.chosen, self),
+            &arc_table(self),
+            &arc_csv(self),
+        )
     }
 }
