@@ -1,6 +1,6 @@
 //! `paper-check`: the report's Tables 2-4 beside the computed ones.
 
-use handsynth_synthesis::paper::{self, CellComparison, Difference, DifferenceKind, TableCheck};
+use handsynth_synthesis::paper::{self, CellComparison, Difference, TableCheck};
 
 use handsynth_workspace::criteria::{CriterionSurvey, EQ19A_TYPO, EQ24C_NOTE, SurveyGrid, survey};
 use handsynth_workspace::{Outcome, SymmetricHand, constant_orientation};
@@ -159,13 +159,6 @@ fn generic_text(check: &GenericCheck) -> String {
     out
 }
 
-fn kind_name(kind: DifferenceKind) -> &'static str {
-    match kind {
-        DifferenceKind::MissingFromPaper => "missing_from_paper",
-        DifferenceKind::NotAdmissible => "not_admissible",
-    }
-}
-
 fn tuples(list: &[Vec<u32>]) -> Vec<String> {
     list.iter().map(|j| tuple(j)).collect()
 }
@@ -219,25 +212,9 @@ fn table_text(t: &TableCheck) -> String {
     out
 }
 
+/// A difference as text: its one wording, wrapped to the text width.
 fn difference_text(d: &Difference) -> String {
-    let mut text = format!(
-        "  Table {}, F={} n={} f={}  {}  {}\n      {}",
-        d.table,
-        d.mobility,
-        d.fingers,
-        d.contact_dof,
-        tuple(&d.joints),
-        kind_name(d.kind),
-        d.reason
-    );
-    if let Some(cell) = d.admissible_as {
-        text.push_str(&format!(
-            " (it is admissible as F={}, n={}, f={})",
-            cell.mobility, cell.fingers, cell.contact_dof
-        ));
-    }
-    text.push('\n');
-    text
+    generic::wrap_words("  - ", &d.to_string())
 }
 
 fn differences_table(check: &paper::PaperCheck) -> Table {
@@ -251,21 +228,14 @@ fn differences_table(check: &paper::PaperCheck) -> Table {
         "reason",
     ]);
     for d in check.differences() {
-        let mut reason = d.reason.clone();
-        if let Some(cell) = d.admissible_as {
-            reason.push_str(&format!(
-                " (admissible as F={}, n={}, f={})",
-                cell.mobility, cell.fingers, cell.contact_dof
-            ));
-        }
         table.push(vec![
             d.table.to_string(),
             d.mobility.to_string(),
             d.fingers.to_string(),
             d.contact_dof.to_string(),
             list(&d.joints),
-            kind_name(d.kind).to_owned(),
-            reason,
+            d.kind.name().to_owned(),
+            d.full_reason(),
         ]);
     }
     table

@@ -309,13 +309,6 @@ fn constraints_section() -> Section {
     }
 }
 
-fn kind_words(kind: DifferenceKind) -> &'static str {
-    match kind {
-        DifferenceKind::MissingFromPaper => "missing from the report",
-        DifferenceKind::NotAdmissible => "printed, not admissible",
-    }
-}
-
 fn tuples(list: &[Vec<u32>]) -> String {
     if list.is_empty() {
         "(none)".to_owned()
@@ -366,22 +359,7 @@ fn paper_table(t: &TableCheck, inconsistencies: &[paper::Inconsistency]) -> Sect
             .differences
             .iter()
             .map(|d| {
-                let mut text = format!(
-                    "Table {}, F = {}, n = {}, f = {}: {} — {}: {}",
-                    d.table,
-                    d.mobility,
-                    d.fingers,
-                    d.contact_dof,
-                    tuple(&d.joints),
-                    kind_words(d.kind),
-                    d.reason
-                );
-                if let Some(cell) = d.admissible_as {
-                    text.push_str(&format!(
-                        " (it is admissible as F = {}, n = {}, f = {})",
-                        cell.mobility, cell.fingers, cell.contact_dof
-                    ));
-                }
+                let text = d.to_string();
                 (text, true)
             })
             .collect();

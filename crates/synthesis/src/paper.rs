@@ -283,6 +283,57 @@ pub struct Difference {
     pub admissible_as: Option<CellRef>,
 }
 
+impl DifferenceKind {
+    /// In words: `missing from the report`, `printed, not admissible`.
+    pub fn words(self) -> &'static str {
+        match self {
+            DifferenceKind::MissingFromPaper => "missing from the report",
+            DifferenceKind::NotAdmissible => "printed, not admissible",
+        }
+    }
+
+    /// Its JSON and CSV name: `missing_from_paper`, `not_admissible`.
+    pub fn name(self) -> &'static str {
+        match self {
+            DifferenceKind::MissingFromPaper => "missing_from_paper",
+            DifferenceKind::NotAdmissible => "not_admissible",
+        }
+    }
+}
+
+impl Difference {
+    /// Why, in words, with the cell where a printed tuple is admissible if there is one:
+    /// `4 joint counts in a 5-finger row (it is admissible as F = 5, n = 4, f = 4)`.
+    pub fn full_reason(&self) -> String {
+        match self.admissible_as {
+            Some(c) => format!(
+                "{} (it is admissible as F = {}, n = {}, f = {})",
+                self.reason, c.mobility, c.fingers, c.contact_dof
+            ),
+            None => self.reason.clone(),
+        }
+    }
+}
+
+/// `Table 4, F = 5, n = 3, f = 3: (2,3,3) — missing from the report: admissible; …`: the one
+/// wording of a difference, for every output that words it.
+impl std::fmt::Display for Difference {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let joints: Vec<String> = self.joints.iter().map(u32::to_string).collect();
+        write!(
+            f,
+            "Table {}, F = {}, n = {}, f = {}: ({}) — {}: {}",
+            self.table,
+            self.mobility,
+            self.fingers,
+            self.contact_dof,
+            joints.join(","),
+            self.kind.words(),
+            self.full_reason()
+        )
+    }
+}
+
 /// One cell of a table, printed beside computed.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct CellComparison {
