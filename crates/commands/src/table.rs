@@ -3,6 +3,8 @@
 
 use serde::Serialize;
 
+use handsynth_render::text::{Digits, number_with};
+
 use crate::error::{Error, Result};
 
 /// Terminal width the text layouts keep to.
@@ -264,21 +266,11 @@ pub fn tex_comment(text: &str) -> String {
         .collect()
 }
 
-/// A number for text: up to `digits` decimals, trailing zeros trimmed, true minus sign.
+/// A number for text: up to `digits` decimals, trailing zeros trimmed, true minus sign, no
+/// sign on zero — the project's one number formatter
+/// ([`handsynth_render::text::number_with`]) at [`Digits::AtMostDecimals`].
 pub fn num(value: f64, digits: usize) -> String {
-    let mut s = format!("{value:.digits$}");
-    if s.contains('.') {
-        while s.ends_with('0') {
-            s.pop();
-        }
-        if s.ends_with('.') {
-            s.pop();
-        }
-    }
-    if s == "-0" {
-        s = "0".to_owned();
-    }
-    s.replacen('-', "−", 1)
+    number_with(value, Digits::AtMostDecimals(digits))
 }
 
 /// `[a, b] ∪ [c, d]`, or `∅`.

@@ -2,7 +2,10 @@
 //! here computes a table, a workspace or a criterion itself: it calls `handsynth_synthesis`,
 //! `handsynth_workspace` and `handsynth_render` and puts their answers into [`Block`]s.
 
-use handsynth_render::{ReachAxis, phi_chart_svg, profile_svg, reach_chart_svg, workspace_svg};
+use handsynth_render::{
+    ReachAxis, SvgOptions, phi_chart_svg_with, profile_svg_with, reach_chart_svg_with,
+    workspace_svg_with,
+};
 use handsynth_synthesis::paper::{self, DifferenceKind, TableCheck};
 use handsynth_synthesis::{
     Condition, ContactType, Finger, Limits, Query, Space, assess, closed_form, count, enumerate,
@@ -53,6 +56,12 @@ fn counterexample_hand() -> SymmetricHand {
         l2: 0.75,
         grasp_radius: 1.0 / 3f64.sqrt() + 0.1,
     }
+}
+
+/// A picture's ids prefixed by its file's stem: the pictures share one page, and each has its
+/// own clip paths and patterns.
+fn ids(stem: &str) -> SvgOptions {
+    SvgOptions::with_id_prefix(stem)
 }
 
 fn bad(e: impl std::fmt::Display) -> Error {
@@ -568,8 +577,13 @@ fn workspace_section(chosen: &ChosenHand) -> Result<Section> {
             ),
         };
         figures.push(Block::Figure(Figure {
+            svg: workspace_svg_with(
+                &chosen.hand,
+                &w,
+                &title,
+                &ids(&format!("workspace-phi-{}", num(phi_deg, 3))),
+            ),
             file: format!("workspace-phi-{}.svg", num(phi_deg, 3)),
-            svg: workspace_svg(&chosen.hand, &w, &title),
             caption,
         }));
     }
@@ -653,7 +667,7 @@ fn orientation_section(chosen: &ChosenHand) -> Result<Section> {
     let title = format!("Workspace area against orientation — {}", chosen.label);
     blocks.push(Block::Figure(Figure {
         file: "orientation-profile.svg".to_owned(),
-        svg: profile_svg(&points, &degrees, &title),
+        svg: profile_svg_with(&points, &degrees, &title, &ids("orientation-profile")),
         caption: format!(
             "The area of the workspace of P against φ ({PROFILE_SAMPLES} orientations), the \
              feasible orientations shaded."
@@ -753,7 +767,7 @@ fn charts_section(chosen: &ChosenHand) -> Result<Section> {
         verdict_block,
         Block::Figure(Figure {
             file: "chart-phi.svg".to_owned(),
-            svg: phi_chart_svg(s.base_side, s.l1, s.l2, &phi_title),
+            svg: phi_chart_svg_with(s.base_side, s.l1, s.l2, &phi_title, &ids("chart-phi")),
             caption: "l3 against φ: filled, the exact set with a non-empty workspace; hatched, \
                       the report's Eq. 20 set; dashed red, what the exact set has beyond the \
                       report's."
@@ -772,7 +786,14 @@ fn charts_section(chosen: &ChosenHand) -> Result<Section> {
         );
         blocks.push(Block::Figure(Figure {
             file: file.to_owned(),
-            svg: reach_chart_svg(s.base_side, &reach_phis, axis, Some([s.l1, s.l2]), &title),
+            svg: reach_chart_svg_with(
+                s.base_side,
+                &reach_phis,
+                axis,
+                Some([s.l1, s.l2]),
+                &title,
+                &ids(file.trim_end_matches(".svg")),
+            ),
             caption: format!(
                 "The report's {} hyperbolas in the (l3, {}) plane, one per φ = {}°; this \
                  design's {} marked.",
@@ -886,10 +907,11 @@ fn counterexamples_section(grid: &SurveyGrid, surveys: &[CriterionSurvey]) -> Re
         )),
         Block::Figure(Figure {
             file: "counterexample.svg".to_owned(),
-            svg: workspace_svg(
+            svg: workspace_svg_with(
                 &hand,
                 &w,
                 &format!("Workspace of P at φ = 0° — the report's symmetric hand, {label}"),
+                &ids("counterexample"),
             ),
             caption: format!(
                 "{label}, φ = 0: the workspace the report's Eq. 23a says cannot exist (area {})",

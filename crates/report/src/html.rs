@@ -2,6 +2,8 @@
 //! fetched. The page is also well-formed XML (every element closed, only XML's own entities),
 //! so that the tests can parse it whole.
 
+use handsynth_render::text::escape_xml_lines;
+
 use crate::{Block, Document, Figure, Table};
 
 /// The style sheet, inline. No `<` or `&` in it (it sits in an XML-parsable page).
@@ -29,46 +31,10 @@ figcaption { font-size: 0.9rem; color: #333; }
 footer { margin-top: 3rem; font-size: 0.85rem; color: #555; }
 ";
 
-/// Text made safe for HTML (and XML) content and attribute values.
-pub fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            // Control characters have no place in the page (XML 1.0 forbids them).
-            c if (c as u32) < 0x20 && c != '\n' && c != '\t' => {}
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-/// `svg` with every element id, and every reference to one, prefixed by `prefix-`: the
-/// pictures share one page, and each has its own `plot-area` clip path.
-pub fn scope_ids(svg: &str, prefix: &str) -> String {
-    let mut ids: Vec<&str> = Vec::new();
-    let mut rest = svg;
-    while let Some(at) = rest.find(" id=\"") {
-        let tail = &rest[at + 5..];
-        let Some(end) = tail.find('"') else { break };
-        ids.push(&tail[..end]);
-        rest = &tail[end..];
-    }
-    let mut out = svg.to_owned();
-    for id in ids {
-        let new = format!("{prefix}-{id}");
-        for (old_form, new_form) in [
-            (format!(" id=\"{id}\""), format!(" id=\"{new}\"")),
-            (format!("url(#{id})"), format!("url(#{new})")),
-            (format!("href=\"#{id}\""), format!("href=\"#{new}\"")),
-        ] {
-            out = out.replace(&old_form, &new_form);
-        }
-    }
-    out
+/// Text made safe for HTML (and XML) content and attribute values, line breaks kept for
+/// `<pre>`: the project's one escaper ([`handsynth_render::text::escape_xml_lines`]).
+fn escape(text: &str) -> String {
+    escape_xml_lines(text)
 }
 
 fn table(t: &Table) -> String {
@@ -105,7 +71,7 @@ fn figure(f: &Figure) -> String {
     let stem = f.file.trim_end_matches(".svg");
     format!(
         "<figure id=\"fig-{stem}\">\n{}\n<figcaption>{}</figcaption>\n</figure>\n",
-        scope_ids(f.svg.trim(), stem),
+        f.svg.trim(),
         escape(&f.caption)
     )
 }
@@ -168,16 +134,6 @@ pub fn render(doc: &Document) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn ids_are_scoped_with_their_references() {
-        let svg = r##"<svg><defs><clipPath id="plot-area"><rect/></clipPath></defs><g clip-path="url(#plot-area)"/><use href="#plot-area"/></svg>"##;
-        let scoped = scope_ids(svg, "fig1");
-        assert!(scoped.contains(r#"id="fig1-plot-area""#));
-        assert!(scoped.contains("url(#fig1-plot-area)"));
-        assert!(scoped.contains(r##"href="#fig1-plot-area""##));
-        assert!(!scoped.contains("(#plot-area)"));
-    }
 
     #[test]
     fn markup_is_escaped() {
