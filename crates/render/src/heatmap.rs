@@ -8,6 +8,11 @@
 //! a 1000 × 1000 grid gives a document of about a hundred kilobytes. The PNG picture
 //! ([`heatmap_png`]) paints the cells straight into the pixmap at the plot's resolution and the
 //! rest of the document over them, so it does not depend on the rasteriser decoding images.
+//!
+//! The plot's frame, `<rect class="plot-area">`, carries the grid in `data-` attributes
+//! (`data-columns`, `data-rows`, `data-x-range`, `data-y-range`: the first and last centres,
+//! at full precision), so that a program showing the SVG (the web page) can map a point of the
+//! plot to its cell without a second drawing of the cells.
 
 use resvg::tiny_skia::{Color, Pixmap, PixmapPaint, Transform};
 
@@ -402,7 +407,23 @@ fn document(map: &HeatMap, layer: Layer, options: &SvgOptions) -> String {
             y_name_x: left - 52.0,
         },
     );
-    page::plot_frame(&mut w, plot);
+    // The plot's frame, which also tells a program reading the SVG (the web page, to map a
+    // click to a cell) where the cells are: the frame is the grid, `columns` × `rows` cells,
+    // the first and last column's centres at `x_range`, the first and last row's at `y_range`
+    // (rows bottom up). Ranges at full precision, left out when not finite.
+    w.rect(
+        left,
+        top,
+        size,
+        size,
+        &format!(
+            r#"class="plot-area" data-columns="{}" data-rows="{}"{}{} fill="none" stroke="{INK}" stroke-width="1""#,
+            map.columns,
+            map.rows,
+            range_attribute("data-x-range", map.x_range),
+            range_attribute("data-y-range", map.y_range),
+        ),
+    );
 
     // The colour bar, lo at the bottom.
     let ink = format!(r#"stroke="{INK}" stroke-width="1""#);
@@ -513,6 +534,16 @@ fn document(map: &HeatMap, layer: Layer, options: &SvgOptions) -> String {
     w.finish()
 }
 
+/// ` name="a b"` for a range of two finite numbers, at full precision (Rust's shortest
+/// representation that reads back the same); nothing otherwise.
+fn range_attribute(name: &str, [a, b]: [f64; 2]) -> String {
+    if a.is_finite() && b.is_finite() {
+        format!(r#" {name}="{a} {b}""#)
+    } else {
+        String::new()
+    }
+}
+
 /// `#rrggbb`.
 fn hex(c: [u8; 3]) -> String {
     format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
@@ -621,6 +652,88 @@ mod tests {
         assert_eq!(cell(1, 1), rgba(viridis(0.5)));
         // Outside the plot: the white page.
         assert_eq!(pixel(&png, 10, 300), [255, 255, 255, 255]);
+    }
+
+    /// The value of attribute `name` of the first element of `svg` that has it.
+    fn attribute<'s>(svg: &'s str, name: &str) -> Option<&'s str> {
+        let start = svg.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(&svg[start..start + svg[start..].find('"')?])
+    }
+
+    #[test]
+    fn the_plot_area_tells_where_each_cell_is() {
+        // Row 0 (bottom): 0, 1, 2; row 1 (top): 3, 4, 8. The best (8) is ringed at the top
+        // right, so look at the other cells.
+        let values = [0.0, 1.0, 2.0, 3.0, 4.0, 8.0];
+        let mut m = map(&values, 3, 2);
+        // An end as the grid computes it: written at full precision, not as 1.5.
+        m.x_range = [0.1, 1.5000000000000002];
+        let svg = heatmap_svg(&m);
+        let frame = svg
+            .lines()
+            .find(|l| l.contains(r#"class="plot-area""#))
+            .expect("a plot-area rect");
+        assert!(frame.starts_with("<rect "), "{frame}");
+        let number = |name: &str| -> f64 {
+            attribute(frame, name)
+                .unwrap_or_else(|| panic!("{name} in {frame}"))
+                .parse()
+                .expect("a number")
+        };
+        assert_eq!(attribute(frame, "data-columns"), Some("3"));
+        assert_eq!(attribute(frame, "data-rows"), Some("2"));
+        assert_eq!(
+            attribute(frame, "data-x-range"),
+            Some("0.1 1.5000000000000002")
+        );
+        assert_eq!(attribute(frame, "data-y-range"), Some("0.2 1"));
+        // It is still the frame: no fill, the ink's stroke.
+        assert!(frame.contains(r#"fill="none""#) && frame.contains(&format!(r#"stroke="{INK}""#)));
+        let (x, y, w, h) = (number("x"), number("y"), number("width"), number("height"));
+        assert_eq!((x, y, w, h), (84.0, 72.0, 520.0, 520.0));
+        // The centre of cell (c, r) by the attributes alone is painted in that cell's colour.
+        let png = heatmap_png(&m).expect("renders");
+        let rgba = |c: [u8; 3]| [c[0], c[1], c[2], 255];
+        for (c, r, colour) in [
+            (0, 0, ZERO_COLOUR),
+            (1, 0, viridis(1.0 / 8.0)),
+            (2, 0, viridis(2.0 / 8.0)),
+            (0, 1, viridis(3.0 / 8.0)),
+            (1, 1, viridis(0.5)),
+        ] {
+            let px = x + (f64::from(c) + 0.5) * w / 3.0;
+            let py = y + h - (f64::from(r) + 0.5) * h / 2.0;
+            assert_eq!(
+                pixel(&png, px as u32, py as u32),
+                rgba(colour),
+                "cell ({c}, {r})"
+            );
+        }
+        // The best design's ring sits at the centre the ranges give its cell (column 2, row 1).
+        let ring = svg
+            .lines()
+            .find(|l| l.starts_with("<circle"))
+            .expect("the best design's ring");
+        let cx: f64 = attribute(ring, "cx")
+            .expect("cx")
+            .parse()
+            .expect("a number");
+        let cy: f64 = attribute(ring, "cy")
+            .expect("cy")
+            .parse()
+            .expect("a number");
+        assert!((cx - (x + 2.5 * w / 3.0)).abs() < 0.01, "ring at x {cx}");
+        assert!(
+            (cy - (y + h - 1.5 * h / 2.0)).abs() < 0.01,
+            "ring at y {cy}"
+        );
+        // Otherwise the document is the picture it was: one frame, no other data attributes.
+        assert_eq!(svg.matches("data-columns").count(), 1);
+        // Ranges that are not finite are left out, the counts stay.
+        m.x_range = [f64::NAN, 1.0];
+        let svg = heatmap_svg(&m);
+        assert!(!svg.contains("data-x-range"));
+        assert!(svg.contains(r#"data-columns="3" data-rows="2" data-y-range="0.2 1""#));
     }
 
     #[test]
