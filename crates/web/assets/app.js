@@ -1,16 +1,42 @@
 // The handsynth page: three tabs over the JSON API. Plain JavaScript, no framework, no network
-// beyond this server. Every number shown comes from the API; nothing is computed here.
+// beyond this server. Every number shown comes from the API, and every picture is the API's SVG;
+// nothing is computed here but which atlas cell a click is on (from the heat map's own data-
+// attributes) and that cell's l1 and l2, rounded to the grid's precision.
 "use strict";
 
 const $ = (id) => document.getElementById(id);
 
 // ---------------------------------------------------------------- errors and requests
 
-/** Shows an API error (or hides the box when `message` is empty). */
-function showError(message) {
+/** The error of each tab's latest failed request (tab name -> { message, request }). */
+const errors = new Map();
+/** Requests started so far: each request's number tells which errors are older than it. */
+let requests = 0;
+/** The tab on show. */
+let currentTab = "synthesis";
+
+/** Shows the error of the tab on show, or hides the box when it has none. */
+function showErrors() {
   const box = $("error");
-  box.textContent = message || "";
-  box.hidden = !message;
+  const error = errors.get(currentTab);
+  box.textContent = error ? error.message : "";
+  box.hidden = !error;
+  if (error) box.dataset.tab = currentTab;
+  else delete box.dataset.tab;
+}
+
+/** Runs `task`, a request of tab `tab`. If it fails, its error is that tab's (shown while the
+ * tab is). If it succeeds, every error of a request started before it is stale and cleared,
+ * whichever tab raised it; an error of a request started later stays. */
+async function attempt(tab, task) {
+  const request = ++requests;
+  try {
+    await task();
+    for (const [t, error] of errors) if (error.request < request) errors.delete(t);
+  } catch (e) {
+    errors.set(tab, { message: e.message, request });
+  }
+  showErrors();
 }
 
 /** The query string of `params` (entries whose value is "" or null are left out). */
@@ -82,6 +108,8 @@ function latestWins(task) {
 // ---------------------------------------------------------------- tabs
 
 function selectTab(name) {
+  currentTab = name;
+  showErrors();
   for (const button of document.querySelectorAll("nav [data-tab]")) {
     const on = button.dataset.tab === name;
     button.setAttribute("aria-selected", String(on));
@@ -98,8 +126,8 @@ for (const button of document.querySelectorAll("nav [data-tab]")) {
 
 let lastSynthesis = null;
 
-async function loadContacts() {
-  try {
+const loadContacts = () =>
+  attempt("synthesis", async () => {
     const table = await api("contacts", {});
     const rows = Array.isArray(table) ? table : table.contacts || [];
     const select = $("s-contact");
@@ -110,10 +138,7 @@ async function loadContacts() {
       option.textContent = row.name;
       select.appendChild(option);
     }
-  } catch (e) {
-    showError(e.message);
-  }
-}
+  });
 
 function synthesisParams() {
   const contact = $("s-contact").value;
@@ -127,12 +152,11 @@ function synthesisParams() {
   };
 }
 
-async function runSynthesis() {
-  const params = synthesisParams();
-  const body = $("structures").tBodies[0];
-  try {
+const runSynthesis = () =>
+  attempt("synthesis", async () => {
+    const params = synthesisParams();
+    const body = $("structures").tBodies[0];
     const answer = await api("synthesize", params);
-    showError("");
     lastSynthesis = params;
     const structures = answer.structures || [];
     body.replaceChildren();
@@ -151,15 +175,12 @@ async function runSynthesis() {
       body.appendChild(tr);
     }
     $("s-summary").textContent = `${structures.length} admissible structure${structures.length === 1 ? "" : "s"}`;
-  } catch (e) {
-    showError(e.message);
-  }
-}
+  });
 
-async function showChecks(structure, row) {
-  for (const r of row.parentNode.children) r.classList.toggle("selected", r === row);
-  const p = lastSynthesis || synthesisParams();
-  try {
+const showChecks = (structure, row) =>
+  attempt("synthesis", async () => {
+    for (const r of row.parentNode.children) r.classList.toggle("selected", r === row);
+    const p = lastSynthesis || synthesisParams();
     const answer = await api("mobility", {
       joints: structure.joints.join(","),
       "contact-dof": structure.contact_dof.join(","),
@@ -167,7 +188,6 @@ async function showChecks(structure, row) {
       mobility: p.mobility,
       fingers: p.fingers,
     });
-    showError("");
     const box = $("checks");
     box.replaceChildren();
     const h = document.createElement("h3");
@@ -193,10 +213,7 @@ async function showChecks(structure, row) {
       cell.className = c.holds ? "good" : "bad";
     }
     box.appendChild(table);
-  } catch (e) {
-    showError(e.message);
-  }
-}
+  });
 
 $("synth-form").addEventListener("submit", (ev) => {
   ev.preventDefault();
@@ -225,16 +242,15 @@ function handParams(v) {
   return { "base-side": v["base-side"], links: `${v.l1},${v.l2}`, "grasp-radius": v["grasp-radius"] };
 }
 
-const redrawWorkspace = latestWins(async () => {
-  workspaceShown = true;
-  const v = workspaceValues();
-  const params = { ...handParams(v), phi: v.phi };
-  const body = handFile ? handFile.text : null;
-  const started = performance.now();
-  try {
+const redrawWorkspace = latestWins(() =>
+  attempt("workspace", async () => {
+    workspaceShown = true;
+    const v = workspaceValues();
+    const params = { ...handParams(v), phi: v.phi };
+    const body = handFile ? handFile.text : null;
+    const started = performance.now();
     const { answer, svg } = await view("workspace", params, body);
     const ms = performance.now() - started;
-    showError("");
     $("plot").innerHTML = svg;
     $("plot").dataset.phi = v.phi;
     $("outcome").textContent = answer.outcome;
@@ -257,10 +273,8 @@ const redrawWorkspace = latestWins(async () => {
       $("criterion").classList.remove("disagree");
     }
     await redrawProfile(params, body);
-  } catch (e) {
-    showError(e.message);
-  }
-});
+  }),
+);
 
 /** The orientation profile, redrawn only when the hand (not φ) changes. */
 async function redrawProfile(params, body) {
@@ -299,18 +313,22 @@ $("ws-hand").addEventListener("change", async () => {
   for (const k of KEYS.slice(0, 4)) $(`ws-${k}`).disabled = $(`ws-${k}-range`).disabled = true;
   redrawWorkspace();
 });
-$("ws-symmetric").addEventListener("click", () => {
+/** Forgets an uploaded hand file: the sliders describe the hand again. */
+function useSymmetricHand() {
   handFile = null;
   $("ws-hand").value = "";
   $("ws-hand-name").textContent = "";
   $("ws-symmetric").hidden = true;
   for (const k of KEYS.slice(0, 4)) $(`ws-${k}`).disabled = $(`ws-${k}-range`).disabled = false;
+}
+$("ws-symmetric").addEventListener("click", () => {
+  useSymmetricHand();
   redrawWorkspace();
 });
 
 /** Puts a design into the Workspace tab and shows it. */
 function loadDesign(design) {
-  handFile = null;
+  useSymmetricHand();
   for (const [k, value] of Object.entries(design)) {
     $(`ws-${k}`).value = value;
     $(`ws-${k}-range`).value = value;
@@ -321,122 +339,100 @@ function loadDesign(design) {
 
 // ---------------------------------------------------------------- Atlas
 
-/** A colour for t in [0, 1]: dark blue through teal to yellow; grey for zero. */
-function colour(t) {
-  const stops = [
-    [68, 1, 84],
-    [59, 82, 139],
-    [33, 145, 140],
-    [94, 201, 98],
-    [253, 231, 37],
-  ];
-  const x = Math.min(1, Math.max(0, t)) * (stops.length - 1);
-  const i = Math.min(stops.length - 2, Math.floor(x));
-  const f = x - i;
-  const c = stops[i].map((a, j) => Math.round(a + (stops[i + 1][j] - a) * f));
-  return `rgb(${c[0]},${c[1]},${c[2]})`;
+/** The decimals of a grid of `n` values from `a` to `b`: the fewest that write `a` and the
+ * step exactly (to a billionth of a step), or, when the step has no short decimal, those that
+ * resolve a hundredth of a step. A 15-value grid over 0.1..1.5 has step 0.1: one decimal. */
+function gridDecimals(a, b, n) {
+  const step = n > 1 ? Math.abs(b - a) / (n - 1) : 0;
+  if (!(step > 0)) return null; // one value: the one asked for, as it was written
+  const most = Math.min(15, Math.max(0, Math.ceil(-Math.log10(step / 100))));
+  const exact = (v, d) => Math.abs(Number(v.toFixed(d)) - v) <= 1e-9 * step;
+  for (let d = 0; d < most; d++) if (exact(a, d) && exact(step, d)) return d;
+  return most;
 }
 
-async function runAtlas() {
-  const params = {
-    "base-side": $("a-base-side").value.trim(),
-    "grasp-radius": $("a-grasp-radius").value.trim(),
-    l1: $("a-l1").value.trim(),
-    l2: $("a-l2").value.trim(),
-    grid: $("a-grid").value.trim(),
-    metric: $("a-metric").value,
-    phi: $("a-metric").value === "area" ? $("a-phi").value.trim() : "",
-  };
-  try {
-    const text = await call("/csv/atlas", params);
-    showError("");
-    const lines = text.trim().split("\n");
-    const column = lines[0].split(",")[2];
-    const cells = lines.slice(1).map((line) => line.split(",").map(Number));
-    const l1s = [...new Set(cells.map((c) => c[0]))];
-    const l2s = [...new Set(cells.map((c) => c[1]))];
-    const max = Math.max(...cells.map((c) => c[2]));
-    const size = Math.max(8, Math.floor(480 / Math.max(l1s.length, l2s.length)));
-    const ns = "http://www.w3.org/2000/svg";
-    const pad = 48;
-    const svg = document.createElementNS(ns, "svg");
-    const w = pad + l1s.length * size + 110;
-    const h = l2s.length * size + pad;
-    svg.setAttribute("viewBox", `0 0 ${w} ${h}`);
-    svg.setAttribute("width", w);
-    svg.setAttribute("height", h);
-    for (const [l1, l2, value] of cells) {
-      const i = l1s.indexOf(l1);
-      const j = l2s.indexOf(l2);
-      const rect = document.createElementNS(ns, "rect");
-      rect.setAttribute("x", pad + i * size);
-      rect.setAttribute("y", (l2s.length - 1 - j) * size);
-      rect.setAttribute("width", size - 1);
-      rect.setAttribute("height", size - 1);
-      rect.setAttribute("fill", value > 0 ? colour(max > 0 ? value / max : 0) : "#ddd");
-      rect.setAttribute("class", "cell");
-      rect.dataset.l1 = l1;
-      rect.dataset.l2 = l2;
-      const title = document.createElementNS(ns, "title");
-      title.textContent = `l1 = ${l1}, l2 = ${l2}: ${column} = ${fmt(value)}`;
-      rect.appendChild(title);
-      rect.addEventListener("click", () =>
-        loadDesign({
-          "base-side": params["base-side"],
-          "grasp-radius": params["grasp-radius"],
-          l1,
-          l2,
-          ...(params.phi !== "" ? { phi: params.phi } : {}),
-        }),
-      );
-      svg.appendChild(rect);
-    }
-    const label = (x, y, text, anchor, rotate) => {
-      const t = document.createElementNS(ns, "text");
-      t.setAttribute("x", x);
-      t.setAttribute("y", y);
-      t.setAttribute("text-anchor", anchor);
-      if (rotate) t.setAttribute("transform", `rotate(-90 ${x} ${y})`);
-      t.textContent = text;
-      svg.appendChild(t);
-    };
-    const bottom = l2s.length * size;
-    label(pad, bottom + 16, fmt(l1s[0], 4), "start");
-    label(pad + l1s.length * size, bottom + 16, fmt(l1s[l1s.length - 1], 4), "end");
-    label(pad + (l1s.length * size) / 2, bottom + 36, "l1 (proximal link)", "middle");
-    label(pad - 6, bottom, fmt(l2s[0], 4), "end");
-    label(pad - 6, 12, fmt(l2s[l2s.length - 1], 4), "end");
-    label(16, bottom / 2, "l2 (distal link)", "middle", true);
-    // The colour scale: a bar from 0 to the largest value, and grey for zero.
-    const barX = pad + l1s.length * size + 16;
-    const steps = 40;
-    for (let k = 0; k < steps; k++) {
-      const rect = document.createElementNS(ns, "rect");
-      rect.setAttribute("x", barX);
-      rect.setAttribute("y", (bottom * (steps - 1 - k)) / steps);
-      rect.setAttribute("width", 16);
-      rect.setAttribute("height", bottom / steps + 0.5);
-      rect.setAttribute("fill", colour(k / (steps - 1)));
-      svg.appendChild(rect);
-    }
-    label(barX + 20, 12, fmt(max, 4), "start");
-    label(barX + 20, bottom - 4, "0", "start");
-    const zero = document.createElementNS(ns, "rect");
-    zero.setAttribute("x", barX);
-    zero.setAttribute("y", bottom + 8);
-    zero.setAttribute("width", 16);
-    zero.setAttribute("height", 12);
-    zero.setAttribute("fill", "#ddd");
-    svg.appendChild(zero);
-    label(barX + 20, bottom + 19, "zero", "start");
-    label(barX + 8, bottom + 36, column, "middle");
-    $("heatmap").replaceChildren(svg);
-    const nonzero = cells.filter((c) => c[2] > 0).length;
-    $("a-summary").textContent = `${cells.length} designs, ${nonzero} with a non-zero ${column}; largest ${fmt(max)}. Grey: zero.`;
-  } catch (e) {
-    showError(e.message);
-  }
+/** The `n` values of a grid axis from `a` to `b`, as the atlas computes them (both ends exact),
+ * rounded to the grid's decimals. */
+function gridValues([a, b], n) {
+  const d = gridDecimals(a, b, n);
+  return Array.from({ length: n }, (_, i) => {
+    const v = i === 0 ? a : i === n - 1 ? b : a + (b - a) * (i / (n - 1));
+    return d === null ? v : Number(v.toFixed(d));
+  });
 }
+
+/** Lays a transparent target over each cell of the heat map `svg` (as its plot area's `data-`
+ * attributes place them), holding the cell's rounded l1 and l2; a click on it calls
+ * `pick({l1, l2})`. The picture itself is the server's. */
+function cellTargets(svg, pick) {
+  const frame = svg.querySelector("rect.plot-area");
+  if (!frame) return;
+  const columns = Number(frame.dataset.columns);
+  const rows = Number(frame.dataset.rows);
+  const range = (text) => (text || "").split(" ").map(Number);
+  const l1s = gridValues(range(frame.dataset.xRange), columns);
+  const l2s = gridValues(range(frame.dataset.yRange), rows);
+  const x = frame.x.baseVal.value;
+  const y = frame.y.baseVal.value;
+  const w = frame.width.baseVal.value / columns;
+  const h = frame.height.baseVal.value / rows;
+  const ns = "http://www.w3.org/2000/svg";
+  const layer = document.createElementNS(ns, "g");
+  layer.setAttribute("class", "cells");
+  for (let c = 0; c < columns; c++) {
+    for (let r = 0; r < rows; r++) {
+      const [l1, l2] = [l1s[c], l2s[r]];
+      if (!Number.isFinite(l1) || !Number.isFinite(l2)) continue;
+      const rect = document.createElementNS(ns, "rect");
+      rect.setAttribute("x", x + c * w);
+      rect.setAttribute("y", y + (rows - 1 - r) * h);
+      rect.setAttribute("width", w);
+      rect.setAttribute("height", h);
+      rect.setAttribute("class", "cell");
+      rect.setAttribute("fill", "transparent");
+      rect.setAttribute("pointer-events", "all");
+      rect.dataset.l1 = String(l1);
+      rect.dataset.l2 = String(l2);
+      const title = document.createElementNS(ns, "title");
+      title.textContent = `l1 = ${l1}, l2 = ${l2}: click to load this design`;
+      rect.appendChild(title);
+      rect.addEventListener("click", () => pick({ l1, l2 }));
+      layer.appendChild(rect);
+    }
+  }
+  svg.appendChild(layer);
+}
+
+const runAtlas = () =>
+  attempt("atlas", async () => {
+    const params = {
+      "base-side": $("a-base-side").value.trim(),
+      "grasp-radius": $("a-grasp-radius").value.trim(),
+      l1: $("a-l1").value.trim(),
+      l2: $("a-l2").value.trim(),
+      grid: $("a-grid").value.trim(),
+      metric: $("a-metric").value,
+      phi: $("a-metric").value === "area" ? $("a-phi").value.trim() : "",
+    };
+    // One computation: the answer, and the heat map that `handsynth atlas --svg` draws.
+    const { answer, svg } = await view("atlas", params);
+    const box = $("heatmap");
+    box.innerHTML = svg;
+    cellTargets(box.querySelector("svg"), ({ l1, l2 }) =>
+      loadDesign({
+        "base-side": params["base-side"],
+        "grasp-radius": params["grasp-radius"],
+        l1,
+        l2,
+        ...(params.phi !== "" ? { phi: params.phi } : {}),
+      }),
+    );
+    const best = answer.best
+      ? `the best ${fmt(answer.best.value)} at l1 = ${fmt(answer.best.l1)}, l2 = ${fmt(answer.best.l2)} (ringed)`
+      : `none is better than 0`;
+    $("a-summary").textContent =
+      `${answer.designs} designs, ${answer.nonzero} with a non-zero ${answer.metric}; ${best}.`;
+  });
 
 $("atlas-form").addEventListener("submit", (ev) => {
   ev.preventDefault();
