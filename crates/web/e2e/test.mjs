@@ -1,12 +1,15 @@
 // End-to-end test of the handsynth page, driven in headless Chromium as a person would use it:
 // it starts `handsynth serve` on a free loopback port, loads the page, moves a slider and checks
 // that the plot and the area change and match the API's answer, submits a bad value and sees the
-// error, uses the Atlas, and takes a screenshot of each tab into docs/.
+// error, uses the Atlas (the heat map of `atlas --svg`, a click on a cell), checks that one tab's
+// success clears another's stale error and that the page fits a 420 px window, and takes a
+// screenshot of each tab into docs/.
 //
 //   node crates/web/e2e/test.mjs        (after `cargo build --release`)
 //
 // HANDSYNTH_BIN: the binary (default target/release/handsynth, relative to the repository root);
-// CHROMIUM: the browser (default /usr/bin/chromium); SCREENSHOTS=0 skips the screenshots.
+// CHROMIUM: the browser (default /usr/bin/chromium); SCREENSHOTS=0 skips the screenshots;
+// NARROW_SCREENSHOTS=DIR takes the 420 px ones into DIR.
 import { spawn } from "node:child_process";
 import { existsSync, mkdirSync } from "node:fs";
 import { dirname, join, resolve } from "node:path";
@@ -18,6 +21,9 @@ const binary = resolve(root, process.env.HANDSYNTH_BIN || "target/release/handsy
 const browserPath = process.env.CHROMIUM || "/usr/bin/chromium";
 const screenshots = process.env.SCREENSHOTS !== "0";
 const docs = join(root, "docs");
+// NARROW_SCREENSHOTS=DIR: also take the 420 px wide screenshots of each tab into DIR.
+const narrowShots = process.env.NARROW_SCREENSHOTS || "";
+const atlasQuery = "base-side=1&grasp-radius=0.3&l1=0.1..1.5&l2=0.1..1.5&grid=15&metric=area&phi=0";
 
 const results = [];
 let server;
@@ -183,7 +189,7 @@ async function main() {
     if (screenshots) await page.screenshot({ path: join(docs, "web-workspace.png"), fullPage: true });
   });
 
-  await step("the Atlas tab draws the CSV's grid; a click loads the design", async () => {
+  await step("the Atlas tab draws the CSV's grid (as atlas --svg's heat map); a click loads the design", async () => {
     await page.click("#tab-atlas");
     await page.locator("#a-grid").fill("15");
     await page.click("#a-run");
@@ -204,6 +210,144 @@ async function main() {
       expected.area,
       { timeout: 10000 },
     );
+  });
+
+  await step("the atlas picture is the heat map SVG of atlas --svg, with its ticks, palette and best design", async () => {
+    const expected = await apiJson(base, `/api/atlas?${atlasQuery}`);
+    const response = await fetch(new URL(`/svg/atlas?${atlasQuery}`, base));
+    check(response.ok, `/svg/atlas: HTTP ${response.status}`);
+    const served = await response.text();
+    await page.click("#tab-atlas");
+    // The page's picture, element by element (the cell targets left out), against the server's
+    // SVG parsed by the same browser: the same elements, attributes and text.
+    const { shown, parsed, stops, best, ticks } = await page.evaluate((text) => {
+      const describe = (svg) =>
+        [svg, ...svg.querySelectorAll("*")]
+          .filter((e) => !e.closest("g.cells"))
+          .map((e) => {
+            const attributes = [...e.attributes].map((a) => `${a.name}=${a.value}`).sort().join(" ");
+            const own = [...e.childNodes].filter((c) => c.nodeType === 3).map((c) => c.data).join("");
+            return `${e.localName} ${attributes} ${own.trim()}`;
+          });
+      const svg = document.querySelector("#heatmap svg");
+      const doc = new DOMParser().parseFromString(text, "image/svg+xml").documentElement;
+      return {
+        shown: describe(svg),
+        parsed: describe(doc),
+        stops: svg.querySelectorAll("linearGradient stop").length,
+        best: [...svg.querySelectorAll("text")].map((t) => t.textContent).filter((t) => t.startsWith("best: ")),
+        ticks: [...svg.querySelectorAll("text")].map((t) => t.textContent).filter((t) => /^[0-9.]+$/.test(t)).length,
+      };
+    }, served);
+    check(shown.length === parsed.length, `the page shows ${shown.length} elements, atlas --svg has ${parsed.length}`);
+    const differ = shown.findIndex((e, i) => e !== parsed[i]);
+    check(differ < 0, `element ${differ} differs: page "${shown[differ]}", server "${parsed[differ]}"`);
+    check(stops === 11, `the colour bar has ${stops} stops, not the 11 of the palette`);
+    check(ticks >= 10, `${ticks} tick labels`);
+    check(expected.best && best.length === 1, `best-design label: ${best}`);
+    check(best[0] === `best: ${Number(expected.best.value.toPrecision(4))}`, `best label ${best[0]}, API ${expected.best.value}`);
+    // The page's style sheet does not restyle it: the title keeps its 18 px, every label the
+    // fill its SVG gives it (black unless it says otherwise).
+    const style = await page.evaluate(() => {
+      const rgb = (hex) => `rgb(${[1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)).join(", ")})`;
+      const texts = [...document.querySelectorAll("#heatmap svg text")];
+      const wrong = texts
+        .map((t) => [t.textContent, getComputedStyle(t).fill, rgb(t.closest("[fill]")?.getAttribute("fill") ?? "#000000")])
+        .filter(([, fill, own]) => fill !== own);
+      return { title: getComputedStyle(texts[0]).fontSize, wrong };
+    });
+    check(style.title === "18px", `the picture's title is ${style.title}, not its own 18 px`);
+    check(style.wrong.length === 0, `labels painted otherwise than the SVG says: ${JSON.stringify(style.wrong)}`);
+    const ring = await page.locator("#heatmap svg circle").count();
+    check(ring === 2, `${ring} circles in the best design's ring`);
+    const summary = await page.locator("#a-summary").textContent();
+    check(summary.startsWith(`${expected.designs} designs, ${expected.nonzero} with a non-zero`), `summary: ${summary}`);
+  });
+
+  await step("a click on an atlas cell loads its values rounded to the grid's precision", async () => {
+    // The CSV's full-precision values: find a cell whose l1 is not written in one decimal.
+    const csv = await (await fetch(new URL(`/csv/atlas?${atlasQuery}`, base))).text();
+    const rows = csv.trim().split("\n").slice(1).map((line) => line.split(","));
+    const index = rows.findIndex(([l1, l2]) => l1 !== String(Number(Number(l1).toFixed(1))) && l2.length <= 4);
+    check(index >= 0, "no cell with a long l1 in the CSV");
+    const [rawL1, rawL2] = rows[index];
+    const [l1, l2] = [rawL1, rawL2].map((v) => String(Number(Number(v).toFixed(1))));
+    // Click where that cell is, as the picture's plot area places it (no cell target asked).
+    const column = Math.floor(index / 15);
+    const row = index % 15;
+    await page.locator("#heatmap svg").scrollIntoViewIfNeeded();
+    const box = await page.locator("#heatmap svg rect.plot-area").boundingBox();
+    await page.mouse.click(box.x + ((column + 0.5) * box.width) / 15, box.y + box.height - ((row + 0.5) * box.height) / 15);
+    await page.waitForSelector("#panel-workspace:not([hidden])", { timeout: 5000 });
+    const shown = [await page.locator("#ws-l1").inputValue(), await page.locator("#ws-l2").inputValue()];
+    check(shown[0] === l1 && shown[1] === l2, `loaded l1, l2 = ${shown}; the cell is ${rawL1}, ${rawL2}: expected ${l1}, ${l2}`);
+    console.log(`     cell ${rawL1}, ${rawL2} loads as ${shown}`);
+    const expected = await apiJson(base, `/api/workspace?${hand(l1, l2, 0)}`);
+    await page.waitForFunction((a) => document.querySelector("#area").dataset.value === String(a), expected.area, {
+      timeout: 10000,
+    });
+    // A 40 × 40 grid over 0.1..1.5 has no short step (1.4/39): four decimals, a hundredth of a step.
+    await page.click("#tab-atlas");
+    await page.locator("#a-grid").fill("40");
+    await page.click("#a-run");
+    await page.waitForFunction(() => document.querySelectorAll("#heatmap rect.cell").length === 1600, null, {
+      timeout: 20000,
+    });
+    const values = await page.evaluate(() =>
+      [...document.querySelectorAll("#heatmap rect.cell")].map((r) => [r.dataset.l1, r.dataset.l2]),
+    );
+    const fine = (await (await fetch(new URL(`/csv/atlas?${atlasQuery.replace("grid=15", "grid=40")}`, base))).text())
+      .trim().split("\n").slice(1).map((line) => line.split(",").map(Number));
+    check(values.length === fine.length, `${values.length} targets, ${fine.length} designs`);
+    values.forEach(([a, b], i) => {
+      const [x, y] = fine[i];
+      const close = (text, v) => (text.split(".")[1] || "").length <= 4 && Math.abs(Number(text) - v) <= 0.5e-4 + 1e-12;
+      check(close(a, x) && close(b, y), `target ${i}: ${a}, ${b} for the design ${x}, ${y}`);
+    });
+    await page.locator("#a-grid").fill("15");
+    await page.click("#a-run");
+    await page.waitForFunction(() => document.querySelectorAll("#heatmap rect.cell").length === 225, null, {
+      timeout: 20000,
+    });
+  });
+
+  await step("an error is cleared when another tab's request succeeds", async () => {
+    // The Workspace's error...
+    await page.click("#tab-workspace");
+    await page.locator("#ws-base-side").fill("-1");
+    await page.waitForSelector("#error:not([hidden])", { timeout: 10000 });
+    check((await page.locator("#error").textContent()).includes("--base-side"), "no workspace error");
+    // It is the Workspace's: not shown on the Atlas tab, shown again back on the Workspace tab.
+    await page.click("#tab-atlas");
+    check(await page.locator("#error").isHidden(), "the workspace error is shown on the Atlas tab");
+    await page.click("#tab-workspace");
+    check(await page.locator("#error").isVisible(), "the workspace error was lost without any success");
+    // ...then the Atlas computes (another φ, so that the picture changes)...
+    await page.click("#tab-atlas");
+    await page.locator("#a-phi").fill("10");
+    await page.click("#a-run");
+    await page.waitForFunction(() => document.querySelector("#heatmap svg title").textContent.includes("φ = 10°"), null, {
+      timeout: 20000,
+    });
+    // ...and the Workspace's error is gone, on the Workspace tab too (it was stale).
+    await page.click("#tab-workspace");
+    check(await page.locator("#error").isHidden(), "the stale workspace error stayed after the Atlas succeeded");
+    // The Atlas's error, the other way round: cleared by the Workspace's success.
+    await page.locator("#ws-base-side").fill("1");
+    await page.click("#tab-atlas");
+    await page.locator("#a-grid").fill("99");
+    await page.click("#a-run");
+    await page.waitForSelector("#error:not([hidden])", { timeout: 10000 });
+    const message = await page.locator("#error").textContent();
+    check(message.includes("grid") && message.includes("99"), `atlas error: ${message}`);
+    await page.locator("#a-grid").fill("15");
+    await page.click("#tab-workspace");
+    await page.locator("#ws-phi-range").fill("21");
+    await page.waitForFunction(() => document.querySelector("#plot").dataset.phi === "21", null, { timeout: 10000 });
+    check(await page.locator("#error").isHidden(), "the atlas error stayed after the workspace succeeded");
+    await page.click("#tab-atlas");
+    check(await page.locator("#error").isHidden(), "the stale atlas error came back");
+    await page.click("#tab-workspace");
   });
 
   await step("an uploaded hand file is drawn and measured as POST /api/workspace answers", async () => {
@@ -228,6 +372,53 @@ async function main() {
     await page.waitForSelector("#ws-symmetric", { state: "hidden", timeout: 5000 });
   });
 
+  await step("at 420 px wide the page scrolls only down: controls wrap, pictures fit", async () => {
+    const narrow = await browser.newPage({ viewport: { width: 420, height: 900 } });
+    narrow.on("pageerror", (e) => pageErrors.push(e.message));
+    await narrow.goto(base);
+    await narrow.waitForFunction(() => document.querySelectorAll("#structures tbody tr").length > 0, null, {
+      timeout: 10000,
+    });
+    const fits = async (tab) => {
+      const m = await narrow.evaluate(() => {
+        const panel = document.querySelector(".panel:not([hidden])");
+        const wide = [...panel.querySelectorAll("svg, table, form, input, select, button")]
+          .filter((e) => !e.closest(".scroll") && !e.closest("g.cells") && e.getBoundingClientRect().right > innerWidth + 0.5)
+          .map((e) => `${e.localName}#${e.id}`);
+        return {
+          document: document.documentElement.scrollWidth,
+          body: document.body.scrollWidth,
+          viewport: document.documentElement.clientWidth,
+          wide,
+        };
+      });
+      check(m.document <= m.viewport && m.body <= m.viewport, `${tab}: document ${m.document} px, body ${m.body} px wide in a ${m.viewport} px viewport`);
+      check(m.wide.length === 0, `${tab}: wider than the window: ${m.wide.join(", ")}`);
+    };
+    const shoot = async (name) => {
+      if (narrowShots) await narrow.screenshot({ path: join(narrowShots, `narrow-${name}.png`), fullPage: true });
+    };
+    await narrow.locator("#structures tbody tr").nth(5).click();
+    await narrow.waitForSelector("#checks-table tbody tr", { timeout: 10000 });
+    await fits("Synthesis");
+    await shoot("synthesis");
+    await narrow.click("#tab-workspace");
+    await narrow.waitForSelector("#profile svg", { timeout: 10000 });
+    await fits("Workspace");
+    await shoot("workspace");
+    await narrow.click("#tab-atlas");
+    await narrow.click("#a-run");
+    await narrow.waitForFunction(() => document.querySelectorAll("#heatmap rect.cell").length === 225, null, {
+      timeout: 20000,
+    });
+    await fits("Atlas");
+    await shoot("atlas");
+    // The picture is scaled down to the width, not cut: its whole plot area is on the screen.
+    const plot = await narrow.locator("#heatmap svg rect.plot-area").boundingBox();
+    check(plot.x >= 0 && plot.x + plot.width <= 420, `the plot area spans ${plot.x}..${plot.x + plot.width}`);
+    await narrow.close();
+  });
+
   await step("the page raised no script error", async () => {
     check(pageErrors.length === 0, pageErrors.join("; "));
   });
@@ -248,6 +439,7 @@ async function main() {
 let code = 0;
 try {
   if (screenshots) mkdirSync(docs, { recursive: true });
+  if (narrowShots) mkdirSync(narrowShots, { recursive: true });
   await main();
 } catch (e) {
   if (!results.some((r) => !r.ok)) console.log(`FAIL setup: ${e.message}`);
