@@ -193,7 +193,7 @@ impl AtlasRequest {
 }
 
 /// Where the caller wrote the atlas.
-#[derive(Debug, Clone, Default, Serialize)]
+#[derive(Debug, Clone, Default, Serialize, utoipa::ToSchema)]
 pub struct AtlasFiles {
     /// The table of designs.
     pub csv: Option<String>,
@@ -204,7 +204,7 @@ pub struct AtlasFiles {
 }
 
 /// An atlas: every design's value ([`AtlasAnswer::table_csv`]), the best, and how long it took.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct AtlasAnswer {
     /// `area` or `orientation_deg`.
     pub metric: &'static str,

@@ -114,7 +114,7 @@ impl ChartRequest {
 }
 
 /// One file a caller wrote of the picture.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct Written {
     /// `svg` or `png`.
     pub format: &'static str,
@@ -125,21 +125,23 @@ pub struct Written {
 }
 
 /// One Eq. 20 curve of a reach chart and what the design line tells about it.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct Curve {
     /// Its orientation, degrees.
     pub phi_deg: f64,
     /// The `l3 ≥ 0` where the design's `l1 + l2` (or `|l1 − l2|`) meets the curve.
     pub design_meets_at_l3: Vec<f64>,
     /// The `l3` ranges the report's Eq. 20 (a and b) accepts for the design at this φ.
+    #[schema(value_type = Vec<[f64; 2]>)]
     pub report_eq20: Vec<Interval>,
     /// The exact `l3` ranges for the design at this φ.
+    #[schema(value_type = Vec<[f64; 2]>)]
     pub exact: Vec<Interval>,
 }
 
 /// A chart: the numbers behind it, and the picture ([`ChartAnswer::svg`]). Its JSON keys are
 /// in alphabetical order, as they have always been.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct ChartAnswer {
     /// `phi`, `reach` or `difference`.
     pub chart: &'static str,

@@ -19,7 +19,7 @@ pub const CONTACTS: CommandSpec = CommandSpec {
 };
 
 /// One contact of Table 1.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct ContactRow {
     /// Its name, for `--contact`.
     pub name: &'static str,
@@ -34,7 +34,7 @@ pub struct ContactRow {
 }
 
 /// Table 1.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct ContactsAnswer {
     /// Its rows, in the report's order.
     pub contacts: Vec<ContactRow>,

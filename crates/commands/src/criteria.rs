@@ -58,7 +58,8 @@ impl CriteriaRequest {
 }
 
 /// One orientation's ranges.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
+#[schema(as = CriteriaSide)]
 pub struct Side {
     /// The report's, the exact, and their differences.
     #[serde(flatten)]
@@ -69,7 +70,7 @@ pub struct Side {
 
 /// The ranges of `l3` at φ = 0 and φ = π. Its JSON keys are in alphabetical order, as they
 /// have always been.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct CriteriaAnswer {
     /// Side L of the base triangle.
     pub base_side: f64,

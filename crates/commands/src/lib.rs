@@ -12,6 +12,7 @@
 //! | a request from typed values (the command line, Python) | the `*Request` structs below |
 //! | run any request; its answer in any format, its picture, its data table | [`run`] → [`Answer`], [`Answer::render`], [`Answer::svg`], [`Answer::table_csv`] |
 //! | the values options take, parsed from text | [`values`] |
+//! | the JSON schema of each command's answer (the web API's OpenAPI document) | [`answer_schema`], [`answer_components`] |
 //! | how a command fails | [`Error`] |
 //!
 //! | command | request → answer | function |
@@ -69,7 +70,12 @@ pub use workspace::{
     workspace,
 };
 
+use std::borrow::Cow;
+use std::collections::BTreeMap;
+
 use serde::Serialize;
+use utoipa::ToSchema;
+use utoipa::openapi::{Ref, RefOr, schema::Schema};
 
 /// How an answer is written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -183,7 +189,7 @@ impl Request {
 }
 
 /// Any command's answer. Its JSON is the inner answer's.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 #[serde(untagged)]
 #[allow(clippy::large_enum_variant)]
 pub enum Answer {
@@ -205,6 +211,60 @@ pub enum Answer {
     Orientation(OrientationAnswer),
     /// `atlas`.
     Atlas(AtlasAnswer),
+}
+
+/// The JSON schema of `command`'s answer, as [`Format::Json`] writes it: a reference to one of
+/// [`answer_components`] (`#/components/schemas/<Name>`). `/api/openapi.json` declares it as the
+/// body of the command's JSON answers.
+pub fn answer_schema(command: &str) -> Result<RefOr<Schema>> {
+    let spec = self::command(command)?;
+    Ok(RefOr::Ref(
+        Ref::from_schema_name((answer_type(spec).name)()),
+    ))
+}
+
+/// Every named schema the answers' schemas refer to, each once, by name: the
+/// `components.schemas` of an OpenAPI document that uses [`answer_schema`].
+pub fn answer_components() -> BTreeMap<String, RefOr<Schema>> {
+    let mut all = Vec::new();
+    for spec in COMMANDS {
+        (answer_type(spec).collect)(&mut all);
+    }
+    all.into_iter().collect()
+}
+
+/// An answer type's schema name and the function that collects its schema with every schema
+/// it refers to.
+struct AnswerType {
+    name: fn() -> Cow<'static, str>,
+    collect: fn(&mut Vec<(String, RefOr<Schema>)>),
+}
+
+impl AnswerType {
+    fn of<T: ToSchema>() -> AnswerType {
+        AnswerType {
+            name: T::name,
+            collect: |out| {
+                out.push((T::name().into_owned(), T::schema()));
+                T::schemas(out);
+            },
+        }
+    }
+}
+
+/// The answer type of each command, as [`run`] gives it.
+fn answer_type(spec: &CommandSpec) -> AnswerType {
+    match spec.name {
+        "contacts" => AnswerType::of::<ContactsAnswer>(),
+        "mobility" => AnswerType::of::<MobilityAnswer>(),
+        "synthesize" => AnswerType::of::<SynthesizeAnswer>(),
+        "paper-check" => AnswerType::of::<PaperCheckAnswer>(),
+        "workspace" => AnswerType::of::<WorkspaceAnswer>(),
+        "criteria" => AnswerType::of::<CriteriaAnswer>(),
+        "chart" => AnswerType::of::<ChartAnswer>(),
+        "orientation" => AnswerType::of::<OrientationAnswer>(),
+        _ => AnswerType::of::<AtlasAnswer>(),
+    }
 }
 
 /// Runs any request (an atlas without progress reports).
@@ -255,5 +315,35 @@ impl Answer {
             Answer::Atlas(a) => Some(a.table_csv()),
             _ => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// utoipa names a schema by its type's last path segment, and [`answer_components`] keeps
+    /// one schema a name: two different types of one name (`Tolerance` of the workspace and of
+    /// the screw check) would lose one of them without a word.
+    #[test]
+    fn no_two_answer_types_share_a_schema_name() {
+        let mut all = Vec::new();
+        for spec in COMMANDS {
+            (answer_type(spec).collect)(&mut all);
+        }
+        for (i, (name, schema)) in all.iter().enumerate() {
+            for (other_name, other) in &all[..i] {
+                assert!(
+                    name != other_name || schema == other,
+                    "two different schemas named {name}"
+                );
+            }
+        }
+        assert_eq!(answer_components().len(), {
+            let mut names: Vec<&String> = all.iter().map(|(n, _)| n).collect();
+            names.sort();
+            names.dedup();
+            names.len()
+        });
     }
 }

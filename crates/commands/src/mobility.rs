@@ -97,7 +97,7 @@ impl MobilityRequest {
 }
 
 /// A hand's mobility and every condition, with its numbers.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct MobilityAnswer {
     /// Grübler's mobility F.
     pub mobility: i64,

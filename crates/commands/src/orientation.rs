@@ -61,7 +61,7 @@ impl OrientationRequest {
 }
 
 /// The orientations at which the object can be held.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct OrientationAnswer {
     /// The intervals, degrees.
     pub intervals_deg: Vec<[f64; 2]>,

@@ -15,7 +15,7 @@ use handsynth_synthesis::{Finger, Query, Space, enumerate};
 use serde::Serialize;
 
 /// The generic check over one of the report's ranges.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 struct RangeCheck {
     space: &'static str,
     mixed: bool,
@@ -29,7 +29,7 @@ struct RangeCheck {
 /// The generic half: every admissible structure of the report's ranges (spatial and planar,
 /// uniform and mixed contacts), one random instance each, and an inadmissible hand for
 /// contrast.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 struct GenericCheck {
     seed: u64,
     trials: u32,
@@ -423,8 +423,10 @@ pub struct PaperCheckAnswer {
     screw: GenericCheck,
 }
 
-/// The JSON of [`PaperCheckAnswer`].
-#[derive(Serialize)]
+/// The JSON of [`PaperCheckAnswer`] (and its schema): the report's tables, its ranges on generic
+/// geometry and its workspace criteria, each beside the computation.
+#[derive(Serialize, utoipa::ToSchema)]
+#[schema(as = PaperCheckAnswer)]
 struct PaperCheckJson<'a> {
     differences: Vec<&'a Difference>,
     inconsistencies: &'a [paper::Inconsistency],
@@ -433,7 +435,10 @@ struct PaperCheckJson<'a> {
     workspace: WorkspaceJson<'a>,
 }
 
-#[derive(Serialize)]
+/// The workspace half: the survey grid, each criterion against the exact answer over it,
+/// Eq. 24c's design and Eq. 19a's misprint.
+#[derive(Serialize, utoipa::ToSchema)]
+#[schema(as = PaperCheckWorkspace)]
 struct WorkspaceJson<'a> {
     grid: SurveyGrid,
     criteria: &'a [CriterionSurvey],
@@ -442,7 +447,8 @@ struct WorkspaceJson<'a> {
 }
 
 /// Eq. 24c's design tried.
-#[derive(Serialize)]
+#[derive(Serialize, utoipa::ToSchema)]
+#[schema(as = Eq24c)]
 struct Eq24cJson {
     base_side: f64,
     l1: f64,
@@ -451,6 +457,28 @@ struct Eq24cJson {
     outcome: Outcome,
     area: f64,
     note: &'static str,
+}
+
+/// The schema of [`PaperCheckAnswer`]'s JSON: [`PaperCheckJson`]'s, which its `Serialize` writes.
+impl utoipa::PartialSchema for PaperCheckAnswer {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        <PaperCheckJson<'static> as utoipa::PartialSchema>::schema()
+    }
+}
+
+impl utoipa::ToSchema for PaperCheckAnswer {
+    fn name() -> std::borrow::Cow<'static, str> {
+        <PaperCheckJson<'static> as utoipa::ToSchema>::name()
+    }
+
+    fn schemas(
+        schemas: &mut Vec<(
+            String,
+            utoipa::openapi::RefOr<utoipa::openapi::schema::Schema>,
+        )>,
+    ) {
+        <PaperCheckJson<'static> as utoipa::ToSchema>::schemas(schemas);
+    }
 }
 
 impl Serialize for PaperCheckAnswer {

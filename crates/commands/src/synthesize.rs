@@ -253,7 +253,7 @@ fn describe(query: &Query) -> String {
 }
 
 /// One admissible structure.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct StructureRow {
     /// Its mobility F.
     pub mobility: u32,
@@ -269,7 +269,7 @@ pub struct StructureRow {
 }
 
 /// The number of structures of one (F, n, f) cell.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct CountRow {
     /// The cell's mobility F.
     pub mobility: u32,
@@ -283,7 +283,7 @@ pub struct CountRow {
 
 /// The admissible structures (or their counts per cell) of a query. Its JSON keys are in
 /// alphabetical order, as they have always been.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct SynthesizeAnswer {
     /// `spatial` or `planar`.
     pub space: &'static str,

@@ -65,7 +65,7 @@ impl WorkspaceRequest {
 }
 
 /// The workspace at one orientation, or over a range of them. Its JSON is the inner answer's.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 #[serde(untagged)]
 pub enum WorkspaceAnswer {
     /// At one orientation.
@@ -104,7 +104,7 @@ impl WorkspaceAnswer {
 }
 
 /// One arc of the boundary.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct ArcRow {
     /// The finger whose annulus it bounds.
     pub finger: usize,
@@ -121,7 +121,7 @@ pub struct ArcRow {
 }
 
 /// One finger of a witness pose.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct PoseRow {
     /// The finger.
     pub finger: usize,
@@ -134,7 +134,7 @@ pub struct PoseRow {
 }
 
 /// A point of the workspace, with every finger's pose.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct WitnessRow {
     /// The position of P.
     pub point: Point,
@@ -143,7 +143,7 @@ pub struct WitnessRow {
 }
 
 /// One finger's annulus.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct AnnulusRow {
     /// The finger.
     pub finger: usize,
@@ -156,7 +156,7 @@ pub struct AnnulusRow {
 }
 
 /// The report's test beside the exact answer, for the symmetric hand.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct ReportCriterion {
     /// Circumradius of C1C2C3 (Eq. 20).
     pub circumradius: f64,
@@ -167,7 +167,7 @@ pub struct ReportCriterion {
 }
 
 /// The exact workspace at one orientation.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct ConstantWorkspaceAnswer {
     /// Empty, a point or a region.
     pub outcome: Outcome,

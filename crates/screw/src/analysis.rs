@@ -23,6 +23,7 @@ const SVD_ITERATIONS: usize = 100_000;
 
 /// What one finger does on its own.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct FingerMobility {
     /// Motions of the finger with the object held still: `N_i + f_i − rank [J_i C_i]`.
     pub self_motion: u32,

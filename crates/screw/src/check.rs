@@ -45,6 +45,7 @@ impl Default for Options {
 
 /// The three numbers of one random instance.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Trial {
     /// Total mobility, `dim null(A)`.
     pub total: u32,
@@ -62,6 +63,7 @@ pub struct Trial {
 
 /// The generic check of one structure.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct GenericReport {
     /// Grübler's count `F` (Eq. 2).
     pub grubler: i64,

@@ -22,6 +22,7 @@ use crate::Error;
 
 /// The rank threshold and the grey zone around it, relative to the matrix's scale.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema), schema(as = ScrewTolerance))]
 pub struct Tolerance {
     /// `σ < relative · scale` counts as zero.
     pub relative: f64,
@@ -108,6 +109,7 @@ impl Rank {
 
 /// The singular values nearest the threshold, relative to the matrix's scale.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Nearest {
     /// The smallest value counted as non-zero (`None`: none was).
     pub smallest_kept: Option<f64>,

@@ -39,6 +39,7 @@ impl Default for Limits {
 
 /// Which condition a [`Check`] evaluates.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "condition", rename_all = "snake_case")]
 pub enum Condition {
     /// `F_min ≤ F ≤ F_max` (Eq. 3).
@@ -63,6 +64,7 @@ pub enum Condition {
 
 /// One evaluated condition: `min ≤ value ≤ max` (either bound may be absent) and whether it held.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Check {
     /// What was checked.
     #[serde(flatten)]

@@ -62,6 +62,7 @@ impl Space {
 
 /// A kind of contact between fingertip and object (Table 1 of the report).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "kebab-case")]
 pub enum ContactType {
     /// Point contact without friction.

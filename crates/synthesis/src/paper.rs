@@ -243,6 +243,7 @@ pub const TABLES: [PaperTable; 3] = [TABLE_2, TABLE_3, TABLE_4];
 
 /// How a printed tuple and the computed set differ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum DifferenceKind {
     /// Admissible (computed) but not printed in the report.
@@ -253,6 +254,7 @@ pub enum DifferenceKind {
 
 /// A cell `(F, n, f)` of the design space, uniform spatial contacts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CellRef {
     /// Total mobility `F`.
     pub mobility: u32,
@@ -264,6 +266,7 @@ pub struct CellRef {
 
 /// One difference between a printed table and the computation.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Difference {
     /// The report's table number.
     pub table: u32,
@@ -336,6 +339,7 @@ impl std::fmt::Display for Difference {
 
 /// One cell of a table, printed beside computed.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CellComparison {
     /// Which cell.
     #[serde(flatten)]
@@ -355,6 +359,7 @@ impl CellComparison {
 
 /// A printed table checked against the computation.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct TableCheck {
     /// The report's table number.
     pub table: u32,
@@ -368,6 +373,7 @@ pub struct TableCheck {
 
 /// A structure that one printed table lists and another, covering the same cell, does not.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Inconsistency {
     /// The table that lists it.
     pub listed_in: u32,

@@ -1,17 +1,21 @@
 //! The API's OpenAPI 3.1 document, generated from the command layer's description of every
-//! command and option ([`handsynth_commands::COMMANDS`]), so that it cannot drift from what
-//! the routes accept. Served at `/api/openapi.json`.
+//! command and option ([`handsynth_commands::COMMANDS`]) and from its answer types' schemas
+//! ([`handsynth_commands::answer_schema`], derived from the types that serialise the answers),
+//! so that it cannot drift from what the routes accept or answer. Served at `/api/openapi.json`.
 
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use handsynth_commands::{COMMANDS, CommandSpec, OptionSpec, ValueKind};
+use handsynth_commands::{
+    COMMANDS, CommandSpec, OptionSpec, ValueKind, answer_components, answer_schema,
+};
 use utoipa::openapi::path::{
     HttpMethod, OperationBuilder, ParameterBuilder, ParameterIn, PathItem, PathsBuilder,
 };
 use utoipa::openapi::request_body::RequestBodyBuilder;
-use utoipa::openapi::schema::{ObjectBuilder, Type};
+use utoipa::openapi::schema::{ComponentsBuilder, ObjectBuilder, Schema, Type};
 use utoipa::openapi::{
-    Content, InfoBuilder, OpenApi, OpenApiBuilder, Required, ResponseBuilder, ResponsesBuilder,
+    Content, InfoBuilder, OpenApi, OpenApiBuilder, RefOr, Required, ResponseBuilder,
+    ResponsesBuilder,
 };
 
 /// The schema of an option's value: a boolean for a switch, a non-negative integer for a count,
@@ -46,7 +50,7 @@ fn operation(
     command: &CommandSpec,
     method: HttpMethod,
     content_type: &str,
-    answer: ObjectBuilder,
+    answer: RefOr<Schema>,
 ) -> PathItem {
     let mut op = OperationBuilder::new()
         .summary(Some(command.about))
@@ -115,32 +119,64 @@ fn operation(
     PathItem::new(method, op.responses(responses.build()))
 }
 
+/// `{"answer": …, "svg": "…"}`, the body of `/view/<command>`: the JSON answer and the picture.
+fn view_schema(answer: RefOr<Schema>) -> RefOr<Schema> {
+    ObjectBuilder::new()
+        .schema_type(Type::Object)
+        .property("answer", answer)
+        .property(
+            "svg",
+            ObjectBuilder::new()
+                .schema_type(Type::String)
+                .description(Some(
+                    "The picture, an SVG document (what /svg/<command> gives).",
+                )),
+        )
+        .required("answer")
+        .required("svg")
+        .into()
+}
+
+/// A text answer: SVG or CSV.
+fn text_schema() -> RefOr<Schema> {
+    ObjectBuilder::new().schema_type(Type::String).into()
+}
+
 /// The whole document.
 pub fn document() -> OpenApi {
     let mut paths = PathsBuilder::new();
-    // Whether the answer is JSON (an object) or text (SVG, CSV).
-    let (json, text) = (true, false);
     for command in COMMANDS {
-        let mut routes = vec![(format!("/api/{}", command.name), "application/json", json)];
+        let answer =
+            answer_schema(command.name).expect("every command of COMMANDS has an answer schema");
+        let mut routes = vec![(
+            format!("/api/{}", command.name),
+            "application/json",
+            answer.clone(),
+        )];
         if command.draws {
-            routes.push((format!("/svg/{}", command.name), "image/svg+xml", text));
-            routes.push((format!("/view/{}", command.name), "application/json", json));
+            routes.push((
+                format!("/svg/{}", command.name),
+                "image/svg+xml",
+                text_schema(),
+            ));
+            routes.push((
+                format!("/view/{}", command.name),
+                "application/json",
+                view_schema(answer),
+            ));
         }
         if command.tabulates {
-            routes.push((format!("/csv/{}", command.name), "text/csv", text));
+            routes.push((format!("/csv/{}", command.name), "text/csv", text_schema()));
         }
-        for (path, content_type, answer) in routes {
-            let answer = || {
-                ObjectBuilder::new().schema_type(if answer { Type::Object } else { Type::String })
-            };
+        for (path, content_type, schema) in routes {
             paths = paths.path(
                 &path,
-                operation(command, HttpMethod::Get, content_type, answer()),
+                operation(command, HttpMethod::Get, content_type, schema.clone()),
             );
             if command.takes_hand {
                 paths = paths.path(
                     &path,
-                    operation(command, HttpMethod::Post, content_type, answer()),
+                    operation(command, HttpMethod::Post, content_type, schema),
                 );
             }
         }
@@ -156,6 +192,11 @@ pub fn document() -> OpenApi {
                 .build(),
         )
         .paths(paths.build())
+        .components(Some(
+            ComponentsBuilder::new()
+                .schemas_from_iter(answer_components())
+                .build(),
+        ))
         .build()
 }
 

@@ -408,3 +408,55 @@ async fn the_api_document_lists_every_option_of_every_command() {
         assert_eq!(names, expected, "{}", command.name);
     }
 }
+
+/// The JSON answers are declared by the command layer's answer schemas, every reference of the
+/// document resolves among its components, and `/view` is `{"answer": …, "svg": string}`.
+#[tokio::test]
+async fn the_api_document_declares_every_json_answer_by_its_schema() {
+    let document: serde_json::Value =
+        serde_json::to_value(handsynth_web::openapi::document()).expect("JSON");
+    let components = &document["components"]["schemas"];
+    fn references<'a>(value: &'a serde_json::Value, out: &mut Vec<&'a str>) {
+        match value {
+            serde_json::Value::Object(map) => {
+                if let Some(r) = map.get("$ref").and_then(serde_json::Value::as_str) {
+                    out.push(r);
+                }
+                map.values().for_each(|v| references(v, out));
+            }
+            serde_json::Value::Array(list) => list.iter().for_each(|v| references(v, out)),
+            _ => {}
+        }
+    }
+    let mut all = Vec::new();
+    references(&document, &mut all);
+    assert!(!all.is_empty());
+    for reference in all {
+        let name = reference
+            .strip_prefix("#/components/schemas/")
+            .unwrap_or_else(|| panic!("{reference}"));
+        assert!(components[name].is_object(), "{reference} does not resolve");
+    }
+    let schema = |path: &str| {
+        document["paths"][path]["get"]["responses"]["200"]["content"]["application/json"]["schema"]
+            .clone()
+    };
+    for command in handsynth_commands::COMMANDS {
+        let expected = serde_json::to_value(
+            handsynth_commands::answer_schema(command.name).expect("a command"),
+        )
+        .expect("JSON");
+        assert_eq!(
+            schema(&format!("/api/{}", command.name)),
+            expected,
+            "{}",
+            command.name
+        );
+        if command.draws {
+            let view = schema(&format!("/view/{}", command.name));
+            assert_eq!(view["properties"]["answer"], expected, "{}", command.name);
+            assert_eq!(view["properties"]["svg"]["type"], "string");
+            assert_eq!(view["required"], serde_json::json!(["answer", "svg"]));
+        }
+    }
+}

@@ -67,6 +67,7 @@ pub struct AtlasGrid {
 
 /// The best design of an atlas: the greatest value, the first (by `l1`, then `l2`) among equals.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BestDesign {
     /// Its proximal link.
     pub l1: f64,

@@ -191,15 +191,20 @@ pub struct CriteriaComparison {
 
 /// The `l3` ranges of the report beside the exact ones.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct RangePair {
     /// The report's (Eq. 24 at φ = 0, Eq. 25 at φ = π).
+    #[cfg_attr(feature = "openapi", schema(value_type = Vec<[f64; 2]>))]
     pub seed: Vec<Interval>,
     /// The exact ranges.
+    #[cfg_attr(feature = "openapi", schema(value_type = Vec<[f64; 2]>))]
     pub exact: Vec<Interval>,
     /// `l3` the exact answer admits and the report does not.
+    #[cfg_attr(feature = "openapi", schema(value_type = Vec<[f64; 2]>))]
     pub missed_by_seed: Vec<Interval>,
     /// `l3` the report admits and the exact answer does not (the report's criteria are
     /// sufficient, so this should be empty).
+    #[cfg_attr(feature = "openapi", schema(value_type = Vec<[f64; 2]>))]
     pub wrongly_admitted_by_seed: Vec<Interval>,
 }
 
@@ -331,6 +336,7 @@ pub fn engine_confirms(
 
 /// How one of the report's criteria fares against the exact answer over a grid of designs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CriterionSurvey {
     /// Which criterion: `"Eq. 20"`, `"Eq. 24"` or `"Eq. 25"`.
     pub criterion: &'static str,
@@ -350,6 +356,7 @@ pub struct CriterionSurvey {
 
 /// A design the report's criterion calls infeasible, with the area of its actual workspace.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Counterexample {
     /// Base side `L`.
     pub base_side: f64,
@@ -368,6 +375,7 @@ pub struct Counterexample {
 /// The grid of [`survey`]: `L = 1`, `l1, l2` in `step..=max_link` by `step`, `l3` in
 /// `0..=max_grasp` by `step`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SurveyGrid {
     /// Grid step for all lengths.
     pub step: f64,

@@ -20,6 +20,33 @@ impl Serialize for Point {
     }
 }
 
+/// The schema of [`Point`]'s JSON, `[x, y]`: two numbers (for the web API's OpenAPI document).
+#[cfg(feature = "openapi")]
+impl utoipa::PartialSchema for Point {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::openapi::schema::{
+            ArrayBuilder, KnownFormat, ObjectBuilder, SchemaFormat, Type,
+        };
+        ArrayBuilder::new()
+            .items(
+                ObjectBuilder::new()
+                    .schema_type(Type::Number)
+                    .format(Some(SchemaFormat::KnownFormat(KnownFormat::Double))),
+            )
+            .min_items(Some(2))
+            .max_items(Some(2))
+            .description(Some("A point of the plane, `[x, y]`."))
+            .into()
+    }
+}
+
+#[cfg(feature = "openapi")]
+impl utoipa::ToSchema for Point {
+    fn name() -> std::borrow::Cow<'static, str> {
+        "Point".into()
+    }
+}
+
 impl Point {
     /// The point `(x, y)`.
     pub const fn new(x: f64, y: f64) -> Point {

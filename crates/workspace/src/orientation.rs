@@ -387,6 +387,7 @@ pub fn feasible_orientations(hand: &PlanarHand) -> Result<OrientationSet, HandEr
 
 /// The workspace's area at one orientation of an [`area_profile`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ProfileSample {
     /// The orientation, in degrees: the profile's samples are round numbers of degrees, and
     /// converting them to radians and back would not give them again.

@@ -17,6 +17,7 @@ use serde::Serialize;
 /// formulas (about 1e-15 relative, amplified near tangency to about 1e-8 in the positions of
 /// the crossing points, not in their existence) and well below any feature a designer draws.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Tolerance {
     /// The problem's size, in its own length unit.
     pub scale: f64,

@@ -47,6 +47,7 @@ use crate::workspace::{
 
 /// One of the seven candidate circles of a finger's swept constraints.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum SweptCircle {
     /// Radius `R` about `c_A`, the annulus centre at the range's start.

@@ -11,6 +11,7 @@ use crate::tolerance::Tolerance;
 
 /// Whether the workspace is empty, a single point, or a region with area.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum Outcome {
     /// No position of `P` works.
@@ -23,6 +24,7 @@ pub enum Outcome {
 
 /// One of a finger's two circles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum CircleKind {
     /// The outer circle: the finger's full reach.
@@ -33,6 +35,7 @@ pub enum CircleKind {
 
 /// A circle of the problem, named by finger (1-based) and kind.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CircleRef {
     /// The finger, 1-based.
     pub finger: usize,
@@ -121,6 +124,7 @@ pub struct Witness {
 
 /// Why a workspace is empty: the fewest fingers whose annuli already have no common point.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct RuledOut {
     /// The fingers, 1-based.
     pub fingers: Vec<usize>,

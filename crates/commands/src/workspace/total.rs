@@ -12,7 +12,7 @@ use crate::hand::ChosenHand;
 use crate::table::{Table, num};
 
 /// One arc of the boundary, on one of a finger's seven circles.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct TotalArcRow {
     /// The finger.
     pub finger: usize,
@@ -31,7 +31,7 @@ pub struct TotalArcRow {
 }
 
 /// A point held at every orientation of the range, with the poses at both ends.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct TotalWitnessRow {
     /// The position of P.
     pub point: Point,
@@ -42,7 +42,7 @@ pub struct TotalWitnessRow {
 }
 
 /// One finger's annulus swept over the range.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct SweptRow {
     /// The finger.
     pub finger: usize,
@@ -62,7 +62,7 @@ pub struct SweptRow {
 
 /// The total-orientation workspace: the positions of P from which the object can turn through
 /// every orientation of a range.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
 pub struct TotalWorkspaceAnswer {
     /// Empty, a point or a region.
     pub outcome: Outcome,
