@@ -5,6 +5,7 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
+use handsynth_commands::table::grouped;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressState, ProgressStyle};
 
 /// How long work goes before its progress is shown.
@@ -15,19 +16,6 @@ pub(crate) struct Progress {
     bar: ProgressBar,
     start: Instant,
     shown: AtomicBool,
-}
-
-/// `1234567` as `1 234 567`.
-pub(crate) fn grouped(v: usize) -> String {
-    let digits = v.to_string();
-    let mut out = String::new();
-    for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(' ');
-        }
-        out.push(c);
-    }
-    out
 }
 
 impl Progress {

@@ -14,7 +14,7 @@ use serde::Serialize;
 use crate::Format;
 use crate::error::{Error, Result, bad_value};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
-use crate::table::{Table, json, markdown_text, num, tex_comment};
+use crate::table::{Table, grouped, json, markdown_text, num, tex_comment};
 use crate::values::{parse_angle, parse_count, parse_length, parse_length_range};
 
 /// The largest `--grid`.
@@ -28,27 +28,32 @@ const ATLAS_OWN: [OptionSpec; 7] = [
         "base-side",
         ValueKind::Length,
         "Side L of the base triangle.",
-    ),
+    )
+    .with_example("1"),
     OptionSpec::new(
         "grasp-radius",
         ValueKind::Length,
         "Circumradius l3 of the grasp triangle.",
-    ),
+    )
+    .with_example("0.3"),
     OptionSpec::new(
         "l1",
         ValueKind::LengthRange,
         "Range of the proximal link l1, A..B: N evenly spaced values, both ends included.",
-    ),
+    )
+    .with_example("0.1..1.5"),
     OptionSpec::new(
         "l2",
         ValueKind::LengthRange,
         "Range of the distal link l2, A..B: N evenly spaced values, both ends included.",
-    ),
+    )
+    .with_example("0.1..1.5"),
     OptionSpec::new(
         "grid",
         ValueKind::Count,
         "Values per axis: N × N designs, N from 1 to 4000.",
-    ),
+    )
+    .with_example("10"),
     OptionSpec::new(
         "metric",
         ValueKind::Choice(&METRICS),
@@ -398,22 +403,9 @@ impl AtlasAnswer {
     }
 }
 
-/// `1234567` as `1 234 567`.
-fn count(v: usize) -> String {
-    let digits = v.to_string();
-    let mut out = String::new();
-    for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(' ');
-        }
-        out.push(c);
-    }
-    out
-}
-
 /// `1 design`, `1 000 designs`.
 fn designs(v: usize) -> String {
-    format!("{} design{}", count(v), if v == 1 { "" } else { "s" })
+    format!("{} design{}", grouped(v), if v == 1 { "" } else { "s" })
 }
 
 /// `0.356 ms`, `745 ms`, `2.41 s`.
@@ -479,7 +471,7 @@ fn text(a: &AtlasAnswer, label: &str) -> String {
     out.push_str(&format!(
         "Non-zero {}: {} of {} ({} %)\n",
         a.metric,
-        count(a.nonzero),
+        grouped(a.nonzero),
         designs(a.designs),
         num(100.0 * a.nonzero as f64 / a.designs as f64, 2)
     ));
@@ -488,7 +480,7 @@ fn text(a: &AtlasAnswer, label: &str) -> String {
         duration(a.seconds),
         a.threads,
         if a.threads == 1 { "" } else { "s" },
-        count(a.designs_per_second.round() as usize),
+        grouped(a.designs_per_second.round() as usize),
         duration(a.total_seconds)
     ));
     let mut lead = "Wrote:  ";

@@ -29,12 +29,14 @@ const CHART_OWN: [OptionSpec; 4] = [
         "base-side",
         ValueKind::Length,
         "Side L of the base triangle.",
-    ),
+    )
+    .with_example("1"),
     OptionSpec::new(
         "links",
         ValueKind::Lengths,
         "Link lengths l1,l2 of every finger (on the reach charts: the design marked).",
-    ),
+    )
+    .with_example("1.25,0.75"),
     OptionSpec::new("x", ValueKind::Choice(&AXES), "What the x axis shows.").with_default("phi"),
     OptionSpec::new(
         "phis",

@@ -20,12 +20,14 @@ const CRITERIA_OWN: [OptionSpec; 2] = [
         "base-side",
         ValueKind::Length,
         "Side L of the base triangle.",
-    ),
+    )
+    .with_example("1"),
     OptionSpec::new(
         "links",
         ValueKind::Lengths,
         "Link lengths l1,l2 of every finger.",
-    ),
+    )
+    .with_example("0.6,0.4"),
 ];
 
 /// `criteria`: its options.

@@ -13,17 +13,20 @@ pub(crate) const HAND_OPTIONS: [OptionSpec; 3] = [
         "base-side",
         ValueKind::Length,
         "Side L of the base triangle (the report's symmetric hand).",
-    ),
+    )
+    .with_example("1"),
     OptionSpec::new(
         "links",
         ValueKind::Lengths,
         "Link lengths l1,l2 of every finger (the report's symmetric hand).",
-    ),
+    )
+    .with_example("0.6,0.4"),
     OptionSpec::new(
         "grasp-radius",
         ValueKind::Length,
         "Circumradius l3 of the grasp triangle (the report's symmetric hand).",
-    ),
+    )
+    .with_example("0.3"),
 ];
 
 /// A hand file's name (for messages and titles) and its TOML text.

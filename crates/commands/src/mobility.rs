@@ -18,12 +18,14 @@ const MOBILITY_OWN: [OptionSpec; 6] = [
         "joints",
         ValueKind::List,
         "Joints of each finger, comma-separated: 3,6,6.",
-    ),
+    )
+    .with_example("2,3,3"),
     OptionSpec::new(
         "contact-dof",
         ValueKind::List,
         "Contact freedom f: one value for every finger, or one per finger (0,1,3).",
-    ),
+    )
+    .with_example("3"),
     OptionSpec::new(
         "contact",
         ValueKind::Name,

@@ -48,6 +48,9 @@ pub struct OptionSpec {
     pub help: &'static str,
     /// Its default, as text, where it has one.
     pub default: Option<&'static str>,
+    /// A value for the OpenAPI document's example. The examples of one command, taken together
+    /// (with the defaults), make a request it answers (a test holds them to that).
+    pub example: Option<&'static str>,
 }
 
 impl OptionSpec {
@@ -57,6 +60,14 @@ impl OptionSpec {
             kind,
             help,
             default: None,
+            example: None,
+        }
+    }
+
+    pub(crate) const fn with_example(self, example: &'static str) -> OptionSpec {
+        OptionSpec {
+            example: Some(example),
+            ..self
         }
     }
 

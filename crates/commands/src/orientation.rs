@@ -21,7 +21,8 @@ const ORIENTATION_OWN: [OptionSpec; 1] = [OptionSpec::new(
     "profile",
     ValueKind::Count,
     "Also give the workspace area at N orientations spread over (−180°, 180°].",
-)];
+)
+.with_example("12")];
 
 /// `orientation`: its options.
 pub const ORIENTATION: CommandSpec = CommandSpec {

@@ -22,7 +22,8 @@ const SYNTHESIZE_OWN: [OptionSpec; 8] = [
         "contact-dof",
         ValueKind::Range,
         "Contact freedoms f to consider: N or A..B (default: every f of Table 1).",
-    ),
+    )
+    .with_example("3"),
     OptionSpec::new(
         "contact",
         ValueKind::Name,
@@ -110,6 +111,12 @@ impl SynthesizeRequest {
             limits: LimitOptions::from_query(query)?,
         })
     }
+}
+
+/// JSON is rendered from the whole answer ([`SynthesizeAnswer::render`]), never by the
+/// listing or the counts.
+fn json_is_the_answers() -> crate::Error {
+    crate::Error::Internal("JSON is rendered from the whole answer".to_owned())
 }
 
 /// The query that the options describe.
@@ -574,7 +581,7 @@ fn listing(
         }
     }
     Ok(match format {
-        Format::Json => unreachable!("JSON is the answer's own"),
+        Format::Json => return Err(json_is_the_answers()),
         Format::Csv => table.to_csv()?,
         Format::Md => format!(
             "## Admissible structures\n\n{}\n\n{}\n{summary}",
@@ -623,7 +630,7 @@ fn counts(query: &Query, rows: &[CountRow], total: u64, format: Format) -> Resul
     }
     let summary = format!("{total} structures in {} cells.\n", rows.len());
     Ok(match format {
-        Format::Json => unreachable!("JSON is the answer's own"),
+        Format::Json => return Err(json_is_the_answers()),
         Format::Csv => table.to_csv()?,
         Format::Md => format!(
             "## Admissible structures per cell\n\n{}\n\n{}\n{summary}",

@@ -309,6 +309,19 @@ pub fn space_label(space: handsynth_synthesis::Space) -> String {
     format!("{} (λ = {})", space.name(), space.lambda())
 }
 
+/// `1234567` as `1 234 567`.
+pub fn grouped(v: usize) -> String {
+    let digits = v.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
+}
+
 /// `(3,6,6)`.
 pub fn tuple(values: &[u32]) -> String {
     format!(

@@ -23,7 +23,8 @@ const WORKSPACE_OWN: [OptionSpec; 2] = [
         ValueKind::Angle,
         "Orientation φ of the object, degrees.",
     )
-    .with_default("0"),
+    .with_default("0")
+    .with_example("20"),
     OptionSpec::new(
         "phi-range",
         ValueKind::AngleRange,
@@ -402,16 +403,20 @@ pub(crate) fn outcome_lines(
     out
 }
 
+/// `outer` or `inner`.
+fn side_name(kind: handsynth_workspace::CircleKind) -> &'static str {
+    match kind {
+        handsynth_workspace::CircleKind::Outer => "outer",
+        handsynth_workspace::CircleKind::Inner => "inner",
+    }
+}
+
 fn arc_table(a: &ConstantWorkspaceAnswer) -> Table {
     let mut t = Table::new(&["finger", "circle", "centre", "radius", "from", "to"]);
     for r in &a.arcs {
         t.push(vec![
             r.finger.to_string(),
-            match r.side {
-                handsynth_workspace::CircleKind::Outer => "outer",
-                handsynth_workspace::CircleKind::Inner => "inner",
-            }
-            .to_owned(),
+            side_name(r.side).to_owned(),
             point(r.center),
             num(r.radius, 6),
             format!("{}°", num(r.start_deg, 4)),
@@ -429,11 +434,7 @@ fn arc_csv(a: &ConstantWorkspaceAnswer) -> Table {
     for r in &a.arcs {
         t.push(vec![
             r.finger.to_string(),
-            match r.side {
-                handsynth_workspace::CircleKind::Outer => "outer",
-                handsynth_workspace::CircleKind::Inner => "inner",
-            }
-            .to_owned(),
+            side_name(r.side).to_owned(),
             r.center.x.to_string(),
             r.center.y.to_string(),
             r.radius.to_string(),

@@ -32,6 +32,14 @@ fn value_schema(option: &OptionSpec) -> ObjectBuilder {
     }
 }
 
+/// An option's example as the JSON value its schema types: a number for a count, else text.
+fn example_value(option: &OptionSpec, example: &str) -> serde_json::Value {
+    match (option.kind, example.parse::<u64>()) {
+        (ValueKind::Count, Ok(n)) => serde_json::Value::from(n),
+        _ => serde_json::Value::from(example),
+    }
+}
+
 /// `{"error": "…"}`, the body of every failure.
 fn error_schema() -> ObjectBuilder {
     ObjectBuilder::new()
@@ -80,7 +88,8 @@ fn operation(
                 .parameter_in(ParameterIn::Query)
                 .required(Required::False)
                 .description(Some(description))
-                .schema(Some(value_schema(option))),
+                .schema(Some(value_schema(option)))
+                .example(option.example.map(|e| example_value(option, e))),
         );
     }
     if method == HttpMethod::Post {
