@@ -18,7 +18,8 @@ use crate::bad_value;
 use crate::files::{check_writable, write_atomically};
 use crate::progress::Progress;
 
-/// Exit code of a run stopped by Ctrl-C (128 + SIGINT).
+/// Exit code of a run stopped by Ctrl-C (128 + SIGINT), or by SIGTERM or SIGHUP, which are
+/// handled the same way.
 const INTERRUPTED: i32 = 130;
 
 /// The `--csv` path that means standard output.
@@ -68,13 +69,6 @@ fn check_outputs(args: &AtlasArgs) -> anyhow::Result<()> {
     outputs.extend(args.svg.iter().map(|p| ("--svg", p)));
     for (i, (flag, path)) in outputs.iter().enumerate() {
         check_writable(flag, path)?;
-        if path.is_dir() {
-            return Err(bad_value(
-                flag,
-                path.display(),
-                "this is a folder: expected a file name",
-            ));
-        }
         if let Some((other, _)) = outputs[..i].iter().find(|(_, p)| p == path) {
             return Err(bad_value(
                 flag,

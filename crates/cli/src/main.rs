@@ -81,7 +81,7 @@ pub(crate) fn is_bad_input(err: &anyhow::Error) -> bool {
 
 /// A command's failure in one line, without the `error: ` prefix.
 pub(crate) fn error_line(err: &anyhow::Error) -> String {
-    one_line(&format!("{err:#}"))
+    handsynth_commands::readable(&one_line(&format!("{err:#}")))
 }
 
 /// Help and version go to stdout with exit code 0 (a closed pipe is not an error); a missing
@@ -113,7 +113,7 @@ pub(crate) fn clap_line(err: &clap::Error) -> String {
         .next()
         .unwrap_or(&rendered)
         .trim_start_matches("error: ");
-    let mut line = strip_value_names(&one_line(message));
+    let mut line = handsynth_commands::readable(&strip_value_names(&one_line(message)));
     if err.kind() == clap::error::ErrorKind::InvalidSubcommand {
         let names: Vec<String> = <Cli as clap::CommandFactory>::command()
             .get_subcommands()

@@ -336,33 +336,39 @@ fn bad_input_is_refused_before_any_work() {
 }
 
 /// Ctrl-C in the middle of a run: exit code 130, and neither the target nor a temporary file.
+/// SIGTERM and SIGHUP are handled the same way (issue 12: SIGTERM left a temporary file).
 #[cfg(unix)]
 #[test]
 fn ctrl_c_leaves_no_file() {
-    let dir = folder("interrupt");
-    let csv = dir.join("big.csv");
-    let png = dir.join("big.png");
-    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("handsynth"))
-        .args(HAND)
-        .args(["0.1..1.5", "--grid", "4000", "--csv"])
-        .arg(&csv)
-        .arg("--png")
-        .arg(&png)
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("starts");
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let status = std::process::Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .expect("kill runs");
-    assert!(status.success());
-    let out = child.wait_with_output().expect("ends");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(130), "{stderr}");
-    assert!(stderr.contains("interrupted: no file written"), "{stderr}");
-    assert!(names(&dir).is_empty(), "left {:?}", names(&dir));
+    for signal in ["INT", "TERM", "HUP"] {
+        let dir = folder(&format!("interrupt-{signal}"));
+        let csv = dir.join("big.csv");
+        let png = dir.join("big.png");
+        let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("handsynth"))
+            .args(HAND)
+            .args(["0.1..1.5", "--grid", "4000", "--csv"])
+            .arg(&csv)
+            .arg("--png")
+            .arg(&png)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("starts");
+        std::thread::sleep(std::time::Duration::from_millis(1500));
+        let status = std::process::Command::new("kill")
+            .args([format!("-{signal}"), child.id().to_string()])
+            .status()
+            .expect("kill runs");
+        assert!(status.success());
+        let out = child.wait_with_output().expect("ends");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(130), "SIG{signal}: {stderr}");
+        assert!(
+            stderr.contains("interrupted: no file written"),
+            "SIG{signal}: {stderr}"
+        );
+        assert!(names(&dir).is_empty(), "SIG{signal} left {:?}", names(&dir));
+    }
 }
 
 /// Issue 11: an atlas needs no CSV file (a picture alone, or the summary alone), and `--csv -`

@@ -77,5 +77,60 @@ impl From<csv::Error> for Error {
     }
 }
 
+/// The longest quoted value a message shows whole, characters.
+const QUOTED_WHOLE: usize = 64;
+/// How much of a longer one it shows.
+const QUOTED_SHOWN: usize = 40;
+
+/// `message` with every quoted value (`'…'`) longer than 64 characters cut to its first 40 and
+/// the count of the rest: an error line stays readable whatever the input was (a 128 KiB value
+/// gave a 262 KB line).
+pub fn readable(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(1024));
+    let mut rest = message;
+    while let Some(open) = rest.find('\'') {
+        out.push_str(&rest[..=open]);
+        let after = &rest[open + 1..];
+        let Some(close) = after.find('\'') else {
+            rest = after;
+            break;
+        };
+        let quoted = &after[..close];
+        let n = quoted.chars().count();
+        if n > QUOTED_WHOLE {
+            let shown: String = quoted.chars().take(QUOTED_SHOWN).collect();
+            out.push_str(&format!("{shown}… ({} more characters)", n - QUOTED_SHOWN));
+        } else {
+            out.push_str(quoted);
+        }
+        out.push('\'');
+        rest = &after[close + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// The result of a command.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_quoted_values_are_cut_and_short_ones_kept() {
+        let long = "9".repeat(100_000);
+        let line = readable(&format!(
+            "invalid value '{long}' for '--phi': '{long}' is not a number"
+        ));
+        assert!(line.len() < 300, "{line}");
+        assert!(
+            line.contains("'9999999999999999999999999999999999999999… (99960 more characters)'")
+        );
+        assert!(line.contains("for '--phi': "), "{line}");
+        assert_eq!(
+            readable("a 'short' one, an unclosed 'x"),
+            "a 'short' one, an unclosed 'x"
+        );
+    }
+}

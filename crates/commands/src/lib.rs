@@ -53,7 +53,7 @@ pub use atlas::{ATLAS, AtlasAnswer, AtlasFiles, AtlasRequest, MAX_GRID, atlas, p
 pub use chart::{CHART, ChartAnswer, ChartAxis, ChartRequest, Curve, Written, chart};
 pub use contacts::{CONTACTS, ContactRow, ContactsAnswer, contacts};
 pub use criteria::{CRITERIA, CriteriaAnswer, CriteriaRequest, criteria};
-pub use error::{Error, Result};
+pub use error::{Error, Result, readable};
 pub use hand::{ChosenHand, HandFile, HandOptions, choose, symmetric};
 pub use limits::LimitOptions;
 pub use mobility::{MOBILITY, MobilityAnswer, MobilityRequest, mobility};

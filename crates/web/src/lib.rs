@@ -120,11 +120,11 @@ pub fn router_with(executor: Executor, limits: Limits) -> Router {
         slots,
     });
     Router::new()
-        .route("/", get(|| async { assets::page() }))
-        .route("/app.js", get(|| async { assets::script() }))
-        .route("/style.css", get(|| async { assets::style() }))
-        .route("/favicon.svg", get(|| async { assets::favicon() }))
-        .route("/api/openapi.json", get(|| async { openapi::response() }))
+        .route("/", page(assets::page))
+        .route("/app.js", page(assets::script))
+        .route("/style.css", page(assets::style))
+        .route("/favicon.svg", page(assets::favicon))
+        .route("/api/openapi.json", page(openapi::response))
         .route("/api/{command}", command_route(Want::Json))
         .route("/svg/{command}", command_route(Want::Svg))
         .route("/csv/{command}", command_route(Want::Csv))
@@ -197,7 +197,33 @@ fn command_route(want: Want) -> MethodRouter<Arc<App>> {
                         body: Body| async move {
         answer(app, want, &command, query, method, headers, body).await
     };
-    get(handler).post(handler)
+    get(handler)
+        .post(handler)
+        .fallback(|method: Method, uri: axum::http::Uri| async move {
+            not_allowed(&method, &uri, "GET, POST")
+        })
+}
+
+/// A page or asset, answered to GET alone.
+fn page(answer: fn() -> Response) -> MethodRouter<Arc<App>> {
+    get(move || async move { answer() }).fallback(
+        |method: Method, uri: axum::http::Uri| async move { not_allowed(&method, &uri, "GET") },
+    )
+}
+
+/// A method the route does not take: 405 with `{"error": …}`, as every failure, and `Allow`.
+fn not_allowed(method: &Method, uri: &axum::http::Uri, allowed: &'static str) -> Response {
+    let mut response = failure(
+        StatusCode::METHOD_NOT_ALLOWED,
+        &format!(
+            "method {method} is not allowed on {}: expected {allowed}",
+            uri.path()
+        ),
+    );
+    response
+        .headers_mut()
+        .insert(header::ALLOW, HeaderValue::from_static(allowed));
+    response
 }
 
 /// The body of every failure.
@@ -209,7 +235,8 @@ struct Failure<'a> {
 
 /// `{"error": message}` with `status`.
 fn failure(status: StatusCode, message: &str) -> Response {
-    let body = serde_json::to_string(&Failure { error: message })
+    let message = handsynth_commands::readable(message);
+    let body = serde_json::to_string(&Failure { error: &message })
         .unwrap_or_else(|_| "{\"error\": \"internal error\"}".to_owned());
     (status, [(header::CONTENT_TYPE, "application/json")], body).into_response()
 }

@@ -460,3 +460,52 @@ async fn the_api_document_declares_every_json_answer_by_its_schema() {
         }
     }
 }
+
+/// Issue 12: a method a route does not take is 405 with `{"error": …}` and `Allow`, not an
+/// empty body; and an error line cuts a long quoted value to a readable length.
+#[tokio::test]
+async fn other_methods_and_long_values_get_a_readable_error() {
+    let app = router(Limits::default());
+    for (method, uri, allowed) in [
+        ("PUT", "/api/workspace", "GET, POST"),
+        ("DELETE", "/svg/atlas", "GET, POST"),
+        ("PUT", "/", "GET"),
+        ("PATCH", "/api/openapi.json", "GET"),
+    ] {
+        let response = app
+            .clone()
+            .oneshot(
+                Request::builder()
+                    .method(method)
+                    .uri(uri)
+                    .body(Body::empty())
+                    .expect("a request"),
+            )
+            .await
+            .expect("infallible");
+        assert_eq!(
+            response.status(),
+            StatusCode::METHOD_NOT_ALLOWED,
+            "{method} {uri}"
+        );
+        assert_eq!(
+            response
+                .headers()
+                .get(header::ALLOW)
+                .and_then(|v| v.to_str().ok()),
+            Some(allowed),
+            "{method} {uri}"
+        );
+        let body = axum::body::to_bytes(response.into_body(), 1 << 16)
+            .await
+            .expect("a body");
+        let message = error_of(std::str::from_utf8(&body).expect("UTF-8"));
+        assert!(message.contains(&format!("method {method}")), "{message}");
+    }
+    let long = "9".repeat(200);
+    let (status, _, body) = get(&app, &format!("/api/workspace?{SYMMETRIC}&phi=x{long}")).await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    let message = error_of(&body);
+    assert!(message.len() < 300, "{message}");
+    assert!(message.contains("more characters)"), "{message}");
+}
