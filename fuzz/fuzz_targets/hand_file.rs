@@ -1,0 +1,220 @@
+//! The hand-file parser, `PlanarHand::from_toml`: it never panics; an error is one line that
+//! points inside the file; what it accepts is exactly a list of `[[finger]]` tables of `base`
+//! (two numbers), `links` (numbers) and `contact` (two numbers), read independently here from
+//! the TOML, validates, survives writing out and reading back, and gives finite answers (scale,
+//! tolerance, annuli, the workspace at φ = 0). Conversely a file of that shape with values in
+//! the documented ranges is accepted.
+
+#![no_main]
+
+use handsynth_fuzz::check_error_line;
+use handsynth_workspace::{HandError, Outcome, PlanarFinger, PlanarHand, constant_orientation};
+use libfuzzer_sys::fuzz_target;
+
+/// Fingers beyond which the workspace is not computed (its cost grows like the cube of the
+/// count; eight is the web page's bound).
+const MAX_COMPUTED_FINGERS: usize = 8;
+
+/// The documented bound on a hand's finger count (issue 12, defect 6), checked only from below:
+/// a well-formed file of at most this many fingers must be accepted.
+const ACCEPTED_FINGERS: usize = 100;
+
+fuzz_target!(|data: &[u8]| {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let parsed = PlanarHand::from_toml(text);
+    let expected = reading(text, Reading::Strict);
+    match parsed {
+        Err(e) => {
+            check_error_line("from_toml", &e.to_string(), &[text]);
+            check_position(text, &e);
+            if let Some(fingers) = expected
+                && (2..=ACCEPTED_FINGERS).contains(&fingers.len())
+                && fingers.iter().all(in_documented_ranges)
+            {
+                panic!("a well-formed hand with values in range was refused: {e}");
+            }
+        }
+        Ok(hand) => {
+            let Some(fingers) = expected else {
+                // Finding F2 (fuzz/RESULTS.md, issue 12's defect 2): at be775c3 an unknown key
+                // in a finger table, and anything after a point's two numbers, are ignored.
+                // Until the fix is committed, files that only do that are let pass (unless
+                // FUZZ_STRICT is set).
+                if !handsynth_fuzz::strict()
+                    && reading(text, Reading::Lenient).is_some_and(|f| f == hand.fingers)
+                {
+                    return;
+                }
+                panic!(
+                    "accepted a file that is not a list of well-formed [[finger]] tables: {hand:?}"
+                );
+            };
+            assert_eq!(hand.fingers, fingers, "the hand read is not the file's");
+            assert_eq!(
+                hand.validate(),
+                Ok(()),
+                "an accepted hand does not validate"
+            );
+            check_answers(&hand);
+            // Written out and read back: the same hand.
+            let written = toml::to_string(&hand).expect("a hand serialises as TOML");
+            let again = PlanarHand::from_toml(&written)
+                .unwrap_or_else(|e| panic!("the hand written out is refused: {e}\n{written}"));
+            assert_eq!(again, hand, "written out and read back, the hand changed");
+        }
+    }
+});
+
+/// The line (and column) an error names lie inside the file.
+fn check_position(text: &str, e: &HandError) {
+    let lines = text.split('\n').count();
+    let line = match e {
+        HandError::Parse { line, column, .. } => {
+            assert!(*column >= 1, "{e}");
+            *line
+        }
+        HandError::Invalid { line, .. } => *line,
+        _ => return,
+    };
+    assert!(
+        (1..=lines).contains(&line),
+        "{e}: line {line} of a file of {lines}"
+    );
+}
+
+/// How strictly [`reading`] reads a finger table.
+#[derive(Clone, Copy, PartialEq)]
+enum Reading {
+    /// As documented: the three keys and nothing else, points of exactly two numbers.
+    Strict,
+    /// As be775c3 reads it (finding F2): other keys ignored, a point's first two values.
+    Lenient,
+}
+
+/// The fingers of `text` read straight from its TOML, if it is exactly a top-level `finger`
+/// array of tables with the keys `base`, `links` and `contact` and nothing else, `base` and
+/// `contact` arrays of two numbers, `links` an array of numbers (integers read as floats).
+fn reading(text: &str, how: Reading) -> Option<Vec<PlanarFinger>> {
+    let table: toml::Table = toml::from_str(text).ok()?;
+    if table.len() != 1 {
+        return None;
+    }
+    let fingers = table.get("finger")?.as_array()?;
+    fingers
+        .iter()
+        .map(|f| {
+            let f = f.as_table()?;
+            if f.len() != 3 && how == Reading::Strict {
+                return None;
+            }
+            let number = |v: &toml::Value| match v {
+                toml::Value::Float(x) => Some(*x),
+                toml::Value::Integer(i) => Some(*i as f64),
+                _ => None,
+            };
+            let numbers = |key: &str| -> Option<Vec<f64>> {
+                f.get(key)?.as_array()?.iter().map(number).collect()
+            };
+            let point = |key: &str| -> Option<[f64; 2]> {
+                match how {
+                    Reading::Strict => numbers(key)?.try_into().ok(),
+                    Reading::Lenient => {
+                        let v = f.get(key)?.as_array()?;
+                        Some([number(v.first()?)?, number(v.get(1)?)?])
+                    }
+                }
+            };
+            Some(PlanarFinger {
+                base: point("base")?,
+                links: numbers("links")?,
+                contact: point("contact")?,
+            })
+        })
+        .collect()
+}
+
+/// The documented ranges (`HandError::BadLength`, `BadCoordinate`): links from 1e-100 to
+/// 1e100, coordinates of magnitude at most 1e100, at least one link.
+fn in_documented_ranges(f: &PlanarFinger) -> bool {
+    !f.links.is_empty()
+        && f.links.iter().all(|l| (1e-100..=1e100).contains(l))
+        && f.base.iter().chain(&f.contact).all(|x| x.abs() <= 1e100)
+}
+
+/// Every answer about an accepted hand is finite, and the workspace's measures make sense.
+fn check_answers(hand: &PlanarHand) {
+    let scale = hand.scale();
+    assert!(scale.is_finite() && scale > 0.0, "scale {scale}");
+    let tol = hand.tolerance();
+    for v in [tol.scale, tol.length, tol.angle, tol.area] {
+        assert!(v.is_finite() && v > 0.0, "tolerance {tol:?}");
+    }
+    for phi in [0.0, 1.0, -2.5, std::f64::consts::PI] {
+        for a in hand.annuli(phi) {
+            assert!(
+                a.center.x.is_finite()
+                    && a.center.y.is_finite()
+                    && a.outer.is_finite()
+                    && a.inner.is_finite()
+                    && a.outer >= a.inner
+                    && a.inner >= 0.0,
+                "annulus {a:?} at {phi}"
+            );
+        }
+    }
+    if hand.fingers.len() > MAX_COMPUTED_FINGERS {
+        return;
+    }
+    let w = constant_orientation(hand, 0.0).expect("an accepted hand has a workspace");
+    let r = &w.region;
+    assert!(
+        r.area.is_finite() && r.area >= 0.0,
+        "area {} ({:?})",
+        r.area,
+        w.outcome
+    );
+    assert!(
+        r.perimeter.is_finite() && r.perimeter >= 0.0,
+        "perimeter {}",
+        r.perimeter
+    );
+    if let Some(b) = r.bbox {
+        assert!(
+            b.iter().all(|v| v.is_finite()) && b[0] <= b[2] && b[1] <= b[3],
+            "bbox {b:?}"
+        );
+    }
+    for arc in &r.arcs {
+        let c = arc.circle;
+        assert!(
+            [c.center.x, c.center.y, c.radius, arc.start, arc.sweep]
+                .iter()
+                .all(|v| v.is_finite()),
+            "arc {arc:?}"
+        );
+    }
+    if let Some(witness) = &w.witness {
+        assert!(witness.point.x.is_finite() && witness.point.y.is_finite());
+    }
+    // "A position of P with the finger poses, unless empty"; "why it is empty, if it is".
+    assert_eq!(
+        w.outcome == Outcome::Empty,
+        w.witness.is_none(),
+        "{:?} with witness {:?}",
+        w.outcome,
+        w.witness
+    );
+    assert_eq!(w.outcome == Outcome::Empty, w.ruled_out_by.is_some());
+    let smallest = w
+        .annuli
+        .iter()
+        .map(|a| a.area())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        r.area <= smallest * (1.0 + 1e-9) + tol.area,
+        "area {} above the smallest annulus's {smallest}",
+        r.area
+    );
+}
