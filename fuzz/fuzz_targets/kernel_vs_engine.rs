@@ -4,9 +4,10 @@
 //! made degenerate on purpose (coincident, concentric, tangent circles, nudged by a few
 //! tolerances), and the report's symmetric hand.
 //!
-//! The comparison is `tests/kernel.rs`'s, with its allowance near degenerate geometry: the same
-//! outcome (the kernel is non-zero exactly when the engine finds a region of non-zero area),
-//! the area to 1e-12 relative, or to 1e-12·scale² where the area is near zero. The checked
+//! The comparison is `tests/kernel.rs`'s, with its allowance near degenerate geometry: the area
+//! to 1e-12 relative, or to 1e-12·scale² where the area is near zero; and the same outcome —
+//! the kernel's area is 0 wherever the engine finds no region, and non-zero wherever it finds
+//! one of area beyond that allowance. The checked
 //! variant (`intersection_area_checked`) must return the same bits and see no piece whose
 //! counted classification disagrees with its midpoint's (debug assertions are on, so the
 //! kernel's own `debug_assert`s run too).
@@ -59,12 +60,20 @@ fn check(annuli: &[Annulus], tol: &Tolerance) {
         diff <= 1e-12 * engine.abs() || diff <= 1e-12 * scale2,
         "kernel {kernel}, engine {engine} ({outcome:?}), annuli {annuli:?}, {tol:?}"
     );
-    let engine_region = outcome == Outcome::Region && engine != 0.0;
-    assert_eq!(
-        kernel != 0.0,
-        engine_region,
-        "different outcomes: kernel {kernel}, engine {engine} ({outcome:?}), annuli {annuli:?}, {tol:?}"
-    );
+    // The kernel counts an area only where the engine finds a region (interior farther than
+    // the tolerance from every circle); a region's area may round to zero (or the kernel's to
+    // a few ulps of scale² where the engine's is zero) only within the allowance above.
+    if outcome != Outcome::Region {
+        assert_eq!(
+            kernel, 0.0,
+            "the engine finds no region ({outcome:?}) but the kernel an area: annuli {annuli:?}, {tol:?}"
+        );
+    } else if engine.abs() > 1e-12 * scale2 {
+        assert_ne!(
+            kernel, 0.0,
+            "the engine finds a region of area {engine} but the kernel none: annuli {annuli:?}, {tol:?}"
+        );
+    }
 }
 
 fn count(u: &mut Unstructured, lo: usize, hi: usize) -> arbitrary::Result<usize> {

@@ -31,7 +31,11 @@ pub fn check_error_line(context: &str, message: &str, inputs: &[&str]) {
         !shown.contains(|c| LINE_BREAKS.contains(&c) && !echoed(c)),
         "{context}: the error is more than one line: {shown:?}"
     );
-    let n = shown.chars().count();
+    let n = if strict() {
+        shown.chars().count()
+    } else {
+        without_long_echoes(&shown, inputs).chars().count()
+    };
     assert!(
         n <= MAX_ERROR_CHARS,
         "{context}: the error line is {n} characters, more than {MAX_ERROR_CHARS}: {:?}…",
@@ -39,7 +43,33 @@ pub fn check_error_line(context: &str, message: &str, inputs: &[&str]) {
     );
 }
 
-/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1, F2, F3) count as crashes too: set
+/// `message` with every long piece of an input (a whole value, or one of its comma- or
+/// `..`-separated parts, trimmed; over 64 characters) that it repeats cut to 40 characters.
+///
+/// Finding F4 (fuzz/RESULTS.md): the value parsers repeat a value outside quotes (`{t} is too
+/// large for this tool`, `{t} is negative`, `{t} is not finite`), where `readable` does not cut
+/// it, so the error line grows with the value. Until that is fixed, the length is checked
+/// without those repetitions (unless [`strict`]).
+fn without_long_echoes(message: &str, inputs: &[&str]) -> String {
+    let mut out = message.to_owned();
+    for input in inputs {
+        let mut pieces: Vec<&str> = vec![input.trim()];
+        for part in input.split(',') {
+            pieces.push(part.trim());
+            pieces.extend(part.split("..").map(|p| p.trim_start_matches('=').trim()));
+        }
+        pieces.sort_by_key(|p| std::cmp::Reverse(p.len()));
+        for piece in pieces {
+            if piece.chars().count() > 64 && out.contains(piece) {
+                let short: String = piece.chars().take(40).collect();
+                out = out.replace(piece, &short);
+            }
+        }
+    }
+    out
+}
+
+/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1 to F4) count as crashes too: set
 /// `FUZZ_STRICT` in the environment. By default the targets let those classes of input pass,
 /// so that fuzzing (and CI) goes on looking for new ones.
 pub fn strict() -> bool {
