@@ -8,6 +8,7 @@ use handsynth_render::HeatMap;
 use handsynth_workspace::atlas::{
     AtlasGrid, AtlasMetric, AtlasSpec, AtlasSummary, BestDesign, atlas_grid,
 };
+use handsynth_workspace::degrees_to_radians;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -192,7 +193,7 @@ impl AtlasRequest {
             l2: [self.l2.0, self.l2.1],
             n: self.grid as usize,
             metric: self.metric,
-            phi: self.phi.unwrap_or(0.0).to_radians(),
+            phi: degrees_to_radians(self.phi.unwrap_or(0.0)),
         }
     }
 }

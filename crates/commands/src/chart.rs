@@ -2,10 +2,10 @@
 //! behind it.
 
 use handsynth_render::{ReachAxis, phi_chart_svg, reach_chart_svg};
-use handsynth_workspace::SymmetricHand;
 use handsynth_workspace::criteria::{
     EQ19A_TYPO, Interval, RangePair, compare, exact_l3_ranges, l3_for_rho, report_eq20_l3_ranges,
 };
+use handsynth_workspace::{SymmetricHand, degrees_to_radians};
 use serde::Serialize;
 
 use crate::Format;
@@ -260,7 +260,7 @@ pub fn chart(args: &ChartRequest) -> Result<ChartAnswer> {
                 .phis_deg
                 .iter()
                 .map(|&deg| {
-                    let phi = deg.to_radians();
+                    let phi = degrees_to_radians(deg);
                     Curve {
                         phi_deg: deg,
                         design_meets_at_l3: l3_for_rho(s.base_side, phi, &[[x, x]])
@@ -317,7 +317,11 @@ impl ChartAnswer {
                     axis.equation(),
                     num(s.base_side, 6)
                 );
-                let phis: Vec<f64> = self.phis_deg.iter().map(|d| d.to_radians()).collect();
+                let phis: Vec<f64> = self
+                    .phis_deg
+                    .iter()
+                    .map(|&d| degrees_to_radians(d))
+                    .collect();
                 reach_chart_svg(s.base_side, &phis, axis, Some([s.l1, s.l2]), &title)
             }
         }

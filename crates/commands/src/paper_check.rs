@@ -395,6 +395,7 @@ The largest workspaces the report's criteria call infeasible:
         match outcome {
             Outcome::Region => "region",
             Outcome::Point => "point",
+            Outcome::Curve => "curve",
             Outcome::Empty => "nothing",
         },
         num(*area, 9),

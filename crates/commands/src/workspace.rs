@@ -3,7 +3,9 @@
 
 use handsynth_workspace::criteria::{exact_nonempty, report_eq20_holds};
 use handsynth_workspace::workspace::circle_ref;
-use handsynth_workspace::{Outcome, Point, Witness, Workspace, constant_orientation};
+use handsynth_workspace::{
+    Outcome, Point, Witness, Workspace, constant_orientation, degrees_to_radians,
+};
 use serde::Serialize;
 
 use crate::Format;
@@ -81,7 +83,7 @@ pub fn workspace(args: &WorkspaceRequest) -> Result<WorkspaceAnswer> {
     if let Some((a, b)) = args.phi_range {
         return total::total(chosen, a, b).map(WorkspaceAnswer::Total);
     }
-    let w = constant_orientation(&chosen.hand, args.phi.to_radians())
+    let w = constant_orientation(&chosen.hand, degrees_to_radians(args.phi))
         .map_err(|e| Error::BadInput(e.to_string()))?;
     Ok(WorkspaceAnswer::Constant(answer(chosen, w, args.phi)))
 }
@@ -364,7 +366,12 @@ fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> (String, String) {
         out.push_str(&line);
     }
     let mut boundary = String::new();
-    if !a.arcs.is_empty() {
+    if a.outcome == Outcome::Curve {
+        boundary.push_str(&format!(
+            "\nCurve: {} arcs, counter-clockwise\n",
+            a.arcs.len()
+        ));
+    } else if !a.arcs.is_empty() {
         boundary.push_str(&format!(
             "\nBoundary: {} arcs, region on the left (outer circles counter-clockwise,\ninner clockwise)\n",
             a.arcs.len()
@@ -384,6 +391,10 @@ pub(crate) fn outcome_lines(
     let what = match outcome {
         Outcome::Empty => said[0].to_owned(),
         Outcome::Point => said[1].to_owned(),
+        Outcome::Curve => format!(
+            "a curve of length {} and no area: the annuli meet along arcs of a circle",
+            num(perimeter, 9)
+        ),
         Outcome::Region => format!(
             "a region of area {}, perimeter {}",
             num(area, 9),
@@ -391,7 +402,7 @@ pub(crate) fn outcome_lines(
         ),
     };
     let mut out = format!("Outcome: {what}\n");
-    if let (Some(b), Outcome::Region) = (bbox, outcome) {
+    if let (Some(b), Outcome::Region | Outcome::Curve) = (bbox, outcome) {
         out.push_str(&format!(
             "Bounding box: x {} .. {}, y {} .. {}\n",
             num(b[0], 6),

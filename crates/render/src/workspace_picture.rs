@@ -508,6 +508,19 @@ fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame:
         PLOT_TOP + PLOT_SIZE - 2.0,
     ]);
 
+    // A curve: its arcs, thick, open (no chord closes them).
+    if workspace.outcome == Outcome::Curve {
+        for arc in &workspace.region.arcs {
+            if let Some(d) = region_path(std::slice::from_ref(arc), frame) {
+                w.path(
+                    d.trim_end_matches('Z').trim_end(),
+                    &format!(
+                        r#"fill="none" stroke="{REGION_STROKE}" stroke-width="4" stroke-linecap="round""#
+                    ),
+                );
+            }
+        }
+    }
     // The region, under everything else.
     if workspace.outcome == Outcome::Region {
         if let Some(d) = region_path(&workspace.region.arcs, frame) {
@@ -735,6 +748,7 @@ fn draw_panel(
     let region_text = match workspace.outcome {
         Outcome::Region => "workspace of P",
         Outcome::Point => "workspace: one point",
+        Outcome::Curve => "workspace: a curve",
         Outcome::Empty => "workspace (empty)",
     };
     panel.row(w, y, region_text, |w, x, y| {
@@ -855,6 +869,15 @@ fn draw_panel(
         Outcome::Point => {
             line(w, &mut y, "", "outcome: a single point");
             line(w, &mut y, "", "area = 0");
+        }
+        Outcome::Curve => {
+            line(w, &mut y, "", "outcome: a curve");
+            line(
+                w,
+                &mut y,
+                "",
+                &format!("length = {}", number(workspace.region.perimeter)),
+            );
         }
         Outcome::Empty => {
             line(

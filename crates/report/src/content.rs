@@ -16,7 +16,7 @@ use handsynth_workspace::criteria::{
     report_eq20_holds, report_eq24, survey,
 };
 use handsynth_workspace::{
-    Outcome, PlanarHand, SymmetricHand, classify, constant_orientation, feasible_orientations,
+    Outcome, PlanarHand, SymmetricHand, area_profile, constant_orientation, feasible_orientations,
 };
 
 use crate::{Block, Cell, Document, Figure, Section, Table};
@@ -517,6 +517,7 @@ fn outcome_words(outcome: Outcome) -> &'static str {
     match outcome {
         Outcome::Region => "region",
         Outcome::Point => "a single point",
+        Outcome::Curve => "a curve",
         Outcome::Empty => "empty",
     }
 }
@@ -624,15 +625,9 @@ fn orientation_section(chosen: &ChosenHand) -> Result<Section> {
         .iter()
         .map(|[a, b]| [a.to_degrees(), b.to_degrees()])
         .collect();
-    let tol = chosen.hand.tolerance();
-    let points: Vec<(f64, f64)> = (1..=PROFILE_SAMPLES)
-        .map(|k| {
-            let phi_deg = -180.0 + 360.0 * f64::from(k) / f64::from(PROFILE_SAMPLES);
-            let area = classify(&chosen.hand.annuli(phi_deg.to_radians()), &tol)
-                .1
-                .area;
-            (phi_deg, area)
-        })
+    let points: Vec<(f64, f64)> = area_profile(&chosen.hand, PROFILE_SAMPLES)
+        .iter()
+        .map(|p| (p.phi_deg, p.area))
         .collect();
     let mut table = Table::new(
         Some("Orientations at which the object can be held"),

@@ -252,6 +252,20 @@ pub fn intersect(a: &Circle, b: &Circle, tol: &Tolerance) -> CircleIntersection 
     CircleIntersection::TwoPoints([mid - across, mid + across])
 }
 
+/// An angle in degrees, in radians, reduced modulo 360° first. `%` on f64 is exact, so `1e20°`
+/// is exactly the 280° it is modulo 360, while `1e20.to_radians()` keeps none of the fraction
+/// of a turn. Angles within ±360° convert as by `to_radians`, to the bit.
+pub fn degrees_to_radians(deg: f64) -> f64 {
+    (deg % 360.0).to_radians()
+}
+
+/// A range of angles `a..b` in degrees, in radians: `a` reduced modulo 360° exactly, as by
+/// [`degrees_to_radians`], and `b` moved by the same whole turns, so the range keeps its width.
+pub fn degree_range_to_radians(a: f64, b: f64) -> (f64, f64) {
+    let start = a % 360.0;
+    (start.to_radians(), (start + (b - a)).to_radians())
+}
+
 /// The angle `theta` brought into `[0, 2π)`.
 pub fn normalize_angle(theta: f64) -> f64 {
     let t = theta.rem_euclid(std::f64::consts::TAU);
@@ -264,6 +278,27 @@ mod tests {
 
     fn tol() -> Tolerance {
         Tolerance::for_scale(1.0)
+    }
+
+    /// Issue 12: `--phi 1e20` gave the area of another orientation.
+    #[test]
+    fn degrees_are_reduced_modulo_a_turn_exactly() {
+        assert_eq!(1e20 % 360.0, 280.0);
+        assert_eq!(degrees_to_radians(1e20), 280f64.to_radians());
+        assert_eq!(degrees_to_radians(-1e20), (-280f64).to_radians());
+        for deg in [0.0, 12.5, -359.9, 180.0, -0.0] {
+            assert_eq!(
+                degrees_to_radians(deg).to_bits(),
+                deg.to_radians().to_bits()
+            );
+        }
+        assert_eq!(degrees_to_radians(720.0 + 30.0), 30f64.to_radians());
+        let (a, b) = degree_range_to_radians(1e20, 1e20);
+        assert_eq!((a, b), (280f64.to_radians(), 280f64.to_radians()));
+        let (a, b) = degree_range_to_radians(350.0, 370.0);
+        assert_eq!((a, b), (350f64.to_radians(), 370f64.to_radians()));
+        let (a, b) = degree_range_to_radians(730.0, 740.0);
+        assert_eq!((a, b), (10f64.to_radians(), 20f64.to_radians()));
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Planar hands: fingers as revolute chains from base points, touching the object at fixed
 //! points of its frame (point contact with friction, a revolute pair, as in the report).
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
 
 use crate::geometry::{Circle, Point};
 use crate::tolerance::Tolerance;
@@ -37,6 +37,12 @@ pub enum HandError {
     /// Fewer than two fingers.
     #[error("a hand has {count} finger(s): expected at least 2")]
     TooFewFingers {
+        /// How many were given.
+        count: usize,
+    },
+    /// More fingers than [`MAX_HAND_FINGERS`].
+    #[error("a hand has {count} fingers: expected at most {MAX_HAND_FINGERS}")]
+    TooManyFingers {
         /// How many were given.
         count: usize,
     },
@@ -76,20 +82,38 @@ pub enum HandError {
     },
 }
 
+/// The most fingers a hand may have. The orientation analysis looks at every pair and triple of
+/// the fingers' circles, so its cost grows like the cube of the count (a hand file of 116,000
+/// fingers never finished); real hands have at most a handful, and at this bound every command
+/// answers within seconds.
+pub const MAX_HAND_FINGERS: usize = 100;
+
 /// One finger: a revolute chain from `base`, touching the object at `contact`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PlanarFinger {
     /// The proximal joint, `E_i`, in the hand frame.
+    #[serde(deserialize_with = "point2")]
     pub base: Point2,
     /// Link lengths `l_i1, l_i2, …`, proximal first.
     pub links: Vec<f64>,
     /// The contact point `p_i`: seen from the object's reference point `P`, in the object's
     /// frame (at orientation φ = 0 it is also the hand frame's direction).
+    #[serde(deserialize_with = "point2")]
     pub contact: Point2,
 }
 
 /// `[x, y]` as it appears in files and JSON.
 pub type Point2 = [f64; 2];
+
+/// Reads a [`Point2`] that is exactly two numbers: serde's own array reader stops after two and
+/// lets a third value, or any junk after the second, pass unseen.
+fn point2<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Point2, D::Error> {
+    let values = Vec::<f64>::deserialize(deserializer)?;
+    <Point2>::try_from(values.as_slice()).map_err(|_| {
+        serde::de::Error::invalid_length(values.len(), &"a point [x, y] of two numbers")
+    })
+}
 
 fn pt(p: Point2) -> Point {
     Point::new(p[0], p[1])
@@ -247,11 +271,16 @@ fn finite(field: &str, value: f64) -> Result<f64, HandError> {
 }
 
 impl PlanarHand {
-    /// Checks the hand: at least two fingers, each with at least one positive finite link, and
+    /// Checks the hand: from two to [`MAX_HAND_FINGERS`] fingers, each with at least one positive finite link, and
     /// finite coordinates.
     pub fn validate(&self) -> Result<(), HandError> {
         if self.fingers.len() < 2 {
             return Err(HandError::TooFewFingers {
+                count: self.fingers.len(),
+            });
+        }
+        if self.fingers.len() > MAX_HAND_FINGERS {
+            return Err(HandError::TooManyFingers {
                 count: self.fingers.len(),
             });
         }
@@ -452,6 +481,70 @@ mod tests {
         let e = PlanarHand::from_toml(&ok[..ok.find("[[finger]]\nbase = [1.0").expect("two")])
             .expect_err("one finger");
         assert!(e.to_string().contains("expected at least 2"), "{e}");
+    }
+
+    /// Issue 12: an unknown key inside a finger, a point of three values and junk after a
+    /// point's two numbers were accepted silently.
+    #[test]
+    fn finger_tables_are_read_strictly() {
+        let ok = "[[finger]]\nbase = [0.0, 0.0]\nlinks = [0.6, 0.4]\ncontact = [0.1, -0.2]\n\
+                  [[finger]]\nbase = [1.0, 0.0]\nlinks = [0.6, 0.4]\ncontact = [-0.1, -0.2]\n";
+        let refused = |from: &str, to: &str| {
+            let text = ok.replacen(from, to, 1);
+            assert_ne!(text, ok, "{from} is in the file");
+            match PlanarHand::from_toml(&text) {
+                Err(HandError::Parse { line, message, .. }) => (line, message),
+                other => panic!("{to}: {other:?}"),
+            }
+        };
+        let (line, message) = refused(
+            "links = [0.6, 0.4]\ncontact = [-0.1",
+            "links = [0.6, 0.4]\nlinkz = [1.0]\ncontact = [-0.1",
+        );
+        assert_eq!(line, 8, "{message}");
+        assert!(message.starts_with("unknown field `linkz`"), "{message}");
+        let (line, message) = refused("base = [1.0, 0.0]", "base = [1.0, 0.0, 1.0]");
+        assert_eq!(line, 6);
+        assert_eq!(
+            message,
+            "invalid length 3, expected a point [x, y] of two numbers"
+        );
+        let (line, message) = refused("base = [1.0, 0.0]", "base = [1.0]");
+        assert_eq!(
+            (line, message.as_str()),
+            (
+                6,
+                "invalid length 1, expected a point [x, y] of two numbers"
+            )
+        );
+        let (line, message) = refused(
+            "contact = [-0.1, -0.2]",
+            "contact = [0.1, -0.2, \"junk\", [1]]",
+        );
+        assert_eq!(line, 8);
+        assert!(message.contains("\"junk\""), "{message}");
+    }
+
+    #[test]
+    fn the_finger_count_is_bounded() {
+        let finger = PlanarFinger {
+            base: [0.0, 0.0],
+            links: vec![0.6, 0.4],
+            contact: [0.1, 0.0],
+        };
+        let hand = |n: usize| PlanarHand {
+            fingers: vec![finger.clone(); n],
+        };
+        assert_eq!(hand(MAX_HAND_FINGERS).validate(), Ok(()));
+        assert_eq!(
+            hand(MAX_HAND_FINGERS + 1)
+                .validate()
+                .map_err(|e| e.to_string()),
+            Err(format!(
+                "a hand has {} fingers: expected at most {MAX_HAND_FINGERS}",
+                MAX_HAND_FINGERS + 1
+            ))
+        );
     }
 
     #[test]

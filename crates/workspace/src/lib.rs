@@ -12,7 +12,9 @@
 //! | task | items |
 //! |---|---|
 //! | tolerance policy (the only epsilons) | [`Tolerance`] |
+//! | the hand's own frame every computation runs in (translation- and scale-invariant answers) | [`frame::HandFrame`] |
 //! | points, circles, how two circles meet | [`Point`], [`Circle`], [`intersect`] → [`CircleIntersection`] |
+//! | degrees given by a user, in radians (reduced modulo a turn exactly) | [`degrees_to_radians`], [`degree_range_to_radians`] |
 //! | regions bounded by arcs: boundary, area (Green), perimeter, bbox | [`trace`], [`Membership`], [`ArcRegion`], [`Arc`] |
 //! | hands: any, from TOML, or the report's symmetric one | [`PlanarHand`], [`PlanarFinger`], [`SymmetricHand`], [`Annulus`] |
 //! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
@@ -27,6 +29,7 @@
 
 pub mod atlas;
 pub mod criteria;
+pub mod frame;
 pub mod geometry;
 pub mod hand;
 pub mod kernel;
@@ -37,8 +40,11 @@ pub mod tolerance;
 pub mod total;
 pub mod workspace;
 
-pub use geometry::{Circle, CircleIntersection, Point, Which, intersect};
-pub use hand::{Annulus, HandError, PlanarFinger, PlanarHand, SymmetricHand};
+pub use geometry::{
+    Circle, CircleIntersection, Point, Which, degree_range_to_radians, degrees_to_radians,
+    intersect,
+};
+pub use hand::{Annulus, HandError, MAX_HAND_FINGERS, PlanarFinger, PlanarHand, SymmetricHand};
 pub use kinematics::{Configuration, forward, inverse};
 pub use orientation::{OrientationSet, ProfileSample, area_profile, feasible_orientations};
 pub use region::{Arc, ArcRegion, Membership, Side, Tangency, trace, trace_with};

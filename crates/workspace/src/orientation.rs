@@ -22,16 +22,26 @@
 //!   root is missed and none is found by sampling.
 //!
 //! Between two consecutive events the workspace is empty throughout or non-empty throughout,
-//! and the exact arc engine decides which at the midpoint; each event itself is decided too, so
-//! an orientation that is feasible alone (a tangency at one φ) is reported as a zero-width
-//! interval. Interval ends are events, found to [`EVENT_RESOLUTION`] (1e-12 rad) from the
-//! functions above; the set is exact up to that and the engine's [`Tolerance`](crate::Tolerance).
-//! This holds for every hand, narrow intervals included: no φ is sampled for feasibility alone.
+//! and the arc engine decides which at the midpoint; each event itself is decided too, so an
+//! orientation that is feasible alone (a tangency at one φ) is reported as a zero-width
+//! interval. No φ is sampled for feasibility alone.
+//!
+//! # What "exact" means here, and the one tolerance policy
+//!
+//! Interval ends are events, found to [`EVENT_RESOLUTION`] (1e-12 rad) of the functions above
+//! where the circles cross at a clear angle. Where an end is a double root (circles that touch
+//! without crossing), an error `δ` in a radius moves it by about `√δ`, and ends were measured
+//! off by up to 2.6e-9 rad in such cases. Whether the stretch between two events is feasible is
+//! the engine's answer at its middle, with the [`Tolerance`](crate::Tolerance): annuli that
+//! come within `tol.length` (1e-9 of the hand's size) of touching count as touching there.
+//! [`constant_orientation`](crate::constant_orientation) keeps to the same set: where its
+//! tolerance finds only a point at an orientation these intervals leave out, it answers empty.
 
 use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
 
+use crate::frame::HandFrame;
 use crate::geometry::Point;
 use crate::hand::{HandError, PlanarHand};
 use crate::kernel::intersection_area;
@@ -65,7 +75,7 @@ pub struct OrientationSet {
 }
 
 /// `theta` brought into `(−π, π]`.
-fn wrap(theta: f64) -> f64 {
+pub(crate) fn wrap(theta: f64) -> f64 {
     let t = theta.rem_euclid(TAU);
     if t > PI { t - TAU } else { t }
 }
@@ -326,6 +336,8 @@ fn trig_roots(h: &impl Fn(f64) -> f64, out: &mut Vec<f64>) {
 /// The orientations at which `hand` can hold the object.
 pub fn feasible_orientations(hand: &PlanarHand) -> Result<OrientationSet, HandError> {
     hand.validate()?;
+    // Angles do not depend on the frame: work in the hand's own (see `frame`).
+    let hand = &HandFrame::of(hand).own(hand);
     let tol = hand.tolerance();
     let circles = moving_circles(hand, tol.length);
     let mut events = vec![-PI, PI];
@@ -401,11 +413,14 @@ pub struct ProfileSample {
 /// [`crate::constant_orientation`]'s); the samples only say where to look, never whether an
 /// orientation is feasible ([`feasible_orientations`] does that without sampling).
 pub fn area_profile(hand: &PlanarHand, n: u32) -> Vec<ProfileSample> {
-    let tol = hand.tolerance();
+    let frame = HandFrame::of(hand);
+    let own = frame.own(hand);
+    let tol = own.tolerance();
     (1..=n)
         .map(|k| {
             let phi_deg = -180.0 + 360.0 * f64::from(k) / f64::from(n);
-            let area = classify(&hand.annuli(phi_deg.to_radians()), &tol).1.area;
+            let region = classify(&own.annuli(phi_deg.to_radians()), &tol).1;
+            let area = frame.region(region, &[]).area;
             ProfileSample { phi_deg, area }
         })
         .collect()

@@ -37,6 +37,7 @@ use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
 
+use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, normalize_angle};
 use crate::hand::{HandError, PlanarHand};
 use crate::region::{ArcRegion, Membership, Side, Tangency, trace_with};
@@ -213,6 +214,61 @@ impl SweptAnnulus {
     }
 }
 
+impl SweptAnnulus {
+    /// Whether the annuli at the range's two ends alone give this swept annulus to within the
+    /// tolerance's length: the arc of centres bulges from its chord by its sagitta,
+    /// `ρ(1 − cos(w/2)) ≤ ρw²/8`, and the union of the inner disks along it dips between the
+    /// two end disks by at most `c²/(8r)` for a chord `c ≤ ρw`. (Issue 12: over a range of
+    /// 1e-6° the base circles' pieces were 1e-8 long, their ends failed to close, and the
+    /// area came out above the constant-orientation one at the range's start.)
+    fn ends_suffice(&self, tol: &Tolerance) -> bool {
+        let w = self.sweep;
+        let chord = self.rho * w;
+        !self.full()
+            && self.rho * w * w / 8.0 <= tol.length
+            && (self.inner <= tol.length || chord * chord / (8.0 * self.inner) <= tol.length)
+    }
+}
+
+/// Membership in the annuli at both ends of the range, for a range so short that they give
+/// the swept annuli to within the tolerance (see [`SweptAnnulus::ends_suffice`]).
+struct EndsMembership<'a> {
+    swept: &'a [SweptAnnulus],
+    tol: Tolerance,
+}
+
+impl Membership for EndsMembership<'_> {
+    fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
+        self.swept.iter().enumerate().all(|(k, s)| {
+            let beside = |index: usize, want: Side| {
+                let c = circles[7 * k + index];
+                if on.contains(&(7 * k + index)) {
+                    side == want
+                } else {
+                    let d = point.distance(c.center);
+                    match want {
+                        Side::Inside => d <= c.radius,
+                        Side::Outside => d >= c.radius,
+                    }
+                }
+            };
+            beside(0, Side::Inside)
+                && beside(1, Side::Inside)
+                && (s.inner <= self.tol.length
+                    || (beside(3, Side::Outside) && beside(4, Side::Outside)))
+        })
+    }
+
+    fn contains(&self, point: Point) -> bool {
+        self.swept.iter().all(|s| {
+            [s.start_center(), s.end_center()].iter().all(|&c| {
+                let d = point.distance(c);
+                d <= s.outer + self.tol.length && d >= s.inner - self.tol.length
+            })
+        })
+    }
+}
+
 /// Membership in the total-orientation workspace, for the engine.
 pub struct SweptMembership<'a> {
     /// The fingers' swept annuli.
@@ -329,24 +385,44 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
     if a > b {
         return Err(HandError::BadRange { start: a, end: b });
     }
-    let tol = hand.tolerance();
-    let swept = swept_annuli(hand, a, b);
-    let (circles, tangencies) = swept_circles(&swept, &tol);
-    let membership = SweptMembership { swept: &swept, tol };
-    let region = trace_with(&circles, &tangencies, &membership, &tol);
-    let (outcome, region, point) = classify_traced(region, &circles, &membership, &tol);
+    // In the hand's own frame (see `frame`), then back.
+    let frame = HandFrame::of(hand);
+    let own = frame.own(hand);
+    let tol = own.tolerance();
+    let swept = swept_annuli(&own, a, b);
+    let (mut circles, mut tangencies) = swept_circles(&swept, &tol);
+    let (outcome, region, point) = if swept.iter().all(|s| s.ends_suffice(&tol)) {
+        // So short a range that the annuli at its two ends give the region to within the
+        // tolerance; the base circles' pieces would be shorter than their rounding.
+        for (k, c) in circles.iter_mut().enumerate() {
+            if matches!(k % 7, 2 | 5 | 6) {
+                c.radius = 0.0;
+            }
+        }
+        tangencies.clear();
+        let membership = EndsMembership { swept: &swept, tol };
+        let region = trace_with(&circles, &tangencies, &membership, &tol);
+        classify_traced(region, &circles, &membership, &tol)
+    } else {
+        let membership = SweptMembership { swept: &swept, tol };
+        let region = trace_with(&circles, &tangencies, &membership, &tol);
+        classify_traced(region, &circles, &membership, &tol)
+    };
     let witness =
-        point.and_then(|p| Some([witness_at(hand, p, a, &tol)?, witness_at(hand, p, b, &tol)?]));
+        point.and_then(|p| Some([witness_at(&own, p, a, &tol)?, witness_at(&own, p, b, &tol)?]));
     let ruled_out_by = (outcome == Outcome::Empty).then(|| ruled_out(&swept, &tol));
+    let tolerance = frame.tolerance(tol);
+    let swept = swept_annuli(hand, a, b);
+    let circles = swept_circles(&swept, &tolerance).0;
     Ok(TotalWorkspace {
         phi_range: (a, b),
         full_turn: b - a >= TAU,
         outcome,
-        region,
-        witness,
+        region: frame.region(region, &circles),
+        witness: witness.map(|w| w.map(|w| frame.witness(w))),
         ruled_out_by,
         swept,
-        tolerance: tol,
+        tolerance,
     })
 }
 

@@ -1,12 +1,16 @@
 //! The constant-orientation workspace: where the object's reference point `P` can be while the
 //! object keeps orientation φ — the intersection of the fingers' annuli.
 
+use std::f64::consts::TAU;
+
 use serde::Serialize;
 
-use crate::geometry::{Circle, Point};
+use crate::frame::HandFrame;
+use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
 use crate::hand::{Annulus, HandError, PlanarHand};
 use crate::kinematics::{Configuration, inverse};
-use crate::region::{ArcRegion, Membership, Side, interior_point, trace};
+use crate::orientation::{EVENT_RESOLUTION, feasible_orientations, wrap};
+use crate::region::{Arc, ArcRegion, Membership, Side, interior_point, trace};
 use crate::tolerance::Tolerance;
 
 /// Whether the workspace is empty, a single point, or a region with area.
@@ -16,8 +20,13 @@ use crate::tolerance::Tolerance;
 pub enum Outcome {
     /// No position of `P` works.
     Empty,
-    /// Not empty, but of zero area: the annuli only touch, at a point or along a circle.
+    /// Not empty, but of zero area and length: the annuli only touch, at a point.
     Point,
+    /// Not empty, of zero area but positive length: the annuli meet along arcs of one circle
+    /// (a one-link finger reaches only a circle; an outer circle can coincide with another
+    /// finger's inner one). The region's arcs are the curve's pieces, its perimeter their
+    /// length, its bounding box theirs.
+    Curve,
     /// A region of positive area.
     Region,
 }
@@ -159,11 +168,100 @@ pub struct Workspace {
 /// the region has interior, however thin); otherwise `Point` when some point lies in every
 /// annulus within the tolerance (the annuli touch at a point or along a circle); otherwise
 /// `Empty`.
+///
+/// A `Point` that is in fact a curve of positive length (see [`Outcome::Curve`]) is `Curve`,
+/// with the curve's arcs.
 pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Option<Point>) {
     let circles = annuli_circles(annuli);
     let membership = AnnuliMembership { annuli, tol: *tol };
     let region = trace(&circles, &membership, tol);
-    classify_traced(region, &circles, &membership, tol)
+    let (outcome, region, point) = classify_traced(region, &circles, &membership, tol);
+    if outcome != Outcome::Point {
+        return (outcome, region, point);
+    }
+    match curve(&circles, &membership, tol) {
+        Some(arcs) => {
+            let longest = arcs.iter().max_by(|a, b| a.length().total_cmp(&b.length()));
+            let middle = longest.map(|a| a.point_at(0.5));
+            let bbox = arcs.iter().map(Arc::bbox).reduce(|a, b| {
+                [
+                    a[0].min(b[0]),
+                    a[1].min(b[1]),
+                    a[2].max(b[2]),
+                    a[3].max(b[3]),
+                ]
+            });
+            let curve = ArcRegion {
+                perimeter: arcs.iter().map(Arc::length).sum(),
+                arcs,
+                area: 0.0,
+                bbox,
+                ..region
+            };
+            (Outcome::Curve, curve, middle)
+        }
+        None => (outcome, region, point),
+    }
+}
+
+/// The arcs, longer than the tolerance, along which annuli of no common interior still meet:
+/// pieces of an outer circle that another annulus's inner circle (its own, for a one-link
+/// finger) coincides with, cut where the other circles cross it, kept where their middle lies
+/// in every annulus. Each such circle is taken once; `None` if there are no such arcs.
+fn curve(circles: &[Circle], membership: &AnnuliMembership, tol: &Tolerance) -> Option<Vec<Arc>> {
+    let same = |a: &Circle, b: &Circle| {
+        a.center.distance(b.center) <= tol.length && tol.same_length(a.radius, b.radius)
+    };
+    let mut arcs = Vec::new();
+    for (k, carrier) in circles.iter().enumerate().step_by(2) {
+        let bounded_outside = circles
+            .iter()
+            .skip(1)
+            .step_by(2)
+            .any(|inner| inner.radius > tol.length && same(carrier, inner));
+        let seen = circles[..k].iter().step_by(2).any(|c| same(carrier, c));
+        if !bounded_outside || seen {
+            continue;
+        }
+        let mut cuts: Vec<f64> = Vec::new();
+        for other in circles
+            .iter()
+            .filter(|c| c.radius > tol.length && !same(carrier, c))
+        {
+            let points = match intersect(carrier, other, tol) {
+                CircleIntersection::TwoPoints(ps) => ps.to_vec(),
+                CircleIntersection::Tangent { point, .. } => vec![point],
+                _ => Vec::new(),
+            };
+            cuts.extend(
+                points
+                    .iter()
+                    .map(|&p| normalize_angle((p - carrier.center).angle())),
+            );
+        }
+        cuts.sort_by(f64::total_cmp);
+        let pieces: Vec<(f64, f64)> = match cuts.as_slice() {
+            [] => vec![(0.0, TAU)],
+            _ => (0..cuts.len())
+                .map(|i| {
+                    let next = cuts.get(i + 1).copied().unwrap_or(cuts[0] + TAU);
+                    (cuts[i], next - cuts[i])
+                })
+                .collect(),
+        };
+        for (start, sweep) in pieces {
+            let arc = Arc {
+                circle: *carrier,
+                index: k,
+                start,
+                sweep,
+            };
+            if arc.length() > tol.length && membership.contains(arc.point_at(0.5)) {
+                arcs.push(arc);
+            }
+        }
+    }
+    (!arcs.is_empty()).then_some(arcs)
 }
 
 /// [`classify`] for any region the engine has traced from `circles` and `membership`.
@@ -214,20 +312,59 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
             value: phi,
         });
     }
-    let tol = hand.tolerance();
-    let annuli = hand.annuli(phi);
-    let (outcome, region, point) = classify(&annuli, &tol);
-    let witness = point.and_then(|p| witness_at(hand, p, phi, &tol));
-    let ruled_out_by = (outcome == Outcome::Empty).then(|| ruled_out(&annuli, &tol));
+    // In the hand's own frame (see `frame`), then back.
+    let frame = HandFrame::of(hand);
+    let own = frame.own(hand);
+    let tol = own.tolerance();
+    let annuli = own.annuli(phi);
+    let (mut outcome, mut region, mut point) = classify(&annuli, &tol);
+    let mut ruled_out_by = None;
+    if outcome == Outcome::Point && !held_at(&own, phi)? {
+        // The tolerance found a touching point where the orientation intervals, whose ends are
+        // exact, say the annuli do not meet: one answer for both (see `orientation`).
+        outcome = Outcome::Empty;
+        point = None;
+        region = ArcRegion {
+            bbox: None,
+            ..region
+        };
+        let all: Vec<usize> = (1..=annuli.len()).collect();
+        ruled_out_by = Some(RuledOut {
+            circles: (0..2 * annuli.len())
+                .filter(|&i| i % 2 == 0 || annuli[i / 2].inner > tol.length)
+                .map(circle_ref)
+                .collect(),
+            reason: "the annuli come within the tolerance of touching here, but not at an \
+                     orientation the object can be held at: the orientations near this one \
+                     where they meet are the ends of the intervals `orientation` gives"
+                .to_owned(),
+            fingers: all,
+        });
+    }
+    let witness = point.and_then(|p| witness_at(&own, p, phi, &tol));
+    if outcome == Outcome::Empty && ruled_out_by.is_none() {
+        ruled_out_by = Some(ruled_out(&annuli, &tol, frame.unit));
+    }
     Ok(Workspace {
         phi,
         outcome,
-        region,
-        witness,
+        region: frame.region(region, &annuli_circles(&hand.annuli(phi))),
+        witness: witness.map(|w| frame.witness(w)),
         ruled_out_by,
-        annuli,
-        tolerance: tol,
+        annuli: hand.annuli(phi),
+        tolerance: frame.tolerance(tol),
     })
+}
+
+/// Whether `phi` lies in the orientations [`feasible_orientations`] gives for `hand` (an
+/// interval's end to [`EVENT_RESOLUTION`]).
+fn held_at(hand: &PlanarHand, phi: f64) -> Result<bool, HandError> {
+    let phi = wrap(phi);
+    let set = feasible_orientations(hand)?;
+    Ok(set
+        .intervals
+        .iter()
+        .any(|&[a, b]| a - EVENT_RESOLUTION <= phi && phi <= b + EVENT_RESOLUTION))
 }
 
 /// The finger poses that hold `P = p` at orientation `phi`, if every finger reaches.
@@ -259,8 +396,9 @@ fn short(value: f64) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_owned()
 }
 
-/// The fewest fingers whose annuli have no common point, and why.
-fn ruled_out(annuli: &[Annulus], tol: &Tolerance) -> RuledOut {
+/// The fewest fingers whose annuli have no common point, and why; the distances it quotes are
+/// multiplied by `unit` (the annuli are in the hand's own frame).
+fn ruled_out(annuli: &[Annulus], tol: &Tolerance, unit: f64) -> RuledOut {
     let n = annuli.len();
     let all_circles = |fingers: &[usize]| {
         fingers
@@ -299,8 +437,8 @@ fn ruled_out(annuli: &[Annulus], tol: &Tolerance) -> RuledOut {
                     circles: vec![outer(fi), outer(fj)],
                     reason: format!(
                         "the outer circles of fingers {fi} and {fj} are {} apart, more than the sum of their radii, {}",
-                        short(d),
-                        short(a.outer + b.outer)
+                        short(d * unit),
+                        short((a.outer + b.outer) * unit)
                     ),
                 };
             }

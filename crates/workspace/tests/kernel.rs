@@ -69,7 +69,7 @@ impl Tally {
         self.cases += 1;
         match outcome {
             Outcome::Region => self.regions += 1,
-            Outcome::Point => self.points += 1,
+            Outcome::Point | Outcome::Curve => self.points += 1,
             Outcome::Empty => self.empties += 1,
         }
         if kernel.to_bits() == engine.to_bits() {

@@ -162,7 +162,7 @@ fn check(hand: &PlanarHand, phi: f64, label: &str, stats: &mut Stats) {
             assert!(w.region.arcs.is_empty(), "{case}");
             assert!(w.witness.is_none(), "{case}");
         }
-        Outcome::Point => {
+        Outcome::Point | Outcome::Curve => {
             stats.points += 1;
             assert!(
                 hi <= width + eps,

@@ -349,6 +349,12 @@ fn three_ways(hand: &PlanarHand, phi: f64, seed: u64) -> Result<(usize, usize), 
 fn well_formed(w: &Workspace, scale: f64) -> Result<(), TestCaseError> {
     let gap = 1e-7 * scale;
     let arcs = &w.region.arcs;
+    if w.outcome == Outcome::Curve {
+        // A curve's arcs are its pieces: no area, no closed boundary.
+        prop_assert!(!arcs.is_empty());
+        prop_assert_eq!(w.region.area, 0.0);
+        return Ok(());
+    }
     if w.outcome != Outcome::Region {
         prop_assert!(arcs.is_empty());
         prop_assert_eq!(w.region.area, 0.0);

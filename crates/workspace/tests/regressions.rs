@@ -112,6 +112,45 @@ fn a_one_link_finger_inside_another_annulus() {
     let w = at(&hand, 0.0);
     assert_ne!(w.outcome, Outcome::Empty, "{:?}", w.ruled_out_by);
     assert!(w.witness.is_some());
+    // And it is a curve (it was called "a single point", its bounding box one point): the
+    // whole circle, of length 4π, box (−1.9, −2)..(2.1, 2).
+    assert_eq!(w.outcome, Outcome::Curve);
+    assert!(
+        (w.region.perimeter - 4.0 * PI).abs() < 1e-12,
+        "{}",
+        w.region.perimeter
+    );
+    assert_eq!(w.region.area, 0.0);
+    let b = w.region.bbox.expect("a box");
+    for (got, want) in b.iter().zip([-1.9, -2.0, 2.1, 2.0]) {
+        assert!((got - want).abs() < 1e-12, "{b:?}");
+    }
+}
+
+#[test]
+fn a_one_link_finger_crossing_another_annulus_is_an_arc() {
+    // Finger 2 reaches only the unit circle about (1, 0); finger 1 the disk |P| ≤ 1. They
+    // share the arc of the circle inside the disk: from 120° to 240° about (1, 0), of length
+    // 2π/3, its box x 0 .. 0.5, y −√3/2 .. √3/2.
+    let hand = two_or_more(vec![
+        finger([0.0, 0.0], &[0.5, 0.5]),
+        finger([1.0, 0.0], &[1.0]),
+    ]);
+    let w = at(&hand, 0.0);
+    assert_eq!(w.outcome, Outcome::Curve, "{:?}", w.region);
+    assert!(
+        (w.region.perimeter - 2.0 * PI / 3.0).abs() < 1e-9,
+        "{}",
+        w.region.perimeter
+    );
+    let b = w.region.bbox.expect("a box");
+    let h = 3f64.sqrt() / 2.0;
+    for (got, want) in b.iter().zip([0.0, -h, 0.5, h]) {
+        assert!((got - want).abs() < 1e-9, "{b:?}");
+    }
+    let p = w.witness.expect("a witness").point;
+    assert!((p.distance(handsynth_workspace::Point::new(1.0, 0.0)) - 1.0).abs() < 1e-9);
+    assert!(p.norm() <= 1.0 + 1e-9, "{p:?}");
 }
 
 #[test]
@@ -123,7 +162,9 @@ fn annuli_touching_along_a_whole_circle() {
         finger([0.0, 0.0], &[2.5, 0.5]),
     ]);
     let w = at(&hand, 0.0);
-    assert_eq!(w.outcome, Outcome::Point, "{:?}", w.ruled_out_by);
+    // A curve, the whole circle (issue 12: it was "a point"; it is a curve of length 4π).
+    assert_eq!(w.outcome, Outcome::Curve, "{:?}", w.ruled_out_by);
+    assert!((w.region.perimeter - 4.0 * PI).abs() < 1e-9);
     let p = w.witness.expect("a witness").point;
     assert!((p.norm() - 2.0).abs() < 1e-9);
 }

@@ -497,3 +497,56 @@ fn an_empty_workspace_names_the_fingers_that_rule_it_out() {
     assert_eq!(short.outcome, Outcome::Region);
     assert!(short.ruled_out_by.is_none());
 }
+
+/// Issue 12: over a range of about 1e-6° the region came out larger than the
+/// constant-orientation workspace at the range's start (its boundary arcs failed to close). A
+/// sub-range's workspace holds the range's, so its area is never smaller, and a range's
+/// workspace lies in the one at each orientation of the range; checked on random hands with
+/// ranges from a full turn down to 1e-10 rad.
+#[test]
+fn a_sub_range_never_has_the_smaller_workspace() {
+    let mut rng = Rng::new(0x5eed_0012);
+    let mut regions = 0;
+    for case in 0..60 {
+        let hand = random_hand(&mut rng);
+        let a = rng.range(-PI, PI);
+        let width = [1.0, 0.3, 1e-2, 1e-5, 1.7e-8, 1e-10][case % 6];
+        let b = a + width;
+        let (c, d) = {
+            let (x, y) = (rng.range(a, b), rng.range(a, b));
+            (x.min(y), x.max(y))
+        };
+        let range = total_orientation(&hand, a, b).expect("valid");
+        let slack = range.tolerance.area;
+        for (what, sub) in [
+            (
+                "sub-range",
+                total_orientation(&hand, c, d).expect("valid").region.area,
+            ),
+            (
+                "start",
+                constant_orientation(&hand, a).expect("valid").region.area,
+            ),
+            (
+                "end",
+                constant_orientation(&hand, b).expect("valid").region.area,
+            ),
+            (
+                "zero range",
+                total_orientation(&hand, c, c).expect("valid").region.area,
+            ),
+        ] {
+            assert!(
+                sub >= range.region.area - slack,
+                "case {case}, [{a}, {b}] ⊇ {what} [{c}, {d}]: area {} above {sub} ({hand:?})",
+                range.region.area
+            );
+        }
+        if range.outcome != Outcome::Empty {
+            let sub = total_orientation(&hand, c, d).expect("valid");
+            assert_ne!(sub.outcome, Outcome::Empty, "case {case}");
+        }
+        regions += usize::from(range.outcome == Outcome::Region);
+    }
+    assert!(regions >= 20, "only {regions} cases had a region");
+}

@@ -2,7 +2,9 @@
 //! from which the object can turn through every orientation of the range.
 
 use handsynth_workspace::total::{SweptCircle, swept_circle_ref};
-use handsynth_workspace::{Outcome, Point, TotalWorkspace, total_orientation};
+use handsynth_workspace::{
+    Outcome, Point, TotalWorkspace, degree_range_to_radians, total_orientation,
+};
 use serde::Serialize;
 
 use super::{PoseRow, formatted, outcome_lines, point, pose_lines, poses};
@@ -229,8 +231,8 @@ fn arc_table(a: &TotalWorkspaceAnswer) -> Table {
 
 /// The total-orientation workspace of `chosen` over `[a_deg, b_deg]`.
 pub(super) fn total(chosen: ChosenHand, a_deg: f64, b_deg: f64) -> Result<TotalWorkspaceAnswer> {
-    let w = total_orientation(&chosen.hand, a_deg.to_radians(), b_deg.to_radians())
-        .map_err(|e| Error::BadInput(e.to_string()))?;
+    let (a, b) = degree_range_to_radians(a_deg, b_deg);
+    let w = total_orientation(&chosen.hand, a, b).map_err(|e| Error::BadInput(e.to_string()))?;
     Ok(answer(chosen, w, [a_deg, b_deg]))
 }
 
