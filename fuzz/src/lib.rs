@@ -43,33 +43,48 @@ pub fn check_error_line(context: &str, message: &str, inputs: &[&str]) {
     );
 }
 
-/// `message` with every long piece of an input (a whole value, or one of its comma- or
-/// `..`-separated parts, trimmed; over 64 characters) that it repeats cut to 40 characters.
+/// `message` with every run of more than 64 characters that it repeats from an input cut to
+/// 40 characters: what `readable` would make of a value quoted properly.
 ///
 /// Finding F4 (fuzz/RESULTS.md): the value parsers repeat a value outside quotes (`{t} is too
 /// large for this tool`, `{t} is negative`, `{t} is not finite`), where `readable` does not cut
-/// it, so the error line grows with the value. Until that is fixed, the length is checked
-/// without those repetitions (unless [`strict`]).
+/// it; finding F6: a value with an apostrophe in it ends `readable`'s quoted value early, and
+/// the rest is not cut. Either way the error line grows with the value. Until they are fixed,
+/// the length is checked without those repetitions (unless [`strict`]).
 fn without_long_echoes(message: &str, inputs: &[&str]) -> String {
-    let mut out = message.to_owned();
-    for input in inputs {
-        let mut pieces: Vec<&str> = vec![input.trim()];
-        for part in input.split(',') {
-            pieces.push(part.trim());
-            pieces.extend(part.split("..").map(|p| p.trim_start_matches('=').trim()));
-        }
-        pieces.sort_by_key(|p| std::cmp::Reverse(p.len()));
-        for piece in pieces {
-            if piece.chars().count() > 64 && out.contains(piece) {
-                let short: String = piece.chars().take(40).collect();
-                out = out.replace(piece, &short);
+    const LONG: usize = 64;
+    let chars: Vec<char> = message.chars().collect();
+    let echoed = |piece: &[char]| {
+        let piece: String = piece.iter().collect();
+        inputs.iter().any(|i| i.contains(&piece))
+    };
+    let mut out = String::with_capacity(message.len());
+    let mut i = 0;
+    while i < chars.len() {
+        let most = chars.len() - i;
+        if most > LONG && echoed(&chars[i..i + LONG + 1]) {
+            // The longest echo from here: a prefix of an echo is an echo, so bisect.
+            let (mut lo, mut hi) = (LONG + 1, most);
+            while lo < hi {
+                let mid = (lo + hi).div_ceil(2);
+                if echoed(&chars[i..i + mid]) {
+                    lo = mid;
+                } else {
+                    hi = mid - 1;
+                }
             }
+            out.extend(&chars[i..i + 40]);
+            out.push('…');
+            i += lo;
+        } else {
+            out.push(chars[i]);
+            i += 1;
         }
     }
     out
 }
 
-/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1 to F4) count as crashes too: set
+/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1 to F6) count as crashes too: set
 /// `FUZZ_STRICT` in the environment. By default the targets let those classes of input pass,
 /// so that fuzzing (and CI) goes on looking for new ones.
 pub fn strict() -> bool {
