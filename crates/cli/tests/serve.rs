@@ -330,3 +330,32 @@ fn the_readmes_api_example_is_real() {
     assert_eq!(status, 200, "{target}: {body}");
     assert_eq!(body.trim_end(), shown.trim_end(), "README example {target}");
 }
+
+/// SIGINT stops the server within its shutdown grace (2 s) even with a client stalled halfway
+/// through its headers: it used to wait for that client for as long as it stayed connected.
+#[cfg(unix)]
+#[test]
+fn sigint_stops_the_server_while_a_client_is_stalled() {
+    use std::time::{Duration, Instant};
+    let mut server = Server::start();
+    let mut stalled = TcpStream::connect(&server.addr).expect("connects");
+    stalled.write_all(b"GET / HTTP/1.1\r\nHo").expect("sent");
+    // Answered: the server is up, and has taken the stalled client before this one.
+    let (status, _) = server.get("/api/contacts");
+    assert_eq!(status, 200);
+    let pid = server.child.id().to_string();
+    let sent = Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .expect("kill runs");
+    assert!(sent.success());
+    let started = Instant::now();
+    while server.child.try_wait().expect("its state").is_none() {
+        assert!(
+            started.elapsed() < Duration::from_secs(5),
+            "still serving 5 s after SIGINT"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    drop(stalled);
+}

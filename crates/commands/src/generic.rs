@@ -72,15 +72,18 @@ pub(crate) fn check(
     })
 }
 
-/// Checks every structure (bare contact freedoms), in parallel, in order.
+/// Checks every structure (bare contact freedoms), in parallel, in order; stops when `cancel`
+/// is set.
 pub(crate) fn check_all(
     space: Space,
     structures: &[&[Finger]],
     options: &Options,
+    cancel: &crate::Cancel,
 ) -> Result<Vec<GenericReport>> {
     structures
         .par_iter()
         .map(|fingers| {
+            cancel.check()?;
             let model = model_fingers(space, fingers)?;
             check(space, &model, options)
         })

@@ -14,6 +14,8 @@
 //! | the values options take, parsed from text | [`values`] |
 //! | the JSON schema of each command's answer (the web API's OpenAPI document) | [`answer_schema`], [`answer_components`] |
 //! | how a command fails | [`Error`] |
+//! | stop a long command from another thread (the web server's deadline) | [`Cancel`], [`run_cancellable`] |
+//! | a lower bound on an answer's size, before it is computed | [`Request::json_bytes_at_least`] |
 //!
 //! | command | request → answer | function |
 //! |---|---|---|
@@ -72,6 +74,8 @@ pub use workspace::{
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use serde::Serialize;
 use utoipa::ToSchema;
@@ -172,6 +176,18 @@ impl Request {
         })
     }
 
+    /// A lower bound on the size in bytes of the answer's JSON ([`Format::Json`]), computed
+    /// without building the answer, for the answers whose size a request can make unbounded:
+    /// `synthesize`'s listing (its structures are counted first, by the same search with no
+    /// allocation a structure, itself bounded by its node budget). 0 for the others, whose size
+    /// their options bound. Fails as the command would on a request it refuses.
+    pub fn json_bytes_at_least(&self) -> Result<u64> {
+        match self {
+            Request::Synthesize(r) => synthesize::json_bytes_at_least(r),
+            _ => Ok(0),
+        }
+    }
+
     /// Its command.
     pub fn spec(&self) -> &'static CommandSpec {
         match self {
@@ -267,19 +283,83 @@ fn answer_type(spec: &CommandSpec) -> AnswerType {
     }
 }
 
-/// Runs any request (an atlas without progress reports).
+/// A request to stop a command that is running on another thread: the web server sets it when
+/// it has answered a request 503 (out of time) or the client has gone, and the long commands
+/// check it between steps of their work and stop with [`Cancel::STOPPED`]. The command line
+/// uses [`Cancel::never`] (through [`run`] and the command functions).
+///
+/// Where a command checks: before and after every command ([`run_cancellable`]); `synthesize`
+/// between its search, its check against the closed form and its listing, and every
+/// [`Cancel::EVERY`] structures of the listing; `paper-check` between its checks and before
+/// every structure of its screw-theory check (its survey of the criteria, a fixed amount of
+/// work, runs to its end); `orientation` between the orientations and the profile. The steps
+/// between two checks are bounded by the commands' own limits (the search's node budget, the
+/// grid and profile sizes the web allows).
+#[derive(Debug, Clone, Default)]
+pub struct Cancel(Option<Arc<AtomicBool>>);
+
+impl Cancel {
+    /// The message of a command that was stopped.
+    pub const STOPPED: &'static str = "the command was stopped: its caller no longer waits for it";
+    /// Items a loop handles between two checks.
+    pub const EVERY: usize = 4096;
+
+    /// One that nobody can set: the command line's.
+    pub const fn never() -> Cancel {
+        Cancel(None)
+    }
+
+    /// A new one, not set; clones share it.
+    pub fn new() -> Cancel {
+        Cancel(Some(Arc::new(AtomicBool::new(false))))
+    }
+
+    /// Sets it: every command checking it (or a clone) stops at its next check.
+    pub fn cancel(&self) {
+        if let Some(flag) = &self.0 {
+            flag.store(true, Ordering::Relaxed);
+        }
+    }
+
+    /// Whether it was set.
+    pub fn is_cancelled(&self) -> bool {
+        self.0.as_ref().is_some_and(|f| f.load(Ordering::Relaxed))
+    }
+
+    /// `Err(Error::Internal(STOPPED))` once it is set.
+    pub fn check(&self) -> Result<()> {
+        if self.is_cancelled() {
+            return Err(Error::Internal(Cancel::STOPPED.to_owned()));
+        }
+        Ok(())
+    }
+}
+
+/// Runs any request (an atlas without progress reports), never stopped.
 pub fn run(request: &Request) -> Result<Answer> {
-    Ok(match request {
+    run_cancellable(request, &Cancel::never())
+}
+
+/// [`run`], stopping with an error soon after `cancel` is set (see [`Cancel`] for where).
+pub fn run_cancellable(request: &Request, cancel: &Cancel) -> Result<Answer> {
+    cancel.check()?;
+    let answer = match request {
         Request::Contacts => Answer::Contacts(contacts()),
         Request::Mobility(r) => Answer::Mobility(mobility(r)?),
-        Request::Synthesize(r) => Answer::Synthesize(synthesize(r)?),
-        Request::PaperCheck => Answer::PaperCheck(paper_check()?),
+        Request::Synthesize(r) => {
+            Answer::Synthesize(synthesize::synthesize_cancellable(r, cancel)?)
+        }
+        Request::PaperCheck => Answer::PaperCheck(paper_check::paper_check_cancellable(cancel)?),
         Request::Workspace(r) => Answer::Workspace(workspace(r)?),
         Request::Criteria(r) => Answer::Criteria(criteria(r)?),
         Request::Chart(r) => Answer::Chart(chart(r)?),
-        Request::Orientation(r) => Answer::Orientation(orientation(r)?),
+        Request::Orientation(r) => {
+            Answer::Orientation(orientation::orientation_cancellable(r, cancel)?)
+        }
         Request::Atlas(r) => Answer::Atlas(atlas(r, &|_| {})?),
-    })
+    };
+    cancel.check()?;
+    Ok(answer)
 }
 
 impl Answer {
@@ -321,6 +401,24 @@ impl Answer {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_cancelled_request_stops_and_a_never_cancelled_one_cannot_be() {
+        let cancel = Cancel::new();
+        assert!(run_cancellable(&Request::Contacts, &cancel).is_ok());
+        cancel.cancel();
+        for request in [
+            Request::Contacts,
+            Request::PaperCheck,
+            Request::Synthesize(SynthesizeRequest::default()),
+        ] {
+            let e = run_cancellable(&request, &cancel).expect_err("stopped");
+            assert_eq!(e.message(), Cancel::STOPPED);
+        }
+        let never = Cancel::never();
+        never.cancel();
+        assert!(!never.is_cancelled() && never.check().is_ok());
+    }
 
     /// utoipa names a schema by its type's last path segment, and [`answer_components`] keeps
     /// one schema a name: two different types of one name (`Tolerance` of the workspace and of

@@ -82,6 +82,14 @@ pub struct OrientationAnswer {
 
 /// The orientations at which the request's hand can hold the object.
 pub fn orientation(args: &OrientationRequest) -> Result<OrientationAnswer> {
+    orientation_cancellable(args, &crate::Cancel::never())
+}
+
+/// [`orientation`], stopping when `cancel` is set between the orientations and the profile.
+pub(crate) fn orientation_cancellable(
+    args: &OrientationRequest,
+    cancel: &crate::Cancel,
+) -> Result<OrientationAnswer> {
     let chosen = choose(&args.hand)?;
     if let Some(n) = args.profile.filter(|n| !(1..=MAX_PROFILE).contains(n)) {
         return Err(crate::error::bad_value(
@@ -91,6 +99,7 @@ pub fn orientation(args: &OrientationRequest) -> Result<OrientationAnswer> {
         ));
     }
     let set = feasible_orientations(&chosen.hand).map_err(|e| Error::BadInput(e.to_string()))?;
+    cancel.check()?;
     Ok(OrientationAnswer {
         total_deg: set.total.to_degrees(),
         intervals_deg: set

@@ -39,7 +39,7 @@ struct GenericCheck {
     contrast: GenericReport,
 }
 
-fn generic_check() -> Result<GenericCheck> {
+fn generic_check(cancel: &crate::Cancel) -> Result<GenericCheck> {
     // One instance a structure: 16 779 structures, and a draw is generic with probability 1.
     let options: Options = generic::options(1, 1);
     let mut ranges = Vec::new();
@@ -49,9 +49,10 @@ fn generic_check() -> Result<GenericCheck> {
                 mixed,
                 ..Query::report(space)
             };
+            cancel.check()?;
             let structures = enumerate(&query)?;
             let fingers: Vec<&[Finger]> = structures.iter().map(|s| s.fingers.as_slice()).collect();
-            let reports = generic::check_all(space, &fingers, &options)?;
+            let reports = generic::check_all(space, &fingers, &options, cancel)?;
             let (agree, redraws, matrix, projection) = generic::summary(&reports);
             ranges.push(RangeCheck {
                 space: space.name(),
@@ -511,10 +512,19 @@ impl Serialize for PaperCheckAnswer {
 
 /// The report's tables and criteria against the computation.
 pub fn paper_check() -> Result<PaperCheckAnswer> {
+    paper_check_cancellable(&crate::Cancel::never())
+}
+
+/// [`paper_check`], stopping when `cancel` is set: between its checks, and between the four
+/// ranges of the screw-theory check.
+pub(crate) fn paper_check_cancellable(cancel: &crate::Cancel) -> Result<PaperCheckAnswer> {
+    let check = paper::check_all();
+    cancel.check()?;
+    let ws = workspace_check()?;
     Ok(PaperCheckAnswer {
-        check: paper::check_all(),
-        ws: workspace_check()?,
-        screw: generic_check()?,
+        check,
+        ws,
+        screw: generic_check(cancel)?,
     })
 }
 
@@ -620,5 +630,27 @@ impl PaperCheckAnswer {
                 out
             }
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The screw-theory check, most of paper-check's work on the web, stops partway when
+    /// cancelled partway (it checks before every structure).
+    #[test]
+    fn the_generic_check_stops_when_cancelled_while_it_runs() {
+        let cancel = crate::Cancel::new();
+        let remote = cancel.clone();
+        let stopper = std::thread::spawn(move || {
+            std::thread::sleep(std::time::Duration::from_millis(50));
+            remote.cancel();
+        });
+        let started = std::time::Instant::now();
+        let e = generic_check(&cancel).expect_err("stopped partway");
+        assert_eq!(e.message(), crate::Cancel::STOPPED);
+        assert!(started.elapsed() < std::time::Duration::from_secs(2));
+        stopper.join().expect("the stopper");
     }
 }

@@ -2,11 +2,11 @@
 
 use handsynth_screw::{GenericReport, Options};
 use handsynth_synthesis::{
-    CellCount, IntRange, Query, Space, Structure, closed_form, count, enumerate, explanation,
+    CellCount, Finger, IntRange, Query, Space, Structure, closed_form, count, enumerate,
+    explanation, for_each_structure,
 };
 use serde::Serialize;
 
-use crate::Format;
 use crate::error::{Result, bad, bad_value};
 use crate::generic;
 use crate::limits::{LIMIT_OPTIONS, LimitOptions, contact_dof, limits, space};
@@ -15,6 +15,7 @@ use crate::table::{
     Table, json_sorted, list, markdown_text, space_label, tex_comment, tuple, wrap_after,
 };
 use crate::values::{parse_range, parse_seed, parse_trials};
+use crate::{Cancel, Format};
 
 /// The options of `synthesize`.
 const SYNTHESIZE_OWN: [OptionSpec; 8] = [
@@ -332,16 +333,38 @@ fn explain(query: &Query, structures: &[Structure]) -> Result<String> {
 
 /// Every admissible structure of the request, or the counts of its cells.
 pub fn synthesize(args: &SynthesizeRequest) -> Result<SynthesizeAnswer> {
+    synthesize_cancellable(args, &Cancel::never())
+}
+
+/// [`synthesize`], stopping when `cancel` is set: between the search, the check against the
+/// closed form and the rendering, and every [`Cancel::EVERY`] structures of the listing.
+pub(crate) fn synthesize_cancellable(
+    args: &SynthesizeRequest,
+    cancel: &Cancel,
+) -> Result<SynthesizeAnswer> {
     if args.verify && args.count {
         return Err(bad("the argument '--verify' cannot be used with '--count'"));
     }
     let query = query(args)?;
     let verify = generic::options_if(args.verify, "--verify", args.seed, args.trials)?;
+    // One search serves the listing and the explanation's check.
+    let listed = if args.count {
+        None
+    } else {
+        Some(enumerate(&query)?)
+    };
+    cancel.check()?;
     let explanation = if args.explain {
-        Some(explain(&query, &enumerate(&query)?)?)
+        let searched = match &listed {
+            Some(structures) => std::borrow::Cow::Borrowed(structures),
+            None => std::borrow::Cow::Owned(enumerate(&query)?),
+        };
+        cancel.check()?;
+        Some(explain(&query, &searched)?)
     } else {
         None
     };
+    cancel.check()?;
     let mut answer = SynthesizeAnswer {
         space: query.space.name(),
         mixed: query.mixed,
@@ -352,41 +375,92 @@ pub fn synthesize(args: &SynthesizeRequest) -> Result<SynthesizeAnswer> {
         query,
         verify,
     };
-    if args.count {
-        let cells: Vec<CellCount> = count(&answer.query)?;
-        answer.total = cells.iter().map(|c| c.count).sum();
-        answer.cells = Some(
-            cells
-                .into_iter()
-                .map(|c| CountRow {
-                    mobility: c.mobility,
-                    fingers: c.fingers,
-                    contact_dof: c.contact_dofs,
-                    count: c.count,
-                })
-                .collect(),
-        );
-    } else {
-        let structures = enumerate(&answer.query)?;
-        let reports = match &answer.verify {
-            Some(options) => Some(verify_all(&answer.query, &structures, options)?),
-            None => None,
-        };
-        let mut generic_reports = reports.into_iter().flatten();
-        let rows: Vec<StructureRow> = structures
-            .iter()
-            .map(|s| StructureRow {
-                mobility: s.mobility,
-                fingers: s.fingers.len(),
-                contact_dof: s.contact_dofs(),
-                joints: s.joints(),
-                generic: generic_reports.next(),
-            })
-            .collect();
-        answer.total = rows.len() as u64;
-        answer.structures = Some(rows);
+    match listed {
+        None => {
+            let cells: Vec<CellCount> = count(&answer.query)?;
+            answer.total = cells.iter().map(|c| c.count).sum();
+            answer.cells = Some(
+                cells
+                    .into_iter()
+                    .map(|c| CountRow {
+                        mobility: c.mobility,
+                        fingers: c.fingers,
+                        contact_dof: c.contact_dofs,
+                        count: c.count,
+                    })
+                    .collect(),
+            );
+        }
+        Some(structures) => {
+            let reports = match &answer.verify {
+                Some(options) => Some(verify_all(&answer.query, &structures, options, cancel)?),
+                None => None,
+            };
+            let mut generic_reports = reports.into_iter().flatten();
+            let mut rows = Vec::with_capacity(structures.len());
+            for (i, s) in structures.iter().enumerate() {
+                if i % Cancel::EVERY == 0 {
+                    cancel.check()?;
+                }
+                rows.push(StructureRow {
+                    mobility: s.mobility,
+                    fingers: s.fingers.len(),
+                    contact_dof: s.contact_dofs(),
+                    joints: s.joints(),
+                    generic: generic_reports.next(),
+                });
+            }
+            answer.total = rows.len() as u64;
+            answer.structures = Some(rows);
+        }
     }
     Ok(answer)
+}
+
+/// Bytes of one structure's row in the listing's JSON, less its separating comma: pretty JSON
+/// (two spaces an indent level, the row at the third level), keys in alphabetical order:
+///
+/// ```text
+///     {                        6 bytes with its newline
+///       "contact_dof": [      23
+///         0,                   9 + digits, + 1 for the comma of all but the last
+///       ],                     9
+///       "fingers": 3,         19 + digits
+///       "joints": [           18
+///         3,                   9 + digits (+ 1)
+///       ],                     9
+///       "mobility": 3         19 + digits
+///     }                        6
+/// ```
+///
+/// so 6 + 23 + 9 + 19 + 18 + 9 + 19 + 6 = 109 bytes, plus 9 + digits + 1 for each value of
+/// the two lists (less one comma each), plus the digits of `F` and `n`.
+fn row_json_bytes(mobility: u32, fingers: &[Finger]) -> u64 {
+    const FIXED: u64 = 109;
+    const PER_VALUE: u64 = 10;
+    fn digits(v: u64) -> u64 {
+        u64::from(v.checked_ilog10().unwrap_or(0)) + 1
+    }
+    let n = fingers.len() as u64;
+    let values: u64 = fingers
+        .iter()
+        .map(|f| digits(f.joints.into()) + digits(f.contact_dof.into()))
+        .sum();
+    FIXED + 2 * (PER_VALUE * n).saturating_sub(1) + values + digits(n) + digits(mobility.into())
+}
+
+/// A lower bound on the size of the JSON answer, from a search that lists nothing: the rows of
+/// the structures it visits (0 with `count`, whose cells the ranges bound).
+pub(crate) fn json_bytes_at_least(args: &SynthesizeRequest) -> Result<u64> {
+    if args.count {
+        return Ok(0);
+    }
+    let query = query(args)?;
+    let mut bytes = 0u64;
+    for_each_structure(&query, |mobility, fingers| {
+        bytes = bytes.saturating_add(row_json_bytes(mobility, fingers));
+    })?;
+    Ok(bytes)
 }
 
 impl SynthesizeAnswer {
@@ -422,6 +496,7 @@ fn verify_all(
     query: &Query,
     structures: &[Structure],
     options: &Options,
+    cancel: &Cancel,
 ) -> Result<Vec<GenericReport>> {
     let n = structures.len();
     let checks = n as u64 * u64::from(options.trials);
@@ -437,7 +512,7 @@ fn verify_all(
     }
     let fingers: Vec<&[handsynth_synthesis::Finger]> =
         structures.iter().map(|s| s.fingers.as_slice()).collect();
-    generic::check_all(query.space, &fingers, options)
+    generic::check_all(query.space, &fingers, options, cancel)
 }
 
 /// The per-structure table of `--verify`, for text, Markdown and LaTeX.
@@ -659,4 +734,54 @@ fn counts(query: &Query, rows: &[CountRow], total: u64, format: Format) -> Resul
             )
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn request(mixed: bool, fingers: (u32, u32), mobility: (u32, u32)) -> SynthesizeRequest {
+        let mut r = SynthesizeRequest {
+            mixed,
+            ..SynthesizeRequest::default()
+        };
+        r.limits.fingers = IntRange::new("finger", fingers.0, fingers.1).expect("a range");
+        r.limits.mobility = IntRange::new("mobility", mobility.0, mobility.1).expect("a range");
+        r
+    }
+
+    /// The bound is a bound, and a tight one: the answer is its rows, the commas between them
+    /// and a few hundred bytes of other fields.
+    #[test]
+    fn the_json_size_bound_is_below_the_answer_and_close_to_it() {
+        for args in [
+            SynthesizeRequest::default(),
+            request(false, (1, 8), (0, 12)),
+            request(true, (2, 4), (0, 6)),
+            request(true, (1, 12), (10, 12)),
+        ] {
+            let bound = json_bytes_at_least(&args).expect("a valid request");
+            let answer = synthesize(&args).expect("a valid request");
+            let json = answer.render(Format::Json).expect("JSON").len() as u64;
+            let rows = answer.total;
+            assert!(bound <= json, "{args:?}: {bound} > {json}");
+            assert!(json - bound <= 300 + rows, "{args:?}: {bound} for {json}");
+        }
+        let counted = SynthesizeRequest {
+            count: true,
+            ..SynthesizeRequest::default()
+        };
+        assert_eq!(json_bytes_at_least(&counted), Ok(0));
+    }
+
+    #[test]
+    fn a_cancelled_synthesis_stops() {
+        let cancel = Cancel::new();
+        assert!(synthesize_cancellable(&SynthesizeRequest::default(), &cancel).is_ok());
+        cancel.cancel();
+        let e =
+            synthesize_cancellable(&SynthesizeRequest::default(), &cancel).expect_err("stopped");
+        assert_eq!(e.message(), Cancel::STOPPED);
+        assert!(!e.is_bad_input());
+    }
 }

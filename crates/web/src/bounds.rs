@@ -78,6 +78,20 @@ pub(crate) fn check(request: &Request, limits: &Limits) -> Result<(), String> {
     }
 }
 
+/// Whether `request` is heavy, for [`Limits::max_heavy`]: work that within the web's bounds
+/// can take a good part of a second or more (a search, a grid, a sweep over orientations), where
+/// the light commands answer in milliseconds.
+pub(crate) fn heavy(request: &Request) -> bool {
+    match request {
+        Request::Synthesize(_) | Request::PaperCheck | Request::Atlas(_) => true,
+        Request::Orientation(r) => r.profile.is_some(),
+        Request::Workspace(r) => r.phi_range.is_some(),
+        Request::Contacts | Request::Mobility(_) | Request::Criteria(_) | Request::Chart(_) => {
+            false
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

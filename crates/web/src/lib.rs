@@ -7,10 +7,15 @@
 //! --format json` prints, by construction: no command line is built and no file is written.
 //!
 //! # Map
-//! - [`router`], [`router_with`]: the routes, for serving or for calling in-process (tests).
-//! - [`serve`], [`serve_blocking`]: serve the router on a listener until told to stop.
-//! - [`Executor`]: what answers a request (the command layer's [`handsynth_commands::run`]).
-//! - [`Limits`]: what bounds the work of one request (time, concurrency, sizes).
+//! - [`router`], [`router_with`], [`router_cancellable`]: the routes, for serving or for calling
+//!   in-process (tests).
+//! - [`serve`], [`serve_router`], [`serve_blocking`]: serve a router on a listener until told to
+//!   stop, within the connection bounds of `server.rs` (connection cap, header and idle
+//!   timeouts, a bounded shutdown).
+//! - [`Executor`], [`CancellableExecutor`]: what answers a request (the command layer's
+//!   [`handsynth_commands::run_cancellable`]).
+//! - [`Limits`]: what bounds the server (connections, time, concurrency, sizes); see its fields
+//!   for the numbers.
 //! - [`openapi`]: the API's OpenAPI document, generated from the command layer's options.
 //!
 //! # Routes
@@ -25,13 +30,16 @@
 //!
 //! Options are the command's long options without the dashes; a boolean flag takes `true` or
 //! `false`. Failures are JSON `{"error": "…"}` in one line: 400 for bad input (the command
-//! line's own message, naming the value), 404 for an unknown route, 413 for a body that is too
-//! large, 503 when the server is busy or a request runs out of time, 500 for anything else.
+//! line's own message, naming the value, or an answer larger than [`Limits::max_answer_bytes`]),
+//! 404 for an unknown route, 405 for a method the route does not take, 408 for a body that
+//! does not arrive in time, 413 for a body that is too large, 503 when the server is busy or a
+//! request runs out of time (its command is then told to stop), 500 for anything else.
 
 mod assets;
 mod bounds;
 pub mod openapi;
 mod query;
+mod server;
 
 use std::future::Future;
 use std::sync::Arc;
@@ -43,20 +51,48 @@ use axum::extract::{Path as UrlPath, RawQuery, State};
 use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodRouter, get};
-use handsynth_commands::{Answer, Error, Format, HandFile, Request};
+use handsynth_commands::{Answer, Cancel, Error, Format, HandFile, Request};
 use tokio::sync::Semaphore;
 
 /// Answers one request: [`handsynth_commands::run`], or a stand-in in tests.
 pub type Executor = Arc<dyn Fn(&Request) -> Result<Answer, Error> + Send + Sync>;
 
-/// What bounds one request's work, so that no request can tie the server up.
+/// Answers one request, stopping soon after the [`Cancel`] is set:
+/// [`handsynth_commands::run_cancellable`], or a stand-in in tests.
+pub type CancellableExecutor =
+    Arc<dyn Fn(&Request, &Cancel) -> Result<Answer, Error> + Send + Sync>;
+
+/// What bounds the server, so that no client and no request can tie it up. The defaults are
+/// what `handsynth serve` uses.
 #[derive(Debug, Clone)]
 pub struct Limits {
-    /// Longest a request may wait for a slot and run, before it is answered 503. A command
-    /// still running then finishes in the background, keeping its slot.
+    /// Longest a request may take to send its body, wait for a slot and run, before it is
+    /// answered 503 (408 for a body still arriving): 5 s. Its command is then told to stop
+    /// ([`Cancel`]) and keeps its slots until it does (within a fraction of a second for the
+    /// command layer's commands).
     pub timeout: Duration,
-    /// Commands running at once; more requests wait for a slot (within `timeout`).
+    /// Commands running at once: twice the cores. More requests wait for a slot (within
+    /// `timeout`).
     pub max_concurrent: usize,
+    /// Heavy commands running at once (`synthesize`, `paper-check`, `atlas`, `orientation`
+    /// with a profile, the total-orientation `workspace`): the cores. A heavy request finding
+    /// none free is answered 503 at once, and the heavy ones never hold more than these of the
+    /// `max_concurrent` slots, so the light ones (`contacts`, `mobility`, `criteria`, `chart`,
+    /// `workspace`, `orientation`) find one.
+    pub max_heavy: usize,
+    /// Connections open at once: 512, or half the file-descriptor limit if that is lower. The
+    /// next client waits in the listener's queue until one closes.
+    pub max_connections: usize,
+    /// Longest the server waits for a request's head (its line and headers), counted from the
+    /// connection's start or from its previous answer: 10 s. A client that stops halfway
+    /// through its headers, or leaves a kept-alive connection idle, is closed then.
+    pub header_timeout: Duration,
+    /// Longest an answer's bytes may wait for the client to take them: 10 s; then the
+    /// connection is closed.
+    pub idle_timeout: Duration,
+    /// At shutdown, how long requests in flight get to finish: 2 s. Then every connection
+    /// still open, stalled or working, is closed and its command told to stop.
+    pub shutdown_grace: Duration,
     /// Longest query string, bytes.
     pub max_query_bytes: usize,
     /// Longest value of one option, bytes.
@@ -76,15 +112,24 @@ pub struct Limits {
     pub max_atlas_grid: u32,
     /// Largest `orientation --profile`.
     pub max_profile: u32,
-    /// Largest answer, bytes: a larger one is refused (400) and the query should be narrowed.
+    /// Largest answer, bytes: 8 MiB. A larger one is refused (400) and the query should be
+    /// narrowed; where the request tells a lower bound on its answer's size
+    /// ([`Request::json_bytes_at_least`]: `synthesize`'s listing, whose structures are counted
+    /// first), it is refused before the answer is computed.
     pub max_answer_bytes: usize,
 }
 
 impl Default for Limits {
     fn default() -> Limits {
+        let cores = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
         Limits {
             timeout: Duration::from_secs(5),
-            max_concurrent: std::thread::available_parallelism().map_or(2, |n| n.get() * 2),
+            max_concurrent: cores * 2,
+            max_heavy: cores,
+            max_connections: server::default_max_connections(),
+            header_timeout: Duration::from_secs(10),
+            idle_timeout: Duration::from_secs(10),
+            shutdown_grace: Duration::from_secs(2),
             max_query_bytes: 2048,
             max_value_bytes: 256,
             max_body_bytes: 64 * 1024,
@@ -101,23 +146,32 @@ impl Default for Limits {
 
 /// What the routes share.
 struct App {
-    executor: Executor,
+    executor: CancellableExecutor,
     limits: Limits,
     slots: Arc<Semaphore>,
+    heavy: Arc<Semaphore>,
 }
 
 /// The routes of the page and the API (see the crate's docs), answered by the command layer.
 pub fn router(limits: Limits) -> Router {
-    router_with(Arc::new(handsynth_commands::run), limits)
+    router_cancellable(Arc::new(handsynth_commands::run_cancellable), limits)
 }
 
-/// [`router`], answered by `executor`.
+/// [`router`], answered by `executor` (which is never told to stop).
 pub fn router_with(executor: Executor, limits: Limits) -> Router {
+    router_cancellable(Arc::new(move |request, _| executor(request)), limits)
+}
+
+/// [`router`], answered by `executor`, which is told to stop when its request runs out of
+/// time or its client goes.
+pub fn router_cancellable(executor: CancellableExecutor, limits: Limits) -> Router {
     let slots = Arc::new(Semaphore::new(limits.max_concurrent.max(1)));
+    let heavy = Arc::new(Semaphore::new(limits.max_heavy.max(1)));
     let app = Arc::new(App {
         executor,
         limits,
         slots,
+        heavy,
     });
     Router::new()
         .route("/", page(assets::page))
@@ -141,16 +195,26 @@ pub fn router_with(executor: Executor, limits: Limits) -> Router {
         .with_state(app)
 }
 
-/// Serves `router(limits)` on `listener` until `shutdown` completes, then lets the
-/// requests in flight finish.
+/// Serves `router(limits)` on `listener` until `shutdown` completes, then gives the requests
+/// in flight [`Limits::shutdown_grace`] to finish and closes every connection.
 pub async fn serve(
     listener: tokio::net::TcpListener,
     limits: Limits,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
-    axum::serve(listener, router(limits))
-        .with_graceful_shutdown(shutdown)
-        .await
+    serve_router(listener, router(limits.clone()), &limits, shutdown).await
+}
+
+/// [`serve`] with any router (a [`router_with`] of a stand-in, in tests), within the connection
+/// bounds of `limits`: [`Limits::max_connections`], [`Limits::header_timeout`],
+/// [`Limits::idle_timeout`], [`Limits::shutdown_grace`].
+pub async fn serve_router(
+    listener: tokio::net::TcpListener,
+    router: Router,
+    limits: &Limits,
+    shutdown: impl Future<Output = ()>,
+) -> std::io::Result<()> {
+    server::serve_router(listener, router, limits, shutdown).await
 }
 
 /// [`serve`] on a runtime of its own, for a caller without one: serves until a message (or a
@@ -163,14 +227,18 @@ pub fn serve_blocking(
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()?;
-    runtime.block_on(async move {
+    let grace = limits.shutdown_grace;
+    let served = runtime.block_on(async move {
         listener.set_nonblocking(true)?;
         let listener = tokio::net::TcpListener::from_std(listener)?;
         let stopped = async move {
             let _ = tokio::task::spawn_blocking(move || stop.recv()).await;
         };
         serve(listener, limits, stopped).await
-    })
+    });
+    // The commands still running were told to stop; wait no longer for them than the grace.
+    runtime.shutdown_timeout(grace);
+    served
 }
 
 /// What a request wants back.
@@ -270,16 +338,25 @@ async fn answer(
     body: Body,
 ) -> Response {
     let limits = &app.limits;
+    let deadline = tokio::time::Instant::now() + limits.timeout;
+    let seconds = limits.timeout.as_secs_f64();
     let hand = if method == Method::POST {
-        match axum::body::to_bytes(body, limits.max_body_bytes).await {
-            Ok(bytes) => Some(bytes),
-            Err(_) => {
+        let read = axum::body::to_bytes(body, limits.max_body_bytes);
+        match tokio::time::timeout_at(deadline, read).await {
+            Ok(Ok(bytes)) => Some(bytes),
+            Ok(Err(_)) => {
                 return failure(
                     StatusCode::PAYLOAD_TOO_LARGE,
                     &format!(
                         "the hand file is larger than {} bytes",
                         limits.max_body_bytes
                     ),
+                );
+            }
+            Err(_) => {
+                return failure(
+                    StatusCode::REQUEST_TIMEOUT,
+                    &format!("the hand file did not arrive within {seconds} s"),
                 );
             }
         }
@@ -291,8 +368,20 @@ async fn answer(
         Err(Refused(status, message)) => return failure(status, &message),
     };
 
-    let deadline = tokio::time::Instant::now() + limits.timeout;
-    let seconds = limits.timeout.as_secs_f64();
+    let heavy = if bounds::heavy(&request) {
+        let Ok(permit) = app.heavy.clone().try_acquire_owned() else {
+            return failure(
+                StatusCode::SERVICE_UNAVAILABLE,
+                &format!(
+                    "the server is busy: {} heavy requests (synthesize, paper-check, atlas, orientation with a profile, a total-orientation workspace) are running; try again in a moment",
+                    limits.max_heavy.max(1)
+                ),
+            );
+        };
+        Some(permit)
+    } else {
+        None
+    };
     let Ok(Ok(slot)) = tokio::time::timeout_at(deadline, app.slots.clone().acquire_owned()).await
     else {
         return failure(
@@ -302,17 +391,21 @@ async fn answer(
     };
     let executor = app.executor.clone();
     let max_answer = limits.max_answer_bytes;
-    // The slot goes with the work: a command that outlives its request keeps it until done.
+    let cancel = Cancel::new();
+    // However this request ends (answered, out of time, its client gone), its command stops.
+    let _stop = StopOnDrop(cancel.clone());
+    // The slots go with the work: a command that outlives its request keeps them until it stops.
     let task = tokio::task::spawn_blocking(move || {
-        let result = respond(&*executor, &request, want, max_answer);
+        let result = respond(&*executor, &request, want, max_answer, &cancel);
         drop(slot);
+        drop(heavy);
         result
     });
     match tokio::time::timeout_at(deadline, task).await {
         Err(_) => failure(
             StatusCode::SERVICE_UNAVAILABLE,
             &format!(
-                "the request took longer than {seconds} s and was abandoned: ask for less (a smaller grid, fewer fingers, narrower ranges)"
+                "the request took longer than {seconds} s and was stopped: ask for less (a smaller grid, fewer fingers, narrower ranges)"
             ),
         ),
         Ok(Err(_)) => failure(
@@ -330,6 +423,15 @@ async fn answer(
                 .insert(header::CONTENT_TYPE, HeaderValue::from_static(content_type));
             response
         }
+    }
+}
+
+/// Sets its [`Cancel`] when dropped.
+struct StopOnDrop(Cancel);
+
+impl Drop for StopOnDrop {
+    fn drop(&mut self) {
+        self.0.cancel();
     }
 }
 
@@ -441,14 +543,31 @@ struct View<'a> {
     svg: String,
 }
 
-/// Runs the request and renders what `want` asks for: its content type and bytes.
+/// `the answer is/would be … bytes, more than …`: refused.
+fn too_large(what: &str, bytes: u64, max_answer: usize) -> Error {
+    Error::BadInput(format!(
+        "the answer {what} {bytes} bytes, more than the web page's {max_answer}: narrow the query (or ask for --count)"
+    ))
+}
+
+/// Runs the request and renders what `want` asks for: its content type and bytes. An answer
+/// whose JSON is known to exceed `max_answer` is refused before it is computed.
 fn respond(
-    executor: &(dyn Fn(&Request) -> Result<Answer, Error> + Send + Sync),
+    executor: &(dyn Fn(&Request, &Cancel) -> Result<Answer, Error> + Send + Sync),
     request: &Request,
     want: Want,
     max_answer: usize,
+    cancel: &Cancel,
 ) -> Result<(&'static str, Vec<u8>), Error> {
-    let answer = executor(request)?;
+    if want == Want::Json {
+        let at_least = request.json_bytes_at_least()?;
+        if at_least > max_answer as u64 {
+            return Err(too_large("would be at least", at_least, max_answer));
+        }
+    }
+    cancel.check()?;
+    let answer = executor(request, cancel)?;
+    cancel.check()?;
     let no_picture = || Error::Internal("the command drew no picture".to_owned());
     let (content_type, text) = match want {
         Want::Json => ("application/json", answer.render(Format::Json)?),
@@ -472,10 +591,7 @@ fn respond(
         }
     };
     if text.len() > max_answer {
-        return Err(Error::BadInput(format!(
-            "the answer is {} bytes, more than the web page's {max_answer}: narrow the query (or ask for --count)",
-            text.len()
-        )));
+        return Err(too_large("is", text.len() as u64, max_answer));
     }
     Ok((content_type, text.into_bytes()))
 }
