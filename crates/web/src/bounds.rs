@@ -105,6 +105,40 @@ mod tests {
     }
 
     #[test]
+    fn searches_grids_and_sweeps_are_heavy_and_the_rest_light() {
+        let symmetric = [
+            ("base-side", "1"),
+            ("links", "0.6,0.4"),
+            ("grasp-radius", "0.3"),
+        ];
+        let with = |extra: &[(&'static str, &'static str)]| {
+            let mut pairs = symmetric.to_vec();
+            pairs.extend_from_slice(extra);
+            pairs
+        };
+        for (command, pairs, expected) in [
+            ("synthesize", vec![], true),
+            ("paper-check", vec![], true),
+            ("orientation", with(&[("profile", "10")]), true),
+            ("orientation", with(&[]), false),
+            ("workspace", with(&[("phi-range", "0..10")]), true),
+            ("workspace", with(&[]), false),
+            ("contacts", vec![], false),
+            (
+                "mobility",
+                vec![("joints", "3,6,6"), ("contact-dof", "0")],
+                false,
+            ),
+        ] {
+            assert_eq!(
+                heavy(&request(command, &pairs)),
+                expected,
+                "{command} {pairs:?}"
+            );
+        }
+    }
+
+    #[test]
     fn requests_over_the_web_limits_are_refused() {
         let limits = Limits::default();
         let e = check(
