@@ -214,7 +214,9 @@ fuzz_target!(|input: Input| {
         .get("error")
         .and_then(|m| m.as_str())
         .unwrap_or_else(|| panic!("{uri}: {status} {json}"));
-    let mut given = vec![percent_decoded(&uri)];
+    // The URI as sent too: finding F7 (fuzz/RESULTS.md), the 404 and 405 answers repeat the
+    // whole path, unquoted (let pass, as F4, unless FUZZ_STRICT).
+    let mut given = vec![percent_decoded(&uri), uri.clone()];
     if let Some((body, name)) = &input.body {
         given.push(body.clone());
         given.extend(name.clone());
