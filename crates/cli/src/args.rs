@@ -91,7 +91,7 @@ pub(crate) struct HandArgs {
     /// Circumradius l3 of the grasp triangle (the report's symmetric hand).
     #[arg(long, value_name = "L3", value_parser = parse_length, allow_hyphen_values = true)]
     pub(crate) grasp_radius: Option<f64>,
-    /// Any planar hand, from a TOML file of [[finger]] tables (base, links, contact).
+    /// Any planar hand, from a TOML file of 2 to 16 [[finger]] tables (base, links, contact).
     #[arg(long, value_name = "FILE", conflicts_with_all = ["base_side", "links", "grasp_radius"])]
     pub(crate) hand: Option<std::path::PathBuf>,
 }

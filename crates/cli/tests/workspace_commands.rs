@@ -226,3 +226,120 @@ fn bad_workspace_input_gets_one_line_and_exit_2() {
         assert!(out.stdout.is_empty(), "{args:?}");
     }
 }
+
+/// Issue 12: hand files that must be refused (they were accepted), and answers that must not
+/// change when the hand is moved far away, with a huge `--phi`, or with a one-link finger.
+#[test]
+fn hand_files_are_strict_and_answers_do_not_depend_on_where_the_hand_is() {
+    let dir = std::env::temp_dir().join(format!("handsynth-strict-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let finger = |base: [f64; 2], extra: &str| {
+        format!(
+            "[[finger]]\nbase = [{:?}, {:?}]\nlinks = [0.6, 0.4]\ncontact = [0.1, -0.2]\n{extra}",
+            base[0], base[1]
+        )
+    };
+    let hand = |at: [f64; 2], extra: &str| {
+        [[0.0, 0.0], [1.0, 0.0], [0.5, 0.8]]
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                finger(
+                    [b[0] + at[0], b[1] + at[1]],
+                    if i == 1 { extra } else { "" },
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).expect("write hand");
+        path.display().to_string()
+    };
+    let refused = [
+        (
+            "linkz.toml",
+            hand([0.0, 0.0], "linkz = [1.0]\n"),
+            "unknown field `linkz`",
+        ),
+        (
+            "base3.toml",
+            hand([0.0, 0.0], "").replacen("base = [1.0, 0.0]", "base = [1.0, 0.0, 1.0]", 1),
+            "invalid length 3",
+        ),
+        (
+            "junk.toml",
+            hand([0.0, 0.0], "").replacen(
+                "contact = [0.1, -0.2]",
+                "contact = [0.1, -0.2, \"junk\", [1]]",
+                1,
+            ),
+            "\"junk\"",
+        ),
+        (
+            "many.toml",
+            (0..17)
+                .map(|i| finger([f64::from(i), 0.0], ""))
+                .collect::<Vec<_>>()
+                .join("\n"),
+            "a hand has 17 fingers: expected at most 16",
+        ),
+    ];
+    for (name, text, says) in refused {
+        let out = handsynth(&["workspace", "--hand", &write(name, &text)]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{name}: {stderr}");
+        assert!(stderr.contains(says), "{name}: {stderr}");
+    }
+
+    let near = write("near.toml", &hand([0.0, 0.0], ""));
+    let far = write("far.toml", &hand([3e8, -1.5e8], ""));
+    let (a, b) = (
+        json(&["workspace", "--hand", &near, "--phi", "20"]),
+        json(&["workspace", "--hand", &far, "--phi", "20"]),
+    );
+    assert_eq!(a["outcome"], "region");
+    assert_eq!(b["outcome"], a["outcome"]);
+    let (area_a, area_b) = (
+        a["area"].as_f64().expect("area"),
+        b["area"].as_f64().expect("area"),
+    );
+    assert!(
+        (area_a - area_b).abs() <= 1e-6 * area_a,
+        "{area_a} vs {area_b}"
+    );
+    // 1e20° is 280° exactly.
+    let (c, d) = (
+        json(&["workspace", "--hand", &near, "--phi", "1e20"]),
+        json(&["workspace", "--hand", &near, "--phi", "280"]),
+    );
+    assert_eq!(c["area"], d["area"]);
+    // A one-link finger: a curve, with its length and box.
+    let curve = write(
+        "curve.toml",
+        "[[finger]]\nbase = [0.0, 0.0]\nlinks = [0.5, 0.5]\ncontact = [0.0, 0.0]\n\
+         [[finger]]\nbase = [1.0, 0.0]\nlinks = [1.0]\ncontact = [0.0, 0.0]\n",
+    );
+    let e = json(&["workspace", "--hand", &curve]);
+    assert_eq!(e["outcome"], "curve");
+    let length = e["perimeter"].as_f64().expect("length");
+    assert!(
+        (length - 2.0 * std::f64::consts::PI / 3.0).abs() < 1e-9,
+        "{length}"
+    );
+    assert_eq!(
+        e["bbox"][2].as_f64().map(|x| (x - 0.5).abs() < 1e-9),
+        Some(true),
+        "{}",
+        e["bbox"]
+    );
+    let text = handsynth(&["workspace", "--hand", &curve]);
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        text.contains("Outcome: a curve of length 2.09439"),
+        "{text}"
+    );
+    std::fs::remove_dir_all(&dir).expect("clean up");
+}

@@ -157,8 +157,10 @@ impl OrientationAnswer {
             ));
         }
         out.push_str(
-            "Intervals are exact up to 1e-12 rad: their ends are circle tangencies and triple\n\
-             concurrencies found from closed forms and polynomial roots, not by sampling.\n",
+            "Interval ends are circle tangencies and triple concurrencies found from closed\n\
+             forms and polynomial roots, not by sampling: to 1e-12 rad where circles cross,\n\
+             to about 1e-9 rad where they only touch. Annuli within the length tolerance\n\
+             (1e-9 of the hand's size) of touching count as touching, as in `workspace`.\n",
         );
         if let Some(points) = &self.profile {
             out.push_str("\nArea profile:\n");

@@ -82,11 +82,12 @@ pub enum HandError {
     },
 }
 
-/// The most fingers a hand may have. The orientation analysis looks at every pair and triple of
-/// the fingers' circles, so its cost grows like the cube of the count (a hand file of 116,000
-/// fingers never finished); real hands have at most a handful, and at this bound every command
-/// answers within seconds.
-pub const MAX_HAND_FINGERS: usize = 100;
+/// The most fingers a hand may have. The orientation analysis looks at every triple of the
+/// fingers' circles and decides the workspace between its events, so its cost grows like the
+/// fifth power of the count (measured: 10 fingers 0.2 s, 16 fingers 1.5 s, 20 fingers 5 s, 30
+/// fingers 37 s; a hand file of 116,000 fingers never finished). Real hands have at most a
+/// handful; at this bound every command answers within about two seconds.
+pub const MAX_HAND_FINGERS: usize = 16;
 
 /// One finger: a revolute chain from `base`, touching the object at `contact`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
