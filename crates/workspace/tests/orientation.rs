@@ -163,3 +163,38 @@ fn a_hand_feasible_at_a_single_orientation_gives_a_zero_width_interval() {
         "{set:?}"
     );
 }
+
+/// Issue 12: near tangency `workspace` said "point" at orientations `orientation` leaves out
+/// (a narrow interval of ±1.5e-5 rad, and φ = 3e-5, 5e-5, 1e-4 rad answered "point"). One
+/// policy: the workspace at φ is not empty exactly where φ is in the intervals.
+#[test]
+fn the_workspace_is_not_empty_exactly_at_the_orientations_given() {
+    let (l1, l2) = (0.5, 0.45);
+    let big_r = l1 + l2;
+    for delta in [-1e-8, -3e-9, -1e-9, 0.0, 1e-12, 1e-10, 1e-9, 3e-9, 1e-8] {
+        let s = symmetric(l1, l2, 1.0 / 3f64.sqrt() + big_r - delta);
+        let hand = s.hand().expect("valid");
+        let set = feasible_orientations(&hand).expect("valid");
+        let mut phis: Vec<f64> = (-200..=200).map(|k| f64::from(k) * 5e-6).collect();
+        for &[a, b] in &set.intervals {
+            for e in [a, b] {
+                phis.extend([e - 1e-9, e - 1e-11, e + 1e-11, e + 1e-9]);
+            }
+        }
+        phis.extend([3e-5, 5e-5, 1e-4]);
+        for phi in phis {
+            let inside = set
+                .intervals
+                .iter()
+                .any(|&[a, b]| a - 1e-12 <= phi && phi <= b + 1e-12);
+            let w = handsynth_workspace::constant_orientation(&hand, phi).expect("valid");
+            assert_eq!(
+                w.outcome != Outcome::Empty,
+                inside,
+                "δ {delta}, φ {phi}: {:?} vs {:?}",
+                w.outcome,
+                set.intervals
+            );
+        }
+    }
+}
