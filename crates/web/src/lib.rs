@@ -42,7 +42,7 @@ mod query;
 mod server;
 
 use std::future::Future;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
 use axum::Router;
@@ -154,7 +154,23 @@ struct App {
 
 /// The routes of the page and the API (see the crate's docs), answered by the command layer.
 pub fn router(limits: Limits) -> Router {
-    router_cancellable(Arc::new(handsynth_commands::run_cancellable), limits)
+    router_cancellable(Arc::new(run_keeping_paper_check), limits)
+}
+
+/// The command layer's answer, `paper-check`'s kept: it takes no options and always gives the
+/// same answer, but takes about 3 s (9 s on a loaded two-core machine, beyond
+/// [`Limits::timeout`]), so the first one computed is kept and every later request gets it at
+/// once. [`serve`] starts computing it as it starts; a request that comes before it is done
+/// waits for that one computation (never a second), which runs to its end even if the request
+/// is answered 503 meanwhile: it is bounded, and every later request needs it.
+fn run_keeping_paper_check(request: &Request, cancel: &Cancel) -> Result<Answer, Error> {
+    static PAPER_CHECK: OnceLock<Result<Answer, Error>> = OnceLock::new();
+    if !matches!(request, Request::PaperCheck) {
+        return handsynth_commands::run_cancellable(request, cancel);
+    }
+    PAPER_CHECK
+        .get_or_init(|| handsynth_commands::run(&Request::PaperCheck))
+        .clone()
 }
 
 /// [`router`], answered by `executor` (which is never told to stop).
@@ -202,6 +218,8 @@ pub async fn serve(
     limits: Limits,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
+    // Off the runtime, while the first requests come in (see `run_keeping_paper_check`).
+    std::thread::spawn(|| run_keeping_paper_check(&Request::PaperCheck, &Cancel::never()));
     serve_router(listener, router(limits.clone()), &limits, shutdown).await
 }
 
