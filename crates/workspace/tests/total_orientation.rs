@@ -550,3 +550,73 @@ fn a_sub_range_never_has_the_smaller_workspace() {
     }
     assert!(regions >= 20, "only {regions} cases had a region");
 }
+
+/// Fuzzing's finding F3 (fuzz/RESULTS.md): a range's workspace larger than a sub-range's, by
+/// 6900 tolerances (a contact 1.6 tolerances from P, whose base circle and end circle are
+/// tangent by construction and were both traced) and by 5 (a range of 1.5e-7 rad).
+#[test]
+fn fuzzing_finding_f3_a_range_never_beats_its_sub_ranges() {
+    let f = |base: [f64; 2], l: f64, contact: [f64; 2]| PlanarFinger {
+        base,
+        links: vec![l, l],
+        contact,
+    };
+    let small_contact = PlanarHand {
+        fingers: vec![
+            f(
+                [-1000.0, 1847.0588235294115],
+                951.5686274509803,
+                [-7.916241886074711e-6, -9.694600287057601e-22],
+            ),
+            f(
+                [1847.0588235294115, 1847.0588235294115],
+                951.5686274509803,
+                [-450.37383618958444, 149.4087068867234],
+            ),
+        ],
+    };
+    let tiny_range = PlanarHand {
+        fingers: vec![
+            f(
+                [0.0001, 0.0001],
+                0.001,
+                [0.00025559947417695905, 0.00013322347231456072],
+            ),
+            f(
+                [0.001015295410136528, 1.529411764705882e-5],
+                0.001,
+                [-0.0005, 6.123233995736766e-20],
+            ),
+        ],
+    };
+    for (hand, a, b, c, d) in [
+        (
+            &small_contact,
+            2.821184288980721,
+            2.8212797868100394,
+            2.821184288980721,
+            2.821184288980721,
+        ),
+        (
+            &tiny_range,
+            0.48047887643137965,
+            0.48047903068497455,
+            0.48047887643137965,
+            0.4804788767471099,
+        ),
+        (&small_contact, 0.5, 3.5, 1.0, 1.2),
+        (&small_contact, 0.5, 6.0, 0.5, 0.5),
+    ] {
+        let range = total_orientation(hand, a, b).expect("valid");
+        let sub = total_orientation(hand, c, d).expect("valid");
+        let start = constant_orientation(hand, a).expect("valid");
+        for (what, area) in [("sub-range", sub.region.area), ("start", start.region.area)] {
+            assert!(
+                range.region.area <= area + range.tolerance.area,
+                "{what}: range {} above {area} (tol.area {})",
+                range.region.area,
+                range.tolerance.area
+            );
+        }
+    }
+}
