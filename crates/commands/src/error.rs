@@ -77,36 +77,70 @@ impl From<csv::Error> for Error {
     }
 }
 
-/// The longest quoted value a message shows whole, characters.
+/// The longest quoted value, or run of characters without a space, a message shows whole.
 const QUOTED_WHOLE: usize = 64;
 /// How much of a longer one it shows.
 const QUOTED_SHOWN: usize = 40;
+/// The longest message [`readable`] gives, characters (before its note of what it left out).
+const LINE_WHOLE: usize = 1000;
 
-/// `message` with every quoted value (`'…'`) longer than 64 characters cut to its first 40 and
-/// the count of the rest: an error line stays readable whatever the input was (a 128 KiB value
-/// gave a 262 KB line).
+/// `message` as one readable line, whatever the input it quotes held:
+/// - every quoted value (`'…'`) and every run of characters without a space longer than 64
+///   characters cut to its first 40 and the count of the rest (a 128 KiB value gave a 262 KB
+///   line; values repeated unquoted, or holding an apostrophe, escaped the quote rule: fuzzing's
+///   F4, F6, F7);
+/// - line breaks and other control characters written as escapes, `\n`, `\u{7}` (fuzzing's F1:
+///   a value holding a line break made a message of two lines);
+/// - and at most about 1000 characters in all.
 pub fn readable(message: &str) -> String {
-    let mut out = String::with_capacity(message.len().min(1024));
+    let cut = |piece: &str, out: &mut String| {
+        let n = piece.chars().count();
+        if n > QUOTED_WHOLE {
+            out.extend(piece.chars().take(QUOTED_SHOWN));
+            out.push_str(&format!("… ({} more characters)", n - QUOTED_SHOWN));
+        } else {
+            out.push_str(piece);
+        }
+    };
+    // Quoted values first.
+    let mut quoted = String::with_capacity(message.len().min(4096));
     let mut rest = message;
     while let Some(open) = rest.find('\'') {
-        out.push_str(&rest[..=open]);
+        quoted.push_str(&rest[..=open]);
         let after = &rest[open + 1..];
         let Some(close) = after.find('\'') else {
             rest = after;
             break;
         };
-        let quoted = &after[..close];
-        let n = quoted.chars().count();
-        if n > QUOTED_WHOLE {
-            let shown: String = quoted.chars().take(QUOTED_SHOWN).collect();
-            out.push_str(&format!("{shown}… ({} more characters)", n - QUOTED_SHOWN));
-        } else {
-            out.push_str(quoted);
-        }
-        out.push('\'');
+        cut(&after[..close], &mut quoted);
+        quoted.push('\'');
         rest = &after[close + 1..];
     }
-    out.push_str(rest);
+    quoted.push_str(rest);
+    // Then long runs without a space, and control characters.
+    let mut out = String::with_capacity(quoted.len().min(4096));
+    for (i, word) in quoted.split(' ').enumerate() {
+        if i > 0 {
+            out.push(' ');
+        }
+        let mut escaped = String::with_capacity(word.len());
+        for c in word.chars() {
+            match c {
+                '\n' => escaped.push_str("\\n"),
+                '\r' => escaped.push_str("\\r"),
+                '\t' => escaped.push_str("\\t"),
+                c if c.is_control() => escaped.push_str(&format!("\\u{{{:x}}}", u32::from(c))),
+                c => escaped.push(c),
+            }
+        }
+        cut(&escaped, &mut out);
+    }
+    let n = out.chars().count();
+    if n > LINE_WHOLE {
+        let mut shown: String = out.chars().take(LINE_WHOLE).collect();
+        shown.push_str(&format!("… ({} more characters)", n - LINE_WHOLE));
+        return shown;
+    }
     out
 }
 
@@ -116,6 +150,34 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Fuzzing's F1, F4, F6: a line break, a long unquoted repetition, an apostrophe inside a
+    /// value.
+    #[test]
+    fn any_input_gives_one_bounded_line() {
+        assert_eq!(
+            readable("unknown option '\r' for 'mobility'"),
+            "unknown option '\\r' for 'mobility'"
+        );
+        assert_eq!(
+            readable("unknown command 'a\nb\u{7}'"),
+            "unknown command 'a\\nb\\u{7}'"
+        );
+        let long = "9".repeat(2000);
+        let line = readable(&format!(
+            "invalid value '{long}' for '--trials': {long} is too large"
+        ));
+        assert!(line.len() < 200, "{line}");
+        let quote = format!("1'{}", "x".repeat(3000));
+        let line = readable(&format!(
+            "invalid value '{quote}' for '--phi': '{quote}' is not a number"
+        ));
+        assert!(line.len() < 300, "{line}");
+        let spaced = "a ".repeat(10_000);
+        let line = readable(&format!("no such page: GET /{spaced}"));
+        assert!(line.chars().count() < 1100, "{}", line.len());
+        assert_eq!(readable("a short message, kept"), "a short message, kept");
+    }
 
     #[test]
     fn long_quoted_values_are_cut_and_short_ones_kept() {

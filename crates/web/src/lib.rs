@@ -528,8 +528,22 @@ fn unknown_command(name: &str) -> String {
 /// about it is the command layer's to check.
 fn check_hand(text: &[u8], name: String, limits: &Limits) -> Result<HandFile, String> {
     let text = std::str::from_utf8(text).map_err(|_| "the hand file is not UTF-8".to_owned())?;
-    let value: toml::Table =
-        toml::from_str(text).map_err(|e| format!("hand file: {}", one_line(&e.to_string())))?;
+    let value: toml::Table = toml::from_str(text).map_err(|e| {
+        // The command line's words (line, column, what is wrong), not TOML's report with its
+        // excerpt of the file (fuzzing's F5: a 6 KB error for a 3 KB line).
+        let file = HandFile {
+            name: name.clone(),
+            text: text.to_owned(),
+        };
+        let options = handsynth_commands::HandOptions {
+            file: Some(file),
+            ..Default::default()
+        };
+        match handsynth_commands::choose(&options) {
+            Err(Error::BadInput(message)) => message,
+            _ => format!("hand file '{name}': {}", e.message()),
+        }
+    })?;
     let fingers = value
         .get("finger")
         .and_then(toml::Value::as_array)
@@ -544,14 +558,6 @@ fn check_hand(text: &[u8], name: String, limits: &Limits) -> Result<HandFile, St
         name,
         text: text.to_owned(),
     })
-}
-
-fn one_line(text: &str) -> String {
-    text.lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .collect::<Vec<_>>()
-        .join(" ")
 }
 
 /// The `{"answer": …, "svg": "…"}` of [`Want::View`].

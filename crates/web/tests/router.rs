@@ -509,3 +509,32 @@ async fn other_methods_and_long_values_get_a_readable_error() {
     assert!(message.len() < 300, "{message}");
     assert!(message.contains("more characters)"), "{message}");
 }
+
+/// Fuzzing's F1, F5, F7: a line break in a command's name, a hand file that is not TOML (its
+/// whole report, excerpt included, was the error), a long path: each gets one short line.
+#[tokio::test]
+async fn errors_are_one_short_line_whatever_the_request_held() {
+    let app = router(Limits::default());
+    let (status, _, body) = get(&app, "/svg/%0Ax%07").await;
+    assert_eq!(status, StatusCode::BAD_REQUEST, "{body}");
+    let message = error_of(&body);
+    assert!(
+        !message.contains('\n') && message.contains("\\n"),
+        "{message}"
+    );
+    let request = Request::post("/api/workspace")
+        .header("x-hand-name", "mine.toml")
+        .body(Body::from(format!("x = \"{}", "a".repeat(3000))))
+        .expect("a request");
+    let (status, _, body) = send(&app, request).await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    let message = error_of(&body);
+    assert!(
+        message.starts_with("hand file 'mine.toml': line 1, column "),
+        "{message}"
+    );
+    assert!(message.len() < 200, "{}", message.len());
+    let (status, _, body) = get(&app, &format!("/other/{}", "p".repeat(2300))).await;
+    assert_eq!(status, StatusCode::NOT_FOUND);
+    assert!(error_of(&body).len() < 300, "{body}");
+}
