@@ -69,6 +69,11 @@ pub(crate) enum Command {
     Report(ReportArgs),
     /// A local web page for exploring designs, and its JSON API (GET /api/<command>?<option>=
     /// <value>&… answers what `handsynth <command> --<option> <value> … --format json` prints).
+    ///
+    /// Bounds: 512 connections (or half the descriptor limit); 10 s for a request's head and
+    /// for an idle connection; 5 s a request (then 503, its command stopped); one heavy request
+    /// a core; answers up to 8 MiB; narrower work limits than the command line's (README,
+    /// "Limits and guarantees").
     Serve(ServeArgs),
 }
 
