@@ -15,16 +15,16 @@ use libfuzzer_sys::fuzz_target;
 /// count; eight is the web page's bound).
 const MAX_COMPUTED_FINGERS: usize = 8;
 
-/// The documented bound on a hand's finger count (issue 12, defect 6), checked only from below:
-/// a well-formed file of at most this many fingers must be accepted.
-const ACCEPTED_FINGERS: usize = 100;
+/// The documented bound on a hand's finger count (issue 12, defect 6): a well-formed file of at
+/// most this many fingers must be accepted.
+const ACCEPTED_FINGERS: usize = handsynth_workspace::MAX_HAND_FINGERS;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
     let parsed = PlanarHand::from_toml(text);
-    let expected = reading(text, Reading::Strict);
+    let expected = reading(text);
     match parsed {
         Err(e) => {
             check_error_line("from_toml", &e.to_string(), &[text]);
@@ -38,15 +38,6 @@ fuzz_target!(|data: &[u8]| {
         }
         Ok(hand) => {
             let Some(fingers) = expected else {
-                // Finding F2 (fuzz/RESULTS.md, issue 12's defect 2): at be775c3 an unknown key
-                // in a finger table, and anything after a point's two numbers, are ignored.
-                // Until the fix is committed, files that only do that are let pass (unless
-                // FUZZ_STRICT is set).
-                if !handsynth_fuzz::strict()
-                    && reading(text, Reading::Lenient).is_some_and(|f| f == hand.fingers)
-                {
-                    return;
-                }
                 panic!(
                     "accepted a file that is not a list of well-formed [[finger]] tables: {hand:?}"
                 );
@@ -84,19 +75,10 @@ fn check_position(text: &str, e: &HandError) {
     );
 }
 
-/// How strictly [`reading`] reads a finger table.
-#[derive(Clone, Copy, PartialEq)]
-enum Reading {
-    /// As documented: the three keys and nothing else, points of exactly two numbers.
-    Strict,
-    /// As be775c3 reads it (finding F2): other keys ignored, a point's first two values.
-    Lenient,
-}
-
 /// The fingers of `text` read straight from its TOML, if it is exactly a top-level `finger`
 /// array of tables with the keys `base`, `links` and `contact` and nothing else, `base` and
 /// `contact` arrays of two numbers, `links` an array of numbers (integers read as floats).
-fn reading(text: &str, how: Reading) -> Option<Vec<PlanarFinger>> {
+fn reading(text: &str) -> Option<Vec<PlanarFinger>> {
     let table: toml::Table = toml::from_str(text).ok()?;
     if table.len() != 1 {
         return None;
@@ -106,7 +88,7 @@ fn reading(text: &str, how: Reading) -> Option<Vec<PlanarFinger>> {
         .iter()
         .map(|f| {
             let f = f.as_table()?;
-            if f.len() != 3 && how == Reading::Strict {
+            if f.len() != 3 {
                 return None;
             }
             let number = |v: &toml::Value| match v {
@@ -117,15 +99,7 @@ fn reading(text: &str, how: Reading) -> Option<Vec<PlanarFinger>> {
             let numbers = |key: &str| -> Option<Vec<f64>> {
                 f.get(key)?.as_array()?.iter().map(number).collect()
             };
-            let point = |key: &str| -> Option<[f64; 2]> {
-                match how {
-                    Reading::Strict => numbers(key)?.try_into().ok(),
-                    Reading::Lenient => {
-                        let v = f.get(key)?.as_array()?;
-                        Some([number(v.first()?)?, number(v.get(1)?)?])
-                    }
-                }
-            };
+            let point = |key: &str| -> Option<[f64; 2]> { numbers(key)?.try_into().ok() };
             Some(PlanarFinger {
                 base: point("base")?,
                 links: numbers("links")?,

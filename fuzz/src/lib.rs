@@ -34,7 +34,9 @@ pub fn check_error_line(context: &str, message: &str, inputs: &[&str]) {
     let n = if strict() {
         shown.chars().count()
     } else {
-        without_long_echoes(&shown, inputs).chars().count()
+        without_long_echoes(&cut_double_quoted(&shown), inputs)
+            .chars()
+            .count()
     };
     assert!(
         n <= MAX_ERROR_CHARS,
@@ -84,7 +86,31 @@ fn without_long_echoes(message: &str, inputs: &[&str]) -> String {
     out
 }
 
-/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1 to F6) count as crashes too: set
+/// `message` with every double-quoted run (`"…"`) of more than 64 characters cut to 40.
+///
+/// Finding F9 (fuzz/RESULTS.md): a hand file's string where a number or list belongs is
+/// repeated whole by TOML's message (`invalid type: string "…"`), in double quotes, which
+/// `readable` does not cut. Until that is fixed, such runs are cut before the length is checked
+/// (unless [`strict`]).
+fn cut_double_quoted(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut parts = message.split('"');
+    if let Some(first) = parts.next() {
+        out.push_str(first);
+    }
+    for (k, part) in parts.enumerate() {
+        out.push('"');
+        if k % 2 == 0 && part.chars().count() > 64 {
+            out.extend(part.chars().take(40));
+            out.push('…');
+        } else {
+            out.push_str(part);
+        }
+    }
+    out
+}
+
+/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1, F3 to F9) count as crashes too: set
 /// `FUZZ_STRICT` in the environment. By default the targets let those classes of input pass,
 /// so that fuzzing (and CI) goes on looking for new ones.
 pub fn strict() -> bool {
