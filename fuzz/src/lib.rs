@@ -110,7 +110,7 @@ fn cut_double_quoted(message: &str) -> String {
     out
 }
 
-/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1, F3 to F9) count as crashes too: set
+/// Whether the findings not yet fixed (fuzz/RESULTS.md: F1, F3 to F10) count as crashes too: set
 /// `FUZZ_STRICT` in the environment. By default the targets let those classes of input pass,
 /// so that fuzzing (and CI) goes on looking for new ones.
 pub fn strict() -> bool {
