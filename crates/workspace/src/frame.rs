@@ -77,6 +77,11 @@ impl HandFrame {
         l * self.unit
     }
 
+    /// An area of the own frame, in the hand's unit squared.
+    pub fn area(&self, a: f64) -> f64 {
+        a * self.unit * self.unit
+    }
+
     /// A circle of the own frame, in the hand's coordinates.
     pub fn circle(&self, c: Circle) -> Circle {
         Circle::new(self.point(c.center), self.length(c.radius))
@@ -98,7 +103,7 @@ impl HandFrame {
                     ..a
                 })
                 .collect(),
-            area: r.area * self.unit * self.unit,
+            area: self.area(r.area),
             perimeter: self.length(r.perimeter),
             bbox: r.bbox.map(|[x0, y0, x1, y1]| {
                 let (a, b) = (
@@ -133,7 +138,7 @@ impl HandFrame {
             scale: self.length(t.scale),
             length: self.length(t.length),
             angle: t.angle,
-            area: t.area * self.unit * self.unit,
+            area: self.area(t.area),
         }
     }
 }

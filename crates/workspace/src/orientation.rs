@@ -419,8 +419,7 @@ pub fn area_profile(hand: &PlanarHand, n: u32) -> Vec<ProfileSample> {
     (1..=n)
         .map(|k| {
             let phi_deg = -180.0 + 360.0 * f64::from(k) / f64::from(n);
-            let region = classify(&own.annuli(phi_deg.to_radians()), &tol).1;
-            let area = frame.region(region, &[]).area;
+            let area = frame.area(classify(&own.annuli(phi_deg.to_radians()), &tol).1.area);
             ProfileSample { phi_deg, area }
         })
         .collect()

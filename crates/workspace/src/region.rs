@@ -197,6 +197,18 @@ impl ArcRegion {
     }
 }
 
+/// The bounding box `[min_x, min_y, max_x, max_y]` of `arcs`, if there are any.
+pub(crate) fn arcs_bbox(arcs: &[Arc]) -> Option<[f64; 4]> {
+    arcs.iter().map(Arc::bbox).reduce(|a, b| {
+        [
+            a[0].min(b[0]),
+            a[1].min(b[1]),
+            a[2].max(b[2]),
+            a[3].max(b[3]),
+        ]
+    })
+}
+
 /// Traces the region of `membership` whose boundary lies on `circles`.
 pub fn trace(circles: &[Circle], membership: &impl Membership, tol: &Tolerance) -> ArcRegion {
     trace_with(circles, &[], membership, tol)
@@ -320,14 +332,7 @@ pub fn trace_with(
 
     let area: f64 = arcs.iter().map(|a| a.green_term(origin)).sum();
     let perimeter = arcs.iter().map(Arc::length).sum();
-    let bbox = arcs.iter().map(Arc::bbox).reduce(|a, b| {
-        [
-            a[0].min(b[0]),
-            a[1].min(b[1]),
-            a[2].max(b[2]),
-            a[3].max(b[3]),
-        ]
-    });
+    let bbox = arcs_bbox(&arcs);
     ArcRegion {
         arcs,
         area: area.max(0.0),

@@ -230,6 +230,27 @@ impl SweptAnnulus {
     }
 }
 
+/// Whether the points beside `point` are on side `want` of `circle`, candidate `index`:
+/// decided by `side` for the circles `point` lies on (`on`), exactly for the others.
+fn beside(
+    point: Point,
+    on: &[usize],
+    side: Side,
+    circle: &Circle,
+    index: usize,
+    want: Side,
+) -> bool {
+    if on.contains(&index) {
+        side == want
+    } else {
+        let d = point.distance(circle.center);
+        match want {
+            Side::Inside => d <= circle.radius,
+            Side::Outside => d >= circle.radius,
+        }
+    }
+}
+
 /// Membership in the annuli at both ends of the range, for a range so short that they give
 /// the swept annuli to within the tolerance (see [`SweptAnnulus::ends_suffice`]).
 struct EndsMembership<'a> {
@@ -241,16 +262,14 @@ impl Membership for EndsMembership<'_> {
     fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
         self.swept.iter().enumerate().all(|(k, s)| {
             let beside = |index: usize, want: Side| {
-                let c = circles[7 * k + index];
-                if on.contains(&(7 * k + index)) {
-                    side == want
-                } else {
-                    let d = point.distance(c.center);
-                    match want {
-                        Side::Inside => d <= c.radius,
-                        Side::Outside => d >= c.radius,
-                    }
-                }
+                beside(
+                    point,
+                    on,
+                    side,
+                    &circles[7 * k + index],
+                    7 * k + index,
+                    want,
+                )
             };
             beside(0, Side::Inside)
                 && beside(1, Side::Inside)
@@ -280,19 +299,15 @@ pub struct SweptMembership<'a> {
 impl Membership for SweptMembership<'_> {
     fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
         self.swept.iter().enumerate().all(|(k, s)| {
-            // Whether the points beside `point` are on side `want` of candidate `index`:
-            // decided by `side` for the circles `point` lies on, exactly for the others.
             let beside = |index: usize, want: Side| {
-                let c = circles[7 * k + index];
-                if on.contains(&(7 * k + index)) {
-                    side == want
-                } else {
-                    let d = point.distance(c.center);
-                    match want {
-                        Side::Inside => d <= c.radius,
-                        Side::Outside => d >= c.radius,
-                    }
-                }
+                beside(
+                    point,
+                    on,
+                    side,
+                    &circles[7 * k + index],
+                    7 * k + index,
+                    want,
+                )
             };
             let beta = (point - s.base).angle();
             let ends_apply = !s.full();

@@ -10,7 +10,7 @@ use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_an
 use crate::hand::{Annulus, HandError, PlanarHand};
 use crate::kinematics::{Configuration, inverse};
 use crate::orientation::{EVENT_RESOLUTION, feasible_orientations, wrap};
-use crate::region::{Arc, ArcRegion, Membership, Side, interior_point, trace};
+use crate::region::{Arc, ArcRegion, Membership, Side, arcs_bbox, interior_point, trace};
 use crate::tolerance::Tolerance;
 
 /// Whether the workspace is empty, a single point, or a region with area.
@@ -183,14 +183,7 @@ pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Opt
         Some(arcs) => {
             let longest = arcs.iter().max_by(|a, b| a.length().total_cmp(&b.length()));
             let middle = longest.map(|a| a.point_at(0.5));
-            let bbox = arcs.iter().map(Arc::bbox).reduce(|a, b| {
-                [
-                    a[0].min(b[0]),
-                    a[1].min(b[1]),
-                    a[2].max(b[2]),
-                    a[3].max(b[3]),
-                ]
-            });
+            let bbox = arcs_bbox(&arcs);
             let curve = ArcRegion {
                 perimeter: arcs.iter().map(Arc::length).sum(),
                 arcs,
@@ -209,9 +202,9 @@ pub fn classify(annuli: &[Annulus], tol: &Tolerance) -> (Outcome, ArcRegion, Opt
 /// finger) coincides with, cut where the other circles cross it, kept where their middle lies
 /// in every annulus. Each such circle is taken once; `None` if there are no such arcs.
 fn curve(circles: &[Circle], membership: &AnnuliMembership, tol: &Tolerance) -> Option<Vec<Arc>> {
-    let same = |a: &Circle, b: &Circle| {
-        a.center.distance(b.center) <= tol.length && tol.same_length(a.radius, b.radius)
-    };
+    // Coincident as `intersect` decides it.
+    let same =
+        |a: &Circle, b: &Circle| matches!(intersect(a, b, tol), CircleIntersection::Coincident);
     let mut arcs = Vec::new();
     for (k, carrier) in circles.iter().enumerate().step_by(2) {
         let bounded_outside = circles
