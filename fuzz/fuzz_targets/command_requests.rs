@@ -213,9 +213,9 @@ fn affordable(request: &Request) -> bool {
     }
 }
 
-fn check(context: &str, inputs: &[&str], result: Result<(), handsynth_commands::Error>) {
+fn check(context: &str, result: Result<(), handsynth_commands::Error>) {
     if let Err(e) = result {
-        check_error_line(context, e.message(), inputs);
+        check_error_line(context, e.message());
         assert!(
             e.is_bad_input(),
             "{context}: an internal error from input: {}",
@@ -252,24 +252,16 @@ fuzz_target!(|input: Input| {
         text: hand_text(h),
     });
     let context = format!("{} {pairs:?}", spec.name);
-    let mut given: Vec<&str> = pairs
-        .iter()
-        .flat_map(|(n, v)| [n.as_str(), v.as_str()])
-        .collect();
-    if let Some(h) = &hand {
-        given.push(&h.text);
-    }
-    let hand = hand.clone();
     let request = match Request::from_query(spec.name, &pairs, hand) {
         Ok(r) => r,
-        Err(e) => return check(&context, &given, Err(e)),
+        Err(e) => return check(&context, Err(e)),
     };
     if !affordable(&request) {
         return;
     }
     let answer = match run(&request) {
         Ok(a) => a,
-        Err(e) => return check(&context, &given, Err(e)),
+        Err(e) => return check(&context, Err(e)),
     };
     for format in [
         Format::Text,
@@ -280,7 +272,6 @@ fuzz_target!(|input: Input| {
     ] {
         check(
             &format!("{context} as {format:?}"),
-            &given,
             answer.render(format).map(|_| ()),
         );
     }

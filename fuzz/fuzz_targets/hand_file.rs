@@ -27,7 +27,7 @@ fuzz_target!(|data: &[u8]| {
     let expected = reading(text);
     match parsed {
         Err(e) => {
-            check_error_line("from_toml", &e.to_string(), &[text]);
+            check_error_line("from_toml", &e.to_string());
             check_position(text, &e);
             if let Some(fingers) = expected
                 && (2..=ACCEPTED_FINGERS).contains(&fingers.len())

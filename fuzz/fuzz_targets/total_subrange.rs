@@ -30,46 +30,6 @@ fn allowance() -> f64 {
     })
 }
 
-/// Finding F3 (fuzz/RESULTS.md), what is left of it at 00e4098: over a range whose end centres
-/// are distinct but within a few thousand tolerances of each other (`0 < 2ρ·sin(len/2)`), when
-/// a finger's hole keeps the range from being "short" (`ends_suffice`), the traced boundary
-/// can overlap itself or leave gaps, and the area comes out above the sub-range's (by 21 times
-/// the tolerance). Until it is fixed such ranges are skipped (unless `FUZZ_STRICT`).
-const F3_NEAR: f64 = 1e4;
-
-fn near_ends(hand: &PlanarHand, lengths: [f64; 2]) -> bool {
-    let near = F3_NEAR * hand.tolerance().length;
-    hand.fingers.iter().any(|f| {
-        let rho = f.contact_vector().norm();
-        lengths.iter().any(|&len| {
-            // The chord between the end centres (a full turn has no end circles).
-            let apart = 2.0 * rho * (len / 2.0).sin().abs();
-            len < TAU && apart > 0.0 && apart <= near
-        })
-    })
-}
-
-/// Finding F8 (fuzz/RESULTS.md): two fingers whose swept circles are distinct but within a few
-/// thousand tolerances of each other (the same base and links, contacts 13 tolerances apart)
-/// give a range's workspace above its sub-range's. Until it is fixed such hands are skipped
-/// (unless `FUZZ_STRICT`).
-fn near_twins(hand: &PlanarHand) -> bool {
-    let near = F3_NEAR * hand.tolerance().length;
-    let f = &hand.fingers;
-    (0..f.len()).any(|i| {
-        (i + 1..f.len()).any(|j| {
-            let (x, y) = (&f[i], &f[j]);
-            let gaps = [
-                x.base_point().distance(y.base_point()),
-                x.contact_vector().distance(y.contact_vector()),
-                (x.outer_radius() - y.outer_radius()).abs(),
-                (x.inner_radius() - y.inner_radius()).abs(),
-            ];
-            gaps.iter().all(|&g| g <= near) && gaps.iter().any(|&g| g > 0.0)
-        })
-    })
-}
-
 fn rank(o: Outcome) -> u8 {
     match o {
         Outcome::Empty => 0,
@@ -157,9 +117,6 @@ fuzz_target!(|bytes: &[u8]| {
         return;
     };
     let (c, d) = (x.min(y).max(a), x.max(y).min(b));
-    if !handsynth_fuzz::strict() && (near_ends(&hand, [b - a, d - c]) || near_twins(&hand)) {
-        return;
-    }
     let whole = total_orientation(&hand, a, b).expect("a valid hand and range");
     let part = total_orientation(&hand, c, d).expect("a valid hand and sub-range");
     let tol = whole.tolerance;
@@ -195,13 +152,8 @@ fuzz_target!(|bytes: &[u8]| {
             whole.region.area - constant.region.area,
             tol.area
         );
-        // Finding F10 (fuzz/RESULTS.md): since 5bc47bc the constant-orientation workspace
-        // defers a touch within the tolerance to the orientation intervals (Empty), while the
-        // total-orientation workspace still answers Point. Let pass until it is settled (unless
-        // FUZZ_STRICT).
-        let f10 = constant.outcome == Outcome::Empty && whole.outcome == Outcome::Point;
         assert!(
-            rank(constant.outcome) >= rank(whole.outcome) || (f10 && !handsynth_fuzz::strict()),
+            rank(constant.outcome) >= rank(whole.outcome),
             "{context}: the constant-orientation workspace at {c:e} is {:?}, the range's {:?}",
             constant.outcome,
             whole.outcome

@@ -17,7 +17,7 @@ use axum::Router;
 use axum::body::Body;
 use axum::http::{Request as HttpRequest, StatusCode};
 use handsynth_commands::{COMMANDS, Error, Request};
-use handsynth_fuzz::{check_error_line, percent_decoded};
+use handsynth_fuzz::check_error_line;
 use handsynth_web::{Executor, Limits, router_with};
 use libfuzzer_sys::fuzz_target;
 use tower::ServiceExt;
@@ -132,7 +132,7 @@ fn query_byte(b: u8) -> bool {
 
 fn escape(bytes: &[u8], everything: bool, out: &mut String) {
     for &b in bytes {
-        if query_byte(b) && !(everything && !b.is_ascii_alphanumeric()) {
+        if query_byte(b) && (!everything || b.is_ascii_alphanumeric()) {
             out.push(char::from(b));
         } else {
             out.push_str(&format!("%{b:02X}"));
@@ -214,27 +214,7 @@ fuzz_target!(|input: Input| {
         .get("error")
         .and_then(|m| m.as_str())
         .unwrap_or_else(|| panic!("{uri}: {status} {json}"));
-    // The URI as sent too: finding F7 (fuzz/RESULTS.md), the 404 and 405 answers repeat the
-    // whole path, unquoted (let pass, as F4, unless FUZZ_STRICT).
-    let mut given = vec![percent_decoded(&uri), uri.clone()];
-    if let Some((body, name)) = &input.body {
-        given.push(body.clone());
-        given.extend(name.clone());
-    }
-    let given: Vec<&str> = given.iter().map(String::as_str).collect();
-    // Finding F5 (fuzz/RESULTS.md): an uploaded hand that is not TOML is refused with TOML's
-    // whole report, the offending line of the file and a caret line as long, so the error
-    // grows with the file (up to the 64 KiB body limit). Until that is fixed only the part
-    // before the excerpt is checked (unless FUZZ_STRICT).
-    let message = match message.split_once(" | ") {
-        Some((head, _))
-            if !handsynth_fuzz::strict() && message.starts_with("hand file: TOML parse error") =>
-        {
-            head
-        }
-        _ => message,
-    };
-    check_error_line(&uri, message, &given);
+    check_error_line(&uri, message);
     match status {
         StatusCode::BAD_REQUEST
         | StatusCode::NOT_FOUND

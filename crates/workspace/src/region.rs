@@ -330,6 +330,17 @@ pub fn trace_with(
         }
     }
 
+    let ends: Vec<(Point, Point)> = arcs
+        .iter()
+        .map(|a| (a.point_at(0.0), a.point_at(1.0)))
+        .collect();
+    let mut spur = vec![false; arcs.len()];
+    mark_spurs(&ends, &mut spur, tol);
+    let mut k = 0;
+    arcs.retain(|_| {
+        k += 1;
+        !spur[k - 1]
+    });
     let area: f64 = arcs.iter().map(|a| a.green_term(origin)).sum();
     let perimeter = arcs.iter().map(Arc::length).sum();
     let bbox = arcs_bbox(&arcs);
@@ -340,6 +351,44 @@ pub fn trace_with(
         bbox,
         vertices,
         samples,
+    }
+}
+
+/// Marks the spurs among boundary arcs given by their ends `(start, end)` (the region on their
+/// left): an arc that leaves a point with more arcs leaving it than arriving and leads nowhere
+/// (no arc starts where it ends), or the reverse. A boundary is closed curves, so at every
+/// vertex as many arcs arrive as leave; where circles run within rounding of each other for a
+/// stretch (two fingers whose circles are 13 tolerances apart, fuzzing's F8; see
+/// ARCHITECTURE.md, "Tolerance"), the side tests along the stretch can accept one piece of
+/// boundary twice, once on each circle, and the copy that leads nowhere would add to Green's
+/// sum the wedge it spans from the origin. Ends meet within the tolerance's length (so an arc
+/// shorter than that is never a spur). No allocation: the kernel calls it too, on the stack.
+pub(crate) fn mark_spurs(ends: &[(Point, Point)], spur: &mut [bool], tol: &Tolerance) {
+    let near = |p: Point, q: Point| {
+        let d = p - q;
+        d.dot(d) <= tol.length * tol.length
+    };
+    let starting = |p: Point, spur: &[bool]| {
+        (0..ends.len())
+            .filter(|&j| !spur[j] && near(p, ends[j].0))
+            .count()
+    };
+    let ending = |p: Point, spur: &[bool]| {
+        (0..ends.len())
+            .filter(|&j| !spur[j] && near(p, ends[j].1))
+            .count()
+    };
+    loop {
+        let found = (0..ends.len()).find(|&k| {
+            let (s, e) = ends[k];
+            !spur[k]
+                && ((starting(e, spur) == 0 && starting(s, spur) > ending(s, spur))
+                    || (ending(s, spur) == 0 && ending(e, spur) > starting(e, spur)))
+        });
+        match found {
+            Some(k) => spur[k] = true,
+            None => break,
+        }
     }
 }
 

@@ -43,7 +43,7 @@ use crate::hand::{HandError, PlanarHand};
 use crate::region::{ArcRegion, Membership, Side, Tangency, trace_with};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
-    CircleKind, CircleRef, Outcome, RuledOut, Witness, classify_traced, witness_at,
+    CircleKind, CircleRef, Outcome, RuledOut, Witness, classify_traced, held_over, witness_at,
 };
 
 /// One of the seven candidate circles of a finger's swept constraints.
@@ -167,21 +167,24 @@ impl SweptAnnulus {
 
     /// The seven candidate circles, in [`SweptCircle::ALL`] order; a circle that does not
     /// apply (an end circle of a full turn, a negative radius, every inner circle of a finger
-    /// with no inner radius, which [`SweptMembership`] then ignores) has radius 0, which the
-    /// engine skips.
+    /// with no inner radius, which [`SweptMembership`] then ignores, a base circle of a range
+    /// so short that the end circles suffice) has radius 0, which the engine skips.
     fn circles(&self, tol: &Tolerance) -> [Circle; 7] {
         let (a, b) = (self.start_center(), self.end_center());
-        let ends = if self.full() { 0.0 } else { 1.0 };
-        let hole = if self.inner > tol.length { 1.0 } else { 0.0 };
+        let on = |keep: bool| if keep { 1.0 } else { 0.0 };
+        let ends = on(!self.full());
+        let hole = on(self.inner > tol.length);
+        let outer_base = on(!self.outer_by_ends(tol));
+        let inner_base = hole * on(!self.inner_by_ends(tol));
         let at = |c: Point, r: f64| Circle::new(c, r.max(0.0));
         [
             at(a, ends * self.outer),
             at(b, ends * self.outer),
-            at(self.base, self.outer - self.rho),
+            at(self.base, outer_base * (self.outer - self.rho)),
             at(a, hole * ends * self.inner),
             at(b, hole * ends * self.inner),
-            at(self.base, hole * (self.rho + self.inner)),
-            at(self.base, hole * (self.rho - self.inner)),
+            at(self.base, inner_base * (self.rho + self.inner)),
+            at(self.base, inner_base * (self.rho - self.inner)),
         ]
     }
 
@@ -201,10 +204,12 @@ impl SweptAnnulus {
                 });
             }
         };
-        // Outer: the base circle R − ρ meets the end circles opposite the ends.
-        add(2, 0, self.outer - self.rho, self.start + PI);
-        add(2, 1, self.outer - self.rho, end_angle + PI);
-        if self.inner > tol.length {
+        if !self.outer_by_ends(tol) {
+            // Outer: the base circle R − ρ meets the end circles opposite the ends.
+            add(2, 0, self.outer - self.rho, self.start + PI);
+            add(2, 1, self.outer - self.rho, end_angle + PI);
+        }
+        if self.inner > tol.length && !self.inner_by_ends(tol) {
             // Inner: the base circles ρ ± r meet the end circles on the rays through the ends.
             add(5, 3, self.rho + self.inner, self.start);
             add(5, 4, self.rho + self.inner, end_angle);
@@ -215,13 +220,24 @@ impl SweptAnnulus {
 }
 
 impl SweptAnnulus {
-    /// Whether the annuli at the range's two ends alone give this swept annulus to within the
-    /// tolerance's length: the arc of centres bulges from its chord by its sagitta,
-    /// `ρ(1 − cos(w/2)) ≤ ρw²/8`, and the union of the inner disks along it dips between the
-    /// two end disks by at most `c²/(8r)` for a chord `c ≤ ρw`. (Issue 12: over a range of
-    /// 1e-6° the base circles' pieces were 1e-8 long, their ends failed to close, and the
-    /// area came out above the constant-orientation one at the range's start.)
-    fn ends_suffice(&self, tol: &Tolerance) -> bool {
+    /// Whether the outer circles at the range's two ends alone give the reach constraint to
+    /// within the tolerance's length: the arc of centres bulges from its chord by its
+    /// sagitta, `ρ(1 − cos(w/2)) ≤ ρw²/8`. Then the base circle `R − ρ` is left out: its piece
+    /// would be shorter than its rounding. (Issue 12: over a range of 1e-6° the base circles'
+    /// pieces were 1e-8 long, their ends failed to close, and the area came out above the
+    /// constant-orientation one at the range's start.)
+    fn outer_by_ends(&self, tol: &Tolerance) -> bool {
+        let w = self.sweep;
+        !self.full() && self.rho * w * w / 8.0 <= tol.length
+    }
+
+    /// Whether the inner circles at the range's two ends alone give the hole constraint to
+    /// within the tolerance's length: the union of the inner disks along the arc of centres
+    /// dips between the two end disks by at most `c²/(8r)` for a chord `c ≤ ρw`, and by at
+    /// most the sagitta where the hole is larger than the chord. Decided apart from the reach
+    /// constraint (fuzzing's F3: a hole of 6.6 tolerances kept both on the seven-circle path,
+    /// whose base circles were then 30 tolerances from the end circles).
+    fn inner_by_ends(&self, tol: &Tolerance) -> bool {
         let w = self.sweep;
         let chord = self.rho * w;
         !self.full()
@@ -251,43 +267,6 @@ fn beside(
     }
 }
 
-/// Membership in the annuli at both ends of the range, for a range so short that they give
-/// the swept annuli to within the tolerance (see [`SweptAnnulus::ends_suffice`]).
-struct EndsMembership<'a> {
-    swept: &'a [SweptAnnulus],
-    tol: Tolerance,
-}
-
-impl Membership for EndsMembership<'_> {
-    fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
-        self.swept.iter().enumerate().all(|(k, s)| {
-            let beside = |index: usize, want: Side| {
-                beside(
-                    point,
-                    on,
-                    side,
-                    &circles[7 * k + index],
-                    7 * k + index,
-                    want,
-                )
-            };
-            beside(0, Side::Inside)
-                && beside(1, Side::Inside)
-                && (s.inner <= self.tol.length
-                    || (beside(3, Side::Outside) && beside(4, Side::Outside)))
-        })
-    }
-
-    fn contains(&self, point: Point) -> bool {
-        self.swept.iter().all(|s| {
-            [s.start_center(), s.end_center()].iter().all(|&c| {
-                let d = point.distance(c);
-                d <= s.outer + self.tol.length && d >= s.inner - self.tol.length
-            })
-        })
-    }
-}
-
 /// Membership in the total-orientation workspace, for the engine.
 pub struct SweptMembership<'a> {
     /// The fingers' swept annuli.
@@ -312,10 +291,13 @@ impl Membership for SweptMembership<'_> {
             let beta = (point - s.base).angle();
             let ends_apply = !s.full();
             let outer_ok = (!ends_apply || (beside(0, Side::Inside) && beside(1, Side::Inside)))
-                && (!s.spans(beta + PI) || (s.outer > s.rho && beside(2, Side::Inside)));
+                && (s.outer_by_ends(&self.tol)
+                    || !s.spans(beta + PI)
+                    || (s.outer > s.rho && beside(2, Side::Inside)));
             let inner_ok = s.inner <= self.tol.length
                 || ((!ends_apply || (beside(3, Side::Outside) && beside(4, Side::Outside)))
-                    && (!s.spans(beta)
+                    && (s.inner_by_ends(&self.tol)
+                        || !s.spans(beta)
                         || beside(5, Side::Outside)
                         || (s.rho > s.inner && beside(6, Side::Inside))));
             outer_ok && inner_ok
@@ -325,6 +307,17 @@ impl Membership for SweptMembership<'_> {
     fn contains(&self, point: Point) -> bool {
         self.swept.iter().all(|s| {
             let (far, near) = s.distance_range(point);
+            let ends = [s.start_center(), s.end_center()].map(|c| point.distance(c));
+            let far = if s.outer_by_ends(&self.tol) {
+                ends[0].max(ends[1])
+            } else {
+                far
+            };
+            let near = if s.inner_by_ends(&self.tol) {
+                ends[0].min(ends[1])
+            } else {
+                near
+            };
             far <= s.outer + self.tol.length && near >= s.inner - self.tol.length
         })
     }
@@ -405,27 +398,33 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
     let own = frame.own(hand);
     let tol = own.tolerance();
     let swept = swept_annuli(&own, a, b);
-    let (mut circles, mut tangencies) = swept_circles(&swept, &tol);
-    let (outcome, region, point) = if swept.iter().all(|s| s.ends_suffice(&tol)) {
-        // So short a range that the annuli at its two ends give the region to within the
-        // tolerance; the base circles' pieces would be shorter than their rounding.
-        for (k, c) in circles.iter_mut().enumerate() {
-            if matches!(k % 7, 2 | 5 | 6) {
-                c.radius = 0.0;
-            }
-        }
-        tangencies.clear();
-        let membership = EndsMembership { swept: &swept, tol };
-        let region = trace_with(&circles, &tangencies, &membership, &tol);
-        classify_traced(region, &circles, &membership, &tol)
-    } else {
-        let membership = SweptMembership { swept: &swept, tol };
-        let region = trace_with(&circles, &tangencies, &membership, &tol);
-        classify_traced(region, &circles, &membership, &tol)
-    };
+    let (circles, tangencies) = swept_circles(&swept, &tol);
+    let membership = SweptMembership { swept: &swept, tol };
+    let region = trace_with(&circles, &tangencies, &membership, &tol);
+    let (mut outcome, mut region, mut point) = classify_traced(region, &circles, &membership, &tol);
+    let mut ruled_out_by = None;
+    if outcome == Outcome::Point && !held_over(&own, a, b)? {
+        // The tolerance found a touching point where the orientation intervals, whose ends are
+        // exact, say some orientation of the range cannot be held: one answer for both, as the
+        // constant-orientation workspace gives (fuzzing's F10).
+        outcome = Outcome::Empty;
+        point = None;
+        region.bbox = None;
+        let all: Vec<usize> = (1..=swept.len()).collect();
+        ruled_out_by = Some(RuledOut {
+            circles: ruled_out_circles(&swept, &all, &tol),
+            reason: "the swept annuli come within the tolerance of touching here, but the \
+                     object cannot be held at every orientation of the range: the orientation \
+                     intervals `orientation` gives do not cover it"
+                .to_owned(),
+            fingers: all,
+        });
+    }
     let witness =
         point.and_then(|p| Some([witness_at(&own, p, a, &tol)?, witness_at(&own, p, b, &tol)?]));
-    let ruled_out_by = (outcome == Outcome::Empty).then(|| ruled_out(&swept, &tol));
+    if outcome == Outcome::Empty && ruled_out_by.is_none() {
+        ruled_out_by = Some(ruled_out(&swept, &tol));
+    }
     let tolerance = frame.tolerance(tol);
     let swept = swept_annuli(hand, a, b);
     let circles = swept_circles(&swept, &tolerance).0;
@@ -453,17 +452,20 @@ fn outcome_of(swept: &[SweptAnnulus], subset: &[usize], tol: &Tolerance) -> Outc
     classify_traced(region, &circles, &membership, tol).0
 }
 
+/// The outer and (where there is a hole) inner circles of `fingers` (1-based).
+fn ruled_out_circles(swept: &[SweptAnnulus], fingers: &[usize], tol: &Tolerance) -> Vec<CircleRef> {
+    fingers
+        .iter()
+        .flat_map(|&f| {
+            [CircleKind::Outer, CircleKind::Inner].map(|kind| CircleRef { finger: f, kind })
+        })
+        .filter(|c| c.kind == CircleKind::Outer || swept[c.finger - 1].inner > tol.length)
+        .collect()
+}
+
 /// The fewest fingers (one, then two) whose swept annuli have no common point, and why.
 fn ruled_out(swept: &[SweptAnnulus], tol: &Tolerance) -> RuledOut {
-    let refs = |fingers: &[usize]| {
-        fingers
-            .iter()
-            .flat_map(|&f| {
-                [CircleKind::Outer, CircleKind::Inner].map(|kind| CircleRef { finger: f, kind })
-            })
-            .filter(|c| c.kind == CircleKind::Outer || swept[c.finger - 1].inner > tol.length)
-            .collect()
-    };
+    let refs = |fingers: &[usize]| ruled_out_circles(swept, fingers, tol);
     let n = swept.len();
     for i in 0..n {
         if outcome_of(swept, &[i], tol) == Outcome::Empty {

@@ -312,7 +312,7 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
     let annuli = own.annuli(phi);
     let (mut outcome, mut region, mut point) = classify(&annuli, &tol);
     let mut ruled_out_by = None;
-    if outcome == Outcome::Point && !held_at(&own, phi)? {
+    if outcome == Outcome::Point && !held_over(&own, phi, phi)? {
         // The tolerance found a touching point where the orientation intervals, whose ends are
         // exact, say the annuli do not meet: one answer for both (see `orientation`).
         outcome = Outcome::Empty;
@@ -349,15 +349,30 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
     })
 }
 
-/// Whether `phi` lies in the orientations [`feasible_orientations`] gives for `hand` (an
-/// interval's end to [`EVENT_RESOLUTION`]).
-fn held_at(hand: &PlanarHand, phi: f64) -> Result<bool, HandError> {
-    let phi = wrap(phi);
+/// Whether every orientation of `[a, b]` (radians, `a ≤ b`) lies in the orientations
+/// [`feasible_orientations`] gives for `hand` (an interval's end to [`EVENT_RESOLUTION`]): the
+/// check a touching point found by the tolerance must pass to stand, so that the workspace and
+/// the orientation intervals give one answer (ARCHITECTURE.md, "Tolerance").
+pub(crate) fn held_over(hand: &PlanarHand, a: f64, b: f64) -> Result<bool, HandError> {
     let set = feasible_orientations(hand)?;
-    Ok(set
+    let start = wrap(a);
+    let end = start + (b - a).min(TAU);
+    // The intervals over two turns, those that meet joined, so a range through ±π is one.
+    let mut joined: Vec<[f64; 2]> = Vec::with_capacity(2 * set.intervals.len());
+    for [lo, hi] in set
         .intervals
         .iter()
-        .any(|&[a, b]| a - EVENT_RESOLUTION <= phi && phi <= b + EVENT_RESOLUTION))
+        .copied()
+        .chain(set.intervals.iter().map(|&[lo, hi]| [lo + TAU, hi + TAU]))
+    {
+        match joined.last_mut() {
+            Some(last) if lo <= last[1] + 2.0 * EVENT_RESOLUTION => last[1] = last[1].max(hi),
+            _ => joined.push([lo, hi]),
+        }
+    }
+    Ok(joined
+        .iter()
+        .any(|&[lo, hi]| lo - EVENT_RESOLUTION <= start && end <= hi + EVENT_RESOLUTION))
 }
 
 /// The finger poses that hold `P = p` at orientation `phi`, if every finger reaches.

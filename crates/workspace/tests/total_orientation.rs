@@ -620,3 +620,124 @@ fn fuzzing_finding_f3_a_range_never_beats_its_sub_ranges() {
         }
     }
 }
+
+/// Fuzzing's findings F3 (its rest: a range of 1.3e-7 rad where a finger's hole of 6.6
+/// tolerances kept the short-range rule off; 21 tolerances of area), F8 (two fingers whose
+/// circles are 13 tolerances apart; 7 tolerances) and F10 (a zero-length range answered Point
+/// where the constant-orientation workspace at its one orientation is Empty), fuzz/RESULTS.md.
+#[test]
+fn fuzzing_findings_f3_f8_f10_a_range_never_beats_its_sub_ranges() {
+    let f = |base: [f64; 2], links: &[f64], contact: [f64; 2]| PlanarFinger {
+        base,
+        links: links.to_vec(),
+        contact,
+    };
+    let small_hole = PlanarHand {
+        fingers: vec![
+            f(
+                [3.4117647058823533, 3.4117265589096863],
+                &[89.94117647058823, 42.44117241176804],
+                [-6.936359175192369, 5.442251035757737],
+            ),
+            f(
+                [90.0, 9.999694828875292],
+                &[62.37254901960784, 62.37254901960784],
+                [36.71025250635859, 9.20949291273299],
+            ),
+            f(
+                [46.98039215686274, 83.58039215686274],
+                &[38.15686418282726, 38.15686274509804],
+                [39.71334094738662, 30.378455372132162],
+            ),
+        ],
+    };
+    let twin = |contact: [f64; 2]| {
+        f(
+            [18.470588235294116, 18.470588235294116],
+            &[9.515686274509804, 9.515686274509804],
+            contact,
+        )
+    };
+    let near_twins = PlanarHand {
+        fingers: vec![
+            twin([-4.5037382635381205, 1.4940873653542437]),
+            twin([-4.503738361895844, 1.4940870688672339]),
+        ],
+    };
+    let touching = PlanarHand {
+        fingers: vec![
+            f(
+                [-1.0, 2.0],
+                &[1.0, 1.0],
+                [-0.4999999999999755, 1.5653223434680773e-7],
+            ),
+            f(
+                [-0.4140625005620677, 2.0],
+                &[1.0, 0.9999995470046996],
+                [-0.5, 6.123233995736766e-17],
+            ),
+            f(
+                [2.0, 2.0],
+                &[1.0],
+                [-0.4999999962746749, -1.8652205380600525e-7],
+            ),
+            f(
+                [2.0, 1.9999552965164082],
+                &[1.0, 1.0],
+                [-0.5, 6.123233995736766e-17],
+            ),
+        ],
+    };
+    let rank = |o: Outcome| match o {
+        Outcome::Empty => 0,
+        Outcome::Point => 1,
+        Outcome::Curve => 2,
+        Outcome::Region => 3,
+    };
+    for (what, hand, a, b, c, d) in [
+        (
+            "F3",
+            &small_hole,
+            -0.948637781672212,
+            -0.9486376514725029,
+            -0.948637781672212,
+            -0.948637781672212,
+        ),
+        (
+            "F8",
+            &near_twins,
+            2.8212734026355397,
+            9.099932209144807,
+            2.8212734026355397,
+            9.099544106135225,
+        ),
+        (
+            "F10",
+            &touching,
+            -3.141496781253446,
+            -3.141496781253446,
+            -3.141496781253446,
+            -3.141496781253446,
+        ),
+    ] {
+        let range = total_orientation(hand, a, b).expect("valid");
+        let sub = total_orientation(hand, c, d).expect("valid");
+        let at_c = constant_orientation(hand, c).expect("valid");
+        for (of, outcome, area) in [
+            ("sub-range", sub.outcome, sub.region.area),
+            ("constant", at_c.outcome, at_c.region.area),
+        ] {
+            assert!(
+                range.region.area <= area + range.tolerance.area,
+                "{what}, {of}: range {} above {area} (tol.area {})",
+                range.region.area,
+                range.tolerance.area
+            );
+            assert!(
+                rank(range.outcome) <= rank(outcome),
+                "{what}, {of}: range {:?}, {of} {outcome:?}",
+                range.outcome
+            );
+        }
+    }
+}
