@@ -1,8 +1,9 @@
 //! The total-orientation workspace (`total_orientation`) against its sub-ranges: the points
 //! that stay in the workspace for every orientation of `[a, b]` stay in it for every
 //! orientation of any `[c, d] ⊆ [a, b]`, so the sub-range's workspace is never smaller — its
-//! area at least the range's less the tolerance's area slack (`Tolerance::area`, 1e-9·scale²:
-//! "areas below it are zero"), and never a lesser outcome (empty < point < curve < region). A
+//! area at least the range's less what the tolerance allows (a boundary good to
+//! `Tolerance::length`: that times the perimeter, and at least `Tolerance::area`), and never a
+//! lesser outcome (empty < point < curve < region). A
 //! sub-range of zero length is compared with the constant-orientation workspace at that
 //! orientation too (issue 12 found a total-orientation area above it by twice the tolerance).
 
@@ -17,7 +18,7 @@ use handsynth_workspace::{
 };
 use libfuzzer_sys::fuzz_target;
 
-/// How many times the tolerance's area slack a sub-range's area may fall below the range's:
+/// How many times the tolerance's allowance a sub-range's area may fall below the range's:
 /// 1, the property, unless `FUZZ_SUBRANGE_ALLOWANCE` says otherwise (to measure how far a
 /// breach goes: finding F3, fixed in 00e4098, reached 6900).
 fn allowance() -> f64 {
@@ -120,7 +121,12 @@ fuzz_target!(|bytes: &[u8]| {
     let whole = total_orientation(&hand, a, b).expect("a valid hand and range");
     let part = total_orientation(&hand, c, d).expect("a valid hand and sub-range");
     let tol = whole.tolerance;
-    let slack = allowance() * tol.area;
+    // The boundary is good to the tolerance's length, so the area to that times the perimeter
+    // (finding F11, fuzz/RESULTS.md: 1.3 × tol.area, within this); never less than tol.area.
+    let slack = allowance()
+        * tol
+            .area
+            .max(tol.length * whole.region.perimeter.max(part.region.perimeter));
     let context = format!("{hand:?}: [{a:e}, {b:e}] ⊇ [{c:e}, {d:e}]");
     assert!(
         part.region.area >= whole.region.area - slack,
