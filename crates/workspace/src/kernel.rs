@@ -14,9 +14,7 @@
 //! 4. the midpoint of each piece is classified with exact comparisons against the snapped
 //!    circles, and a piece with the region on exactly one side is a boundary arc, oriented with
 //!    the region on its left;
-//! 5. arcs that lead nowhere where others run beside them within rounding are spurs, and are
-//!    dropped ([`mark_spurs`]: the same rule on the same ends, computed to rounding);
-//! 6. the area is Green's theorem over those arcs in closed form, and it counts only if a point
+//! 5. the area is Green's theorem over those arcs in closed form, and it counts only if a point
 //!    of the region lies farther than the tolerance from every circle (the engine's test for
 //!    [`Outcome::Region`](crate::Outcome::Region)); otherwise the intersection is empty or of
 //!    zero area and the answer is 0.
@@ -72,7 +70,6 @@ use std::f64::consts::TAU;
 
 use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
 use crate::hand::{Annulus, SymmetricHand};
-use crate::region::mark_spurs;
 use crate::tolerance::Tolerance;
 use crate::workspace::classify;
 
@@ -139,11 +136,11 @@ fn area_sized<const CHECK: bool>(
     check: &mut CountingCheck,
 ) -> f64 {
     match annuli.len() {
-        0..=2 => area_fixed::<4, 6, 24, CHECK>(annuli, tol, check),
-        3 => area_fixed::<6, 10, 60, CHECK>(annuli, tol, check),
-        4 => area_fixed::<8, 14, 112, CHECK>(annuli, tol, check),
-        5 | 6 => area_fixed::<12, 22, 264, CHECK>(annuli, tol, check),
-        7 | 8 => area_fixed::<16, 30, 480, CHECK>(annuli, tol, check),
+        0..=2 => area_fixed::<4, 6, CHECK>(annuli, tol, check),
+        3 => area_fixed::<6, 10, CHECK>(annuli, tol, check),
+        4 => area_fixed::<8, 14, CHECK>(annuli, tol, check),
+        5 | 6 => area_fixed::<12, 22, CHECK>(annuli, tol, check),
+        7 | 8 => area_fixed::<16, 30, CHECK>(annuli, tol, check),
         _ => classify(annuli, tol).1.area,
     }
 }
@@ -338,7 +335,7 @@ fn normalize(theta: f64) -> f64 {
 /// [`intersection_area`] for at most `C / 2` annuli, with `S ≥ 2(C − 1)`. With `CHECK`, every
 /// counted piece is also classified at its midpoint and `check` told of it (the kernel's own
 /// instance, without, does no more than a `debug_assert`).
-fn area_fixed<const C: usize, const S: usize, const A: usize, const CHECK: bool>(
+fn area_fixed<const C: usize, const S: usize, const CHECK: bool>(
     annuli: &[Annulus],
     tol: &Tolerance,
     check: &mut CountingCheck,
@@ -462,11 +459,7 @@ fn area_fixed<const C: usize, const S: usize, const A: usize, const CHECK: bool>
         && annuli.iter().all(|a| a.inner <= a.outer)
         && (0..m).all(|i| group[i] == i && (i % 2 == 1 || live(i)));
     let origin = circles.first().map_or(Point::default(), |c| c.center);
-    // The boundary arcs' ends and Green's terms, `A = C·S` at most, summed once the spurs are
-    // marked (as the engine drops them: `mark_spurs`).
-    let mut arc_ends = [(Point::default(), Point::default()); A];
-    let mut arc_terms = [0.0; A];
-    let mut arcs = 0;
+    let mut area = 0.0;
     let mut has_interior = false;
     for i in (0..m).filter(|&i| leader(i)) {
         let Some(fingers) = checks[i] else {
@@ -543,21 +536,11 @@ fn area_fixed<const C: usize, const S: usize, const A: usize, const CHECK: bool>
             // bit, for its interior search; their angles give the sweep too.
             let engine = (!has_interior).then(|| piece.angles());
             let sweep = engine.map_or_else(|| piece.sweep(), |(a, b)| b - a);
-            let (from, to) = if forward {
-                (piece.a.v, piece.b.v)
+            area += if forward {
+                green_term(&circle, sweep, piece.a.v, piece.b.v, origin)
             } else {
-                (piece.b.v, piece.a.v)
+                green_term(&circle, -sweep, piece.b.v, piece.a.v, origin)
             };
-            let end = |v: Point| circle.center + v * (circle.radius / v.dot(v).sqrt());
-            arc_ends[arcs] = (end(from), end(to));
-            arc_terms[arcs] = green_term(
-                &circle,
-                if forward { sweep } else { -sweep },
-                from,
-                to,
-                origin,
-            );
-            arcs += 1;
             if let Some((a, b)) = engine {
                 let (start, sweep) = if forward {
                     (a, b - a)
@@ -568,9 +551,6 @@ fn area_fixed<const C: usize, const S: usize, const A: usize, const CHECK: bool>
             }
         }
     }
-    let mut spur = [false; A];
-    mark_spurs(&arc_ends[..arcs], &mut spur[..arcs], tol);
-    let area: f64 = (0..arcs).filter(|&k| !spur[k]).map(|k| arc_terms[k]).sum();
     if has_interior { area.max(0.0) } else { 0.0 }
 }
 

@@ -330,17 +330,6 @@ pub fn trace_with(
         }
     }
 
-    let ends: Vec<(Point, Point)> = arcs
-        .iter()
-        .map(|a| (a.point_at(0.0), a.point_at(1.0)))
-        .collect();
-    let mut spur = vec![false; arcs.len()];
-    mark_spurs(&ends, &mut spur, tol);
-    let mut k = 0;
-    arcs.retain(|_| {
-        k += 1;
-        !spur[k - 1]
-    });
     let area: f64 = arcs.iter().map(|a| a.green_term(origin)).sum();
     let perimeter = arcs.iter().map(Arc::length).sum();
     let bbox = arcs_bbox(&arcs);
@@ -354,41 +343,64 @@ pub fn trace_with(
     }
 }
 
-/// Marks the spurs among boundary arcs given by their ends `(start, end)` (the region on their
-/// left): an arc that leaves a point with more arcs leaving it than arriving and leads nowhere
-/// (no arc starts where it ends), or the reverse. A boundary is closed curves, so at every
-/// vertex as many arcs arrive as leave; where circles run within rounding of each other for a
-/// stretch (two fingers whose circles are 13 tolerances apart, fuzzing's F8; see
-/// ARCHITECTURE.md, "Tolerance"), the side tests along the stretch can accept one piece of
-/// boundary twice, once on each circle, and the copy that leads nowhere would add to Green's
-/// sum the wedge it spans from the origin. Ends meet within the tolerance's length (so an arc
-/// shorter than that is never a spur). No allocation: the kernel calls it too, on the stack.
-pub(crate) fn mark_spurs(ends: &[(Point, Point)], spur: &mut [bool], tol: &Tolerance) {
-    let near = |p: Point, q: Point| {
-        let d = p - q;
-        d.dot(d) <= tol.length * tol.length
-    };
-    let starting = |p: Point, spur: &[bool]| {
-        (0..ends.len())
-            .filter(|&j| !spur[j] && near(p, ends[j].0))
-            .count()
-    };
-    let ending = |p: Point, spur: &[bool]| {
-        (0..ends.len())
-            .filter(|&j| !spur[j] && near(p, ends[j].1))
-            .count()
-    };
-    loop {
-        let found = (0..ends.len()).find(|&k| {
+impl ArcRegion {
+    /// The region without its spurs: an arc that leaves a point with more arcs leaving it than
+    /// arriving and leads nowhere (no arc starts where it ends), or the reverse; area,
+    /// perimeter and bounding box summed again. A boundary is closed curves, so at every
+    /// vertex as many arcs arrive as leave; where circles run within rounding of each other
+    /// for a stretch (two fingers whose swept circles are 13 tolerances apart, fuzzing's F8;
+    /// ARCHITECTURE.md, "Tolerance"), the side tests along the stretch can accept one piece of
+    /// boundary twice, once on each circle, and the copy that leads nowhere adds to Green's
+    /// sum the wedge it spans from the origin. Ends meet within the tolerance's length (so an
+    /// arc shorter than that is never a spur). `origin` is the point [`trace_with`] sums from
+    /// (the first circle's centre).
+    ///
+    /// The total-orientation workspace uses it; the constant-orientation one does not, so
+    /// that the allocation-free kernel decides exactly as the engine does (a threshold on
+    /// distances between ends computed two ways would not, where vertices lie a tolerance
+    /// apart), and there the copies' error is within the length tolerance's allowance (the
+    /// kernel tests' near-twin case: 1.6e-2 of `tol.area`).
+    pub fn without_spurs(mut self, origin: Point, tol: &Tolerance) -> ArcRegion {
+        let ends: Vec<(Point, Point)> = self
+            .arcs
+            .iter()
+            .map(|a| (a.point_at(0.0), a.point_at(1.0)))
+            .collect();
+        let mut spur = vec![false; ends.len()];
+        // How many arcs not yet dropped start (`end` 0) or end (1) at `p`.
+        let at = |p: Point, end: usize, spur: &[bool]| {
+            (0..ends.len())
+                .filter(|&j| {
+                    let q = if end == 0 { ends[j].0 } else { ends[j].1 };
+                    !spur[j] && q.distance(p) <= tol.length
+                })
+                .count()
+        };
+        while let Some(k) = (0..ends.len()).find(|&k| {
             let (s, e) = ends[k];
             !spur[k]
-                && ((starting(e, spur) == 0 && starting(s, spur) > ending(s, spur))
-                    || (ending(s, spur) == 0 && ending(e, spur) > starting(e, spur)))
-        });
-        match found {
-            Some(k) => spur[k] = true,
-            None => break,
+                && ((at(e, 0, &spur) == 0 && at(s, 0, &spur) > at(s, 1, &spur))
+                    || (at(s, 1, &spur) == 0 && at(e, 1, &spur) > at(e, 0, &spur)))
+        }) {
+            spur[k] = true;
         }
+        if !spur.contains(&true) {
+            return self;
+        }
+        let mut k = 0;
+        self.arcs.retain(|_| {
+            k += 1;
+            !spur[k - 1]
+        });
+        self.area = self
+            .arcs
+            .iter()
+            .map(|a| a.green_term(origin))
+            .sum::<f64>()
+            .max(0.0);
+        self.perimeter = self.arcs.iter().map(Arc::length).sum();
+        self.bbox = arcs_bbox(&self.arcs);
+        self
     }
 }
 

@@ -400,7 +400,7 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
     let swept = swept_annuli(&own, a, b);
     let (circles, tangencies) = swept_circles(&swept, &tol);
     let membership = SweptMembership { swept: &swept, tol };
-    let region = trace_with(&circles, &tangencies, &membership, &tol);
+    let region = traced(&circles, &tangencies, &membership, &tol);
     let (mut outcome, mut region, mut point) = classify_traced(region, &circles, &membership, &tol);
     let mut ruled_out_by = None;
     if outcome == Outcome::Point && !held_over(&own, a, b)? {
@@ -440,6 +440,18 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
     })
 }
 
+/// The traced region of the swept candidate circles, without the spurs that circles running
+/// together can leave ([`ArcRegion::without_spurs`]).
+fn traced(
+    circles: &[Circle],
+    tangencies: &[Tangency],
+    membership: &SweptMembership,
+    tol: &Tolerance,
+) -> ArcRegion {
+    let origin = circles.first().map_or(Point::default(), |c| c.center);
+    trace_with(circles, tangencies, membership, tol).without_spurs(origin, tol)
+}
+
 /// The outcome for the fingers `subset` (0-based) alone.
 fn outcome_of(swept: &[SweptAnnulus], subset: &[usize], tol: &Tolerance) -> Outcome {
     let some: Vec<SweptAnnulus> = subset.iter().map(|&k| swept[k]).collect();
@@ -448,7 +460,7 @@ fn outcome_of(swept: &[SweptAnnulus], subset: &[usize], tol: &Tolerance) -> Outc
         swept: &some,
         tol: *tol,
     };
-    let region = trace_with(&circles, &tangencies, &membership, tol);
+    let region = traced(&circles, &tangencies, &membership, tol);
     classify_traced(region, &circles, &membership, tol).0
 }
 
