@@ -104,6 +104,7 @@ fn reading(text: &str) -> Option<Vec<PlanarFinger>> {
                 base: point("base")?,
                 links: numbers("links")?,
                 contact: point("contact")?,
+                ..Default::default()
             })
         })
         .collect()

@@ -111,6 +111,7 @@ fn random_hand(u: &mut Unstructured) -> arbitrary::Result<(PlanarHand, f64)> {
             base: [base.x, base.y],
             links,
             contact: [contact.x, contact.y],
+            ..Default::default()
         });
     }
     // Scaled by 10^k and moved by up to 10^m of its own size.
@@ -256,6 +257,7 @@ fuzz_target!(|input: Input| {
                         base: [bx.value(), by.value()],
                         links: links.iter().take(4).map(|l| l.value()).collect(),
                         contact: [cx.value(), cy.value()],
+                        ..Default::default()
                     })
                     .collect(),
             };

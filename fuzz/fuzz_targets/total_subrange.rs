@@ -76,6 +76,7 @@ fn hand(u: &mut Unstructured) -> arbitrary::Result<PlanarHand> {
             base,
             links,
             contact: [rho * angle.cos(), rho * angle.sin()],
+            ..Default::default()
         });
     }
     let scale = 10f64.powi(u.int_in_range(-3..=3)?);

@@ -26,6 +26,7 @@ fn two_fingers(gap: f64) -> (PlanarHand, Workspace) {
         base: [x, 0.0],
         links: vec![0.6, 0.4],
         contact: [0.0, 0.0],
+        ..Default::default()
     };
     let hand = PlanarHand {
         fingers: vec![finger(0.0), finger(gap)],

@@ -38,6 +38,7 @@ fn finger(base: [f64; 2], links: &[f64], contact: [f64; 2]) -> PlanarFinger {
         base,
         links: links.to_vec(),
         contact,
+        ..Default::default()
     }
 }
 

@@ -153,6 +153,7 @@ mod tests {
             base: [at[0] + scale * base[0], at[1] + scale * base[1]],
             links: vec![0.6 * scale, 0.4 * scale],
             contact: contact.map(|v| v * scale),
+            ..Default::default()
         };
         PlanarHand {
             fingers: vec![

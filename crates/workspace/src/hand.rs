@@ -72,6 +72,38 @@ pub enum HandError {
         /// The end given, radians.
         end: f64,
     },
+    /// A joint or contact limit that is not a finite interval `lo ≤ hi` at most a turn wide.
+    #[error("{field} = [{lo}, {hi}]: expected {expected}")]
+    BadLimit {
+        /// Which limit, e.g. `finger 2 joint_limits_deg[1]`.
+        field: String,
+        /// The interval's start given, degrees.
+        lo: f64,
+        /// Its end, degrees.
+        hi: f64,
+        /// What a limit must be.
+        expected: &'static str,
+    },
+    /// Joint limits for a number of joints other than the finger has.
+    #[error(
+        "finger {finger} joint_limits_deg has {given} interval(s): expected {joints}, one per joint (the finger has {joints} link(s))"
+    )]
+    LimitCount {
+        /// The finger, 1-based.
+        finger: usize,
+        /// How many intervals were given.
+        given: usize,
+        /// How many joints the finger has.
+        joints: usize,
+    },
+    /// Limits the analysis cannot yet take exactly.
+    #[error("{what}: {why}")]
+    Unsupported {
+        /// What was asked.
+        what: String,
+        /// Why it is refused.
+        why: &'static str,
+    },
     /// A value of a hand file that is out of range.
     #[error("line {line}: {source}")]
     Invalid {
@@ -90,7 +122,7 @@ pub enum HandError {
 pub const MAX_HAND_FINGERS: usize = 16;
 
 /// One finger: a revolute chain from `base`, touching the object at `contact`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlanarFinger {
     /// The proximal joint, `E_i`, in the hand frame.
@@ -102,6 +134,25 @@ pub struct PlanarFinger {
     /// frame (at orientation φ = 0 it is also the hand frame's direction).
     #[serde(deserialize_with = "point2")]
     pub contact: Point2,
+    /// Joint limits, degrees: one `[lo, hi]` per joint, `θ1` (the proximal joint's absolute
+    /// angle from the hand frame's +x axis) then `θ2` (the elbow: from the proximal link's
+    /// direction to the distal link's, counter-clockwise positive; its sign is the working
+    /// mode), then one per further link; `lo ≤ hi`, `hi − lo ≤ 360`, taken modulo 360. None:
+    /// every joint turns freely (see `limits`).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "intervals"
+    )]
+    pub joint_limits_deg: Option<Vec<Point2>>,
+    /// Limits of the contact joint `ψ`, degrees: the direction from the contact back along
+    /// the distal link, in the object's frame (its absolute angle less φ).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "interval"
+    )]
+    pub contact_limits_deg: Option<Point2>,
 }
 
 /// `[x, y]` as it appears in files and JSON.
@@ -114,6 +165,30 @@ fn point2<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Point2, D::Error
     <Point2>::try_from(values.as_slice()).map_err(|_| {
         serde::de::Error::invalid_length(values.len(), &"a point [x, y] of two numbers")
     })
+}
+
+/// Reads a limit `[lo, hi]` that is exactly two numbers.
+fn interval<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Option<Point2>, D::Error> {
+    let values = Vec::<f64>::deserialize(deserializer)?;
+    <Point2>::try_from(values.as_slice())
+        .map(Some)
+        .map_err(|_| {
+            serde::de::Error::invalid_length(values.len(), &"a limit [lo, hi] of two numbers")
+        })
+}
+
+/// Reads a list of limits, each exactly two numbers.
+fn intervals<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Option<Vec<Point2>>, D::Error> {
+    let lists = Vec::<Vec<f64>>::deserialize(deserializer)?;
+    lists
+        .iter()
+        .map(|values| {
+            <Point2>::try_from(values.as_slice()).map_err(|_| {
+                serde::de::Error::invalid_length(values.len(), &"a limit [lo, hi] of two numbers")
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Some)
 }
 
 fn pt(p: Point2) -> Point {
@@ -203,6 +278,7 @@ impl SymmetricHand {
                     base: b,
                     links: vec![self.l1, self.l2],
                     contact: [p.x, p.y],
+                    ..Default::default()
                 }
             })
             .collect();
@@ -271,9 +347,30 @@ fn finite(field: &str, value: f64) -> Result<f64, HandError> {
     }
 }
 
+/// A limit `[lo, hi]`, degrees: finite, `lo ≤ hi`, at most a turn wide.
+fn limit(field: &str, [lo, hi]: Point2) -> Result<(), HandError> {
+    let expected =
+        if !(lo.is_finite() && hi.is_finite() && lo.abs() <= MAGNITUDE && hi.abs() <= MAGNITUDE) {
+            "finite angles in degrees, of magnitude at most 1e100"
+        } else if lo > hi {
+            "lo ≤ hi (degrees; an interval through 180° is written e.g. [150, 210])"
+        } else if hi - lo > 360.0 {
+            "an interval at most 360° wide"
+        } else {
+            return Ok(());
+        };
+    Err(HandError::BadLimit {
+        field: field.to_owned(),
+        lo,
+        hi,
+        expected,
+    })
+}
+
 impl PlanarHand {
-    /// Checks the hand: from two to [`MAX_HAND_FINGERS`] fingers, each with at least one positive finite link, and
-    /// finite coordinates.
+    /// Checks the hand: from two to [`MAX_HAND_FINGERS`] fingers, each with at least one
+    /// positive finite link, finite coordinates, and limits (if any) one per joint, each a
+    /// finite interval at most a turn wide.
     pub fn validate(&self) -> Result<(), HandError> {
         if self.fingers.len() < 2 {
             return Err(HandError::TooFewFingers {
@@ -298,6 +395,21 @@ impl PlanarHand {
             }
             for (k, &v) in f.contact.iter().enumerate() {
                 finite(&format!("finger {n} contact[{k}]"), v)?;
+            }
+            if let Some(limits) = &f.joint_limits_deg {
+                if limits.len() != f.links.len() {
+                    return Err(HandError::LimitCount {
+                        finger: n,
+                        given: limits.len(),
+                        joints: f.links.len(),
+                    });
+                }
+                for (k, &l) in limits.iter().enumerate() {
+                    limit(&format!("finger {n} joint_limits_deg[{k}]"), l)?;
+                }
+            }
+            if let Some(l) = f.contact_limits_deg {
+                limit(&format!("finger {n} contact_limits_deg"), l)?;
             }
         }
         Ok(())
@@ -336,6 +448,8 @@ impl PlanarHand {
     /// base = [0.0, 0.0]      # E_i
     /// links = [0.6, 0.4]     # l_i1, l_i2, ...
     /// contact = [0.1, -0.2]  # p_i, seen from P in the object frame at phi = 0
+    /// joint_limits_deg = [[-30.0, 120.0], [0.0, 150.0]]  # optional: theta1, theta2
+    /// contact_limits_deg = [90.0, 270.0]                # optional: psi
     /// ```
     ///
     /// Errors name the line and the field.
@@ -360,13 +474,14 @@ impl PlanarHand {
             // Point at the finger table the problem is in.
             let line = match &e {
                 HandError::NoLinks { finger } => file.finger.get(finger - 1),
-                HandError::BadLength { field, .. } | HandError::BadCoordinate { field, .. } => {
-                    field
-                        .strip_prefix("finger ")
-                        .and_then(|rest| rest.split(' ').next())
-                        .and_then(|n| n.parse::<usize>().ok())
-                        .and_then(|n| file.finger.get(n - 1))
-                }
+                HandError::LimitCount { finger, .. } => file.finger.get(finger - 1),
+                HandError::BadLength { field, .. }
+                | HandError::BadCoordinate { field, .. }
+                | HandError::BadLimit { field, .. } => field
+                    .strip_prefix("finger ")
+                    .and_then(|rest| rest.split(' ').next())
+                    .and_then(|n| n.parse::<usize>().ok())
+                    .and_then(|n| file.finger.get(n - 1)),
                 _ => None,
             }
             .map_or(1, |f| line_column(text, f.span().start).0);
@@ -457,6 +572,7 @@ mod tests {
             base: [0.0, 0.0],
             links: vec![0.5, 2.0, 0.7],
             contact: [0.0, 0.0],
+            ..Default::default()
         };
         assert!((f.outer_radius() - 3.2).abs() < 1e-15);
         assert!((f.inner_radius() - 0.8).abs() < 1e-15);
@@ -532,6 +648,7 @@ mod tests {
             base: [0.0, 0.0],
             links: vec![0.6, 0.4],
             contact: [0.1, 0.0],
+            ..Default::default()
         };
         let hand = |n: usize| PlanarHand {
             fingers: vec![finger.clone(); n],

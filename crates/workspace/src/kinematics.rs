@@ -130,6 +130,7 @@ mod tests {
             base: [0.3, -0.2],
             links: links.to_vec(),
             contact: [0.0, 0.0],
+            ..Default::default()
         }
     }
 

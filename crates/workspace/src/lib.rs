@@ -19,6 +19,7 @@
 //! | hands: any, from TOML, or the report's symmetric one | [`PlanarHand`], [`PlanarFinger`], [`SymmetricHand`], [`Annulus`] |
 //! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
 //! | the constant-orientation workspace, with witness or reason | [`constant_orientation`] → [`Workspace`], [`Outcome`] |
+//! | joint and contact limits: the same workspace for fingers that cannot turn freely | [`limits`] |
 //! | its area alone, fast and allocation-free | [`kernel::intersection_area`], [`kernel::symmetric_area`] |
 //! | where the object can turn through a whole range of orientations, exactly | [`total_orientation`] → [`TotalWorkspace`] |
 //! | the orientations at which the object can be held, as exact intervals | [`orientation`], [`feasible_orientations`] |
@@ -34,6 +35,7 @@ pub mod geometry;
 pub mod hand;
 pub mod kernel;
 pub mod kinematics;
+pub mod limits;
 pub mod orientation;
 pub mod region;
 pub mod tolerance;

@@ -45,6 +45,7 @@ use crate::frame::HandFrame;
 use crate::geometry::Point;
 use crate::hand::{HandError, PlanarHand};
 use crate::kernel::intersection_area;
+use crate::limits::{has_limits, limited_outcome, limited_region, moving_parts};
 use crate::workspace::{Outcome, classify};
 
 /// The resolution of event angles, radians.
@@ -95,21 +96,46 @@ impl MovingCircle {
     }
 }
 
-fn moving_circles(hand: &PlanarHand, tol_length: f64) -> Vec<MovingCircle> {
+fn moving_circles(
+    hand: &PlanarHand,
+    tol_length: f64,
+    limited: bool,
+) -> Result<Vec<MovingCircle>, HandError> {
     let mut out = Vec::new();
     for (i, f) in hand.fingers.iter().enumerate() {
-        for radius in [f.outer_radius(), f.inner_radius()] {
+        let parts = if limited {
+            moving_parts(f, i + 1)?
+        } else {
+            [f.outer_radius(), f.inner_radius()]
+                .map(|r| (f.base_point(), f.contact_vector(), r))
+                .to_vec()
+        };
+        for (base, contact, radius) in parts {
             if radius > tol_length {
                 out.push(MovingCircle {
                     finger: i,
-                    base: f.base_point(),
-                    contact: f.contact_vector(),
+                    base,
+                    contact,
                     radius,
                 });
             }
         }
     }
-    out
+    Ok(out)
+}
+
+/// Whether the arrangement of `circles` can change as φ turns: circles that turn together
+/// (the same `p`, so their centres keep their offsets) never change how they meet. Without
+/// limits a finger's two circles are concentric and only other fingers' count; with limits a
+/// finger's contact circles turn against its others, so every pair and triple that does not
+/// turn rigidly counts.
+fn may_change(circles: &[&MovingCircle], limited: bool) -> bool {
+    if limited {
+        circles.iter().any(|c| c.contact != circles[0].contact)
+    } else {
+        (0..circles.len())
+            .all(|i| (i + 1..circles.len()).all(|j| circles[i].finger != circles[j].finger))
+    }
 }
 
 /// The φ where circles `x` and `y` are tangent (`|C_x − C_y| = r_x ± r_y`).
@@ -339,11 +365,12 @@ pub fn feasible_orientations(hand: &PlanarHand) -> Result<OrientationSet, HandEr
     // Angles do not depend on the frame: work in the hand's own (see `frame`).
     let hand = &HandFrame::of(hand).own(hand);
     let tol = hand.tolerance();
-    let circles = moving_circles(hand, tol.length);
+    let limited = has_limits(hand)?;
+    let circles = moving_circles(hand, tol.length, limited)?;
     let mut events = vec![-PI, PI];
     for (i, x) in circles.iter().enumerate() {
         for y in &circles[i + 1..] {
-            if x.finger != y.finger {
+            if may_change(&[x, y], limited) {
                 tangency_events(x, y, &mut events);
             }
         }
@@ -351,7 +378,7 @@ pub fn feasible_orientations(hand: &PlanarHand) -> Result<OrientationSet, HandEr
     for (i, x) in circles.iter().enumerate() {
         for (j, y) in circles.iter().enumerate().skip(i + 1) {
             for z in circles.iter().skip(j + 1) {
-                if x.finger != y.finger && y.finger != z.finger && x.finger != z.finger {
+                if may_change(&[x, y, z], limited) {
                     let h = |phi| concurrency(x, y, z, phi);
                     let mut roots = Vec::new();
                     trig_roots(&h, &mut roots);
@@ -372,6 +399,10 @@ pub fn feasible_orientations(hand: &PlanarHand) -> Result<OrientationSet, HandEr
     // The kernel decides `Region` exactly as the engine does (tests/kernel.rs) and is ten
     // times faster; only where it finds no interior does the engine tell a point from nothing.
     let feasible = |phi: f64| {
+        if limited {
+            // Every finger was checked above (`moving_parts`): the limits are ones it takes.
+            return limited_outcome(hand, phi, &tol).is_ok_and(|o| o != Outcome::Empty);
+        }
         let annuli = hand.annuli(phi);
         intersection_area(&annuli, &tol) > 0.0 || classify(&annuli, &tol).0 != Outcome::Empty
     };
@@ -411,16 +442,27 @@ pub struct ProfileSample {
 /// The workspace's area at `n` orientations spread evenly over (−180°, 180°]: the `k`-th
 /// (`k = 1..=n`) at `−180° + 360°·k/n`. Each area is the arc engine's, exact (the same as
 /// [`crate::constant_orientation`]'s); the samples only say where to look, never whether an
-/// orientation is feasible ([`feasible_orientations`] does that without sampling).
+/// orientation is feasible ([`feasible_orientations`] does that without sampling). With joint
+/// or contact limits, the areas are those of the workspace within them (for a hand whose
+/// limits [`feasible_orientations`] accepts; one it refuses gives areas of 0).
 pub fn area_profile(hand: &PlanarHand, n: u32) -> Vec<ProfileSample> {
     let frame = HandFrame::of(hand);
     let own = frame.own(hand);
     let tol = own.tolerance();
+    let limited = has_limits(hand).unwrap_or(true);
     (1..=n)
         .map(|k| {
             let phi_deg = -180.0 + 360.0 * f64::from(k) / f64::from(n);
-            let area = frame.area(classify(&own.annuli(phi_deg.to_radians()), &tol).1.area);
-            ProfileSample { phi_deg, area }
+            let phi = phi_deg.to_radians();
+            let area = if limited {
+                limited_region(&own, phi, &tol).map_or(0.0, |r| r.1.area)
+            } else {
+                classify(&own.annuli(phi), &tol).1.area
+            };
+            ProfileSample {
+                phi_deg,
+                area: frame.area(area),
+            }
         })
         .collect()
 }

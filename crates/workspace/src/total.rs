@@ -40,6 +40,7 @@ use serde::Serialize;
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, normalize_angle};
 use crate::hand::{HandError, PlanarHand};
+use crate::limits::has_limits;
 use crate::region::{ArcRegion, Membership, Side, Tangency, trace_with};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
@@ -392,6 +393,12 @@ pub fn total_orientation(hand: &PlanarHand, a: f64, b: f64) -> Result<TotalWorks
     }
     if a > b {
         return Err(HandError::BadRange { start: a, end: b });
+    }
+    if has_limits(hand)? {
+        return Err(HandError::Unsupported {
+            what: "a range of orientations for a hand with joint or contact limits".to_owned(),
+            why: "the total-orientation workspace does not take limits yet: ask for one orientation (--phi), or for the orientations the object can be held at (`orientation`), which do",
+        });
     }
     // In the hand's own frame (see `frame`), then back.
     let frame = HandFrame::of(hand);

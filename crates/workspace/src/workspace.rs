@@ -9,6 +9,7 @@ use crate::frame::HandFrame;
 use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
 use crate::hand::{Annulus, HandError, PlanarHand};
 use crate::kinematics::{Configuration, inverse};
+use crate::limits::{has_limits, limited_constant_orientation};
 use crate::orientation::{EVENT_RESOLUTION, feasible_orientations, wrap};
 use crate::region::{Arc, ArcRegion, Membership, Side, arcs_bbox, interior_point, trace};
 use crate::tolerance::Tolerance;
@@ -120,6 +121,10 @@ pub struct FingerPose {
     pub tip: Point,
     /// The two inverse-kinematics solutions (elbow modes).
     pub configurations: [Configuration; 2],
+    /// For a finger with limits: whether each solution keeps every angle (the joints' and
+    /// the contact's) within its limit, to the tolerance. Absent without limits.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub within_limits: Option<[bool; 2]>,
 }
 
 /// A position of `P` in the workspace, with the finger configurations that hold it.
@@ -305,6 +310,9 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
             value: phi,
         });
     }
+    if has_limits(hand)? {
+        return limited_constant_orientation(hand, phi);
+    }
     // In the hand's own frame (see `frame`), then back.
     let frame = HandFrame::of(hand);
     let own = frame.own(hand);
@@ -392,6 +400,7 @@ pub(crate) fn witness_at(
                 finger: i + 1,
                 tip,
                 configurations,
+                within_limits: None,
             })
         })
         .collect::<Option<Vec<_>>>()?;

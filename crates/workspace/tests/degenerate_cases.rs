@@ -24,6 +24,7 @@ fn hand(fingers: &[([f64; 2], &[f64], [f64; 2])]) -> PlanarHand {
                 base: *base,
                 links: links.to_vec(),
                 contact: *contact,
+                ..Default::default()
             })
             .collect(),
     }

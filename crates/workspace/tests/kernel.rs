@@ -159,6 +159,7 @@ fn random_hand(rng: &mut Rng, n: usize, phi: f64, anchored: bool) -> PlanarHand 
                 base: [base.x, base.y],
                 links,
                 contact: [contact.x, contact.y],
+                ..Default::default()
             }
         })
         .collect();

@@ -90,6 +90,7 @@ fn random_hand(rng: &mut Rng, fingers: usize) -> PlanarHand {
                 base: [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)],
                 links: vec![rng.range(0.2, 1.2), rng.range(0.2, 1.2)],
                 contact: [rng.range(-0.6, 0.6), rng.range(-0.6, 0.6)],
+                ..Default::default()
             })
             .collect(),
     }

@@ -253,6 +253,7 @@ fn finger(base: Point, links: Vec<f64>, contact: Point) -> PlanarFinger {
         base: [base.x, base.y],
         links,
         contact: [contact.x, contact.y],
+        ..Default::default()
     }
 }
 

@@ -98,6 +98,7 @@ fn hands() -> impl Strategy<Value = (PlanarHand, f64)> {
                         base: [base.x, base.y],
                         links: s.links,
                         contact: [contact.x, contact.y],
+                        ..Default::default()
                     }
                 })
                 .collect();
@@ -704,6 +705,7 @@ proptest! {
                 base: [f.base[0] * k, f.base[1] * k],
                 links: f.links.iter().map(|l| l * k).collect(),
                 contact: [f.contact[0] * k, f.contact[1] * k],
+                ..Default::default()
             }).collect(),
         };
         let (t, u) = (hand.tolerance(), scaled.tolerance());
@@ -740,6 +742,7 @@ fn the_winding_number_knows_a_plain_annulus() {
         base: [0.2, 0.1],
         links: vec![0.9, 0.4],
         contact: [0.0, 0.0],
+        ..Default::default()
     };
     let hand = PlanarHand {
         fingers: vec![f.clone(), f],
@@ -768,6 +771,7 @@ fn finger(base: [f64; 2], links: &[f64], contact: [f64; 2]) -> PlanarFinger {
         base,
         links: links.to_vec(),
         contact,
+        ..Default::default()
     }
 }
 

@@ -13,6 +13,7 @@ fn finger(base: [f64; 2], links: &[f64]) -> PlanarFinger {
         base,
         links: links.to_vec(),
         contact: [0.0, 0.0],
+        ..Default::default()
     }
 }
 

@@ -28,6 +28,7 @@ fn random_hand(rng: &mut Rng) -> PlanarHand {
                     base: [b[0] + rng.range(-0.1, 0.1), b[1] + rng.range(-0.1, 0.1)],
                     links: vec![rng.range(0.3, 0.9), rng.range(0.2, 0.8)],
                     contact: [rho * angle.cos(), rho * angle.sin()],
+                    ..Default::default()
                 }
             })
             .collect(),
@@ -258,16 +259,19 @@ fn a_full_turn_leaves_annuli_about_the_bases() {
                 base: [0.0, 0.0],
                 links: vec![1.0, 0.7],
                 contact: [0.2, 0.1],
+                ..Default::default()
             },
             PlanarFinger {
                 base: [1.0, 0.0],
                 links: vec![0.9, 0.6],
                 contact: [-0.1, 0.25],
+                ..Default::default()
             },
             PlanarFinger {
                 base: [0.5, 0.8],
                 links: vec![0.8, 0.55],
                 contact: [0.0, -0.2],
+                ..Default::default()
             },
         ],
     };
@@ -306,11 +310,13 @@ fn a_full_turn_with_a_far_contact_keeps_the_disk_near_the_base() {
                 base: [0.0, 0.0],
                 links: vec![1.0, 1.0],
                 contact: [0.5, 0.0],
+                ..Default::default()
             },
             PlanarFinger {
                 base: [0.0, 0.0],
                 links: vec![1.0, 1.0],
                 contact: [0.0, 0.5],
+                ..Default::default()
             },
         ],
     };
@@ -435,11 +441,13 @@ fn a_contact_at_p_and_equal_links_are_handled() {
                 base: [0.0, 0.0],
                 links: vec![0.8, 0.5],
                 contact: [0.0, 0.0],
+                ..Default::default()
             },
             PlanarFinger {
                 base: [1.0, 0.0],
                 links: vec![0.6, 0.6],
                 contact: [0.2, 0.0],
+                ..Default::default()
             },
         ],
     };
@@ -480,11 +488,13 @@ fn an_empty_workspace_names_the_fingers_that_rule_it_out() {
                 base: [0.0, 0.0],
                 links: vec![1.0, 0.8],
                 contact: [0.1, 0.0],
+                ..Default::default()
             },
             PlanarFinger {
                 base: [1.0, 0.0],
                 links: vec![0.6, 0.4],
                 contact: [1.5, 0.0],
+                ..Default::default()
             },
         ],
     };
@@ -560,6 +570,7 @@ fn fuzzing_finding_f3_a_range_never_beats_its_sub_ranges() {
         base,
         links: vec![l, l],
         contact,
+        ..Default::default()
     };
     let small_contact = PlanarHand {
         fingers: vec![
@@ -631,6 +642,7 @@ fn fuzzing_findings_f3_f8_f10_a_range_never_beats_its_sub_ranges() {
         base,
         links: links.to_vec(),
         contact,
+        ..Default::default()
     };
     let small_hole = PlanarHand {
         fingers: vec![

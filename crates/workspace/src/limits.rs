@@ -1,0 +1,489 @@
+//! Joint limits: the constant-orientation workspace of fingers whose joints cannot turn freely,
+//! still exact, through the same arc engine.
+//!
+//! # The geometry
+//!
+//! For a two-link finger with base `E`, links `l1, l2`, the tip is
+//! `B = E + l1·u(θ1) + l2·u(θ1 + θ2)`; the contact joint's angle `ψ` is the direction of `B → A`
+//! (the distal link, seen from the contact) less φ, so `θ1 + θ2 = ψ + φ + π`. The limits make a
+//! region `D` of the `(θ1, θ2)` torus bounded by lines of three kinds, and the tip's reach is
+//! `F(D)`, whose boundary lies in the images of `D`'s edges and of the map's critical lines
+//! (`θ2 = 0`, stretched; `θ2 = π`, folded). Each is a circle:
+//!
+//! | where | circle of the tip |
+//! |---|---|
+//! | `θ2 = 0` / `π` (the finger stretched / folded) | radius `l1 + l2` / `|l1 − l2|` about `E` |
+//! | `θ2 = c` (an elbow limit) | radius `√(l1² + l2² + 2·l1·l2·cos c)` about `E` |
+//! | `θ1 = c` (a proximal limit) | radius `l2` about the elbow `E + l1·u(c)` |
+//! | `ψ = c` (a contact limit: the distal link's direction fixed) | radius `l1` about `E − l2·u(c + φ)` |
+//!
+//! The object's reference point is `P = B − R(φ)p`, so each circle moves by `−R(φ)p`; the engine
+//! splits them all at their crossings and keeps the pieces with the workspace on exactly one
+//! side. A point's membership is decided by inverse kinematics: both elbow solutions, each with
+//! its three angles tested against the limits. Beside a circle the engine asks about the points
+//! just off it: they are probed at [`PROBE`] tolerances along its normal (a sliver of the
+//! workspace thinner than that is not seen: its area is below `PROBE·tol.length` times its
+//! length, inside the tolerance's allowance).
+//!
+//! A limit as wide as a turn is no limit; a finger with no limits keeps its two circles, so a
+//! hand whose limits are all full turns gives exactly the answers of the same hand without
+//! them (the hand goes through [`classify`](crate::workspace::classify) unchanged).
+
+use std::f64::consts::{PI, TAU};
+
+use serde::Serialize;
+
+use crate::frame::HandFrame;
+use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
+use crate::hand::{HandError, PlanarFinger, PlanarHand};
+use crate::kinematics::inverse;
+use crate::region::{Membership, Side, trace};
+use crate::tolerance::Tolerance;
+use crate::workspace::{
+    CircleKind, CircleRef, FingerPose, Outcome, RuledOut, Witness, Workspace, classify_traced,
+};
+
+/// How far off a circle, in tolerance lengths, the engine's question "which side is the
+/// workspace on" is answered: far enough above rounding that inverse kinematics decides it
+/// (angles near the stretched finger are good to about 1e-12 rad there), near enough that only
+/// slivers inside the tolerance's allowance are missed.
+pub const PROBE: f64 = 2.0;
+
+/// An interval of angles, radians: from `start` counter-clockwise through `width`
+/// (`0 ≤ width < 2π`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AngleRange {
+    /// Where it starts, radians.
+    pub start: f64,
+    /// How wide it is, radians.
+    pub width: f64,
+}
+
+impl AngleRange {
+    /// The limit `[lo, hi]` in degrees (`lo` reduced modulo 360° exactly); `None` if it is a
+    /// full turn or wider (no limit).
+    pub fn from_degrees([lo, hi]: [f64; 2]) -> Option<AngleRange> {
+        if hi - lo >= 360.0 {
+            return None;
+        }
+        let (a, b) = degree_range_to_radians(lo, hi);
+        Some(AngleRange {
+            start: a,
+            width: b - a,
+        })
+    }
+
+    /// Whether `theta` lies in the interval, or within `slack` radians of it.
+    pub fn contains(&self, theta: f64, slack: f64) -> bool {
+        let t = normalize_angle(theta - self.start);
+        t <= self.width + slack || t >= TAU - slack
+    }
+
+    /// Its two ends, radians.
+    pub fn ends(&self) -> [f64; 2] {
+        [self.start, self.start + self.width]
+    }
+}
+
+/// A two-link finger's limits, radians; `None` where a joint turns freely.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FingerLimits {
+    /// `θ1`, the proximal joint's absolute angle.
+    pub theta1: Option<AngleRange>,
+    /// `θ2`, the elbow, relative to the proximal link (its sign is the working mode).
+    pub theta2: Option<AngleRange>,
+    /// `ψ`, the contact joint, in the object's frame.
+    pub psi: Option<AngleRange>,
+}
+
+impl FingerLimits {
+    /// The limits of finger `n` (1-based): `None` if it has none narrower than a turn. Limits
+    /// on a finger of other than two links are refused: its reach with limits is not yet
+    /// computed exactly.
+    pub fn of(finger: &PlanarFinger, n: usize) -> Result<Option<FingerLimits>, HandError> {
+        let joints = finger.joint_limits_deg.as_ref().map(|l| {
+            l.iter()
+                .map(|&j| AngleRange::from_degrees(j))
+                .collect::<Vec<_>>()
+        });
+        let psi = finger.contact_limits_deg.and_then(AngleRange::from_degrees);
+        let any = psi.is_some()
+            || joints
+                .as_ref()
+                .is_some_and(|j| j.iter().any(Option::is_some));
+        if !any {
+            return Ok(None);
+        }
+        if finger.links.len() != 2 {
+            return Err(HandError::Unsupported {
+                what: format!("finger {n} has {} link(s) and limits", finger.links.len()),
+                why: "the workspace with limits is computed exactly for fingers of two links only; give this finger full-turn limits or two links",
+            });
+        }
+        let joint = |k: usize| joints.as_ref().and_then(|j| j[k]);
+        Ok(Some(FingerLimits {
+            theta1: joint(0),
+            theta2: joint(1),
+            psi,
+        }))
+    }
+}
+
+/// Whether any finger of `hand` has a limit narrower than a turn (an error for limits the
+/// analysis cannot take).
+pub fn has_limits(hand: &PlanarHand) -> Result<bool, HandError> {
+    let mut any = false;
+    for (i, f) in hand.fingers.iter().enumerate() {
+        any |= FingerLimits::of(f, i + 1)?.is_some();
+    }
+    Ok(any)
+}
+
+/// The candidate circles a finger has, [`CIRCLES`] of them, in this order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(rename_all = "snake_case")]
+pub enum LimitCircle {
+    /// The finger stretched (`θ2 = 0`): `l1 + l2` about the base.
+    Stretched,
+    /// The finger folded (`θ2 = π`): `|l1 − l2|` about the base.
+    Folded,
+    /// The elbow at the start of its limit.
+    ElbowAtStart,
+    /// The elbow at the end of its limit.
+    ElbowAtEnd,
+    /// The proximal joint at the start of its limit: `l2` about that elbow.
+    ProximalAtStart,
+    /// The proximal joint at the end of its limit.
+    ProximalAtEnd,
+    /// The contact joint at the start of its limit: `l1` about `E − l2·u(ψ + φ)`.
+    ContactAtStart,
+    /// The contact joint at the end of its limit.
+    ContactAtEnd,
+}
+
+/// How many candidate circles a finger has.
+pub const CIRCLES: usize = 8;
+
+impl LimitCircle {
+    /// All of them, in candidate order.
+    pub const ALL: [LimitCircle; CIRCLES] = [
+        LimitCircle::Stretched,
+        LimitCircle::Folded,
+        LimitCircle::ElbowAtStart,
+        LimitCircle::ElbowAtEnd,
+        LimitCircle::ProximalAtStart,
+        LimitCircle::ProximalAtEnd,
+        LimitCircle::ContactAtStart,
+        LimitCircle::ContactAtEnd,
+    ];
+}
+
+/// Candidate circle `index` of a workspace with limits: finger (1-based) and which circle.
+pub fn limit_circle_ref(index: usize) -> (usize, LimitCircle) {
+    (index / CIRCLES + 1, LimitCircle::ALL[index % CIRCLES])
+}
+
+/// A two-link finger at one orientation of the object, with its limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitedFinger {
+    /// The base `E`.
+    pub base: Point,
+    /// The proximal link.
+    pub l1: f64,
+    /// The distal link.
+    pub l2: f64,
+    /// `R(φ)p`: `P` is the tip less it.
+    pub offset: Point,
+    /// The orientation φ, radians.
+    pub phi: f64,
+    /// The limits (all `None`: the finger's annulus).
+    pub limits: FingerLimits,
+}
+
+impl LimitedFinger {
+    /// Finger `n` (1-based, for errors) of a hand at orientation `phi`. Fingers without limits
+    /// must have two links too (one or three and more with limits elsewhere in the hand are
+    /// refused: see [`FingerLimits::of`]).
+    pub fn new(finger: &PlanarFinger, n: usize, phi: f64) -> Result<LimitedFinger, HandError> {
+        let free = FingerLimits {
+            theta1: None,
+            theta2: None,
+            psi: None,
+        };
+        let limits = FingerLimits::of(finger, n)?.unwrap_or(free);
+        if finger.links.len() != 2 {
+            return Err(HandError::Unsupported {
+                what: format!(
+                    "finger {n} has {} link(s) in a hand with limits",
+                    finger.links.len()
+                ),
+                why: "a hand with limits is computed exactly when every finger has two links",
+            });
+        }
+        Ok(LimitedFinger {
+            base: finger.base_point(),
+            l1: finger.links[0],
+            l2: finger.links[1],
+            offset: finger.contact_vector().rotated(phi),
+            phi,
+            limits,
+        })
+    }
+
+    /// The tip's distance from the base at elbow angle `theta2`.
+    fn reach_at(&self, theta2: f64) -> f64 {
+        let (a, b) = (self.l1, self.l2);
+        (a * a + b * b + 2.0 * a * b * theta2.cos()).max(0.0).sqrt()
+    }
+
+    /// The candidate circles of `P`, in [`LimitCircle::ALL`] order; one that does not apply has
+    /// radius 0, which the engine skips.
+    pub fn circles(&self) -> [Circle; CIRCLES] {
+        let l = &self.limits;
+        let moved = |c: Point, r: f64| Circle::new(c - self.offset, r);
+        let none = Circle::new(self.base - self.offset, 0.0);
+        let elbow_allows = |theta2: f64| l.theta2.is_none_or(|r| r.contains(theta2, 0.0));
+        let [e0, e1] = l.theta2.map_or([none; 2], |r| {
+            r.ends().map(|c| moved(self.base, self.reach_at(c)))
+        });
+        let [p0, p1] = l.theta1.map_or([none; 2], |r| {
+            r.ends()
+                .map(|c| moved(self.base + Point::unit(c) * self.l1, self.l2))
+        });
+        let [c0, c1] = l.psi.map_or([none; 2], |r| {
+            r.ends()
+                .map(|c| moved(self.base - Point::unit(c + self.phi) * self.l2, self.l1))
+        });
+        [
+            if elbow_allows(0.0) {
+                moved(self.base, self.l1 + self.l2)
+            } else {
+                none
+            },
+            if elbow_allows(PI) {
+                moved(self.base, (self.l1 - self.l2).abs())
+            } else {
+                none
+            },
+            e0,
+            e1,
+            p0,
+            p1,
+            c0,
+            c1,
+        ]
+    }
+
+    /// The two inverse-kinematics solutions `(θ1, θ2)` that put the tip at `P + R(φ)p`
+    /// (elbow `θ2 ≥ 0` first), or `None` if it is out of reach by more than `reach_slack`.
+    pub fn solutions(&self, p: Point, reach_slack: f64) -> Option<[(f64, f64); 2]> {
+        let w = p + self.offset - self.base;
+        let d = w.norm();
+        let (a, b) = (self.l1, self.l2);
+        if d > a + b + reach_slack || d < (a - b).abs() - reach_slack {
+            return None;
+        }
+        let cos2 = ((d * d - a * a - b * b) / (2.0 * a * b)).clamp(-1.0, 1.0);
+        let t2 = cos2.acos();
+        let heading = w.angle();
+        Some([t2, -t2].map(|theta2| {
+            let theta1 = heading - (b * theta2.sin()).atan2(a + b * theta2.cos());
+            (theta1, theta2)
+        }))
+    }
+
+    /// Whether the solution `(θ1, θ2)` keeps every angle within its limit, or within `slack`
+    /// radians of it.
+    pub fn allows(&self, (theta1, theta2): (f64, f64), slack: f64) -> bool {
+        let l = &self.limits;
+        let psi = theta1 + theta2 + PI - self.phi;
+        l.theta1.is_none_or(|r| r.contains(theta1, slack))
+            && l.theta2.is_none_or(|r| r.contains(theta2, slack))
+            && l.psi.is_none_or(|r| r.contains(psi, slack))
+    }
+
+    /// Whether the tip reaches `P + R(φ)p` within the limits: exactly (`tol` None), or within
+    /// the tolerance (its length in reach, and the angle that moves the tip by it).
+    pub fn reaches(&self, p: Point, tol: Option<&Tolerance>) -> bool {
+        let (reach, angle) = tol.map_or((0.0, 0.0), |t| (t.length, t.length / (self.l1 + self.l2)));
+        self.solutions(p, reach)
+            .is_some_and(|s| s.iter().any(|&q| self.allows(q, angle)))
+    }
+}
+
+/// Membership in the workspace of fingers with limits, for the engine.
+pub struct LimitedMembership<'a> {
+    /// The fingers at the orientation.
+    pub fingers: &'a [LimitedFinger],
+    /// The tolerance.
+    pub tol: Tolerance,
+}
+
+impl Membership for LimitedMembership<'_> {
+    fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
+        // The points beside `point` off the circle it lies on, probed along its normal.
+        let probe = match on.first().map(|&k| circles[k]) {
+            Some(c) if c.radius > 0.0 => {
+                let out = (point - c.center) * (1.0 / c.radius);
+                let by = PROBE * self.tol.length;
+                match side {
+                    Side::Inside => point - out * by,
+                    Side::Outside => point + out * by,
+                }
+            }
+            _ => point,
+        };
+        self.fingers.iter().all(|f| f.reaches(probe, None))
+    }
+
+    fn contains(&self, point: Point) -> bool {
+        self.fingers
+            .iter()
+            .all(|f| f.reaches(point, Some(&self.tol)))
+    }
+}
+
+/// Every finger's candidate circles, [`CIRCLES`] a finger (see [`limit_circle_ref`]).
+pub fn limited_circles(fingers: &[LimitedFinger]) -> Vec<Circle> {
+    fingers.iter().flat_map(LimitedFinger::circles).collect()
+}
+
+/// [`constant_orientation`](crate::constant_orientation) of a hand with limits: in the hand's
+/// own frame, traced over every finger's candidate circles with [`LimitedMembership`], the
+/// witness's poses marked by whether they keep within the limits.
+pub(crate) fn limited_constant_orientation(
+    hand: &PlanarHand,
+    phi: f64,
+) -> Result<Workspace, HandError> {
+    let frame = HandFrame::of(hand);
+    let own = frame.own(hand);
+    let tol = own.tolerance();
+    let fingers = limited_fingers(&own, phi)?;
+    let (outcome, region, point) = limited_region(&own, phi, &tol)?;
+    let witness = point.and_then(|p| limited_witness(&own, &fingers, p, phi, &tol));
+    let ruled_out_by = (outcome == Outcome::Empty).then(|| RuledOut {
+        fingers: (1..=fingers.len()).collect(),
+        circles: (1..=fingers.len())
+            .map(|finger| CircleRef {
+                finger,
+                kind: CircleKind::Outer,
+            })
+            .collect(),
+        reason: "no position of the object lets every finger reach its contact with its \
+                 joints and contact within their limits"
+            .to_owned(),
+    });
+    let original = limited_circles(&limited_fingers(hand, phi)?);
+    Ok(Workspace {
+        phi,
+        outcome,
+        region: frame.region(region, &original),
+        witness: witness.map(|w| frame.witness(w)),
+        ruled_out_by,
+        annuli: hand.annuli(phi),
+        tolerance: frame.tolerance(tol),
+    })
+}
+
+/// Every finger of `hand` at orientation `phi`, with its limits.
+pub fn limited_fingers(hand: &PlanarHand, phi: f64) -> Result<Vec<LimitedFinger>, HandError> {
+    hand.fingers
+        .iter()
+        .enumerate()
+        .map(|(i, f)| LimitedFinger::new(f, i + 1, phi))
+        .collect()
+}
+
+/// The finger poses at `P = p`, each marked by whether it keeps within the limits; `None` if a
+/// finger does not reach.
+fn limited_witness(
+    hand: &PlanarHand,
+    fingers: &[LimitedFinger],
+    p: Point,
+    phi: f64,
+    tol: &Tolerance,
+) -> Option<Witness> {
+    let poses = hand
+        .fingers
+        .iter()
+        .zip(fingers)
+        .enumerate()
+        .map(|(i, (f, lf))| {
+            let tip = f.tip_target(p, phi);
+            let slack = tol.length / (lf.l1 + lf.l2);
+            inverse(f, tip, tol).map(|configurations| {
+                let within = configurations.clone().map(|c| {
+                    let q = &c.joint_angles;
+                    lf.allows((q[0], q[1]), slack)
+                });
+                FingerPose {
+                    finger: i + 1,
+                    tip,
+                    configurations,
+                    within_limits: Some(within),
+                }
+            })
+        })
+        .collect::<Option<Vec<_>>>()?;
+    Some(Witness {
+        point: p,
+        fingers: poses,
+    })
+}
+
+/// Finger `n`'s candidate circles as the object turns, for the orientation analysis: each
+/// centre is `E' − R(φ)·p'` with a fixed radius, given as `(E', p', radius)`, in
+/// [`LimitCircle::ALL`] order, leaving out those that do not apply. (The contact circles turn
+/// against the others: `E − l2·u(ψ + φ) − R(φ)p = E − R(φ)(p + l2·u(ψ))`.)
+pub(crate) fn moving_parts(
+    finger: &PlanarFinger,
+    n: usize,
+) -> Result<Vec<(Point, Point, f64)>, HandError> {
+    let f = LimitedFinger::new(finger, n, 0.0)?;
+    let (e, p) = (f.base, finger.contact_vector());
+    let l = &f.limits;
+    let elbow_allows = |theta2: f64| l.theta2.is_none_or(|r| r.contains(theta2, 0.0));
+    let mut out = Vec::with_capacity(CIRCLES);
+    if elbow_allows(0.0) {
+        out.push((e, p, f.l1 + f.l2));
+    }
+    if elbow_allows(PI) {
+        out.push((e, p, (f.l1 - f.l2).abs()));
+    }
+    for c in l.theta2.iter().flat_map(AngleRange::ends) {
+        out.push((e, p, f.reach_at(c)));
+    }
+    for c in l.theta1.iter().flat_map(AngleRange::ends) {
+        out.push((e + Point::unit(c) * f.l1, p, f.l2));
+    }
+    for c in l.psi.iter().flat_map(AngleRange::ends) {
+        out.push((e, p + Point::unit(c) * f.l2, f.l1));
+    }
+    Ok(out)
+}
+
+/// Whether the workspace of `hand` (with limits, in its own frame) at `phi` is not empty.
+pub(crate) fn limited_outcome(
+    hand: &PlanarHand,
+    phi: f64,
+    tol: &Tolerance,
+) -> Result<Outcome, HandError> {
+    Ok(limited_region(hand, phi, tol)?.0)
+}
+
+/// The traced workspace of `hand` (with limits) at `phi`: outcome, region, a point of it.
+pub(crate) fn limited_region(
+    hand: &PlanarHand,
+    phi: f64,
+    tol: &Tolerance,
+) -> Result<(Outcome, crate::region::ArcRegion, Option<Point>), HandError> {
+    let fingers = limited_fingers(hand, phi)?;
+    let circles = limited_circles(&fingers);
+    let membership = LimitedMembership {
+        fingers: &fingers,
+        tol: *tol,
+    };
+    let region = trace(&circles, &membership, tol);
+    Ok(classify_traced(region, &circles, &membership, tol))
+}

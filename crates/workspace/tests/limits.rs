@@ -1,0 +1,296 @@
+//! Joint and contact limits (issue 13): the exact workspace against an oracle that decides
+//! membership by inverse kinematics on a fine grid, full-turn limits against no limits, and
+//! the monotonicity of narrowing a limit.
+
+use std::f64::consts::PI;
+
+use handsynth_workspace::{Outcome, PlanarFinger, PlanarHand, constant_orientation};
+use rand::{Rng as _, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// Whether `theta` (degrees) lies in `[lo, hi]` modulo 360.
+fn in_limit(theta_deg: f64, [lo, hi]: [f64; 2]) -> bool {
+    (theta_deg - lo).rem_euclid(360.0) <= hi - lo
+}
+
+/// Whether finger `f`'s tip reaches `tip` with every angle inside its limits, the object at
+/// orientation `phi` (radians): both elbow solutions, written out from the model in the issue
+/// (θ1 absolute, θ2 from the proximal link to the distal one, ψ the direction from the tip back
+/// along the distal link, less φ).
+fn reaches(f: &PlanarFinger, tip: [f64; 2], phi: f64) -> bool {
+    let (l1, l2) = (f.links[0], f.links[1]);
+    let (dx, dy) = (tip[0] - f.base[0], tip[1] - f.base[1]);
+    let d2 = dx * dx + dy * dy;
+    let c = (d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+    if !(-1.0..=1.0).contains(&c) {
+        return false;
+    }
+    [c.acos(), -c.acos()].iter().any(|&t2| {
+        // The elbow from the tip: A = tip − l2·u(θ1 + θ2), and A − E = l1·u(θ1).
+        let t1 = dy.atan2(dx) - (l2 * t2.sin()).atan2(l1 + l2 * t2.cos());
+        let (ax, ay) = (f.base[0] + l1 * t1.cos(), f.base[1] + l1 * t1.sin());
+        let psi = (ay - tip[1]).atan2(ax - tip[0]) - phi;
+        let deg = |r: f64| r.to_degrees();
+        f.joint_limits_deg
+            .as_ref()
+            .is_none_or(|l| in_limit(deg(t1), l[0]) && in_limit(deg(t2), l[1]))
+            && f.contact_limits_deg.is_none_or(|l| in_limit(deg(psi), l))
+    })
+}
+
+/// The workspace's area by counting grid cells whose centre every finger reaches, over the
+/// box where every finger's full reach overlaps; and the cell's side.
+fn grid_area(hand: &PlanarHand, phi: f64, n: usize) -> (f64, f64) {
+    let mut bbox = [
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::INFINITY,
+    ];
+    for f in &hand.fingers {
+        let (s, c) = phi.sin_cos();
+        let q = [
+            c * f.contact[0] - s * f.contact[1],
+            s * f.contact[0] + c * f.contact[1],
+        ];
+        let r = f.links[0] + f.links[1];
+        let centre = [f.base[0] - q[0], f.base[1] - q[1]];
+        bbox = [
+            bbox[0].max(centre[0] - r),
+            bbox[1].max(centre[1] - r),
+            bbox[2].min(centre[0] + r),
+            bbox[3].min(centre[1] + r),
+        ];
+    }
+    if bbox[0] >= bbox[2] || bbox[1] >= bbox[3] {
+        return (0.0, 0.0);
+    }
+    let h = (bbox[2] - bbox[0]).max(bbox[3] - bbox[1]) / n as f64;
+    let (nx, ny) = (
+        ((bbox[2] - bbox[0]) / h).ceil() as usize,
+        ((bbox[3] - bbox[1]) / h).ceil() as usize,
+    );
+    let mut count = 0usize;
+    for i in 0..nx {
+        for j in 0..ny {
+            let p = [
+                bbox[0] + (i as f64 + 0.5) * h,
+                bbox[1] + (j as f64 + 0.5) * h,
+            ];
+            let all = hand.fingers.iter().all(|f| {
+                let (s, c) = phi.sin_cos();
+                let tip = [
+                    p[0] + c * f.contact[0] - s * f.contact[1],
+                    p[1] + s * f.contact[0] + c * f.contact[1],
+                ];
+                reaches(f, tip, phi)
+            });
+            count += usize::from(all);
+        }
+    }
+    (count as f64 * h * h, h)
+}
+
+fn finger(base: [f64; 2], links: [f64; 2], contact: [f64; 2]) -> PlanarFinger {
+    PlanarFinger {
+        base,
+        links: links.to_vec(),
+        contact,
+        ..Default::default()
+    }
+}
+
+/// A hand of `n` two-link fingers around a unit circle holding an object of radius 0.2–0.4.
+fn random_hand(rng: &mut ChaCha8Rng, n: usize) -> PlanarHand {
+    let r = rng.random_range(0.2..0.4);
+    PlanarHand {
+        fingers: (0..n)
+            .map(|i| {
+                let a = 2.0 * PI * i as f64 / n as f64 + rng.random_range(-0.2..0.2);
+                let b = a + rng.random_range(-0.3..0.3);
+                finger(
+                    [a.cos(), a.sin()],
+                    [rng.random_range(0.45..0.9), rng.random_range(0.45..0.9)],
+                    [r * b.cos(), r * b.sin()],
+                )
+            })
+            .collect(),
+    }
+}
+
+/// Random limits: some joints free, the elbow sometimes of one sign (a fixed working mode).
+fn random_limits(rng: &mut ChaCha8Rng, hand: &mut PlanarHand) {
+    for f in &mut hand.fingers {
+        let interval = |rng: &mut ChaCha8Rng, width: std::ops::Range<f64>| {
+            let lo = rng.random_range(-180.0..180.0);
+            [lo, lo + rng.random_range(width)]
+        };
+        let theta1 = if rng.random_bool(0.8) {
+            interval(rng, 120.0..330.0)
+        } else {
+            [-180.0, 180.0]
+        };
+        let theta2 = match rng.random_range(0..4) {
+            0 => [0.0, rng.random_range(60.0..180.0)],
+            1 => [-rng.random_range(60.0..180.0), 0.0],
+            2 => interval(rng, 90.0..330.0),
+            _ => [-180.0, 180.0],
+        };
+        f.joint_limits_deg = Some(vec![theta1, theta2]);
+        f.contact_limits_deg = rng.random_bool(0.6).then(|| interval(rng, 150.0..330.0));
+    }
+}
+
+#[test]
+fn full_turn_limits_give_exactly_the_answers_without_limits() {
+    let mut rng = ChaCha8Rng::seed_from_u64(13);
+    for case in 0..12 {
+        let hand = random_hand(&mut rng, 2 + case % 3);
+        let phi = rng.random_range(-PI..PI);
+        let mut limited = hand.clone();
+        for (k, f) in limited.fingers.iter_mut().enumerate() {
+            let turn = [[-180.0, 180.0], [0.0, 360.0], [330.0, 690.0]][(case + k) % 3];
+            f.joint_limits_deg = Some(vec![turn, turn]);
+            f.contact_limits_deg = Some(turn);
+        }
+        let free = constant_orientation(&hand, phi).expect("valid");
+        let full = constant_orientation(&limited, phi).expect("valid");
+        assert_eq!(free.outcome, full.outcome, "case {case}");
+        assert_eq!(free.region, full.region, "case {case}");
+    }
+}
+
+#[test]
+fn the_workspace_with_limits_is_the_grid_of_points_inverse_kinematics_accepts() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0x13_0001);
+    let (mut regions, mut checked) = (0, 0);
+    while checked < 40 {
+        let n = 2 + checked % 5;
+        let mut hand = random_hand(&mut rng, n);
+        random_limits(&mut rng, &mut hand);
+        let phi = rng.random_range(-0.6..0.6);
+        let exact = constant_orientation(&hand, phi).expect("valid");
+        let (grid, h) = grid_area(&hand, phi, 300);
+        checked += 1;
+        // A cell is miscounted only where the boundary crosses it: at most √2 × the
+        // perimeter over h such cells, each of area h². Their errors largely cancel: a
+        // quarter of that bound (the 40 cases here reach at most 2 % of it).
+        let allowed = 0.25 * (2f64.sqrt() * exact.region.perimeter * h + 4.0 * h * h);
+        assert!(
+            (exact.region.area - grid).abs() <= allowed,
+            "case {checked}: exact {} ({:?}), grid {grid} (allowed {allowed}), {hand:?}, phi {phi}",
+            exact.region.area,
+            exact.outcome
+        );
+        if exact.outcome == Outcome::Region {
+            regions += 1;
+            let w = exact.witness.as_ref().expect("a witness");
+            for pose in &w.fingers {
+                let ok = pose.within_limits.expect("limits marked");
+                assert!(
+                    ok.iter().any(|&b| b),
+                    "case {checked}: no pose within limits"
+                );
+            }
+        }
+    }
+    assert!(
+        regions >= 12,
+        "only {regions} of {checked} cases had a region"
+    );
+}
+
+#[test]
+fn narrowing_a_limit_never_enlarges_and_the_two_working_modes_cover_the_free_one() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0x13_0002);
+    let mut covered = 0;
+    for case in 0..16 {
+        let mut hand = random_hand(&mut rng, 3);
+        random_limits(&mut rng, &mut hand);
+        // The elbows free, so that the modes split it.
+        for f in &mut hand.fingers {
+            f.joint_limits_deg.as_mut().expect("set")[1] = [-180.0, 180.0];
+        }
+        let phi = rng.random_range(-0.5..0.5);
+        let whole = constant_orientation(&hand, phi).expect("valid");
+        let slack = whole.tolerance.length * whole.region.perimeter.max(1.0);
+        // Finger 1's proximal limit narrowed at both ends.
+        let mut narrow = hand.clone();
+        let l = &mut narrow.fingers[0].joint_limits_deg.as_mut().expect("set")[0];
+        let w = l[1] - l[0];
+        *l = [l[0] + 0.2 * w, l[1] - 0.2 * w];
+        let narrowed = constant_orientation(&narrow, phi).expect("valid");
+        assert!(
+            narrowed.region.area <= whole.region.area + slack,
+            "case {case}: narrowing gave {} > {}",
+            narrowed.region.area,
+            whole.region.area
+        );
+        // Finger 1's working modes.
+        let mode = |sign: f64| {
+            let mut m = hand.clone();
+            m.fingers[0].joint_limits_deg.as_mut().expect("set")[1] = if sign > 0.0 {
+                [0.0, 180.0]
+            } else {
+                [-180.0, 0.0]
+            };
+            constant_orientation(&m, phi).expect("valid").region.area
+        };
+        let (a, b) = (mode(1.0), mode(-1.0));
+        assert!(
+            a <= whole.region.area + slack && b <= whole.region.area + slack,
+            "case {case}"
+        );
+        assert!(
+            a + b >= whole.region.area - slack,
+            "case {case}: modes {a} + {b} < {}",
+            whole.region.area
+        );
+        covered += usize::from(whole.region.area > 0.0);
+    }
+    assert!(covered >= 5, "only {covered} cases had area");
+}
+
+/// The orientations at which the object can be held, with limits, against the engine at
+/// 1440 orientations: every sampled orientation with a workspace lies in an interval, and every
+/// interval wider than two samples holds a sample with a workspace.
+#[test]
+fn orientation_intervals_with_limits_agree_with_dense_sampling() {
+    use handsynth_workspace::feasible_orientations;
+    let mut rng = ChaCha8Rng::seed_from_u64(0x13_0003);
+    let (mut partial, mut cases) = (0, 0);
+    while cases < 6 {
+        let mut hand = random_hand(&mut rng, 2 + cases % 2);
+        random_limits(&mut rng, &mut hand);
+        let set = feasible_orientations(&hand).expect("valid");
+        cases += 1;
+        let inside = |phi: f64| {
+            set.intervals
+                .iter()
+                .any(|&[a, b]| a - 1e-9 <= phi && phi <= b + 1e-9)
+        };
+        let n = 1440;
+        let mut held = Vec::with_capacity(n);
+        for k in 0..n {
+            let phi = -PI + 2.0 * PI * (k as f64 + 0.5) / n as f64;
+            let w = constant_orientation(&hand, phi).expect("valid");
+            let here = w.outcome != Outcome::Empty;
+            assert!(
+                !here || inside(phi),
+                "case {cases}: held at {phi} outside {:?}",
+                set.intervals
+            );
+            held.push((phi, here));
+        }
+        for &[a, b] in &set.intervals {
+            if b - a > 4.0 * PI / n as f64 {
+                assert!(
+                    held.iter().any(|&(phi, h)| h && a <= phi && phi <= b),
+                    "case {cases}: nothing held in [{a}, {b}]"
+                );
+            }
+        }
+        partial += usize::from(set.total > 0.0 && set.total < 2.0 * PI - 1e-9);
+    }
+    assert!(partial >= 2, "only {partial} hands had a partial range");
+}
