@@ -344,8 +344,9 @@ pub fn trace_with(
 }
 
 impl ArcRegion {
-    /// The region without its spurs: an arc that leaves a point with more arcs leaving it than
-    /// arriving and leads nowhere (no arc starts where it ends), or the reverse; area,
+    /// The region without its spurs: an arc that leaves a point beside another arc, along that
+    /// arc's circle, with more arcs leaving the point than arriving, and leads nowhere (no arc
+    /// starts where it ends), or the reverse; area,
     /// perimeter and bounding box summed again. A boundary is closed curves, so at every
     /// vertex as many arcs arrive as leave; where circles run within rounding of each other
     /// for a stretch (two fingers whose swept circles are 13 tolerances apart, fuzzing's F8;
@@ -366,21 +367,46 @@ impl ArcRegion {
             .iter()
             .map(|a| (a.point_at(0.0), a.point_at(1.0)))
             .collect();
-        let mut spur = vec![false; ends.len()];
-        // How many arcs not yet dropped start (`end` 0) or end (1) at `p`.
-        let at = |p: Point, end: usize, spur: &[bool]| {
+        // An arc whose ends are within the tolerance of each other is a point here: it
+        // neither counts at a vertex nor is dropped (fuzzing's F13: one 0.4 tolerances long
+        // made its neighbour's start look like two arcs leaving).
+        let mut spur: Vec<bool> = vec![false; ends.len()];
+        let short: Vec<bool> = ends
+            .iter()
+            .map(|&(s, e)| s.distance(e) <= tol.length)
+            .collect();
+        // How many arcs not yet dropped start (`end` 0) or end (1) at `p`, other than `not`.
+        let at = |p: Point, end: usize, spur: &[bool], not: usize| {
             (0..ends.len())
                 .filter(|&j| {
                     let q = if end == 0 { ends[j].0 } else { ends[j].1 };
-                    !spur[j] && q.distance(p) <= tol.length
+                    j != not && !spur[j] && !short[j] && q.distance(p) <= tol.length
                 })
                 .count()
+        };
+        // A copy: arc `k` leaves `p` (`end` 0; or reaches it, 1) beside another arc that does
+        // the same, along that arc's circle (its middle within the tolerance of it), and more
+        // arcs leave (reach) `p` than reach (leave) it. A lone arc whose next piece is missing
+        // is a gap, not a copy, and stays.
+        let copy = |k: usize, p: Point, end: usize, spur: &[bool]| {
+            let middle = self.arcs[k].point_at(0.5);
+            let beside = (0..ends.len()).any(|j| {
+                let q = if end == 0 { ends[j].0 } else { ends[j].1 };
+                let c = self.arcs[j].circle;
+                j != k
+                    && !spur[j]
+                    && !short[j]
+                    && q.distance(p) <= tol.length
+                    && (middle.distance(c.center) - c.radius).abs() <= tol.length
+            });
+            beside && at(p, end, spur, usize::MAX) > at(p, 1 - end, spur, usize::MAX)
         };
         while let Some(k) = (0..ends.len()).find(|&k| {
             let (s, e) = ends[k];
             !spur[k]
-                && ((at(e, 0, &spur) == 0 && at(s, 0, &spur) > at(s, 1, &spur))
-                    || (at(s, 1, &spur) == 0 && at(e, 1, &spur) > at(e, 0, &spur)))
+                && !short[k]
+                && ((at(e, 0, &spur, k) == 0 && copy(k, s, 0, &spur))
+                    || (at(s, 1, &spur, k) == 0 && copy(k, e, 1, &spur)))
         }) {
             spur[k] = true;
         }

@@ -741,3 +741,50 @@ fn fuzzing_findings_f3_f8_f10_a_range_never_beats_its_sub_ranges() {
         }
     }
 }
+
+/// Fuzzing's F13 (fuzz/RESULTS.md): over a turn 9e-9 rad short of full, a finger's hole is a
+/// loop of its circle `ρ + r` closed by end-circle pieces 3.5 tolerances long; with one of
+/// them missing, the first spur rule dropped the whole loop as leading nowhere, and the range's
+/// workspace lost the hole (3.4 times its sub-range's area). A lone arc is a gap, not a copy.
+#[test]
+fn fuzzing_finding_f13_a_hole_is_never_dropped_as_a_spur() {
+    let f = |base: [f64; 2], links: [f64; 2], contact: [f64; 2]| PlanarFinger {
+        base,
+        links: links.to_vec(),
+        contact,
+    };
+    let twin = f(
+        [4.70588235294116e-5, 4.70588235294116e-5],
+        [0.0003815686274509804, 0.0003815686274509804],
+        [0.00010170267314715946, -0.00014181057061963463],
+    );
+    let hand = PlanarHand {
+        fingers: vec![
+            twin.clone(),
+            twin,
+            f(
+                [4.7058827720363186e-5, 4.70588235294116e-5],
+                [0.0003815686274509804, 0.0007055407477788489],
+                [0.00010170288558326694, -0.0001418104182660119],
+            ),
+        ],
+    };
+    let (a, b) = (-3.1389317665239753, 3.144253531958867);
+    let range = total_orientation(&hand, a, b).expect("valid");
+    let sub = total_orientation(&hand, a, 2.113474246696586).expect("valid");
+    let slack = range.tolerance.length * range.region.perimeter.max(sub.region.perimeter);
+    assert!(
+        range.region.area <= sub.region.area + slack.max(range.tolerance.area),
+        "range {} above its sub-range's {}",
+        range.region.area,
+        sub.region.area
+    );
+    // The full turn's closed form: finger 1's disk d ≤ R − ρ less finger 3's hole d < ρ + r.
+    let full = total_orientation(&hand, a, a + 7.0).expect("valid");
+    assert!(
+        (range.region.area - full.region.area).abs() <= 1e-3 * full.region.area,
+        "range {} against the full turn's {}",
+        range.region.area,
+        full.region.area
+    );
+}
