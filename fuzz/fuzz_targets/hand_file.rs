@@ -32,6 +32,7 @@ fuzz_target!(|data: &[u8]| {
             if let Some(fingers) = expected
                 && (2..=ACCEPTED_FINGERS).contains(&fingers.len())
                 && fingers.iter().all(in_documented_ranges)
+                && limits_fit(&fingers)
             {
                 panic!("a well-formed hand with values in range was refused: {e}");
             }
@@ -76,8 +77,10 @@ fn check_position(text: &str, e: &HandError) {
 }
 
 /// The fingers of `text` read straight from its TOML, if it is exactly a top-level `finger`
-/// array of tables with the keys `base`, `links` and `contact` and nothing else, `base` and
-/// `contact` arrays of two numbers, `links` an array of numbers (integers read as floats).
+/// array of tables with the keys `base`, `links` and `contact` (and optionally
+/// `joint_limits_deg`, a list of pairs of numbers, and `contact_limits_deg`, a pair) and
+/// nothing else, `base` and `contact` arrays of two numbers, `links` an array of numbers
+/// (integers read as floats).
 fn reading(text: &str) -> Option<Vec<PlanarFinger>> {
     let table: toml::Table = toml::from_str(text).ok()?;
     if table.len() != 1 {
@@ -88,7 +91,13 @@ fn reading(text: &str) -> Option<Vec<PlanarFinger>> {
         .iter()
         .map(|f| {
             let f = f.as_table()?;
-            if f.len() != 3 {
+            let optional = ["joint_limits_deg", "contact_limits_deg"];
+            let required = ["base", "links", "contact"];
+            if !required.iter().all(|k| f.contains_key(*k))
+                || !f
+                    .keys()
+                    .all(|k| required.contains(&k.as_str()) || optional.contains(&k.as_str()))
+            {
                 return None;
             }
             let number = |v: &toml::Value| match v {
@@ -100,11 +109,28 @@ fn reading(text: &str) -> Option<Vec<PlanarFinger>> {
                 f.get(key)?.as_array()?.iter().map(number).collect()
             };
             let point = |key: &str| -> Option<[f64; 2]> { numbers(key)?.try_into().ok() };
+            let pair = |v: &toml::Value| -> Option<[f64; 2]> {
+                v.as_array()?
+                    .iter()
+                    .map(number)
+                    .collect::<Option<Vec<_>>>()?
+                    .try_into()
+                    .ok()
+            };
+            let joint_limits_deg = match f.get("joint_limits_deg") {
+                None => None,
+                Some(v) => Some(v.as_array()?.iter().map(pair).collect::<Option<Vec<_>>>()?),
+            };
+            let contact_limits_deg = match f.get("contact_limits_deg") {
+                None => None,
+                Some(v) => Some(pair(v)?),
+            };
             Some(PlanarFinger {
                 base: point("base")?,
                 links: numbers("links")?,
                 contact: point("contact")?,
-                ..Default::default()
+                joint_limits_deg,
+                contact_limits_deg,
             })
         })
         .collect()
@@ -113,9 +139,26 @@ fn reading(text: &str) -> Option<Vec<PlanarFinger>> {
 /// The documented ranges (`HandError::BadLength`, `BadCoordinate`): links from 1e-100 to
 /// 1e100, coordinates of magnitude at most 1e100, at least one link.
 fn in_documented_ranges(f: &PlanarFinger) -> bool {
+    let limit =
+        |[lo, hi]: [f64; 2]| lo.abs() <= 1e100 && hi.abs() <= 1e100 && lo <= hi && hi - lo <= 360.0;
     !f.links.is_empty()
         && f.links.iter().all(|l| (1e-100..=1e100).contains(l))
         && f.base.iter().chain(&f.contact).all(|x| x.abs() <= 1e100)
+        && f.joint_limits_deg
+            .as_ref()
+            .is_none_or(|l| l.len() == f.links.len() && l.iter().all(|&j| limit(j)))
+        && f.contact_limits_deg.is_none_or(limit)
+}
+
+/// Whether the fingers may be one hand: limits narrower than a turn need every finger to have
+/// two links (`HandError::LimitsNeedTwoLinks`).
+fn limits_fit(fingers: &[PlanarFinger]) -> bool {
+    let narrow = |l: &[f64; 2]| l[1] - l[0] < 360.0;
+    let limited = fingers.iter().any(|f| {
+        f.contact_limits_deg.as_ref().is_some_and(narrow)
+            || f.joint_limits_deg.iter().flatten().any(narrow)
+    });
+    !limited || fingers.iter().all(|f| f.links.len() == 2)
 }
 
 /// Every answer about an accepted hand is finite, and the workspace's measures make sense.

@@ -49,8 +49,11 @@ fn examples(lines: &[&str]) -> Vec<Example> {
 }
 
 fn run(args: &[String]) -> String {
+    // From the repository's root, as a reader of the README runs them (`examples/…`).
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
     let output = Command::cargo_bin("handsynth")
         .expect("the binary is built")
+        .current_dir(root)
         .args(args)
         .output()
         .expect("the binary runs");

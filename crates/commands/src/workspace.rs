@@ -1,7 +1,9 @@
 //! `workspace`: the exact constant-orientation workspace of a planar hand, or with a range of
 //! orientations the total-orientation workspace ([`total`]).
 
+use handsynth_workspace::CircleKind;
 use handsynth_workspace::criteria::{exact_nonempty, report_eq20_holds};
+use handsynth_workspace::limits::limit_circle_ref;
 use handsynth_workspace::workspace::circle_ref;
 use handsynth_workspace::{
     Outcome, Point, Witness, Workspace, constant_orientation, degrees_to_radians,
@@ -111,8 +113,13 @@ impl WorkspaceAnswer {
 pub struct ArcRow {
     /// The finger whose annulus it bounds.
     pub finger: usize,
-    /// Its outer or inner circle.
+    /// Its outer or inner circle (with limits: `outer` where the region lies inside the
+    /// circle, `inner` where outside).
     pub side: handsynth_workspace::CircleKind,
+    /// With limits: which of the finger's candidate circles (`stretched`, `folded`,
+    /// `elbow_at_start`, …, `contact_at_end`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limit: Option<handsynth_workspace::limits::LimitCircle>,
     /// The circle's centre.
     pub center: Point,
     /// Its radius.
@@ -134,6 +141,9 @@ pub struct PoseRow {
     pub elbow_a_deg: Vec<f64>,
     /// Its joint angles in elbow mode b, degrees.
     pub elbow_b_deg: Vec<f64>,
+    /// For a finger with limits: whether mode a and mode b keep every angle within its limit.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub within_limits: Option<[bool; 2]>,
 }
 
 /// A point of the workspace, with every finger's pose.
@@ -208,10 +218,22 @@ fn answer(chosen: ChosenHand, w: Workspace, phi_deg: f64) -> ConstantWorkspaceAn
         .merged_arcs()
         .iter()
         .map(|a| {
-            let c = circle_ref(a.index);
+            let (finger, side, limit) = if w.limited {
+                let (finger, kind) = limit_circle_ref(a.index);
+                let side = if a.sweep >= 0.0 {
+                    CircleKind::Outer
+                } else {
+                    CircleKind::Inner
+                };
+                (finger, side, Some(kind))
+            } else {
+                let c = circle_ref(a.index);
+                (c.finger, c.kind, None)
+            };
             ArcRow {
-                finger: c.finger,
-                side: c.kind,
+                finger,
+                side,
+                limit,
                 center: a.circle.center,
                 radius: a.circle.radius,
                 start_deg: a.start.to_degrees(),
@@ -269,6 +291,7 @@ pub(crate) fn poses(witness: &Witness) -> Vec<PoseRow> {
             tip: p.tip,
             elbow_a_deg: degrees(&p.configurations[0]),
             elbow_b_deg: degrees(&p.configurations[1]),
+            within_limits: p.within_limits,
         })
         .collect()
 }
@@ -278,12 +301,19 @@ pub(crate) fn pose_lines(fingers: &[PoseRow]) -> String {
     fingers
         .iter()
         .map(|f| {
+            let mark = |k: usize| match f.within_limits {
+                Some(within) if within[k] => " (within limits)",
+                Some(_) => " (outside limits)",
+                None => "",
+            };
             format!(
-                "  finger {}: tip at {}\n    elbow a: {}    elbow b: {}\n",
+                "  finger {}: tip at {}\n    elbow a: {}{}    elbow b: {}{}\n",
                 f.finger,
                 point(f.tip),
                 degrees(&f.elbow_a_deg),
-                degrees(&f.elbow_b_deg)
+                mark(0),
+                degrees(&f.elbow_b_deg),
+                mark(1)
             )
         })
         .collect()
@@ -427,7 +457,9 @@ fn arc_table(a: &ConstantWorkspaceAnswer) -> Table {
     for r in &a.arcs {
         t.push(vec![
             r.finger.to_string(),
-            side_name(r.side).to_owned(),
+            r.limit
+                .map_or(side_name(r.side), |l| l.describe())
+                .to_owned(),
             point(r.center),
             num(r.radius, 6),
             format!("{}°", num(r.start_deg, 4)),
@@ -445,7 +477,7 @@ fn arc_csv(a: &ConstantWorkspaceAnswer) -> Table {
     for r in &a.arcs {
         t.push(vec![
             r.finger.to_string(),
-            side_name(r.side).to_owned(),
+            r.limit.map_or(side_name(r.side), |l| l.name()).to_owned(),
             r.center.x.to_string(),
             r.center.y.to_string(),
             r.radius.to_string(),

@@ -89,6 +89,13 @@ pub fn number_with(v: f64, digits: Digits) -> String {
     if v.is_infinite() {
         return if v > 0.0 { "∞" } else { "\u{2212}∞" }.to_owned();
     }
+    // From 1e15 up a fixed-point form is all integer digits, most of them not the value's
+    // (f64 has 17 significant ones; `--phi 1e300` printed 301 digits): the exponent form says
+    // what the value is.
+    if v.abs() >= 1e15 {
+        // Rust's shortest form that reads back as `v`: `1e300`, not `1.0000000000000001e300`.
+        return true_minus(&format!("{v:e}"));
+    }
     let ascii = match digits {
         Digits::Decimals(d) => format!("{v:.d$}"),
         Digits::AtMostDecimals(d) => trim_zeros(&format!("{v:.d$}")),
@@ -240,6 +247,17 @@ mod tests {
     /// The cases of the formatters this one replaced (`short` of the workspace picture and the
     /// charts, `significant` of the heat map, `label` of the axes), with the true minus sign
     /// and trimmed exponents they now share.
+    /// Noticed in issue 12's work: `--phi 1e300` printed all 301 integer digits in the title.
+    #[test]
+    fn huge_values_are_written_with_an_exponent_whatever_the_digits() {
+        assert_eq!(number_with(1e300, Digits::AtMostDecimals(3)), "1e300");
+        assert_eq!(number_with(-2.5e20, Digits::Decimals(2)), "\u{2212}2.5e20");
+        assert_eq!(
+            number_with(123_456.5, Digits::AtMostDecimals(3)),
+            "123456.5"
+        );
+    }
+
     #[test]
     fn numbers_follow_one_contract() {
         assert_eq!(number(10.503_61), "10.5");

@@ -183,15 +183,20 @@ pub(crate) fn frame_for(hand: &PlanarHand, workspace: &Workspace) -> Frame {
     Frame::square(cx - 0.5 * span, cy - 0.5 * span, span)
 }
 
-/// The joint positions (base … tip) of the finger of `pose`, in its first configuration.
+/// The joint positions (base … tip) of the finger of `pose`, in its first configuration
+/// within the finger's limits (the first, without limits).
 fn finger_points(
     hand: &PlanarHand,
     pose: &handsynth_workspace::workspace::FingerPose,
 ) -> Vec<Point> {
+    let mode = pose
+        .within_limits
+        .and_then(|w| w.iter().position(|&ok| ok))
+        .unwrap_or(0);
     pose.finger
         .checked_sub(1)
         .and_then(|i| hand.fingers.get(i))
-        .map(|f| forward(f, &pose.configurations[0]))
+        .map(|f| forward(f, &pose.configurations[mode]))
         .unwrap_or_default()
 }
 
@@ -373,6 +378,7 @@ pub fn total_workspace_svg_with(
         ruled_out_by: None,
         annuli: hand.annuli(a),
         tolerance: total.tolerance,
+        limited: false,
     };
     let orientation = Orientation {
         subtitle: format!(

@@ -366,3 +366,38 @@ fn a_synthesis_whose_answer_would_be_too_large_is_refused_before_it_runs() {
     assert_eq!(status, 200, "{body}");
     assert_eq!(calls.load(Ordering::SeqCst), 1);
 }
+
+/// A client that asks for a large answer and never reads it is dropped once a write has made
+/// no progress for `idle_timeout`: with one connection allowed, the next client is then
+/// served (without the write timeout it would wait for ever).
+#[test]
+fn a_client_that_stops_reading_its_answer_is_dropped_at_the_write_timeout() {
+    let limits = Limits {
+        max_connections: 1,
+        ..short()
+    };
+    // 64 MiB: far more than the loopback's socket buffers hold.
+    let big = axum::Router::new()
+        .route(
+            "/big",
+            axum::routing::get(|| async { vec![b'x'; 64 << 20] }),
+        )
+        .route("/small", axum::routing::get(|| async { "ok" }));
+    let server = Server::start(big, limits);
+    let mut stalled = server.connect();
+    stalled
+        .write_all(b"GET /big HTTP/1.1\r\nHost: test\r\n\r\n")
+        .expect("sent");
+    // Let the server fill the buffers and stall.
+    std::thread::sleep(Duration::from_millis(200));
+    let started = Instant::now();
+    let mut next = server.connect();
+    let (status, body) = get_on(&mut next, "/small");
+    assert_eq!((status, body.as_str()), (200, "ok"));
+    let waited = started.elapsed();
+    assert!(
+        waited < Duration::from_secs(3),
+        "the next client waited {waited:?}"
+    );
+    drop(stalled);
+}

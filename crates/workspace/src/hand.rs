@@ -96,6 +96,16 @@ pub enum HandError {
         /// How many joints the finger has.
         joints: usize,
     },
+    /// A finger of other than two links in a hand with limits.
+    #[error(
+        "finger {finger} has {links} link(s) in a hand with limits: the workspace with limits is computed exactly when every finger has two links (give every finger two links, or no limits narrower than a turn)"
+    )]
+    LimitsNeedTwoLinks {
+        /// The finger, 1-based.
+        finger: usize,
+        /// How many links it has.
+        links: usize,
+    },
     /// Limits the analysis cannot yet take exactly.
     #[error("{what}: {why}")]
     Unsupported {
@@ -412,6 +422,19 @@ impl PlanarHand {
                 limit(&format!("finger {n} contact_limits_deg"), l)?;
             }
         }
+        let narrow = |l: &Point2| l[1] - l[0] < 360.0;
+        let limited = self.fingers.iter().any(|f| {
+            f.contact_limits_deg.as_ref().is_some_and(narrow)
+                || f.joint_limits_deg.iter().flatten().any(narrow)
+        });
+        if let Some(i) = self.fingers.iter().position(|f| f.links.len() != 2)
+            && limited
+        {
+            return Err(HandError::LimitsNeedTwoLinks {
+                finger: i + 1,
+                links: self.fingers[i].links.len(),
+            });
+        }
         Ok(())
     }
 
@@ -474,7 +497,8 @@ impl PlanarHand {
             // Point at the finger table the problem is in.
             let line = match &e {
                 HandError::NoLinks { finger } => file.finger.get(finger - 1),
-                HandError::LimitCount { finger, .. } => file.finger.get(finger - 1),
+                HandError::LimitCount { finger, .. }
+                | HandError::LimitsNeedTwoLinks { finger, .. } => file.finger.get(finger - 1),
                 HandError::BadLength { field, .. }
                 | HandError::BadCoordinate { field, .. }
                 | HandError::BadLimit { field, .. } => field

@@ -37,7 +37,7 @@ use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
 use crate::hand::{HandError, PlanarFinger, PlanarHand};
 use crate::kinematics::inverse;
-use crate::region::{Membership, Side, trace};
+use crate::region::{Membership, Side, deepest_point, trace};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
     CircleKind, CircleRef, FingerPose, Outcome, RuledOut, Witness, Workspace, classify_traced,
@@ -48,6 +48,10 @@ use crate::workspace::{
 /// (angles near the stretched finger are good to about 1e-12 rad there), near enough that only
 /// slivers inside the tolerance's allowance are missed.
 pub const PROBE: f64 = 2.0;
+
+/// How close to the deepest point of the region the witness of a hand with limits is, as a
+/// fraction of the hand's size: the issue's "to 1e-6 of the hand's size".
+pub const DEPTH: f64 = 1e-6;
 
 /// An interval of angles, radians: from `start` counter-clockwise through `width`
 /// (`0 ≤ width < 2π`).
@@ -98,8 +102,8 @@ pub struct FingerLimits {
 
 impl FingerLimits {
     /// The limits of finger `n` (1-based): `None` if it has none narrower than a turn. Limits
-    /// on a finger of other than two links are refused: its reach with limits is not yet
-    /// computed exactly.
+    /// on a finger of other than two links are refused (as [`PlanarHand::validate`] does): its
+    /// reach with limits is not yet computed exactly.
     pub fn of(finger: &PlanarFinger, n: usize) -> Result<Option<FingerLimits>, HandError> {
         let joints = finger.joint_limits_deg.as_ref().map(|l| {
             l.iter()
@@ -115,9 +119,9 @@ impl FingerLimits {
             return Ok(None);
         }
         if finger.links.len() != 2 {
-            return Err(HandError::Unsupported {
-                what: format!("finger {n} has {} link(s) and limits", finger.links.len()),
-                why: "the workspace with limits is computed exactly for fingers of two links only; give this finger full-turn limits or two links",
+            return Err(HandError::LimitsNeedTwoLinks {
+                finger: n,
+                links: finger.links.len(),
             });
         }
         let joint = |k: usize| joints.as_ref().and_then(|j| j[k]);
@@ -166,6 +170,34 @@ pub enum LimitCircle {
 pub const CIRCLES: usize = 8;
 
 impl LimitCircle {
+    /// Its name in JSON and CSV.
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitCircle::Stretched => "stretched",
+            LimitCircle::Folded => "folded",
+            LimitCircle::ElbowAtStart => "elbow_at_start",
+            LimitCircle::ElbowAtEnd => "elbow_at_end",
+            LimitCircle::ProximalAtStart => "proximal_at_start",
+            LimitCircle::ProximalAtEnd => "proximal_at_end",
+            LimitCircle::ContactAtStart => "contact_at_start",
+            LimitCircle::ContactAtEnd => "contact_at_end",
+        }
+    }
+
+    /// Short, for tables.
+    pub fn describe(self) -> &'static str {
+        match self {
+            LimitCircle::Stretched => "stretched",
+            LimitCircle::Folded => "folded",
+            LimitCircle::ElbowAtStart => "θ2 at its start",
+            LimitCircle::ElbowAtEnd => "θ2 at its end",
+            LimitCircle::ProximalAtStart => "θ1 at its start",
+            LimitCircle::ProximalAtEnd => "θ1 at its end",
+            LimitCircle::ContactAtStart => "ψ at its start",
+            LimitCircle::ContactAtEnd => "ψ at its end",
+        }
+    }
+
     /// All of them, in candidate order.
     pub const ALL: [LimitCircle; CIRCLES] = [
         LimitCircle::Stretched,
@@ -350,8 +382,9 @@ pub fn limited_circles(fingers: &[LimitedFinger]) -> Vec<Circle> {
 }
 
 /// [`constant_orientation`](crate::constant_orientation) of a hand with limits: in the hand's
-/// own frame, traced over every finger's candidate circles with [`LimitedMembership`], the
-/// witness's poses marked by whether they keep within the limits.
+/// own frame, traced over every finger's candidate circles with [`LimitedMembership`]; the
+/// witness is the region's deepest point ([`deepest_point`], to [`DEPTH`] of the hand's size),
+/// its poses marked by whether they keep within the limits.
 pub(crate) fn limited_constant_orientation(
     hand: &PlanarHand,
     phi: f64,
@@ -360,7 +393,18 @@ pub(crate) fn limited_constant_orientation(
     let own = frame.own(hand);
     let tol = own.tolerance();
     let fingers = limited_fingers(&own, phi)?;
-    let (outcome, region, point) = limited_region(&own, phi, &tol)?;
+    let (outcome, region, mut point) = limited_region(&own, phi, &tol)?;
+    if outcome == Outcome::Region {
+        // The pose a designer would believe: the point deepest inside the region, where every
+        // finger has the most room (issue 13), not the first point the search found.
+        let membership = LimitedMembership {
+            fingers: &fingers,
+            tol,
+        };
+        if let Some((deepest, _, _)) = deepest_point(&region, &membership, DEPTH * tol.scale) {
+            point = Some(deepest);
+        }
+    }
     let witness = point.and_then(|p| limited_witness(&own, &fingers, p, phi, &tol));
     let ruled_out_by = (outcome == Outcome::Empty).then(|| RuledOut {
         fingers: (1..=fingers.len()).collect(),
@@ -383,6 +427,7 @@ pub(crate) fn limited_constant_orientation(
         ruled_out_by,
         annuli: hand.annuli(phi),
         tolerance: frame.tolerance(tol),
+        limited: true,
     })
 }
 
@@ -486,4 +531,17 @@ pub(crate) fn limited_region(
     };
     let region = trace(&circles, &membership, tol);
     Ok(classify_traced(region, &circles, &membership, tol))
+}
+
+/// The outcome alone of the workspace of `hand` (with or without limits) at `phi` (radians):
+/// what [`constant_orientation`](crate::constant_orientation) decides, without its witness.
+pub fn outcome_at(hand: &PlanarHand, phi: f64) -> Result<Outcome, HandError> {
+    hand.validate()?;
+    let own = HandFrame::of(hand).own(hand);
+    let tol = own.tolerance();
+    if has_limits(&own)? {
+        limited_outcome(&own, phi, &tol)
+    } else {
+        Ok(crate::constant_orientation(hand, phi)?.outcome)
+    }
 }

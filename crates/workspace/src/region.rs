@@ -77,6 +77,23 @@ impl Arc {
         self.circle.point_at(self.start + t * self.sweep)
     }
 
+    /// The distance from `p` to the arc: to its circle where `p`'s direction from the centre
+    /// falls within the arc, else to the nearer end.
+    pub fn distance_to(&self, p: Point) -> f64 {
+        let w = p - self.circle.center;
+        let (lo, width) = if self.sweep >= 0.0 {
+            (self.start, self.sweep)
+        } else {
+            (self.end(), -self.sweep)
+        };
+        if normalize_angle(w.angle() - lo) <= width {
+            (w.norm() - self.circle.radius).abs()
+        } else {
+            p.distance(self.point_at(0.0))
+                .min(p.distance(self.point_at(1.0)))
+        }
+    }
+
     /// Length of the arc.
     pub fn length(&self) -> f64 {
         self.circle.radius * self.sweep.abs()
@@ -429,6 +446,124 @@ impl ArcRegion {
         self
     }
 }
+
+/// The point of the region farthest from its boundary (the centre of its largest inscribed
+/// circle) and that distance, to `resolution`: no point of the region lies farther from the
+/// boundary than the distance returned plus `resolution`, unless the search stopped at
+/// [`DEEPEST_CELLS`] cells, which the third value then says (with the bound it reached).
+///
+/// Best-first branch and bound over squares of the bounding box: the distance to the boundary
+/// changes by at most the distance moved, so no point of a square of half-side `h` about `c`
+/// lies farther from the boundary than `d(c) + h·√2`; squares that cannot beat the best point
+/// found by more than `resolution` are dropped, the others split in four. Only points that
+/// `membership` holds count.
+pub fn deepest_point(
+    region: &ArcRegion,
+    membership: &impl Membership,
+    resolution: f64,
+) -> Option<(Point, f64, Option<f64>)> {
+    use std::cmp::Ordering;
+    use std::collections::BinaryHeap;
+
+    /// A square to look in: its centre, half-side and upper bound.
+    struct Cell {
+        centre: Point,
+        half: f64,
+        bound: f64,
+    }
+    impl PartialEq for Cell {
+        fn eq(&self, other: &Self) -> bool {
+            self.bound == other.bound
+        }
+    }
+    impl Eq for Cell {}
+    impl PartialOrd for Cell {
+        fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+            Some(self.cmp(other))
+        }
+    }
+    impl Ord for Cell {
+        fn cmp(&self, other: &Self) -> Ordering {
+            self.bound.total_cmp(&other.bound)
+        }
+    }
+
+    let b = region.bbox?;
+    if region.arcs.is_empty() {
+        return None;
+    }
+    let depth = |p: Point| {
+        region
+            .arcs
+            .iter()
+            .map(|a| a.distance_to(p))
+            .fold(f64::INFINITY, f64::min)
+    };
+    // A square's bound. From a centre inside, `d(c) + h·√2`. From a centre outside, a point
+    // of the square inside is at most `h·√2` from the boundary (the segment to the centre
+    // crosses it), and a square whose centre is farther than `h·√2` from the boundary holds
+    // none at all (`None`: dropped).
+    let cell = |centre: Point, half: f64| {
+        let (d, reach) = (depth(centre), half * std::f64::consts::SQRT_2);
+        let bound = if membership.contains(centre) {
+            d + reach
+        } else if d <= reach {
+            reach
+        } else {
+            return None;
+        };
+        Some(Cell {
+            centre,
+            half,
+            bound,
+        })
+    };
+    let mut best: Option<(Point, f64)> = None;
+    let consider = |p: Point, best: &mut Option<(Point, f64)>| {
+        let d = depth(p);
+        if best.is_none_or(|(_, b)| d > b) && membership.contains(p) {
+            *best = Some((p, d));
+        }
+    };
+    // A point on the boundary's arcs' middles, pushed inward, seeds the search.
+    for a in &region.arcs {
+        let m = a.point_at(0.5);
+        let inward = {
+            let out = (m - a.circle.center) * (1.0 / a.circle.radius);
+            if a.sweep >= 0.0 { -out } else { out }
+        };
+        consider(m + inward * (4.0 * resolution), &mut best);
+    }
+    let half = 0.5 * (b[2] - b[0]).max(b[3] - b[1]);
+    let mut heap = BinaryHeap::new();
+    heap.extend(cell(
+        Point::new(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3])),
+        half,
+    ));
+    let mut cells = 0;
+    while let Some(c) = heap.pop() {
+        let found = best.map_or(0.0, |(_, d)| d);
+        if c.bound <= found + resolution {
+            break;
+        }
+        cells += 1;
+        if cells > DEEPEST_CELLS {
+            return best.map(|(p, d)| (p, d, Some(c.bound)));
+        }
+        consider(c.centre, &mut best);
+        let h = 0.5 * c.half;
+        for (dx, dy) in [(-h, -h), (h, -h), (-h, h), (h, h)] {
+            heap.extend(cell(c.centre + Point::new(dx, dy), h));
+        }
+    }
+    best.map(|(p, d)| (p, d, None))
+}
+
+/// The most squares [`deepest_point`] looks in. Where the deepest points form a ridge (an
+/// annular sector between two concentric circles: its middle arc is deepest all along), the
+/// certificate needs squares along the whole ridge at the resolution; the search stops here
+/// instead (some 20 ms) and says how far from the deepest its answer may be.
+pub const DEEPEST_CELLS: usize = 20_000;
 
 /// A point strictly inside the region, with its clearance (its distance to the nearest
 /// candidate circle, so that a clearance above the tolerance proves the region has interior).

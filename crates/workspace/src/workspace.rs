@@ -165,6 +165,11 @@ pub struct Workspace {
     pub annuli: Vec<Annulus>,
     /// The tolerance used.
     pub tolerance: Tolerance,
+    /// Whether some finger has limits: then the region's arcs name
+    /// [`limit_circle_ref`](crate::limits::limit_circle_ref) candidates, eight a finger,
+    /// instead of [`circle_ref`]'s two.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub limited: bool,
 }
 
 /// The outcome and a point of the intersection of `annuli`, if not empty.
@@ -354,6 +359,7 @@ pub fn constant_orientation(hand: &PlanarHand, phi: f64) -> Result<Workspace, Ha
         ruled_out_by,
         annuli: hand.annuli(phi),
         tolerance: frame.tolerance(tol),
+        limited: false,
     })
 }
 

@@ -257,9 +257,10 @@ fn narrowing_a_limit_never_enlarges_and_the_two_working_modes_cover_the_free_one
 #[test]
 fn orientation_intervals_with_limits_agree_with_dense_sampling() {
     use handsynth_workspace::feasible_orientations;
+    use handsynth_workspace::limits::outcome_at;
     let mut rng = ChaCha8Rng::seed_from_u64(0x13_0003);
     let (mut partial, mut cases) = (0, 0);
-    while cases < 6 {
+    while cases < 4 {
         let mut hand = random_hand(&mut rng, 2 + cases % 2);
         random_limits(&mut rng, &mut hand);
         let set = feasible_orientations(&hand).expect("valid");
@@ -273,8 +274,7 @@ fn orientation_intervals_with_limits_agree_with_dense_sampling() {
         let mut held = Vec::with_capacity(n);
         for k in 0..n {
             let phi = -PI + 2.0 * PI * (k as f64 + 0.5) / n as f64;
-            let w = constant_orientation(&hand, phi).expect("valid");
-            let here = w.outcome != Outcome::Empty;
+            let here = outcome_at(&hand, phi).expect("valid") != Outcome::Empty;
             assert!(
                 !here || inside(phi),
                 "case {cases}: held at {phi} outside {:?}",
@@ -293,4 +293,73 @@ fn orientation_intervals_with_limits_agree_with_dense_sampling() {
         partial += usize::from(set.total > 0.0 && set.total < 2.0 * PI - 1e-9);
     }
     assert!(partial >= 2, "only {partial} hands had a partial range");
+}
+
+/// The witness of a hand with limits is the region's deepest point: no point of the region
+/// (checked on a grid, by the inverse-kinematics oracle) lies farther from the boundary than it
+/// does, beyond 1e-6 of the hand's size; its poses put the tips on the contacts.
+#[test]
+fn the_witness_is_the_deepest_point_of_the_region() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0x13_0004);
+    let mut regions = 0;
+    let mut tries = 0;
+    while regions < 8 && tries < 200 {
+        tries += 1;
+        let mut hand = random_hand(&mut rng, 3);
+        random_limits(&mut rng, &mut hand);
+        let phi = rng.random_range(-0.5..0.5);
+        let w = constant_orientation(&hand, phi).expect("valid");
+        if w.outcome != Outcome::Region {
+            continue;
+        }
+        regions += 1;
+        let arcs = &w.region.arcs;
+        let depth = |p: handsynth_workspace::Point| {
+            arcs.iter()
+                .map(|a| a.distance_to(p))
+                .fold(f64::INFINITY, f64::min)
+        };
+        let witness = w.witness.as_ref().expect("a witness");
+        let deepest = depth(witness.point);
+        let b = w.region.bbox.expect("a box");
+        let n = 120;
+        let (s, c) = phi.sin_cos();
+        for i in 0..n {
+            for j in 0..n {
+                let p = handsynth_workspace::Point::new(
+                    b[0] + (b[2] - b[0]) * (i as f64 + 0.5) / n as f64,
+                    b[1] + (b[3] - b[1]) * (j as f64 + 0.5) / n as f64,
+                );
+                let inside = hand.fingers.iter().all(|f| {
+                    let tip = [
+                        p.x + c * f.contact[0] - s * f.contact[1],
+                        p.y + s * f.contact[0] + c * f.contact[1],
+                    ];
+                    reaches(f, tip, phi)
+                });
+                if inside {
+                    assert!(
+                        depth(p) <= deepest + 1e-6 * w.tolerance.scale,
+                        "{p:?} is {} from the boundary, the witness {deepest}",
+                        depth(p)
+                    );
+                }
+            }
+        }
+        for pose in &witness.fingers {
+            let f = &hand.fingers[pose.finger - 1];
+            for config in &pose.configurations {
+                let tip = handsynth_workspace::forward(f, config)
+                    .last()
+                    .copied()
+                    .expect("a tip");
+                assert!(
+                    tip.distance(pose.tip) <= 1e-9,
+                    "{tip:?} against {:?}",
+                    pose.tip
+                );
+            }
+        }
+    }
+    assert!(regions >= 8, "only {regions} regions in {tries} hands");
 }

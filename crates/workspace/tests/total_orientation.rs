@@ -764,6 +764,7 @@ fn fuzzing_finding_f13_a_hole_is_never_dropped_as_a_spur() {
         base,
         links: links.to_vec(),
         contact,
+        ..Default::default()
     };
     let twin = f(
         [4.70588235294116e-5, 4.70588235294116e-5],
