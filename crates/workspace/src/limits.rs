@@ -36,11 +36,10 @@ use serde::Serialize;
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
 use crate::hand::{HandError, PlanarFinger, PlanarHand};
-use crate::kinematics::inverse;
 use crate::region::{Membership, Side, deepest_point, trace};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
-    CircleKind, CircleRef, FingerPose, Outcome, RuledOut, Witness, Workspace, classify_traced,
+    CircleKind, CircleRef, Outcome, RuledOut, Witness, Workspace, classify_traced, witness_at,
 };
 
 /// How far off a circle, in tolerance lengths, the engine's question "which side is the
@@ -335,10 +334,15 @@ impl LimitedFinger {
             && l.psi.is_none_or(|r| r.contains(psi, slack))
     }
 
+    /// The angle that moves the tip by the tolerance's length at most: the slack of a limit.
+    pub fn angle_slack(&self, tol: &Tolerance) -> f64 {
+        tol.length / (self.l1 + self.l2)
+    }
+
     /// Whether the tip reaches `P + R(φ)p` within the limits: exactly (`tol` None), or within
     /// the tolerance (its length in reach, and the angle that moves the tip by it).
     pub fn reaches(&self, p: Point, tol: Option<&Tolerance>) -> bool {
-        let (reach, angle) = tol.map_or((0.0, 0.0), |t| (t.length, t.length / (self.l1 + self.l2)));
+        let (reach, angle) = tol.map_or((0.0, 0.0), |t| (t.length, self.angle_slack(t)));
         self.solutions(p, reach)
             .is_some_and(|s| s.iter().any(|&q| self.allows(q, angle)))
     }
@@ -393,7 +397,7 @@ pub(crate) fn limited_constant_orientation(
     let own = frame.own(hand);
     let tol = own.tolerance();
     let fingers = limited_fingers(&own, phi)?;
-    let (outcome, region, mut point) = limited_region(&own, phi, &tol)?;
+    let (outcome, region, mut point) = limited_region(&fingers, &tol);
     if outcome == Outcome::Region {
         // The pose a designer would believe: the point deepest inside the region, where every
         // finger has the most room (issue 13), not the first point the search found.
@@ -440,8 +444,8 @@ pub fn limited_fingers(hand: &PlanarHand, phi: f64) -> Result<Vec<LimitedFinger>
         .collect()
 }
 
-/// The finger poses at `P = p`, each marked by whether it keeps within the limits; `None` if a
-/// finger does not reach.
+/// The finger poses at `P = p` ([`witness_at`]), each marked by whether it keeps within the
+/// limits; `None` if a finger does not reach.
 fn limited_witness(
     hand: &PlanarHand,
     fingers: &[LimitedFinger],
@@ -449,32 +453,15 @@ fn limited_witness(
     phi: f64,
     tol: &Tolerance,
 ) -> Option<Witness> {
-    let poses = hand
-        .fingers
-        .iter()
-        .zip(fingers)
-        .enumerate()
-        .map(|(i, (f, lf))| {
-            let tip = f.tip_target(p, phi);
-            let slack = tol.length / (lf.l1 + lf.l2);
-            inverse(f, tip, tol).map(|configurations| {
-                let within = configurations.clone().map(|c| {
-                    let q = &c.joint_angles;
-                    lf.allows((q[0], q[1]), slack)
-                });
-                FingerPose {
-                    finger: i + 1,
-                    tip,
-                    configurations,
-                    within_limits: Some(within),
-                }
-            })
-        })
-        .collect::<Option<Vec<_>>>()?;
-    Some(Witness {
-        point: p,
-        fingers: poses,
-    })
+    let mut witness = witness_at(hand, p, phi, tol)?;
+    for (pose, f) in witness.fingers.iter_mut().zip(fingers) {
+        let slack = f.angle_slack(tol);
+        pose.within_limits = Some(pose.configurations.each_ref().map(|c| {
+            let q = &c.joint_angles;
+            f.allows((q[0], q[1]), slack)
+        }));
+    }
+    Some(witness)
 }
 
 /// Finger `n`'s candidate circles as the object turns, for the orientation analysis: each
@@ -514,23 +501,19 @@ pub(crate) fn limited_outcome(
     phi: f64,
     tol: &Tolerance,
 ) -> Result<Outcome, HandError> {
-    Ok(limited_region(hand, phi, tol)?.0)
+    Ok(limited_region(&limited_fingers(hand, phi)?, tol).0)
 }
 
-/// The traced workspace of `hand` (with limits) at `phi`: outcome, region, a point of it.
+/// The traced workspace of `fingers` (at one orientation, with limits): outcome, region, a
+/// point of it.
 pub(crate) fn limited_region(
-    hand: &PlanarHand,
-    phi: f64,
+    fingers: &[LimitedFinger],
     tol: &Tolerance,
-) -> Result<(Outcome, crate::region::ArcRegion, Option<Point>), HandError> {
-    let fingers = limited_fingers(hand, phi)?;
-    let circles = limited_circles(&fingers);
-    let membership = LimitedMembership {
-        fingers: &fingers,
-        tol: *tol,
-    };
+) -> (Outcome, crate::region::ArcRegion, Option<Point>) {
+    let circles = limited_circles(fingers);
+    let membership = LimitedMembership { fingers, tol: *tol };
     let region = trace(&circles, &membership, tol);
-    Ok(classify_traced(region, &circles, &membership, tol))
+    classify_traced(region, &circles, &membership, tol)
 }
 
 /// The outcome alone of the workspace of `hand` (with or without limits) at `phi` (radians):

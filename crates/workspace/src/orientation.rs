@@ -45,7 +45,7 @@ use crate::frame::HandFrame;
 use crate::geometry::Point;
 use crate::hand::{HandError, PlanarHand};
 use crate::kernel::intersection_area;
-use crate::limits::{has_limits, limited_outcome, limited_region, moving_parts};
+use crate::limits::{has_limits, limited_fingers, limited_outcome, limited_region, moving_parts};
 use crate::workspace::{Outcome, classify};
 
 /// The resolution of event angles, radians.
@@ -455,7 +455,7 @@ pub fn area_profile(hand: &PlanarHand, n: u32) -> Vec<ProfileSample> {
             let phi_deg = -180.0 + 360.0 * f64::from(k) / f64::from(n);
             let phi = phi_deg.to_radians();
             let area = if limited {
-                limited_region(&own, phi, &tol).map_or(0.0, |r| r.1.area)
+                limited_fingers(&own, phi).map_or(0.0, |f| limited_region(&f, &tol).1.area)
             } else {
                 classify(&own.annuli(phi), &tol).1.area
             };
