@@ -127,7 +127,13 @@ fn random_hand(u: &mut Unstructured) -> arbitrary::Result<(PlanarHand, f64)> {
         f.links.iter_mut().for_each(|l| *l *= scale);
         f.contact = [f.contact[0] * scale, f.contact[1] * scale];
     }
-    Ok((PlanarHand { fingers }, phi))
+    Ok((
+        PlanarHand {
+            fingers,
+            object: None,
+        },
+        phi,
+    ))
 }
 
 fn degenerate(u: &mut Unstructured) -> arbitrary::Result<(Vec<Annulus>, Tolerance)> {
@@ -260,6 +266,7 @@ fuzz_target!(|input: Input| {
                         ..Default::default()
                     })
                     .collect(),
+                object: None,
             };
             let phi = phi.value();
             if hand.validate().is_ok() && phi.is_finite() && phi.abs() <= 1e6 {

@@ -85,7 +85,10 @@ fn hand(u: &mut Unstructured) -> arbitrary::Result<PlanarHand> {
         f.links.iter_mut().for_each(|l| *l *= scale);
         f.contact = [f.contact[0] * scale, f.contact[1] * scale];
     }
-    Ok(PlanarHand { fingers })
+    Ok(PlanarHand {
+        fingers,
+        object: None,
+    })
 }
 
 /// A range length: tiny (down to 1e-12 rad), moderate, near and beyond a full turn.

@@ -29,6 +29,7 @@ fn two_fingers(gap: f64) -> (PlanarHand, Workspace) {
         ..Default::default()
     };
     let hand = PlanarHand {
+        object: None,
         fingers: vec![finger(0.0), finger(gap)],
     };
     let ws = constant_orientation(&hand, 0.0).expect("valid φ");
@@ -131,7 +132,10 @@ fn odd_input_gives_valid_svg() {
     let svg = workspace_svg(&hand, &ws, &title);
     parses(&svg);
     assert!(!svg.contains("NaN") && !svg.contains("inf"));
-    let empty = PlanarHand { fingers: vec![] };
+    let empty = PlanarHand {
+        object: None,
+        fingers: vec![],
+    };
     let svg = workspace_svg(&empty, &ws, "");
     parses(&svg);
 }

@@ -45,6 +45,7 @@ fn finger(base: [f64; 2], links: &[f64], contact: [f64; 2]) -> PlanarFinger {
 /// A four-finger hand: bases on a square, links and contacts all different.
 fn four_fingers() -> PlanarHand {
     PlanarHand {
+        object: None,
         fingers: vec![
             finger([0.0, 0.0], &[0.7, 0.4], [-0.15, -0.1]),
             finger([1.0, 0.0], &[0.6, 0.45], [0.12, -0.1]),
@@ -96,6 +97,7 @@ fn bench_kernel(c: &mut Criterion) {
 /// A three-finger hand with no symmetry: bases off a triangle, different links and contacts.
 fn three_fingers() -> PlanarHand {
     PlanarHand {
+        object: None,
         fingers: vec![
             finger([0.0, 0.05], &[0.7, 0.4], [-0.15, -0.1]),
             finger([1.05, 0.0], &[0.6, 0.45], [0.2, -0.05]),

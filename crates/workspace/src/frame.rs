@@ -64,6 +64,11 @@ impl HandFrame {
                 *l /= self.unit;
             }
         }
+        if let Some(object) = &mut own.object {
+            for v in &mut object.outline {
+                *v = v.map(|c| c / self.unit);
+            }
+        }
         own
     }
 
@@ -156,6 +161,7 @@ mod tests {
             ..Default::default()
         };
         PlanarHand {
+            object: None,
             fingers: vec![
                 finger([0.0, 0.0], [0.1, -0.2]),
                 finger([1.0, 0.0], [-0.1, -0.2]),

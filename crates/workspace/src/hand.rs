@@ -4,6 +4,7 @@
 use serde::{Deserialize, Deserializer, Serialize};
 
 use crate::geometry::{Circle, Point};
+use crate::object::ObjectShape;
 use crate::tolerance::Tolerance;
 
 /// Bad input for a hand: the field and what was expected.
@@ -105,6 +106,46 @@ pub enum HandError {
         finger: usize,
         /// How many links it has.
         links: usize,
+    },
+    /// An object outline that is not a simple polygon.
+    #[error("object outline {fault}")]
+    BadOutline {
+        /// What is wrong with it.
+        fault: String,
+    },
+    /// A contact that is not on the object's outline.
+    #[error(
+        "finger {finger} contact [{x}, {y}] is {distance:.3e} from the object's outline: expected it on the outline (within the tolerance {tolerance:.1e})"
+    )]
+    ContactOffOutline {
+        /// The finger, 1-based.
+        finger: usize,
+        /// The contact's coordinates, object frame.
+        x: f64,
+        /// Its ordinate.
+        y: f64,
+        /// Its distance from the outline.
+        distance: f64,
+        /// The tolerance's length.
+        tolerance: f64,
+    },
+    /// Contact limits that the object's outline leaves empty or cuts in two.
+    #[error(
+        "finger {finger} contact_limits_deg = [{lo}, {hi}]: the directions that do not enter the object run from {free_lo}° to {free_hi}°, which {what}"
+    )]
+    ContactAgainstOutline {
+        /// The finger, 1-based.
+        finger: usize,
+        /// The limit given, degrees.
+        lo: f64,
+        /// Its end.
+        hi: f64,
+        /// Where the free directions start, degrees.
+        free_lo: f64,
+        /// Where they end, degrees.
+        free_hi: f64,
+        /// What goes wrong, in words.
+        what: &'static str,
     },
     /// Limits the analysis cannot yet take exactly.
     #[error("{what}: {why}")]
@@ -245,6 +286,11 @@ pub struct PlanarHand {
     /// The fingers, in order.
     #[serde(rename = "finger")]
     pub fingers: Vec<PlanarFinger>,
+    /// The object's shape, if given: it limits every contact joint to the directions that do
+    /// not enter the object ([`ObjectShape::free_directions`]) and the interference check
+    /// tests the links against it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub object: Option<ObjectShape>,
 }
 
 /// The report's symmetric hand: base side `L`, equal links on every finger, an equilateral
@@ -292,7 +338,10 @@ impl SymmetricHand {
                 }
             })
             .collect();
-        Ok(PlanarHand { fingers })
+        Ok(PlanarHand {
+            object: None,
+            fingers,
+        })
     }
 
     /// The report's Eq. 20: the circumradius of `C_1C_2C_3`,
@@ -422,11 +471,30 @@ impl PlanarHand {
                 limit(&format!("finger {n} contact_limits_deg"), l)?;
             }
         }
+        if let Some(object) = &self.object {
+            object.check().map_err(|fault| HandError::BadOutline {
+                fault: fault.to_string(),
+            })?;
+            let tol = self.tolerance();
+            for (i, f) in self.fingers.iter().enumerate() {
+                let distance = object.distance_to(f.contact_vector());
+                if distance > tol.length {
+                    return Err(HandError::ContactOffOutline {
+                        finger: i + 1,
+                        x: f.contact[0],
+                        y: f.contact[1],
+                        distance,
+                        tolerance: tol.length,
+                    });
+                }
+            }
+        }
         let narrow = |l: &Point2| l[1] - l[0] < 360.0;
-        let limited = self.fingers.iter().any(|f| {
-            f.contact_limits_deg.as_ref().is_some_and(narrow)
-                || f.joint_limits_deg.iter().flatten().any(narrow)
-        });
+        let limited = self.object.is_some()
+            || self.fingers.iter().any(|f| {
+                f.contact_limits_deg.as_ref().is_some_and(narrow)
+                    || f.joint_limits_deg.iter().flatten().any(narrow)
+            });
         if let Some(i) = self.fingers.iter().position(|f| f.links.len() != 2)
             && limited
         {
@@ -434,6 +502,12 @@ impl PlanarHand {
                 finger: i + 1,
                 links: self.fingers[i].links.len(),
             });
+        }
+        if self.object.is_some() {
+            // The outline cuts each contact's limits: they must leave one interval.
+            for n in 1..=self.fingers.len() {
+                crate::limits::FingerLimits::of(self, n)?;
+            }
         }
         Ok(())
     }
@@ -473,6 +547,9 @@ impl PlanarHand {
     /// contact = [0.1, -0.2]  # p_i, seen from P in the object frame at phi = 0
     /// joint_limits_deg = [[-30.0, 120.0], [0.0, 150.0]]  # optional: theta1, theta2
     /// contact_limits_deg = [90.0, 270.0]                # optional: psi
+    ///
+    /// [object]                                          # optional: the object's shape
+    /// outline = [[0.1, -0.2], [-0.1, -0.2], [0.0, 0.2]] # object frame, through every contact
     /// ```
     ///
     /// Errors name the line and the field.
@@ -481,6 +558,7 @@ impl PlanarHand {
         #[serde(deny_unknown_fields)]
         struct File {
             finger: Vec<toml::Spanned<PlanarFinger>>,
+            object: Option<toml::Spanned<ObjectShape>>,
         }
         let file: File = toml::from_str(text).map_err(|e| {
             let (line, column) = e.span().map_or((1, 1), |s| line_column(text, s.start));
@@ -492,13 +570,16 @@ impl PlanarHand {
         })?;
         let hand = PlanarHand {
             fingers: file.finger.iter().map(|f| f.get_ref().clone()).collect(),
+            object: file.object.as_ref().map(|o| o.get_ref().clone()),
         };
         if let Err(e) = hand.validate() {
             // Point at the finger table the problem is in.
             let line = match &e {
                 HandError::NoLinks { finger } => file.finger.get(finger - 1),
                 HandError::LimitCount { finger, .. }
-                | HandError::LimitsNeedTwoLinks { finger, .. } => file.finger.get(finger - 1),
+                | HandError::LimitsNeedTwoLinks { finger, .. }
+                | HandError::ContactOffOutline { finger, .. }
+                | HandError::ContactAgainstOutline { finger, .. } => file.finger.get(finger - 1),
                 HandError::BadLength { field, .. }
                 | HandError::BadCoordinate { field, .. }
                 | HandError::BadLimit { field, .. } => field
@@ -508,7 +589,12 @@ impl PlanarHand {
                     .and_then(|n| file.finger.get(n - 1)),
                 _ => None,
             }
-            .map_or(1, |f| line_column(text, f.span().start).0);
+            .map(|f| f.span().start)
+            .or_else(|| match &e {
+                HandError::BadOutline { .. } => file.object.as_ref().map(|o| o.span().start),
+                _ => None,
+            })
+            .map_or(1, |start| line_column(text, start).0);
             return Err(HandError::Invalid {
                 line,
                 source: Box::new(e),
@@ -675,6 +761,7 @@ mod tests {
             ..Default::default()
         };
         let hand = |n: usize| PlanarHand {
+            object: None,
             fingers: vec![finger.clone(); n],
         };
         assert_eq!(hand(MAX_HAND_FINGERS).validate(), Ok(()));

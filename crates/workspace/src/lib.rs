@@ -36,6 +36,7 @@ pub mod hand;
 pub mod kernel;
 pub mod kinematics;
 pub mod limits;
+pub mod object;
 pub mod orientation;
 pub mod region;
 pub mod tolerance;

@@ -35,7 +35,7 @@ use serde::Serialize;
 
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
-use crate::hand::{HandError, PlanarFinger, PlanarHand};
+use crate::hand::{HandError, PlanarHand};
 use crate::region::{Membership, Side, deepest_point, trace};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
@@ -86,6 +86,28 @@ impl AngleRange {
     pub fn ends(&self) -> [f64; 2] {
         [self.start, self.start + self.width]
     }
+
+    /// The angles in both `self` and `other`: none, one interval, or two (two arcs of a
+    /// circle can overlap at both ends), as `Err(count)` when not exactly one.
+    pub fn intersect(&self, other: &AngleRange) -> Result<AngleRange, usize> {
+        // In self's frame: self is [0, w], other [b, b + v] with 0 ≤ b < 2π.
+        let (w, v) = (self.width, other.width);
+        let b = normalize_angle(other.start - self.start);
+        let piece = |a: f64, e: f64| AngleRange {
+            start: normalize_angle(self.start + a),
+            width: e - a,
+        };
+        if b + v < TAU {
+            return if b <= w {
+                Ok(piece(b, (b + v).min(w)))
+            } else {
+                Err(0)
+            };
+        }
+        // Other wraps past self's start: it holds [0, e] and [b, 2π), with e < b (v < 2π).
+        let e = (b + v - TAU).min(w);
+        if b > w { Ok(piece(0.0, e)) } else { Err(2) }
+    }
 }
 
 /// A two-link finger's limits, radians; `None` where a joint turns freely.
@@ -100,16 +122,48 @@ pub struct FingerLimits {
 }
 
 impl FingerLimits {
-    /// The limits of finger `n` (1-based): `None` if it has none narrower than a turn. Limits
-    /// on a finger of other than two links are refused (as [`PlanarHand::validate`] does): its
-    /// reach with limits is not yet computed exactly.
-    pub fn of(finger: &PlanarFinger, n: usize) -> Result<Option<FingerLimits>, HandError> {
+    /// The limits of finger `n` (1-based) of `hand`: `None` if it has none narrower than a
+    /// turn. The contact's are its own cut by the directions that do not enter the object, if
+    /// the hand has one ([`ObjectShape::free_directions`](crate::object::ObjectShape::free_directions));
+    /// if that leaves nothing, or two intervals, it is an error. Limits on a finger of other
+    /// than two links are refused (as [`PlanarHand::validate`] does): its reach with limits is
+    /// not yet computed exactly.
+    pub fn of(hand: &PlanarHand, n: usize) -> Result<Option<FingerLimits>, HandError> {
+        let finger = &hand.fingers[n - 1];
         let joints = finger.joint_limits_deg.as_ref().map(|l| {
             l.iter()
                 .map(|&j| AngleRange::from_degrees(j))
                 .collect::<Vec<_>>()
         });
-        let psi = finger.contact_limits_deg.and_then(AngleRange::from_degrees);
+        let own = finger.contact_limits_deg.and_then(AngleRange::from_degrees);
+        let psi = match &hand.object {
+            None => own,
+            Some(object) => {
+                let free = object.free_directions(finger.contact_vector(), hand.tolerance().length);
+                match own {
+                    None => Some(free),
+                    Some(own) => Some(own.intersect(&free).map_err(|pieces| {
+                        let [lo, hi] = finger.contact_limits_deg.unwrap_or([0.0, 0.0]);
+                        // Written from (−180°, 180°]: the turn a reader expects.
+                        let a = free.start.to_degrees();
+                        let a = if a > 180.0 { a - 360.0 } else { a };
+                        let b = a + free.width.to_degrees();
+                        HandError::ContactAgainstOutline {
+                            finger: n,
+                            lo,
+                            hi,
+                            free_lo: (a * 1e6).round() / 1e6,
+                            free_hi: (b * 1e6).round() / 1e6,
+                            what: if pieces == 0 {
+                                "leaves the distal link no direction within the limits"
+                            } else {
+                                "cuts the limits in two (give the contact limits within one side)"
+                            },
+                        }
+                    })?),
+                }
+            }
+        };
         let any = psi.is_some()
             || joints
                 .as_ref()
@@ -136,8 +190,8 @@ impl FingerLimits {
 /// analysis cannot take).
 pub fn has_limits(hand: &PlanarHand) -> Result<bool, HandError> {
     let mut any = false;
-    for (i, f) in hand.fingers.iter().enumerate() {
-        any |= FingerLimits::of(f, i + 1)?.is_some();
+    for n in 1..=hand.fingers.len() {
+        any |= FingerLimits::of(hand, n)?.is_some();
     }
     Ok(any)
 }
@@ -233,16 +287,17 @@ pub struct LimitedFinger {
 }
 
 impl LimitedFinger {
-    /// Finger `n` (1-based, for errors) of a hand at orientation `phi`. Fingers without limits
+    /// Finger `n` (1-based) of `hand` at orientation `phi`. Fingers without limits
     /// must have two links too (one or three and more with limits elsewhere in the hand are
     /// refused: see [`FingerLimits::of`]).
-    pub fn new(finger: &PlanarFinger, n: usize, phi: f64) -> Result<LimitedFinger, HandError> {
+    pub fn new(hand: &PlanarHand, n: usize, phi: f64) -> Result<LimitedFinger, HandError> {
         let free = FingerLimits {
             theta1: None,
             theta2: None,
             psi: None,
         };
-        let limits = FingerLimits::of(finger, n)?.unwrap_or(free);
+        let limits = FingerLimits::of(hand, n)?.unwrap_or(free);
+        let finger = &hand.fingers[n - 1];
         if finger.links.len() != 2 {
             return Err(HandError::Unsupported {
                 what: format!(
@@ -440,7 +495,7 @@ pub fn limited_fingers(hand: &PlanarHand, phi: f64) -> Result<Vec<LimitedFinger>
     hand.fingers
         .iter()
         .enumerate()
-        .map(|(i, f)| LimitedFinger::new(f, i + 1, phi))
+        .map(|(i, _)| LimitedFinger::new(hand, i + 1, phi))
         .collect()
 }
 
@@ -464,16 +519,16 @@ fn limited_witness(
     Some(witness)
 }
 
-/// Finger `n`'s candidate circles as the object turns, for the orientation analysis: each
+/// Finger `n`'s (1-based) candidate circles as the object turns, for the orientation analysis: each
 /// centre is `E' − R(φ)·p'` with a fixed radius, given as `(E', p', radius)`, in
 /// [`LimitCircle::ALL`] order, leaving out those that do not apply. (The contact circles turn
 /// against the others: `E − l2·u(ψ + φ) − R(φ)p = E − R(φ)(p + l2·u(ψ))`.)
 pub(crate) fn moving_parts(
-    finger: &PlanarFinger,
+    hand: &PlanarHand,
     n: usize,
 ) -> Result<Vec<(Point, Point, f64)>, HandError> {
-    let f = LimitedFinger::new(finger, n, 0.0)?;
-    let (e, p) = (f.base, finger.contact_vector());
+    let f = LimitedFinger::new(hand, n, 0.0)?;
+    let (e, p) = (f.base, hand.fingers[n - 1].contact_vector());
     let l = &f.limits;
     let elbow_allows = |theta2: f64| l.theta2.is_none_or(|r| r.contains(theta2, 0.0));
     let mut out = Vec::with_capacity(CIRCLES);
@@ -526,5 +581,53 @@ pub fn outcome_at(hand: &PlanarHand, phi: f64) -> Result<Outcome, HandError> {
         limited_outcome(&own, phi, &tol)
     } else {
         Ok(crate::constant_orientation(hand, phi)?.outcome)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn deg(lo: f64, hi: f64) -> AngleRange {
+        AngleRange::from_degrees([lo, hi]).expect("narrower than a turn")
+    }
+
+    /// Against membership of every whole degree.
+    #[test]
+    fn intersections_of_angle_ranges_are_what_both_hold() {
+        let cases = [
+            ((0.0, 90.0), (45.0, 180.0), Ok((45.0, 90.0))),
+            ((0.0, 90.0), (100.0, 180.0), Err(0)),
+            ((-30.0, 30.0), (300.0, 350.0), Ok((330.0, 350.0))),
+            ((0.0, 300.0), (280.0, 380.0), Err(2)),
+            ((10.0, 20.0), (0.0, 350.0), Ok((10.0, 20.0))),
+            ((340.0, 350.0), (300.0, 650.0), Ok((340.0, 350.0))),
+            ((0.0, 270.0), (260.0, 365.0), Err(2)),
+            ((90.0, 180.0), (170.0, 460.0), Err(2)),
+            ((90.0, 180.0), (60.0, 400.0), Ok((90.0, 180.0))),
+            ((90.0, 180.0), (150.0, 440.0), Ok((150.0, 180.0))),
+        ];
+        for (a, b, want) in cases {
+            let got = deg(a.0, a.1).intersect(&deg(b.0, b.1));
+            let got = got.map(|r| {
+                let [s, e] = r.ends().map(f64::to_degrees);
+                ((s * 1e9).round() / 1e9, (e * 1e9).round() / 1e9)
+            });
+            assert_eq!(got, want, "{a:?} ∩ {b:?}");
+        }
+        // Every one-piece answer holds a whole degree exactly when both do.
+        for (a, b, _) in cases {
+            let (ra, rb) = (deg(a.0, a.1), deg(b.0, b.1));
+            if let Ok(r) = ra.intersect(&rb) {
+                for d in 0..360 {
+                    let t = (d as f64 + 0.5).to_radians();
+                    assert_eq!(
+                        r.contains(t, 0.0),
+                        ra.contains(t, 0.0) && rb.contains(t, 0.0),
+                        "{a:?} ∩ {b:?} at {d}.5°"
+                    );
+                }
+            }
+        }
     }
 }

@@ -104,7 +104,7 @@ fn moving_circles(
     let mut out = Vec::new();
     for (i, f) in hand.fingers.iter().enumerate() {
         let parts = if limited {
-            moving_parts(f, i + 1)?
+            moving_parts(hand, i + 1)?
         } else {
             [f.outer_radius(), f.inner_radius()]
                 .map(|r| (f.base_point(), f.contact_vector(), r))

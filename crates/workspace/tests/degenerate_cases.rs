@@ -18,6 +18,7 @@ fn symmetric(l: f64, l1: f64, l2: f64, l3: f64) -> SymmetricHand {
 
 fn hand(fingers: &[([f64; 2], &[f64], [f64; 2])]) -> PlanarHand {
     PlanarHand {
+        object: None,
         fingers: fingers
             .iter()
             .map(|(base, links, contact)| PlanarFinger {
@@ -220,6 +221,7 @@ fn area_never_exceeds_the_smallest_annulus_and_is_rotation_invariant() {
     // Turn the whole hand (bases, and the object with it) by α: same area at φ + α.
     let alpha = 0.7;
     let turned = PlanarHand {
+        object: None,
         fingers: h
             .fingers
             .iter()

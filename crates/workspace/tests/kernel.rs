@@ -163,7 +163,10 @@ fn random_hand(rng: &mut Rng, n: usize, phi: f64, anchored: bool) -> PlanarHand 
             }
         })
         .collect();
-    PlanarHand { fingers }
+    PlanarHand {
+        object: None,
+        fingers,
+    }
 }
 
 #[test]

@@ -18,6 +18,31 @@ fn in_limit(theta_deg: f64, [lo, hi]: [f64; 2]) -> bool {
 /// (θ1 absolute, θ2 from the proximal link to the distal one, ψ the direction from the tip back
 /// along the distal link, less φ).
 fn reaches(f: &PlanarFinger, tip: [f64; 2], phi: f64) -> bool {
+    reaches_outside(f, tip, phi, None)
+}
+
+/// Whether `p` is strictly inside the polygon `v` (crossing number, written out here apart
+/// from the library's).
+fn inside(v: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut odd = false;
+    for k in 0..v.len() {
+        let (a, b) = (v[k], v[(k + 1) % v.len()]);
+        if (a[1] > p[1]) != (b[1] > p[1]) {
+            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+            odd ^= p[0] < x;
+        }
+    }
+    odd
+}
+
+/// [`reaches`], and, with an outline (object frame), the distal link leaving the contact in a
+/// direction that does not enter the object: a point a hair along it is not inside.
+fn reaches_outside(
+    f: &PlanarFinger,
+    tip: [f64; 2],
+    phi: f64,
+    outline: Option<&[[f64; 2]]>,
+) -> bool {
     let (l1, l2) = (f.links[0], f.links[1]);
     let (dx, dy) = (tip[0] - f.base[0], tip[1] - f.base[1]);
     let d2 = dx * dx + dy * dy;
@@ -35,6 +60,14 @@ fn reaches(f: &PlanarFinger, tip: [f64; 2], phi: f64) -> bool {
             .as_ref()
             .is_none_or(|l| in_limit(deg(t1), l[0]) && in_limit(deg(t2), l[1]))
             && f.contact_limits_deg.is_none_or(|l| in_limit(deg(psi), l))
+            && outline.is_none_or(|v| {
+                let hair = 1e-7;
+                let q = [
+                    f.contact[0] + hair * psi.cos(),
+                    f.contact[1] + hair * psi.sin(),
+                ];
+                !inside(v, q)
+            })
     })
 }
 
@@ -83,7 +116,12 @@ fn grid_area(hand: &PlanarHand, phi: f64, n: usize) -> (f64, f64) {
                     p[0] + c * f.contact[0] - s * f.contact[1],
                     p[1] + s * f.contact[0] + c * f.contact[1],
                 ];
-                reaches(f, tip, phi)
+                reaches_outside(
+                    f,
+                    tip,
+                    phi,
+                    hand.object.as_ref().map(|o| o.outline.as_slice()),
+                )
             });
             count += usize::from(all);
         }
@@ -104,6 +142,7 @@ fn finger(base: [f64; 2], links: [f64; 2], contact: [f64; 2]) -> PlanarFinger {
 fn random_hand(rng: &mut ChaCha8Rng, n: usize) -> PlanarHand {
     let r = rng.random_range(0.2..0.4);
     PlanarHand {
+        object: None,
         fingers: (0..n)
             .map(|i| {
                 let a = 2.0 * PI * i as f64 / n as f64 + rng.random_range(-0.2..0.2);
@@ -139,6 +178,107 @@ fn random_limits(rng: &mut ChaCha8Rng, hand: &mut PlanarHand) {
         f.joint_limits_deg = Some(vec![theta1, theta2]);
         f.contact_limits_deg = rng.random_bool(0.6).then(|| interval(rng, 150.0..330.0));
     }
+}
+
+/// An outline through every contact of `hand` (contacts on a circle about the object's
+/// origin): each contact a vertex, or the midpoint of an edge, with a few more vertices between
+/// them — star-shaped about the origin, so simple, and concave now and then.
+fn random_outline(rng: &mut ChaCha8Rng, hand: &mut PlanarHand) {
+    let mut angles: Vec<f64> = hand
+        .fingers
+        .iter()
+        .map(|f| f.contact[1].atan2(f.contact[0]))
+        .collect();
+    angles.sort_by(f64::total_cmp);
+    let r = hand.fingers[0].contact[0].hypot(hand.fingers[0].contact[1]);
+    let n = angles.len();
+    let mut vertices = Vec::new();
+    for k in 0..n {
+        let (a, next) = (
+            angles[k],
+            angles[(k + 1) % n] + if k + 1 == n { 2.0 * PI } else { 0.0 },
+        );
+        let gap = next - a;
+        let prev_gap = a - angles[(k + n - 1) % n] + if k == 0 { 2.0 * PI } else { 0.0 };
+        if rng.random_bool(0.5) {
+            vertices.push([r * a.cos(), r * a.sin()]);
+        } else {
+            // The contact the midpoint of a chord of a circle of radius r / cos δ.
+            let d = (0.3 * gap.min(prev_gap)).min(0.3);
+            let rr = r / d.cos();
+            vertices.push([rr * (a - d).cos(), rr * (a - d).sin()]);
+            vertices.push([rr * (a + d).cos(), rr * (a + d).sin()]);
+        }
+        if gap > 0.8 {
+            // A vertex between contacts, in or out: concave or convex there.
+            let m = a + 0.5 * gap;
+            let rm = r * rng.random_range(0.5..1.2);
+            vertices.push([rm * m.cos(), rm * m.sin()]);
+        }
+    }
+    hand.object = Some(handsynth_workspace::object::ObjectShape { outline: vertices });
+}
+
+#[test]
+fn the_workspace_with_an_outline_is_the_grid_of_points_inverse_kinematics_accepts() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0x13_0005);
+    let (mut regions, mut checked, mut tries) = (0, 0, 0);
+    while checked < 24 && tries < 400 {
+        tries += 1;
+        let n = 2 + checked % 5;
+        let mut hand = random_hand(&mut rng, n);
+        random_limits(&mut rng, &mut hand);
+        random_outline(&mut rng, &mut hand);
+        // Contact limits the outline would cut in two are refused; those hands are skipped.
+        let Ok(exact) = constant_orientation(&hand, rng.random_range(-0.6..0.6)) else {
+            continue;
+        };
+        let phi = exact.phi;
+        let (grid, h) = grid_area(&hand, phi, 250);
+        checked += 1;
+        let allowed = 0.25 * (2f64.sqrt() * exact.region.perimeter * h + 4.0 * h * h);
+        assert!(
+            (exact.region.area - grid).abs() <= allowed,
+            "case {checked}: exact {} ({:?}), grid {grid} (allowed {allowed}), {hand:?}, phi {phi}",
+            exact.region.area,
+            exact.outcome
+        );
+        regions += usize::from(exact.outcome == Outcome::Region);
+    }
+    assert!(checked >= 24, "only {checked} hands in {tries} tries");
+    assert!(
+        regions >= 8,
+        "only {regions} of {checked} cases had a region"
+    );
+}
+
+#[test]
+fn an_outline_narrows_the_workspace_and_bad_outlines_are_named() {
+    let mut rng = ChaCha8Rng::seed_from_u64(0x13_0006);
+    let mut narrowed = 0;
+    for _ in 0..12 {
+        let hand = random_hand(&mut rng, 3);
+        let mut shaped = hand.clone();
+        random_outline(&mut rng, &mut shaped);
+        let phi = rng.random_range(-0.5..0.5);
+        let free = constant_orientation(&hand, phi).expect("valid");
+        let with = constant_orientation(&shaped, phi).expect("valid");
+        let slack = free.tolerance.length * free.region.perimeter.max(1.0);
+        assert!(with.region.area <= free.region.area + slack);
+        narrowed += usize::from(with.region.area < free.region.area - slack);
+    }
+    assert!(narrowed >= 3, "the outline narrowed only {narrowed} of 12");
+    let mut hand = random_hand(&mut rng, 3);
+    hand.object = Some(handsynth_workspace::object::ObjectShape {
+        outline: vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]],
+    });
+    let e = constant_orientation(&hand, 0.0).expect_err("a bow tie");
+    assert!(e.to_string().contains("edges 1 and 3 meet"), "{e}");
+    hand.object = Some(handsynth_workspace::object::ObjectShape {
+        outline: vec![[-5.0, -5.0], [5.0, -5.0], [0.0, 5.0]],
+    });
+    let e = constant_orientation(&hand, 0.0).expect_err("contacts off the outline");
+    assert!(e.to_string().contains("from the object's outline"), "{e}");
 }
 
 #[test]

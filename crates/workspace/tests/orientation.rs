@@ -85,6 +85,7 @@ fn symmetric_hands_match_the_closed_form() {
 
 fn random_hand(rng: &mut Rng, fingers: usize) -> PlanarHand {
     PlanarHand {
+        object: None,
         fingers: (0..fingers)
             .map(|_| PlanarFinger {
                 base: [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)],

@@ -283,7 +283,10 @@ fn random_hand(rng: &mut Rng, n: usize, phi: f64, anchored: bool) -> PlanarHand 
             finger(base, links, contact)
         })
         .collect();
-    PlanarHand { fingers }
+    PlanarHand {
+        object: None,
+        fingers,
+    }
 }
 
 #[test]
@@ -352,6 +355,7 @@ fn the_design_notes_cases_agree_with_the_polygon_oracle() {
         ],
     ] {
         let hand = PlanarHand {
+            object: None,
             fingers: fingers.to_vec(),
         };
         check(&hand, 0.0, "fixed tangency", &mut stats);
@@ -398,6 +402,7 @@ fn the_oracle_itself_is_sound_on_a_known_annulus() {
     // One annulus twice (two coincident fingers): exactly π(R² − r²), between the bounds.
     let f = finger(Point::new(0.3, -0.1), vec![0.9, 0.4], Point::new(0.0, 0.0));
     let hand = PlanarHand {
+        object: None,
         fingers: vec![f.clone(), f],
     };
     let w = constant_orientation(&hand, 0.0).expect("valid");

@@ -102,7 +102,13 @@ fn hands() -> impl Strategy<Value = (PlanarHand, f64)> {
                     }
                 })
                 .collect();
-            (PlanarHand { fingers }, phi)
+            (
+                PlanarHand {
+                    object: None,
+                    fingers,
+                },
+                phi,
+            )
         })
 }
 
@@ -117,6 +123,7 @@ fn close(a: f64, b: f64, rel: f64, floor: f64) -> bool {
 
 fn moved(hand: &PlanarHand, map: impl Fn(Point) -> Point) -> PlanarHand {
     PlanarHand {
+        object: None,
         fingers: hand
             .fingers
             .iter()
@@ -471,7 +478,7 @@ proptest! {
     ) {
         let mut order: Vec<usize> = (0..hand.fingers.len()).collect();
         order.sort_by_key(|&i| keys[i]);
-        let shuffled = PlanarHand {
+        let shuffled = PlanarHand { object: None,
             fingers: order.iter().map(|&i| hand.fingers[i].clone()).collect(),
         };
         let a = workspace(&hand, phi);
@@ -700,7 +707,7 @@ proptest! {
     #[test]
     fn a_hands_tolerance_follows_its_scale((hand, phi) in hands(), k in 0.1f64..10.0) {
         // Scaling every length by k scales the tolerance by k, and the area by k².
-        let scaled = PlanarHand {
+        let scaled = PlanarHand { object: None,
             fingers: hand.fingers.iter().map(|f| PlanarFinger {
                 base: [f.base[0] * k, f.base[1] * k],
                 links: f.links.iter().map(|l| l * k).collect(),
@@ -745,6 +752,7 @@ fn the_winding_number_knows_a_plain_annulus() {
         ..Default::default()
     };
     let hand = PlanarHand {
+        object: None,
         fingers: vec![f.clone(), f],
     };
     let w = workspace(&hand, 0.0);
@@ -818,6 +826,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
         (
             "a disk with a hole",
             PlanarHand {
+                object: None,
                 fingers: vec![
                     finger([0.0, 0.0], &[1.25, 0.75], [0.0, 0.0]),
                     finger([0.1, 0.0], &[0.75, 0.75], [0.0, 0.0]),
@@ -829,6 +838,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
         (
             "a crescent pinched where a disk touches a hole",
             PlanarHand {
+                object: None,
                 fingers: vec![
                     finger([0.0, 0.0], &[2.0, 1.0], [0.0, 0.0]),
                     finger([1.0, 0.0], &[1.0, 1.0], [0.0, 0.0]),
@@ -840,6 +850,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
         (
             "two components",
             PlanarHand {
+                object: None,
                 fingers: vec![
                     finger([0.0, 0.0], &[1.1, 0.1], [0.0, 0.0]),
                     finger([1.5, 0.0], &[1.1, 0.1], [0.0, 0.0]),
@@ -851,6 +862,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
         (
             "one outer circle shared, inner circles different",
             PlanarHand {
+                object: None,
                 fingers: vec![
                     finger([0.0, 0.0], &[1.1, 0.4], [0.0, 0.0]),
                     finger([0.0, 0.0], &[0.9, 0.6], [0.0, 0.0]),
@@ -863,6 +875,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
         (
             "touching from outside",
             PlanarHand {
+                object: None,
                 fingers: vec![
                     finger([0.0, 0.0], &[0.6, 0.4], [0.0, 0.0]),
                     finger([3.0, 0.0], &[1.2, 0.8], [0.0, 0.0]),
@@ -874,6 +887,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
         (
             "touching a hole from inside",
             PlanarHand {
+                object: None,
                 fingers: vec![
                     finger([0.0, 0.0], &[2.0, 1.0], [0.0, 0.0]),
                     finger([0.5, 0.0], &[0.3, 0.2], [0.0, 0.0]),
@@ -885,6 +899,7 @@ fn degenerate_hands() -> Vec<(&'static str, PlanarHand, f64, Option<f64>)> {
         (
             "three links with contacts, turned",
             PlanarHand {
+                object: None,
                 fingers: vec![
                     finger([0.0, 0.0], &[0.5, 0.9, 0.3], [0.1, 0.2]),
                     finger([1.2, 0.1], &[0.9, 0.3, 0.4], [-0.2, 0.1]),

@@ -18,7 +18,10 @@ fn finger(base: [f64; 2], links: &[f64]) -> PlanarFinger {
 }
 
 fn two_or_more(fingers: Vec<PlanarFinger>) -> PlanarHand {
-    PlanarHand { fingers }
+    PlanarHand {
+        object: None,
+        fingers,
+    }
 }
 
 fn at(hand: &PlanarHand, phi: f64) -> Workspace {

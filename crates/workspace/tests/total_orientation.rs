@@ -20,6 +20,7 @@ use handsynth_workspace::{
 fn random_hand(rng: &mut Rng) -> PlanarHand {
     let bases = [[0.0, 0.0], [1.0, 0.0], [0.5, 0.866]];
     PlanarHand {
+        object: None,
         fingers: bases
             .iter()
             .map(|b| {
@@ -254,6 +255,7 @@ fn a_full_turn_leaves_annuli_about_the_bases() {
     // Contacts no farther from P than the inner radius: the near disk d ≤ ρ − r is empty, so
     // each finger leaves the annulus ρ + r ≤ d ≤ R − ρ about its base.
     let hand = PlanarHand {
+        object: None,
         fingers: vec![
             PlanarFinger {
                 base: [0.0, 0.0],
@@ -305,6 +307,7 @@ fn a_full_turn_leaves_annuli_about_the_bases() {
 fn a_full_turn_with_a_far_contact_keeps_the_disk_near_the_base() {
     // ρ > r: the finger also reaches every orientation from within ρ − r of its base.
     let hand = PlanarHand {
+        object: None,
         fingers: vec![
             PlanarFinger {
                 base: [0.0, 0.0],
@@ -324,6 +327,7 @@ fn a_full_turn_with_a_far_contact_keeps_the_disk_near_the_base() {
     let total = total_orientation(&hand, 0.0, TAU).expect("valid");
     assert!((total.region.area - PI * 1.5 * 1.5).abs() < 1e-9);
     let with_inner = PlanarHand {
+        object: None,
         fingers: hand
             .fingers
             .iter()
@@ -406,6 +410,7 @@ fn moving_and_turning_the_hand_moves_the_region_and_shifts_the_range() {
         );
         // C_i(φ) = E_i − R(φ)p_i: turning the bases by ψ turns C_i(φ + ψ) with them.
         let moved = PlanarHand {
+            object: None,
             fingers: hand
                 .fingers
                 .iter()
@@ -436,6 +441,7 @@ fn a_contact_at_p_and_equal_links_are_handled() {
     // Finger 1 touches the object at P itself: its annulus does not move as the object turns.
     // Finger 2 has equal links: no inner circle.
     let hand = PlanarHand {
+        object: None,
         fingers: vec![
             PlanarFinger {
                 base: [0.0, 0.0],
@@ -483,6 +489,7 @@ fn an_empty_workspace_names_the_fingers_that_rule_it_out() {
     // Finger 2's contact is farther from P than its reach can swing round: alone it cannot
     // follow a half turn (no point is within R = 1 of both ends of an arc of radius 1.5).
     let hand = PlanarHand {
+        object: None,
         fingers: vec![
             PlanarFinger {
                 base: [0.0, 0.0],
@@ -573,6 +580,7 @@ fn fuzzing_finding_f3_a_range_never_beats_its_sub_ranges() {
         ..Default::default()
     };
     let small_contact = PlanarHand {
+        object: None,
         fingers: vec![
             f(
                 [-1000.0, 1847.0588235294115],
@@ -587,6 +595,7 @@ fn fuzzing_finding_f3_a_range_never_beats_its_sub_ranges() {
         ],
     };
     let tiny_range = PlanarHand {
+        object: None,
         fingers: vec![
             f(
                 [0.0001, 0.0001],
@@ -645,6 +654,7 @@ fn fuzzing_findings_f3_f8_f10_a_range_never_beats_its_sub_ranges() {
         ..Default::default()
     };
     let small_hole = PlanarHand {
+        object: None,
         fingers: vec![
             f(
                 [3.4117647058823533, 3.4117265589096863],
@@ -671,12 +681,14 @@ fn fuzzing_findings_f3_f8_f10_a_range_never_beats_its_sub_ranges() {
         )
     };
     let near_twins = PlanarHand {
+        object: None,
         fingers: vec![
             twin([-4.5037382635381205, 1.4940873653542437]),
             twin([-4.503738361895844, 1.4940870688672339]),
         ],
     };
     let touching = PlanarHand {
+        object: None,
         fingers: vec![
             f(
                 [-1.0, 2.0],
@@ -772,6 +784,7 @@ fn fuzzing_finding_f13_a_hole_is_never_dropped_as_a_spur() {
         [0.00010170267314715946, -0.00014181057061963463],
     );
     let hand = PlanarHand {
+        object: None,
         fingers: vec![
             twin.clone(),
             twin,
