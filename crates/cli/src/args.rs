@@ -4,8 +4,8 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use handsynth_commands::values::{
-    parse_angle, parse_angle_range, parse_count, parse_length, parse_length_range, parse_lengths,
-    parse_list, parse_range, parse_seed, parse_trials,
+    parse_angle, parse_angle_range, parse_angle_ranges, parse_count, parse_length,
+    parse_length_range, parse_lengths, parse_list, parse_range, parse_seed, parse_trials,
 };
 use handsynth_synthesis::IntRange;
 
@@ -96,8 +96,21 @@ pub(crate) struct HandArgs {
     /// Circumradius l3 of the grasp triangle (the report's symmetric hand).
     #[arg(long, value_name = "L3", value_parser = parse_length, allow_hyphen_values = true)]
     pub(crate) grasp_radius: Option<f64>,
+    /// Joint limits A..B,C..D of θ1 (proximal, absolute) and θ2 (elbow), degrees, in finger 1's
+    /// frame; finger i's θ1 limits turn by (i − 1)·120° (the report's symmetric hand).
+    #[arg(long, value_name = "A..B,C..D", value_parser = parse_angle_ranges, allow_hyphen_values = true)]
+    pub(crate) joint_limits: Option<::std::vec::Vec<(f64, f64)>>,
+    /// Contact joint limit A..B of ψ (the distal link's direction from the contact, object
+    /// frame), degrees, in finger 1's frame; turned by (i − 1)·120° for finger i (the report's
+    /// symmetric hand).
+    #[arg(long, value_name = "A..B", value_parser = parse_angle_range, allow_hyphen_values = true)]
+    pub(crate) contact_limits: Option<(f64, f64)>,
+    /// The object's shape (the report's symmetric hand): triangle, the grasp triangle; the
+    /// distal links may not enter it.
+    #[arg(long, value_name = "SHAPE", value_parser = clap::builder::PossibleValuesParser::new(handsynth_commands::OBJECTS))]
+    pub(crate) object: Option<String>,
     /// Any planar hand, from a TOML file of 2 to 16 [[finger]] tables (base, links, contact).
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["base_side", "links", "grasp_radius"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["base_side", "links", "grasp_radius", "joint_limits", "contact_limits", "object"])]
     pub(crate) hand: Option<std::path::PathBuf>,
 }
 

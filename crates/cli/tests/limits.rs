@@ -162,3 +162,157 @@ fn bad_limits_are_refused_in_one_line() {
         }
     }
 }
+
+/// The report's hand as a hand file, with finger i's θ1 and ψ limits turned by (i − 1)·120°
+/// and the grasp triangle as the outline, written out here from the issue's model.
+fn symmetric_file(theta1: [f64; 2], theta2: [f64; 2], psi: [f64; 2]) -> String {
+    let (l, l3) = (1.0f64, 0.3f64);
+    let bases = [[0.0, 0.0], [l, 0.0], [l / 2.0, 3f64.sqrt() / 2.0 * l]];
+    let centre = [l / 2.0, l / (2.0 * 3f64.sqrt())];
+    let mut text = String::new();
+    let mut outline = Vec::new();
+    for (i, b) in bases.iter().enumerate() {
+        let a = (centre[1] - b[1]).atan2(centre[0] - b[0]);
+        let contact = [-l3 * a.cos(), -l3 * a.sin()];
+        outline.push(format!("[{:?}, {:?}]", contact[0], contact[1]));
+        let t = 120.0 * i as f64;
+        text.push_str(&format!(
+            "[[finger]]\nbase = [{:?}, {:?}]\nlinks = [0.6, 0.4]\ncontact = [{:?}, {:?}]\n\
+             joint_limits_deg = [[{:?}, {:?}], [{:?}, {:?}]]\ncontact_limits_deg = [{:?}, {:?}]\n\n",
+            b[0],
+            b[1],
+            contact[0],
+            contact[1],
+            theta1[0] + t,
+            theta1[1] + t,
+            theta2[0],
+            theta2[1],
+            psi[0] + t,
+            psi[1] + t
+        ));
+    }
+    text.push_str(&format!("[object]\noutline = [{}]\n", outline.join(", ")));
+    hand_file("symmetric", &text)
+}
+
+#[test]
+fn the_symmetric_hands_limits_turn_with_each_finger() {
+    let flags = [
+        "--base-side",
+        "1",
+        "--links",
+        "0.6,0.4",
+        "--grasp-radius",
+        "0.3",
+        "--joint-limits=-60..120,-170..170",
+        "--contact-limits",
+        "120..300",
+        "--object",
+        "triangle",
+    ];
+    let file = symmetric_file([-60.0, 120.0], [-170.0, 170.0], [120.0, 300.0]);
+    for phi in ["0", "10", "-25"] {
+        let mut args = vec!["workspace", "--phi", phi];
+        args.extend(flags);
+        let by_flags = json(&args);
+        let by_file = json(&["workspace", "--hand", &file, "--phi", phi]);
+        assert_eq!(by_flags["outcome"], by_file["outcome"], "φ = {phi}");
+        let (a, b) = (
+            by_flags["area"].as_f64().expect("area"),
+            by_file["area"].as_f64().expect("area"),
+        );
+        assert!((a - b).abs() <= 1e-12, "φ = {phi}: flags {a}, file {b}");
+        assert!(
+            by_flags["report_criterion"].is_null(),
+            "the report's criterion is for free fingers"
+        );
+    }
+    let mut args = vec!["orientation"];
+    args.extend(flags);
+    let total = json(&args)["total_deg"].as_f64().expect("total");
+    assert!(0.0 < total && total < 359.0, "{total}");
+    // The outline narrows it.
+    let free = json(&args[..args.len() - 2])["total_deg"]
+        .as_f64()
+        .expect("total");
+    assert!(total <= free + 1e-9, "outline {total}, without {free}");
+}
+
+#[test]
+fn bad_symmetric_limits_and_outlines_are_refused_in_one_line() {
+    let hand = ["--base-side", "1", "--links", "0.6,0.4"];
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["--grasp-radius", "0.3", "--joint-limits", "0..90"],
+            &["'--joint-limits'", "two ranges"],
+        ),
+        (
+            &["--grasp-radius", "0.3", "--joint-limits", "0..400,0..90"],
+            &["'--joint-limits'", "360"],
+        ),
+        (
+            &["--grasp-radius", "0.3", "--contact-limits", "90..10"],
+            &["--contact-limits", "A ≤ B"],
+        ),
+        (
+            &["--grasp-radius", "0", "--object", "triangle"],
+            &["'--object'", "grasp-radius"],
+        ),
+        (
+            &["--grasp-radius", "0.3", "--object", "square"],
+            &["square", "triangle"],
+        ),
+        (
+            &[
+                "--grasp-radius",
+                "0.3",
+                "--contact-limits=10..20",
+                "--object",
+                "triangle",
+            ],
+            &["contact_limits_deg", "no direction"],
+        ),
+    ];
+    for (extra, names) in cases {
+        let mut args = vec!["workspace"];
+        args.extend(hand);
+        args.extend(*extra);
+        let out = handsynth(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {stderr}");
+        assert!(out.stdout.is_empty(), "{extra:?}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{extra:?}: {stderr}");
+        for n in *names {
+            assert!(stderr.contains(n), "{extra:?}: {n:?} not in {stderr}");
+        }
+    }
+    // Outlines that are not simple polygons, or miss a contact.
+    let base = "[[finger]]\nbase = [0.0, 0.0]\nlinks = [0.6, 0.45]\ncontact = [-0.1, 0.0]\n\n\
+                [[finger]]\nbase = [1.0, 0.0]\nlinks = [0.6, 0.45]\ncontact = [0.1, 0.0]\n\n[object]\n";
+    for (name, outline, names) in [
+        (
+            "bow_tie",
+            "outline = [[-0.1, 0.0], [0.1, 0.1], [0.1, 0.0], [-0.1, 0.1]]",
+            &["line 11", "edges 1 and 3 meet"][..],
+        ),
+        (
+            "two_vertices",
+            "outline = [[-0.1, 0.0], [0.1, 0.0]]",
+            &["has 2 vertices"],
+        ),
+        (
+            "off_contact",
+            "outline = [[-0.1, 0.0], [0.1, 0.1], [0.0, 0.2]]",
+            &["line 6", "finger 2 contact", "from the object's outline"],
+        ),
+    ] {
+        let file = hand_file(name, &format!("{base}{outline}\n"));
+        let out = handsynth(&["workspace", "--hand", &file]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{name}: {stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{name}: {stderr}");
+        for n in names {
+            assert!(stderr.contains(n), "{name}: {n:?} not in {stderr}");
+        }
+    }
+}

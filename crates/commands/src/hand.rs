@@ -1,14 +1,20 @@
 //! The hand options shared by the workspace commands: the report's symmetric hand from
 //! `--base-side`, `--links`, `--grasp-radius`, or any hand from `--hand FILE`.
 
+use handsynth_workspace::object::ObjectShape;
 use handsynth_workspace::{HandError, PlanarHand, SymmetricHand};
 
 use crate::error::{Error, Result};
 use crate::options::{OptionSpec, Query, ValueKind};
-use crate::values::{parse_length, parse_lengths};
+use crate::values::{
+    parse_angle_range, parse_angle_ranges, parse_choice, parse_length, parse_lengths,
+};
+
+/// The shapes `--object` names.
+pub const OBJECTS: [&str; 1] = ["triangle"];
 
 /// The options of the report's symmetric hand.
-pub(crate) const HAND_OPTIONS: [OptionSpec; 3] = [
+pub(crate) const HAND_OPTIONS: [OptionSpec; 6] = [
     OptionSpec::new(
         "base-side",
         ValueKind::Length,
@@ -27,6 +33,21 @@ pub(crate) const HAND_OPTIONS: [OptionSpec; 3] = [
         "Circumradius l3 of the grasp triangle (the report's symmetric hand).",
     )
     .with_example("0.3"),
+    OptionSpec::new(
+        "joint-limits",
+        ValueKind::AngleRanges,
+        "Joint limits A..B,C..D of θ1 (proximal, absolute) and θ2 (elbow), degrees, in finger 1's frame; finger i's θ1 limits turn by (i − 1)·120° (the report's symmetric hand).",
+    ),
+    OptionSpec::new(
+        "contact-limits",
+        ValueKind::AngleRange,
+        "Contact joint limit A..B of ψ (the distal link's direction from the contact, object frame), degrees, in finger 1's frame; turned by (i − 1)·120° for finger i (the report's symmetric hand).",
+    ),
+    OptionSpec::new(
+        "object",
+        ValueKind::Choice(&OBJECTS),
+        "The object's shape (the report's symmetric hand): triangle, the grasp triangle; the distal links may not enter it.",
+    ),
 ];
 
 /// A hand file's name (for messages and titles) and its TOML text.
@@ -47,7 +68,13 @@ pub struct HandOptions {
     pub links: Option<Vec<f64>>,
     /// Circumradius l3 of the grasp triangle.
     pub grasp_radius: Option<f64>,
-    /// Any planar hand, from a file (not with the three above).
+    /// Joint limits θ1, θ2 of finger 1, degrees (turned for the others).
+    pub joint_limits: Option<Vec<(f64, f64)>>,
+    /// Contact limit ψ of finger 1, degrees (turned for the others).
+    pub contact_limits: Option<(f64, f64)>,
+    /// The object's shape, one of [`OBJECTS`].
+    pub object: Option<String>,
+    /// Any planar hand, from a file (not with the options above).
     pub file: Option<HandFile>,
 }
 
@@ -55,7 +82,14 @@ impl HandOptions {
     /// The symmetric hand's options from `query`, with `file` (an uploaded hand) if given.
     pub(crate) fn from_query(query: &Query, file: Option<HandFile>) -> Result<HandOptions> {
         if file.is_some() {
-            for name in ["base-side", "links", "grasp-radius"] {
+            for name in [
+                "base-side",
+                "links",
+                "grasp-radius",
+                "joint-limits",
+                "contact-limits",
+                "object",
+            ] {
                 if query.has(name) {
                     return Err(Error::BadInput(format!(
                         "the argument '--hand' cannot be used with '--{name}'"
@@ -67,6 +101,9 @@ impl HandOptions {
             base_side: query.value("base-side", parse_length)?,
             links: query.value("links", parse_lengths)?,
             grasp_radius: query.value("grasp-radius", parse_length)?,
+            joint_limits: query.value("joint-limits", parse_angle_ranges)?,
+            contact_limits: query.value("contact-limits", parse_angle_range)?,
+            object: query.value("object", |t| parse_choice(t, &OBJECTS))?,
             file,
         })
     }
@@ -146,13 +183,84 @@ pub fn choose(args: &HandOptions) -> Result<ChosenHand> {
         )));
     };
     let s = symmetric(l, links, l3)?;
-    let hand = s.hand().map_err(|e| Error::BadInput(e.to_string()))?;
+    let mut hand = s.hand().map_err(|e| Error::BadInput(e.to_string()))?;
+    let mut label = format!(
+        "the report's symmetric hand, L = {}, l1 = {}, l2 = {}, l3 = {}",
+        s.base_side, s.l1, s.l2, s.grasp_radius
+    );
+    let real = real_fingers(&mut hand, args, l3)?;
+    if !real.is_empty() {
+        label.push_str(&format!(", {real}"));
+    }
     Ok(ChosenHand {
         hand,
-        symmetric: Some(s),
-        label: format!(
-            "the report's symmetric hand, L = {}, l1 = {}, l2 = {}, l3 = {}",
-            s.base_side, s.l1, s.l2, s.grasp_radius
-        ),
+        // The report's criterion is about fingers that turn freely.
+        symmetric: real.is_empty().then_some(s),
+        label,
     })
+}
+
+/// Applies the symmetric hand's `--joint-limits`, `--contact-limits` and `--object` to `hand`
+/// (finger `i`'s frame turned by `(i − 1)·120°`: θ1 and ψ turn with it, θ2 does not), checks
+/// the result, and says what was applied, for the label ("" if nothing).
+fn real_fingers(hand: &mut PlanarHand, args: &HandOptions, l3: f64) -> Result<String> {
+    let show = |r: &[(f64, f64)]| {
+        r.iter()
+            .map(|(a, b)| format!("{a}..{b}"))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let wide = |flag: &str, r: &[(f64, f64)]| {
+        r.iter().any(|(a, b)| b - a > 360.0).then(|| {
+            Error::BadInput(format!(
+                "invalid value '{}' for '--{flag}': expected ranges at most 360° wide",
+                show(r)
+            ))
+        })
+    };
+    let mut said = Vec::new();
+    if let Some(limits) = &args.joint_limits {
+        let &[t1, t2] = limits.as_slice() else {
+            return Err(Error::BadInput(format!(
+                "invalid value '{}' for '--joint-limits': expected two ranges θ1,θ2 (A..B,C..D), one per joint of the report's two-link fingers",
+                show(limits)
+            )));
+        };
+        if let Some(e) = wide("joint-limits", limits) {
+            return Err(e);
+        }
+        for (i, f) in hand.fingers.iter_mut().enumerate() {
+            let turn = 120.0 * i as f64;
+            f.joint_limits_deg = Some(vec![[t1.0 + turn, t1.1 + turn], [t2.0, t2.1]]);
+        }
+        said.push(format!(
+            "joint limits θ1 {}..{}°, θ2 {}..{}°",
+            t1.0, t1.1, t2.0, t2.1
+        ));
+    }
+    if let Some(c) = args.contact_limits {
+        if let Some(e) = wide("contact-limits", &[c]) {
+            return Err(e);
+        }
+        for (i, f) in hand.fingers.iter_mut().enumerate() {
+            let turn = 120.0 * i as f64;
+            f.contact_limits_deg = Some([c.0 + turn, c.1 + turn]);
+        }
+        said.push(format!("contact limits ψ {}..{}°", c.0, c.1));
+    }
+    if let Some(object) = &args.object {
+        // The only shape: the grasp triangle, through the three contacts.
+        if l3 <= 0.0 {
+            return Err(Error::BadInput(format!(
+                "invalid value '{object}' for '--object': the grasp triangle needs --grasp-radius above 0 (it is the triangle's circumradius)"
+            )));
+        }
+        hand.object = Some(ObjectShape {
+            outline: hand.fingers.iter().map(|f| f.contact).collect(),
+        });
+        said.push("object the grasp triangle".to_owned());
+    }
+    hand.validate()
+        .map_err(|e| Error::BadInput(format!("with {}: {e}", said.join(", "))))?;
+    Ok(said.join(", "))
 }

@@ -31,6 +31,8 @@ pub enum ValueKind {
     Angles,
     /// `A..B`, two angles in degrees.
     AngleRange,
+    /// Comma-separated `A..B` ranges of angles in degrees.
+    AngleRanges,
     /// A name (a contact type of Table 1).
     Name,
     /// One of a fixed set of words.

@@ -96,6 +96,7 @@ async fn a_query_becomes_the_typed_request_with_json_output() {
                 links: Some(vec![0.6, 0.4]),
                 grasp_radius: Some(0.3),
                 file: None,
+                ..Default::default()
             },
             phi: -20.0,
             phi_range: None,
