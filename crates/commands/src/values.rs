@@ -158,6 +158,24 @@ pub fn parse_angle_range(text: &str) -> Result<(f64, f64), String> {
     Ok((min, max))
 }
 
+/// `A..B,C..D,…`: comma-separated ranges of angles in degrees, each as [`parse_angle_range`].
+pub fn parse_angle_ranges(text: &str) -> Result<Vec<(f64, f64)>, String> {
+    text.split(',').map(parse_angle_range).collect()
+}
+
+/// One of `words`, as written.
+pub fn parse_choice(text: &str, words: &[&str]) -> Result<String, String> {
+    let t = text.trim();
+    if words.contains(&t) {
+        Ok(t.to_owned())
+    } else {
+        Err(format!(
+            "'{t}' is not known: expected one of {}",
+            words.join(", ")
+        ))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -239,23 +257,5 @@ mod tests {
                 .expect_err("must be refused")
                 .contains("'a'")
         );
-    }
-}
-
-/// `A..B,C..D,…`: comma-separated ranges of angles in degrees, each as [`parse_angle_range`].
-pub fn parse_angle_ranges(text: &str) -> Result<Vec<(f64, f64)>, String> {
-    text.split(',').map(parse_angle_range).collect()
-}
-
-/// One of `words`, as written.
-pub fn parse_choice(text: &str, words: &[&str]) -> Result<String, String> {
-    let t = text.trim();
-    if words.contains(&t) {
-        Ok(t.to_owned())
-    } else {
-        Err(format!(
-            "'{t}' is not known: expected one of {}",
-            words.join(", ")
-        ))
     }
 }
