@@ -153,6 +153,10 @@ pub struct WitnessRow {
     pub point: Point,
     /// The fingers reaching it.
     pub fingers: Vec<PoseRow>,
+    /// For a hand with limits or an object: the elbow modes of the pose shown, its
+    /// collisions, and the search for a free pose (checked at this pose, not over the region).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interference: Option<handsynth_workspace::interference::Interference>,
 }
 
 /// One finger's annulus.
@@ -244,6 +248,7 @@ fn answer(chosen: ChosenHand, w: Workspace, phi_deg: f64) -> ConstantWorkspaceAn
     let witness = w.witness.as_ref().map(|wit| WitnessRow {
         point: wit.point,
         fingers: poses(wit),
+        interference: wit.interference.clone(),
     });
     let annuli = w
         .annuli
@@ -319,6 +324,69 @@ pub(crate) fn pose_lines(fingers: &[PoseRow]) -> String {
         .collect()
 }
 
+/// The interference at the witness: the pose shown, its collisions, the search.
+pub(crate) fn interference_lines(i: &handsynth_workspace::interference::Interference) -> String {
+    use handsynth_workspace::interference::Obstacle;
+    let modes: Vec<&str> = i
+        .modes
+        .iter()
+        .map(|&m| if m == 0 { "a" } else { "b" })
+        .collect();
+    let mut out = format!(
+        "Interference, checked at this pose only (not over the region), elbows {}: ",
+        modes.join(", ")
+    );
+    if i.collisions.is_empty() {
+        out.push_str(
+            "none
+",
+        );
+    } else {
+        out.push_str(&format!(
+            "{} collision(s)
+",
+            i.collisions.len()
+        ));
+        for c in &i.collisions {
+            let (with, how) = match c.with {
+                Obstacle::Object => ("the object".to_owned(), "inside it"),
+                Obstacle::Link(l) => (
+                    format!("finger {} link {}", l.finger, l.link),
+                    "deep (the shortest piece the crossing cuts)",
+                ),
+            };
+            out.push_str(&format!(
+                "  finger {} link {} × {with}: {} {how}
+",
+                c.link.finger,
+                c.link.link,
+                num(c.depth, 6)
+            ));
+        }
+    }
+    if let Some(s) = &i.search {
+        let looked = format!(
+            "{} point(s) of the region on a grid of spacing {}, deepest first, up to {} elbow-mode combinations each",
+            s.points,
+            num(s.spacing, 6),
+            s.modes_per_point
+        );
+        if s.found {
+            out.push_str(&format!(
+                "The deepest point {} collides; this is the deepest free pose of {looked}.
+",
+                point(s.from)
+            ));
+        } else {
+            out.push_str(&format!(
+                "No collision-free pose found: searched {looked}; the deepest pose is shown.
+"
+            ));
+        }
+    }
+    out
+}
+
 pub(crate) fn point(p: Point) -> String {
     format!("({}, {})", num(p.x, 6), num(p.y, 6))
 }
@@ -378,6 +446,9 @@ fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> (String, String) {
             point(wit.point)
         ));
         out.push_str(&pose_lines(&wit.fingers));
+        if let Some(i) = &wit.interference {
+            out.push_str(&interference_lines(i));
+        }
     }
     if let Some(c) = &a.report_criterion {
         let verdict = |b: bool| if b { "non-empty" } else { "empty" };

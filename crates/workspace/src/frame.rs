@@ -11,6 +11,7 @@
 
 use crate::geometry::{Circle, Point};
 use crate::hand::PlanarHand;
+use crate::interference::{Collision, Interference, PoseSearch};
 use crate::region::{Arc, ArcRegion};
 use crate::tolerance::Tolerance;
 use crate::workspace::{FingerPose, Witness};
@@ -134,6 +135,22 @@ impl HandFrame {
                     ..f
                 })
                 .collect(),
+            interference: w.interference.map(|i| Interference {
+                collisions: i
+                    .collisions
+                    .into_iter()
+                    .map(|c| Collision {
+                        depth: self.length(c.depth),
+                        ..c
+                    })
+                    .collect(),
+                search: i.search.map(|s| PoseSearch {
+                    from: self.point(s.from),
+                    spacing: self.length(s.spacing),
+                    ..s
+                }),
+                ..i
+            }),
         }
     }
 

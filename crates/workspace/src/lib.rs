@@ -20,6 +20,8 @@
 //! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
 //! | the constant-orientation workspace, with witness or reason | [`constant_orientation`] → [`Workspace`], [`Outcome`] |
 //! | joint and contact limits: the same workspace for fingers that cannot turn freely | [`limits`] |
+//! | the object's outline, and the contact directions it leaves free | [`object::ObjectShape`] |
+//! | collisions of links with the object and each other at a pose; a free pose searched for | [`interference`] |
 //! | its area alone, fast and allocation-free | [`kernel::intersection_area`], [`kernel::symmetric_area`] |
 //! | where the object can turn through a whole range of orientations, exactly | [`total_orientation`] → [`TotalWorkspace`] |
 //! | the orientations at which the object can be held, as exact intervals | [`orientation`], [`feasible_orientations`] |
@@ -33,6 +35,7 @@ pub mod criteria;
 pub mod frame;
 pub mod geometry;
 pub mod hand;
+pub mod interference;
 pub mod kernel;
 pub mod kinematics;
 pub mod limits;

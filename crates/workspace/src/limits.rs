@@ -36,6 +36,7 @@ use serde::Serialize;
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
 use crate::hand::{HandError, PlanarHand};
+use crate::interference::settle;
 use crate::region::{Membership, Side, deepest_point, trace};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
@@ -464,7 +465,11 @@ pub(crate) fn limited_constant_orientation(
             point = Some(deepest);
         }
     }
-    let witness = point.and_then(|p| limited_witness(&own, &fingers, p, phi, &tol));
+    let witness = point.and_then(|p| {
+        let at = |q: Point| limited_witness(&own, &fingers, q, phi, &tol);
+        let inside = |q: Point| fingers.iter().all(|f| f.reaches(q, None));
+        at(p).map(|w| settle(&own, w, &region, inside, at, phi, &tol))
+    });
     let ruled_out_by = (outcome == Outcome::Empty).then(|| RuledOut {
         fingers: (1..=fingers.len()).collect(),
         circles: (1..=fingers.len())

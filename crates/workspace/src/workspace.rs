@@ -134,6 +134,11 @@ pub struct Witness {
     pub point: Point,
     /// Each finger's pose.
     pub fingers: Vec<FingerPose>,
+    /// For a hand with limits or an object: which elbow modes the pose shown takes, its
+    /// collisions, and the search for a free pose if the deepest one collided (checked at this
+    /// pose, not over the region).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interference: Option<crate::interference::Interference>,
 }
 
 /// Why a workspace is empty: the fewest fingers whose annuli already have no common point.
@@ -410,7 +415,11 @@ pub(crate) fn witness_at(
             })
         })
         .collect::<Option<Vec<_>>>()?;
-    Some(Witness { point: p, fingers })
+    Some(Witness {
+        point: p,
+        fingers,
+        interference: None,
+    })
 }
 
 /// `value` to at most six decimals, trailing zeros dropped: `3`, `2.25`, `0.333333`.

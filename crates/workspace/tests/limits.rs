@@ -503,3 +503,184 @@ fn the_witness_is_the_deepest_point_of_the_region() {
     }
     assert!(regions >= 8, "only {regions} regions in {tries} hands");
 }
+
+/// The interference check against an independent one: at the pose shown, links are sampled
+/// at 2000 points each against the outline (a point deeper inside than the tolerance is a
+/// collision) and tested pairwise for a proper crossing, written out here. A pose said to be
+/// free has neither; every collision said is there.
+#[test]
+fn the_interference_at_the_pose_shown_is_what_sampling_the_links_finds() {
+    use handsynth_workspace::interference::Obstacle;
+    let mut rng = ChaCha8Rng::seed_from_u64(0x13_0007);
+    let (mut free, mut colliding, mut moved, mut tries) = (0, 0, 0, 0);
+    while (free < 6 || colliding < 3) && tries < 400 {
+        tries += 1;
+        let mut hand = random_hand(&mut rng, 3 + tries % 2);
+        random_limits(&mut rng, &mut hand);
+        random_outline(&mut rng, &mut hand);
+        let phi = rng.random_range(-0.5..0.5);
+        let Ok(w) = constant_orientation(&hand, phi) else {
+            continue;
+        };
+        let Some(wit) = &w.witness else { continue };
+        let i = wit.interference.as_ref().expect("checked with limits");
+        let (s, c) = phi.sin_cos();
+        let outline: Vec<[f64; 2]> = hand
+            .object
+            .as_ref()
+            .expect("an outline")
+            .outline
+            .iter()
+            .map(|v| {
+                [
+                    wit.point.x + c * v[0] - s * v[1],
+                    wit.point.y + s * v[0] + c * v[1],
+                ]
+            })
+            .collect();
+        // The joints of each finger in the mode shown: base, elbow, tip.
+        let chains: Vec<[[f64; 2]; 3]> = wit
+            .fingers
+            .iter()
+            .zip(&i.modes)
+            .map(|(pose, &m)| {
+                let f = &hand.fingers[pose.finger - 1];
+                let q = &pose.configurations[m].joint_angles;
+                let a = [
+                    f.base[0] + f.links[0] * q[0].cos(),
+                    f.base[1] + f.links[0] * q[0].sin(),
+                ];
+                let t = [
+                    a[0] + f.links[1] * (q[0] + q[1]).cos(),
+                    a[1] + f.links[1] * (q[0] + q[1]).sin(),
+                ];
+                assert!(
+                    (t[0] - pose.tip.x).hypot(t[1] - pose.tip.y) <= 1e-9,
+                    "the tip on its contact"
+                );
+                assert!(
+                    pose.within_limits.expect("marked")[m],
+                    "the mode shown keeps within the limits"
+                );
+                [f.base, a, t]
+            })
+            .collect();
+        let tol = w.tolerance.length;
+        let dist_to_outline = |p: [f64; 2]| {
+            (0..outline.len())
+                .map(|k| {
+                    let (a, b) = (outline[k], outline[(k + 1) % outline.len()]);
+                    let d = [b[0] - a[0], b[1] - a[1]];
+                    let t = (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1])
+                        / (d[0] * d[0] + d[1] * d[1]))
+                        .clamp(0.0, 1.0);
+                    (p[0] - a[0] - t * d[0]).hypot(p[1] - a[1] - t * d[1])
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let into_object = |f: usize, l: usize| {
+            let (a, b) = (chains[f][l], chains[f][l + 1]);
+            (1..2000).any(|k| {
+                let t = k as f64 / 2000.0;
+                let p = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+                inside(&outline, p) && dist_to_outline(p) > 4.0 * tol
+            })
+        };
+        let turn = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+            (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        };
+        let cross_properly = |(f, l): (usize, usize), (g, m): (usize, usize)| {
+            let (a, b) = (chains[f][l], chains[f][l + 1]);
+            let (c, d) = (chains[g][m], chains[g][m + 1]);
+            turn(a, b, c) * turn(a, b, d) < 0.0 && turn(c, d, a) * turn(c, d, b) < 0.0
+        };
+        let said_object = |f: usize, l: usize| {
+            i.collisions.iter().any(|c| {
+                c.link.finger == f + 1 && c.link.link == l + 1 && c.with == Obstacle::Object
+            })
+        };
+        for f in 0..chains.len() {
+            for l in 0..2 {
+                if into_object(f, l) {
+                    assert!(
+                        said_object(f, l),
+                        "finger {} link {} enters the object",
+                        f + 1,
+                        l + 1
+                    );
+                }
+            }
+        }
+        for c in &i.collisions {
+            let (f, l) = (c.link.finger - 1, c.link.link - 1);
+            match c.with {
+                Obstacle::Object => {
+                    let (a, b) = (chains[f][l], chains[f][l + 1]);
+                    let inside_len = (0..2000)
+                        .filter(|&k| {
+                            let t = (k as f64 + 0.5) / 2000.0;
+                            inside(
+                                &outline,
+                                [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])],
+                            )
+                        })
+                        .count() as f64
+                        / 2000.0
+                        * (b[0] - a[0]).hypot(b[1] - a[1]);
+                    let step = (b[0] - a[0]).hypot(b[1] - a[1]) / 2000.0;
+                    assert!(
+                        (inside_len - c.depth).abs() <= 4.0 * step,
+                        "depth {} against sampled {inside_len}",
+                        c.depth
+                    );
+                }
+                Obstacle::Link(o) => {
+                    assert!(
+                        cross_properly((f, l), (o.finger - 1, o.link - 1)),
+                        "a crossing said where there is none: {c:?}"
+                    );
+                }
+            }
+        }
+        for f in 0..chains.len() {
+            for g in f + 1..chains.len() {
+                for l in 0..2 {
+                    for m in 0..2 {
+                        if cross_properly((f, l), (g, m)) {
+                            assert!(
+                                i.collisions.iter().any(|c| c.link.finger == f + 1
+                                    && c.link.link == l + 1
+                                    && c.with
+                                        == Obstacle::Link(
+                                            handsynth_workspace::interference::LinkRef {
+                                                finger: g + 1,
+                                                link: m + 1,
+                                            }
+                                        )),
+                                "finger {} link {} crosses finger {} link {} unsaid",
+                                f + 1,
+                                l + 1,
+                                g + 1,
+                                m + 1
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        if i.collisions.is_empty() {
+            free += 1;
+        } else {
+            colliding += 1;
+        }
+        if let Some(search) = &i.search {
+            moved += usize::from(search.found);
+            assert_eq!(search.found, i.collisions.is_empty());
+        }
+    }
+    assert!(
+        free >= 6 && colliding >= 3,
+        "free {free}, colliding {colliding} in {tries} tries"
+    );
+    eprintln!("free {free}, colliding {colliding}, moved by the search {moved}, tries {tries}");
+}
