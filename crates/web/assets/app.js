@@ -239,7 +239,28 @@ function workspaceValues() {
 /** The query for the workspace and orientation commands (without φ for the latter). */
 function handParams(v) {
   if (handFile) return {};
-  return { "base-side": v["base-side"], links: `${v.l1},${v.l2}`, "grasp-radius": v["grasp-radius"] };
+  const params = { "base-side": v["base-side"], links: `${v.l1},${v.l2}`, "grasp-radius": v["grasp-radius"] };
+  // Limits: a joint left empty turns freely (a full turn is no limit).
+  const [t1, t2, psi] = ["theta1", "theta2", "psi"].map((k) => $(`ws-${k}`).value.trim());
+  if (t1 || t2) params["joint-limits"] = `${t1 || "-180..180"},${t2 || "-180..180"}`;
+  if (psi) params["contact-limits"] = psi;
+  if ($("ws-object").checked) params.object = "triangle";
+  return params;
+}
+
+/** What the interference check says of the pose shown (hands with limits or an object). */
+function interferenceText(witness) {
+  const i = witness && witness.interference;
+  if (!i) return witness ? "not checked: no limits and no object" : "";
+  const at = "checked at the pose shown, not over the region";
+  const found = i.search && i.search.found ? `; the deepest pose collided, a free one of ${i.search.points} searched is shown` : "";
+  if (!i.collisions.length) return `none (${at}${found})`;
+  const list = i.collisions.map((c) => {
+    const w = c.with === "object" ? "the object" : `finger ${c.with.link.finger} link ${c.with.link.link}`;
+    return `finger ${c.link.finger} link ${c.link.link} × ${w} (${fmt(c.depth, 3)})`;
+  });
+  const none = i.search ? `; no free pose among ${i.search.points} points searched` : "";
+  return `${list.join(", ")} (${at}${none})`;
 }
 
 const redrawWorkspace = latestWins(() =>
@@ -259,6 +280,7 @@ const redrawWorkspace = latestWins(() =>
     $("witness").textContent = answer.witness
       ? `P = (${fmt(answer.witness.point[0] ?? answer.witness.point.x, 4)}, ${fmt(answer.witness.point[1] ?? answer.witness.point.y, 4)})`
       : "none: the workspace is empty";
+    $("interference").textContent = interferenceText(answer.witness);
     $("latency").textContent = `${ms.toFixed(0)} ms`;
     const c = answer.report_criterion;
     if (c) {
@@ -302,6 +324,8 @@ for (const k of KEYS) {
     redrawWorkspace();
   });
 }
+for (const k of ["theta1", "theta2", "psi"]) $(`ws-${k}`).addEventListener("change", () => redrawWorkspace());
+$("ws-object").addEventListener("change", () => redrawWorkspace());
 $("ws-form").addEventListener("submit", (ev) => ev.preventDefault());
 
 $("ws-hand").addEventListener("change", async () => {
@@ -311,6 +335,7 @@ $("ws-hand").addEventListener("change", async () => {
   $("ws-hand-name").textContent = `using ${file.name}`;
   $("ws-symmetric").hidden = false;
   for (const k of KEYS.slice(0, 4)) $(`ws-${k}`).disabled = $(`ws-${k}-range`).disabled = true;
+  $("ws-limits").disabled = true; // the file has its own limits and [object]
   redrawWorkspace();
 });
 /** Forgets an uploaded hand file: the sliders describe the hand again. */
@@ -320,6 +345,7 @@ function useSymmetricHand() {
   $("ws-hand-name").textContent = "";
   $("ws-symmetric").hidden = true;
   for (const k of KEYS.slice(0, 4)) $(`ws-${k}`).disabled = $(`ws-${k}-range`).disabled = false;
+  $("ws-limits").disabled = false;
 }
 $("ws-symmetric").addEventListener("click", () => {
   useSymmetricHand();

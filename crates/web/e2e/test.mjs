@@ -189,6 +189,37 @@ async function main() {
     if (screenshots) await page.screenshot({ path: join(docs, "web-workspace.png"), fullPage: true });
   });
 
+  await step("limits and the grasp triangle in the form give the API's answer, with its interference", async () => {
+    await page.locator("#ws-theta1").fill("-60..120");
+    await page.locator("#ws-theta2").fill("-170..170");
+    await page.locator("#ws-psi").fill("120..300");
+    await page.locator("#ws-object").check();
+    await page.locator("#ws-psi").dispatchEvent("change");
+    const query =
+      `${hand(0.6, 0.4, 20)}&joint-limits=${encodeURIComponent("-60..120,-170..170")}` +
+      `&contact-limits=${encodeURIComponent("120..300")}&object=triangle`;
+    const expected = await apiJson(base, `/api/workspace?${query}`);
+    await page.waitForFunction(
+      (a) => document.querySelector("#area").dataset.value === String(a),
+      expected.area,
+      { timeout: 10000 },
+    );
+    const said = await page.locator("#interference").textContent();
+    check(expected.witness && expected.witness.interference, "the API checks interference with limits");
+    check(said.includes("checked at the pose shown"), `interference shown: ${said}`);
+    const plot = await page.locator("#plot").innerHTML();
+    check(plot.includes("<svg"), "the plot with limits");
+    for (const k of ["theta1", "theta2", "psi"]) await page.locator(`#ws-${k}`).fill("");
+    await page.locator("#ws-object").uncheck();
+    await page.locator("#ws-psi").dispatchEvent("change");
+    const free = await apiJson(base, `/api/workspace?${hand(0.6, 0.4, 20)}`);
+    await page.waitForFunction(
+      (a) => document.querySelector("#area").dataset.value === String(a),
+      free.area,
+      { timeout: 10000 },
+    );
+  });
+
   await step("the Atlas tab draws the CSV's grid (as atlas --svg's heat map); a click loads the design", async () => {
     await page.click("#tab-atlas");
     await page.locator("#a-grid").fill("15");
