@@ -84,18 +84,9 @@ pub(crate) struct ServeArgs {
     pub(crate) addr: std::net::SocketAddr,
 }
 
-/// A planar hand: the report's symmetric one, or any hand from a file.
-#[derive(Debug, Clone, Args)]
-pub(crate) struct HandArgs {
-    /// Side L of the base triangle (the report's symmetric hand).
-    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
-    pub(crate) base_side: Option<f64>,
-    /// Link lengths l1,l2 of every finger (the report's symmetric hand).
-    #[arg(long, value_name = "L1,L2", value_parser = parse_lengths, allow_hyphen_values = true)]
-    pub(crate) links: Option<::std::vec::Vec<f64>>,
-    /// Circumradius l3 of the grasp triangle (the report's symmetric hand).
-    #[arg(long, value_name = "L3", value_parser = parse_length, allow_hyphen_values = true)]
-    pub(crate) grasp_radius: Option<f64>,
+/// What makes the report's symmetric hand real: joint and contact limits, and its object.
+#[derive(Debug, Clone, Default, Args)]
+pub(crate) struct RealFingerArgs {
     /// Joint limits A..B,C..D of θ1 (proximal, absolute) and θ2 (elbow), degrees, in finger 1's
     /// frame; finger i's θ1 limits turn by (i − 1)·120° (the report's symmetric hand).
     #[arg(long, value_name = "A..B,C..D", value_parser = parse_angle_ranges, allow_hyphen_values = true)]
@@ -109,6 +100,23 @@ pub(crate) struct HandArgs {
     /// distal links may not enter it.
     #[arg(long, value_name = "SHAPE", value_parser = clap::builder::PossibleValuesParser::new(handsynth_commands::OBJECTS))]
     pub(crate) object: Option<String>,
+}
+
+/// A planar hand: the report's symmetric one, or any hand from a file.
+#[derive(Debug, Clone, Args)]
+pub(crate) struct HandArgs {
+    /// Side L of the base triangle (the report's symmetric hand).
+    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) base_side: Option<f64>,
+    /// Link lengths l1,l2 of every finger (the report's symmetric hand).
+    #[arg(long, value_name = "L1,L2", value_parser = parse_lengths, allow_hyphen_values = true)]
+    pub(crate) links: Option<::std::vec::Vec<f64>>,
+    /// Circumradius l3 of the grasp triangle (the report's symmetric hand).
+    #[arg(long, value_name = "L3", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) grasp_radius: Option<f64>,
+    /// Limits and the object of the report's symmetric hand.
+    #[command(flatten)]
+    pub(crate) real: RealFingerArgs,
     /// Any planar hand, from a TOML file of 2 to 16 [[finger]] tables (base, links, contact).
     #[arg(long, value_name = "FILE", conflicts_with_all = ["base_side", "links", "grasp_radius", "joint_limits", "contact_limits", "object"])]
     pub(crate) hand: Option<std::path::PathBuf>,
@@ -191,6 +199,9 @@ pub(crate) struct AtlasArgs {
     /// Orientation φ of the object for the area metric, degrees [default: 0].
     #[arg(long, value_name = "DEG", value_parser = parse_angle, allow_hyphen_values = true)]
     pub(crate) phi: Option<f64>,
+    /// Limits and the object every design takes.
+    #[command(flatten)]
+    pub(crate) real: RealFingerArgs,
     /// Write every design into FILE as CSV: l1,l2,<metric>, one row a design (`-`: to standard
     /// output, instead of the summary).
     #[arg(long, value_name = "FILE")]

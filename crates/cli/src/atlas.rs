@@ -92,6 +92,9 @@ pub(crate) fn run(args: &AtlasArgs, format: Format) -> anyhow::Result<String> {
             args::AtlasMetric::Orientation => AtlasMetric::Orientation,
         },
         phi: args.phi,
+        joint_limits: args.real.joint_limits.clone(),
+        contact_limits: args.real.contact_limits,
+        object: args.real.object.clone(),
     };
     request.validate()?;
     check_outputs(args)?;

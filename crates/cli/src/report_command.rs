@@ -30,9 +30,7 @@ fn with_defaults(args: &HandArgs) -> HandArgs {
                 .unwrap_or_else(|| vec![DEFAULT_HAND.l1, DEFAULT_HAND.l2]),
         ),
         grasp_radius: Some(args.grasp_radius.unwrap_or(DEFAULT_HAND.grasp_radius)),
-        joint_limits: args.joint_limits.clone(),
-        contact_limits: args.contact_limits,
-        object: args.object.clone(),
+        real: args.real.clone(),
         hand: None,
     }
 }

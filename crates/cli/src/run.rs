@@ -84,9 +84,9 @@ pub(crate) fn hand(args: &HandArgs) -> anyhow::Result<HandOptions> {
         base_side: args.base_side,
         links: args.links.clone(),
         grasp_radius: args.grasp_radius,
-        joint_limits: args.joint_limits.clone(),
-        contact_limits: args.contact_limits,
-        object: args.object.clone(),
+        joint_limits: args.real.joint_limits.clone(),
+        contact_limits: args.real.contact_limits,
+        object: args.real.object.clone(),
         file,
     })
 }

@@ -316,3 +316,78 @@ fn bad_symmetric_limits_and_outlines_are_refused_in_one_line() {
         }
     }
 }
+
+/// The atlas with limits: each design's value is `workspace`'s area (or `orientation`'s total)
+/// for that design with the same flags.
+#[test]
+fn the_atlas_takes_limits_design_by_design() {
+    let real = [
+        "--joint-limits=-60..120,-170..170",
+        "--contact-limits",
+        "120..300",
+        "--object",
+        "triangle",
+    ];
+    let mut args = vec![
+        "atlas",
+        "--base-side",
+        "1",
+        "--grasp-radius",
+        "0.3",
+        "--l1",
+        "0.4..0.8",
+        "--l2",
+        "0.3..0.5",
+        "--grid",
+        "3",
+        "--phi",
+        "20",
+        "--csv",
+        "-",
+    ];
+    args.extend(real);
+    let out = handsynth(&args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = String::from_utf8(out.stdout).expect("utf-8");
+    let mut nonzero = 0;
+    for row in csv.lines().skip(1) {
+        let v: Vec<&str> = row.split(',').collect();
+        let links = format!("{},{}", v[0], v[1]);
+        let mut w = vec![
+            "workspace",
+            "--base-side",
+            "1",
+            "--grasp-radius",
+            "0.3",
+            "--links",
+            &links,
+            "--phi",
+            "20",
+        ];
+        w.extend(real);
+        let area = json(&w)["area"].as_f64().expect("area");
+        let value: f64 = v[2].parse().expect("a number");
+        assert!(
+            (value - area).abs() <= 1e-12 * area.max(1.0),
+            "{row}: workspace says {area}"
+        );
+        nonzero += usize::from(value > 0.0);
+    }
+    assert!(nonzero >= 3, "{csv}");
+    let json_answer = {
+        let mut a = args[..args.len() - 7].to_vec();
+        a.extend(real);
+        json(&a)
+    };
+    assert!(
+        json_answer["limits"]
+            .as_str()
+            .is_some_and(|s| s.contains("joint limits")),
+        "{json_answer}"
+    );
+}

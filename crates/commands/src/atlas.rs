@@ -8,15 +8,19 @@ use handsynth_render::HeatMap;
 use handsynth_workspace::atlas::{
     AtlasGrid, AtlasMetric, AtlasSpec, AtlasSummary, BestDesign, atlas_grid,
 };
-use handsynth_workspace::degrees_to_radians;
+use handsynth_workspace::{SymmetricLimits, degrees_to_radians};
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::Format;
 use crate::error::{Error, Result, bad_value};
+use crate::hand::{OBJECTS, REAL_FINGER_OPTIONS, symmetric_limits};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::table::{Table, grouped, json, markdown_text, num, tex_comment};
-use crate::values::{parse_angle, parse_count, parse_length, parse_length_range};
+use crate::values::{
+    parse_angle, parse_angle_range, parse_angle_ranges, parse_choice, parse_count, parse_length,
+    parse_length_range,
+};
 
 /// The largest `--grid`.
 pub const MAX_GRID: u32 = 4000;
@@ -72,7 +76,7 @@ const ATLAS_OWN: [OptionSpec; 7] = [
 pub const ATLAS: CommandSpec = CommandSpec {
     name: "atlas",
     about: "An atlas of designs: a metric of the report's symmetric hand over an N × N grid of (l1, l2), as CSV and a heat map.",
-    groups: &[&ATLAS_OWN],
+    groups: &[&ATLAS_OWN, &REAL_FINGER_OPTIONS],
     takes_hand: false,
     draws: true,
     tabulates: true,
@@ -130,6 +134,12 @@ pub struct AtlasRequest {
     pub metric: AtlasMetric,
     /// The orientation of the area metric, degrees (default 0).
     pub phi: Option<f64>,
+    /// Joint limits θ1, θ2 of finger 1, degrees (turned for the others).
+    pub joint_limits: Option<Vec<(f64, f64)>>,
+    /// Contact limit ψ of finger 1, degrees (turned for the others).
+    pub contact_limits: Option<(f64, f64)>,
+    /// The object's shape, one of [`OBJECTS`].
+    pub object: Option<String>,
 }
 
 impl AtlasRequest {
@@ -143,6 +153,9 @@ impl AtlasRequest {
             grid: query.required("grid", parse_count)?,
             metric: query.value_or("metric", parse_metric)?,
             phi: query.value("phi", parse_angle)?,
+            joint_limits: query.value("joint-limits", parse_angle_ranges)?,
+            contact_limits: query.value("contact-limits", parse_angle_range)?,
+            object: query.value("object", |t| parse_choice(t, &OBJECTS))?,
         })
     }
 
@@ -180,13 +193,29 @@ impl AtlasRequest {
                 "--phi applies to --metric area only (the orientation metric covers every φ)",
             ));
         }
-        self.spec()
-            .validate()
-            .map_err(|e| Error::BadInput(e.to_string()))
+        let (_, said) = self.limits()?;
+        self.spec()?.validate().map_err(|e| {
+            Error::BadInput(if said.is_empty() {
+                e.to_string()
+            } else {
+                format!("with {said}: {e}")
+            })
+        })
     }
 
-    fn spec(&self) -> AtlasSpec {
-        AtlasSpec {
+    /// The limits and object every design takes, and what they say.
+    fn limits(&self) -> Result<(SymmetricLimits, String)> {
+        symmetric_limits(
+            self.joint_limits.as_deref(),
+            self.contact_limits,
+            self.object.as_deref(),
+            self.grasp_radius,
+        )
+    }
+
+    fn spec(&self) -> Result<AtlasSpec> {
+        Ok(AtlasSpec {
+            limits: self.limits()?.0,
             base_side: self.base_side,
             grasp_radius: self.grasp_radius,
             l1: [self.l1.0, self.l1.1],
@@ -194,7 +223,7 @@ impl AtlasRequest {
             n: self.grid as usize,
             metric: self.metric,
             phi: degrees_to_radians(self.phi.unwrap_or(0.0)),
-        }
+        })
     }
 }
 
@@ -244,6 +273,9 @@ pub struct AtlasAnswer {
     pub threads: usize,
     /// The files the caller wrote.
     pub files: AtlasFiles,
+    /// The limits and object every design took, in words (absent: the report's free fingers).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub limits: Option<String>,
     #[serde(skip)]
     values: AtlasGrid,
     #[serde(skip)]
@@ -258,7 +290,8 @@ pub fn atlas(args: &AtlasRequest, progress: &(dyn Fn(usize) + Sync)) -> Result<A
     args.validate()?;
     let n = args.grid as usize;
     let phi_deg = args.phi.unwrap_or(0.0);
-    let spec = args.spec();
+    let spec = args.spec()?;
+    let (_, limits_said) = args.limits()?;
     let compute = Instant::now();
     let values = atlas_grid(&spec, progress).map_err(|e| Error::BadInput(e.to_string()))?;
     let seconds = compute.elapsed().as_secs_f64();
@@ -285,6 +318,7 @@ pub fn atlas(args: &AtlasRequest, progress: &(dyn Fn(usize) + Sync)) -> Result<A
         total_seconds: started.elapsed().as_secs_f64(),
         threads: rayon::current_num_threads(),
         files: AtlasFiles::default(),
+        limits: (!limits_said.is_empty()).then_some(limits_said),
         values,
         kind: args.metric,
         started,
@@ -428,6 +462,10 @@ fn text(a: &AtlasAnswer, label: &str) -> String {
         "Atlas: {label}\nThe report's symmetric hand, L = {}, l3 = {}\n",
         a.base_side, a.grasp_radius
     );
+    if let Some(limits) = &a.limits {
+        // The limits make each design a run of the arc engine, not of the area kernel.
+        out.push_str(&format!("With {limits} (exact, by the arc engine)\n"));
+    }
     out.push_str(&format!(
         "Grid:   {g} × {g} = {}\n",
         designs(a.designs),

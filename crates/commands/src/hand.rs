@@ -1,8 +1,7 @@
 //! The hand options shared by the workspace commands: the report's symmetric hand from
 //! `--base-side`, `--links`, `--grasp-radius`, or any hand from `--hand FILE`.
 
-use handsynth_workspace::object::ObjectShape;
-use handsynth_workspace::{HandError, PlanarHand, SymmetricHand};
+use handsynth_workspace::{HandError, PlanarHand, SymmetricHand, SymmetricLimits};
 
 use crate::error::{Error, Result};
 use crate::options::{OptionSpec, Query, ValueKind};
@@ -14,7 +13,7 @@ use crate::values::{
 pub const OBJECTS: [&str; 1] = ["triangle"];
 
 /// The options of the report's symmetric hand.
-pub(crate) const HAND_OPTIONS: [OptionSpec; 6] = [
+pub(crate) const HAND_OPTIONS: [OptionSpec; 3] = [
     OptionSpec::new(
         "base-side",
         ValueKind::Length,
@@ -33,6 +32,10 @@ pub(crate) const HAND_OPTIONS: [OptionSpec; 6] = [
         "Circumradius l3 of the grasp triangle (the report's symmetric hand).",
     )
     .with_example("0.3"),
+];
+
+/// The options that make the report's symmetric hand real: its limits and its object.
+pub(crate) const REAL_FINGER_OPTIONS: [OptionSpec; 3] = [
     OptionSpec::new(
         "joint-limits",
         ValueKind::AngleRanges,
@@ -204,6 +207,28 @@ pub fn choose(args: &HandOptions) -> Result<ChosenHand> {
 /// (finger `i`'s frame turned by `(i − 1)·120°`: θ1 and ψ turn with it, θ2 does not), checks
 /// the result, and says what was applied, for the label ("" if nothing).
 fn real_fingers(hand: &mut PlanarHand, args: &HandOptions, l3: f64) -> Result<String> {
+    let (real, said) = symmetric_limits(
+        args.joint_limits.as_deref(),
+        args.contact_limits,
+        args.object.as_deref(),
+        l3,
+    )?;
+    if !real.is_none() {
+        *hand = real
+            .apply(hand.clone())
+            .map_err(|e| Error::BadInput(format!("with {said}: {e}")))?;
+    }
+    Ok(said)
+}
+
+/// The symmetric hand's `--joint-limits`, `--contact-limits` and `--object` (for a grasp
+/// radius `l3`), checked as flags, and what they say, for labels ("" if nothing).
+pub(crate) fn symmetric_limits(
+    joint_limits: Option<&[(f64, f64)]>,
+    contact_limits: Option<(f64, f64)>,
+    object: Option<&str>,
+    l3: f64,
+) -> Result<(SymmetricLimits, String)> {
     let show = |r: &[(f64, f64)]| {
         r.iter()
             .map(|(a, b)| format!("{a}..{b}"))
@@ -219,8 +244,9 @@ fn real_fingers(hand: &mut PlanarHand, args: &HandOptions, l3: f64) -> Result<St
         })
     };
     let mut said = Vec::new();
-    if let Some(limits) = &args.joint_limits {
-        let &[t1, t2] = limits.as_slice() else {
+    let mut real = SymmetricLimits::default();
+    if let Some(limits) = joint_limits {
+        let &[t1, t2] = limits else {
             return Err(Error::BadInput(format!(
                 "invalid value '{}' for '--joint-limits': expected two ranges θ1,θ2 (A..B,C..D), one per joint of the report's two-link fingers",
                 show(limits)
@@ -229,38 +255,28 @@ fn real_fingers(hand: &mut PlanarHand, args: &HandOptions, l3: f64) -> Result<St
         if let Some(e) = wide("joint-limits", limits) {
             return Err(e);
         }
-        for (i, f) in hand.fingers.iter_mut().enumerate() {
-            let turn = 120.0 * i as f64;
-            f.joint_limits_deg = Some(vec![[t1.0 + turn, t1.1 + turn], [t2.0, t2.1]]);
-        }
+        real.joints = Some([[t1.0, t1.1], [t2.0, t2.1]]);
         said.push(format!(
             "joint limits θ1 {}..{}°, θ2 {}..{}°",
             t1.0, t1.1, t2.0, t2.1
         ));
     }
-    if let Some(c) = args.contact_limits {
+    if let Some(c) = contact_limits {
         if let Some(e) = wide("contact-limits", &[c]) {
             return Err(e);
         }
-        for (i, f) in hand.fingers.iter_mut().enumerate() {
-            let turn = 120.0 * i as f64;
-            f.contact_limits_deg = Some([c.0 + turn, c.1 + turn]);
-        }
+        real.contact = Some([c.0, c.1]);
         said.push(format!("contact limits ψ {}..{}°", c.0, c.1));
     }
-    if let Some(object) = &args.object {
+    if let Some(object) = object {
         // The only shape: the grasp triangle, through the three contacts.
         if l3 <= 0.0 {
             return Err(Error::BadInput(format!(
                 "invalid value '{object}' for '--object': the grasp triangle needs --grasp-radius above 0 (it is the triangle's circumradius)"
             )));
         }
-        hand.object = Some(ObjectShape {
-            outline: hand.fingers.iter().map(|f| f.contact).collect(),
-        });
+        real.triangle = true;
         said.push("object the grasp triangle".to_owned());
     }
-    hand.validate()
-        .map_err(|e| Error::BadInput(format!("with {}: {e}", said.join(", "))))?;
-    Ok(said.join(", "))
+    Ok((real, said.join(", ")))
 }

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::Format;
 use crate::error::{Error, Result};
-use crate::hand::{ChosenHand, HAND_OPTIONS, HandFile, HandOptions, choose};
+use crate::hand::{ChosenHand, HAND_OPTIONS, HandFile, HandOptions, REAL_FINGER_OPTIONS, choose};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::table::{Table, json, markdown_text, num, tex_comment};
 use crate::values::parse_count;
@@ -28,7 +28,7 @@ const ORIENTATION_OWN: [OptionSpec; 1] = [OptionSpec::new(
 pub const ORIENTATION: CommandSpec = CommandSpec {
     name: "orientation",
     about: "The orientations φ at which the object can be held at all, as exact intervals.",
-    groups: &[&HAND_OPTIONS, &ORIENTATION_OWN],
+    groups: &[&HAND_OPTIONS, &REAL_FINGER_OPTIONS, &ORIENTATION_OWN],
     takes_hand: true,
     draws: true,
     tabulates: false,

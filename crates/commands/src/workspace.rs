@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use crate::Format;
 use crate::error::{Error, Result};
-use crate::hand::{ChosenHand, HAND_OPTIONS, HandFile, HandOptions, choose};
+use crate::hand::{ChosenHand, HAND_OPTIONS, HandFile, HandOptions, REAL_FINGER_OPTIONS, choose};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::table::{Table, json, markdown_text, num, tex_comment};
 use crate::values::{parse_angle, parse_angle_range};
@@ -40,7 +40,7 @@ const WORKSPACE_OWN: [OptionSpec; 2] = [
 pub const WORKSPACE: CommandSpec = CommandSpec {
     name: "workspace",
     about: "The exact workspace of the object's reference point P at one orientation.",
-    groups: &[&HAND_OPTIONS, &WORKSPACE_OWN],
+    groups: &[&HAND_OPTIONS, &REAL_FINGER_OPTIONS, &WORKSPACE_OWN],
     takes_hand: true,
     draws: true,
     tabulates: false,

@@ -7,8 +7,9 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::hand::{HandError, SymmetricHand};
+use crate::hand::{HandError, SymmetricHand, SymmetricLimits};
 use crate::kernel;
+use crate::limits::area_at;
 use crate::orientation::feasible_orientations;
 
 /// The quantity an atlas maps.
@@ -24,13 +25,20 @@ pub enum AtlasMetric {
 
 impl AtlasMetric {
     /// The value of one design at orientation `phi` (radians; the orientation metric covers
-    /// every φ and ignores it).
-    pub fn eval(self, hand: &SymmetricHand, phi: f64) -> Result<f64, HandError> {
+    /// every φ and ignores it), with `limits` (none: the area kernel; some: the arc engine with
+    /// limits, exact, slower).
+    pub fn eval(
+        self,
+        hand: &SymmetricHand,
+        limits: &SymmetricLimits,
+        phi: f64,
+    ) -> Result<f64, HandError> {
         match self {
-            AtlasMetric::Area => Ok(kernel::symmetric_area(hand, phi)),
-            AtlasMetric::Orientation => {
-                Ok(feasible_orientations(&hand.hand()?)?.total.to_degrees())
-            }
+            AtlasMetric::Area if limits.is_none() => Ok(kernel::symmetric_area(hand, phi)),
+            AtlasMetric::Area => area_at(&limits.apply(hand.hand()?)?, phi),
+            AtlasMetric::Orientation => Ok(feasible_orientations(&limits.apply(hand.hand()?)?)?
+                .total
+                .to_degrees()),
         }
     }
 }
@@ -52,6 +60,8 @@ pub struct AtlasSpec {
     pub metric: AtlasMetric,
     /// The orientation of the area metric, radians.
     pub phi: f64,
+    /// The limits and object every design takes.
+    pub limits: SymmetricLimits,
 }
 
 /// The values of every design of an atlas.
@@ -117,7 +127,9 @@ impl AtlasSpec {
     /// Checks both corners of the grid: every design lies between them.
     pub fn validate(&self) -> Result<(), HandError> {
         for (l1, l2) in [(self.l1[0], self.l2[0]), (self.l1[1], self.l2[1])] {
-            self.design(l1, l2).validate()?;
+            let design = self.design(l1, l2);
+            design.validate()?;
+            self.limits.apply(design.hand()?)?;
         }
         Ok(())
     }
@@ -139,7 +151,10 @@ pub fn atlas_grid(
         .map(|&l1| -> Result<Vec<f64>, HandError> {
             let mut column = Vec::with_capacity(n);
             for (j, &l2) in l2s.iter().enumerate() {
-                column.push(spec.metric.eval(&spec.design(l1, l2), spec.phi)?);
+                column.push(
+                    spec.metric
+                        .eval(&spec.design(l1, l2), &spec.limits, spec.phi)?,
+                );
                 if (j + 1).is_multiple_of(BATCH) {
                     progress(BATCH);
                 }

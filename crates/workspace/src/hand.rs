@@ -354,6 +354,46 @@ impl SymmetricHand {
     }
 }
 
+/// The report's hand made real: limits given in finger 1's frame — finger `i`'s frame is the
+/// hand frame turned by `(i − 1)·120°`, so its `θ1` and `ψ` limits turn with it and its `θ2`
+/// limit does not — and, optionally, the grasp triangle as the object's outline.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct SymmetricLimits {
+    /// `θ1` then `θ2` of finger 1, degrees.
+    pub joints: Option<[[f64; 2]; 2]>,
+    /// `ψ` of finger 1, degrees.
+    pub contact: Option<[f64; 2]>,
+    /// Whether the object is the grasp triangle (through the three contacts).
+    pub triangle: bool,
+}
+
+impl SymmetricLimits {
+    /// Whether it sets nothing: the report's hand as it is.
+    pub fn is_none(&self) -> bool {
+        self.joints.is_none() && self.contact.is_none() && !self.triangle
+    }
+
+    /// `hand` (the report's, from [`SymmetricHand::hand`]) with these limits and object,
+    /// checked.
+    pub fn apply(&self, mut hand: PlanarHand) -> Result<PlanarHand, HandError> {
+        for (i, f) in hand.fingers.iter_mut().enumerate() {
+            let turn = 120.0 * i as f64;
+            let turned = |[a, b]: [f64; 2]| [a + turn, b + turn];
+            if let Some([t1, t2]) = self.joints {
+                f.joint_limits_deg = Some(vec![turned(t1), t2]);
+            }
+            f.contact_limits_deg = self.contact.map(turned);
+        }
+        if self.triangle {
+            hand.object = Some(ObjectShape {
+                outline: hand.fingers.iter().map(|f| f.contact).collect(),
+            });
+        }
+        hand.validate()?;
+        Ok(hand)
+    }
+}
+
 /// The largest magnitude of a hand's lengths and coordinates, and 1/it the smallest non-zero
 /// length: the geometry squares them (areas, squared distances), and the squares, with the
 /// tolerance's `1e-9` relative slack, must stay well inside f64's range. (A hand of size 1e300 overflowed

@@ -50,7 +50,9 @@ pub use geometry::{
     Circle, CircleIntersection, Point, Which, degree_range_to_radians, degrees_to_radians,
     intersect,
 };
-pub use hand::{Annulus, HandError, MAX_HAND_FINGERS, PlanarFinger, PlanarHand, SymmetricHand};
+pub use hand::{
+    Annulus, HandError, MAX_HAND_FINGERS, PlanarFinger, PlanarHand, SymmetricHand, SymmetricLimits,
+};
 pub use kinematics::{Configuration, forward, inverse};
 pub use orientation::{OrientationSet, ProfileSample, area_profile, feasible_orientations};
 pub use region::{Arc, ArcRegion, Membership, Side, Tangency, trace, trace_with};

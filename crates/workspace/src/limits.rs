@@ -576,6 +576,22 @@ pub(crate) fn limited_region(
     classify_traced(region, &circles, &membership, tol)
 }
 
+/// The area alone of the workspace of `hand` (with or without limits) at `phi` (radians): what
+/// [`constant_orientation`](crate::constant_orientation) measures, without its witness (for
+/// sweeps over designs).
+pub fn area_at(hand: &PlanarHand, phi: f64) -> Result<f64, HandError> {
+    hand.validate()?;
+    let frame = HandFrame::of(hand);
+    let own = frame.own(hand);
+    let tol = own.tolerance();
+    if has_limits(&own)? {
+        let (_, region, _) = limited_region(&limited_fingers(&own, phi)?, &tol);
+        Ok(frame.area(region.area))
+    } else {
+        Ok(crate::constant_orientation(hand, phi)?.region.area)
+    }
+}
+
 /// The outcome alone of the workspace of `hand` (with or without limits) at `phi` (radians):
 /// what [`constant_orientation`](crate::constant_orientation) decides, without its witness.
 pub fn outcome_at(hand: &PlanarHand, phi: f64) -> Result<Outcome, HandError> {
