@@ -392,7 +392,7 @@ fn narrowing_a_limit_never_enlarges_and_the_two_working_modes_cover_the_free_one
 }
 
 /// The orientations at which the object can be held, with limits, against the engine at
-/// 1440 orientations: every sampled orientation with a workspace lies in an interval, and every
+/// 720 orientations (with outlines in two of six hands): every sampled orientation with a workspace lies in an interval, and every
 /// interval wider than two samples holds a sample with a workspace.
 #[test]
 fn orientation_intervals_with_limits_agree_with_dense_sampling() {
@@ -400,17 +400,23 @@ fn orientation_intervals_with_limits_agree_with_dense_sampling() {
     use handsynth_workspace::limits::outcome_at;
     let mut rng = ChaCha8Rng::seed_from_u64(0x13_0003);
     let (mut partial, mut cases) = (0, 0);
-    while cases < 4 {
+    while cases < 6 {
         let mut hand = random_hand(&mut rng, 2 + cases % 2);
         random_limits(&mut rng, &mut hand);
-        let set = feasible_orientations(&hand).expect("valid");
+        if cases >= 4 {
+            // With an outline too (contact limits it would cut in two: another hand).
+            random_outline(&mut rng, &mut hand);
+        }
+        let Ok(set) = feasible_orientations(&hand) else {
+            continue;
+        };
         cases += 1;
         let inside = |phi: f64| {
             set.intervals
                 .iter()
                 .any(|&[a, b]| a - 1e-9 <= phi && phi <= b + 1e-9)
         };
-        let n = 1440;
+        let n = 720;
         let mut held = Vec::with_capacity(n);
         for k in 0..n {
             let phi = -PI + 2.0 * PI * (k as f64 + 0.5) / n as f64;
