@@ -46,6 +46,13 @@ impl Placer {
         }
     }
 
+    /// Keeps the box `area` clear, as if a label were there (an inset drawn over the plot).
+    pub(crate) fn reserve(&mut self, area: Rect) {
+        if area.iter().all(|v| v.is_finite()) {
+            self.boxes.push(area);
+        }
+    }
+
     /// Keeps a stroke from `a` to `b`, `radius` pixels either side, clear.
     pub(crate) fn segment(&mut self, a: (f64, f64), b: (f64, f64), radius: f64) {
         let len = (b.0 - a.0).hypot(b.1 - a.1);

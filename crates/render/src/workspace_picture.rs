@@ -10,7 +10,7 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 use std::fmt::Write as _;
 
 use handsynth_workspace::{
-    Arc, CircleKind, Outcome, PlanarHand, Point, RuledOut, TotalWorkspace, Workspace, forward,
+    Arc, CircleKind, Outcome, PlanarHand, Point, RuledOut, TotalWorkspace, Workspace,
 };
 
 use crate::axes::{self, Axes};
@@ -18,6 +18,12 @@ use crate::label_placement::Placer;
 use crate::page::{self, INK, Panel, REGION_FILL, REGION_OPACITY, REGION_STROKE, Rect};
 use crate::svg_writer::{SvgOptions, SvgWriter, n};
 use crate::text::{number, truncate, wrap};
+
+mod inset;
+mod pose;
+
+use inset::Inset;
+use pose::{Limited, finger_points, shown_mode};
 
 /// Document width, pixels.
 pub(crate) const WIDTH: f64 = 800.0;
@@ -71,49 +77,64 @@ fn finger_colour(index: usize) -> &'static str {
     FINGER_COLOURS[index % FINGER_COLOURS.len()]
 }
 
-/// World-to-pixel map of the plot area: one scale, y flipped.
+/// World-to-pixel map of a square area of the page (the plot, or the zoomed inset): one
+/// scale, y flipped.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Frame {
-    /// World x at the left edge of the plot area.
+    /// The area's left edge, pixels.
+    left: f64,
+    /// The area's top edge, pixels.
+    top: f64,
+    /// The area's side, pixels.
+    size: f64,
+    /// World x at the left edge of the area.
     x0: f64,
-    /// World y at the bottom edge of the plot area.
+    /// World y at the bottom edge of the area.
     y0: f64,
     /// Pixels per world unit.
     scale: f64,
 }
 
 impl Frame {
-    /// The view `[x0, x0 + span] × [y0, y0 + span]`.
+    /// The view `[x0, x0 + span] × [y0, y0 + span]` in the plot area.
     fn square(x0: f64, y0: f64, span: f64) -> Frame {
-        let frame = Frame {
-            x0,
-            y0,
-            scale: PLOT_SIZE / span,
-        };
-        if [frame.x0, frame.y0, frame.scale]
-            .iter()
-            .all(|v| v.is_finite())
-            && frame.scale > 0.0
-        {
-            frame
-        } else {
-            Frame {
-                x0: -1.0,
-                y0: -1.0,
-                scale: PLOT_SIZE / 2.0,
-            }
-        }
+        Frame::square_in(PLOT, x0, y0, span).unwrap_or(Frame {
+            left: PLOT_LEFT,
+            top: PLOT_TOP,
+            size: PLOT_SIZE,
+            x0: -1.0,
+            y0: -1.0,
+            scale: PLOT_SIZE / 2.0,
+        })
     }
 
-    /// The world length of the plot area's side.
+    /// The view `[x0, x0 + span] × [y0, y0 + span]` in the square `area` (its width is the
+    /// side), if finite.
+    fn square_in(area: Rect, x0: f64, y0: f64, span: f64) -> Option<Frame> {
+        let frame = Frame {
+            left: area.x,
+            top: area.y,
+            size: area.w,
+            x0,
+            y0,
+            scale: area.w / span,
+        };
+        ([frame.x0, frame.y0, frame.scale]
+            .iter()
+            .all(|v| v.is_finite())
+            && frame.scale > 0.0)
+            .then_some(frame)
+    }
+
+    /// The world length of the area's side.
     fn span(&self) -> f64 {
-        PLOT_SIZE / self.scale
+        self.size / self.scale
     }
 
     /// The pixel of world point `p`, if it is finite and not absurdly far off the page.
     pub(crate) fn px(&self, p: Point) -> Option<(f64, f64)> {
-        let x = PLOT_LEFT + (p.x - self.x0) * self.scale;
-        let y = PLOT_TOP + PLOT_SIZE - (p.y - self.y0) * self.scale;
+        let x = self.left + (p.x - self.x0) * self.scale;
+        let y = self.top + self.size - (p.y - self.y0) * self.scale;
         let sane = |v: f64| v.is_finite() && v.abs() < 1e7;
         (sane(x) && sane(y)).then_some((x, y))
     }
@@ -154,9 +175,9 @@ pub(crate) fn frame_for(hand: &PlanarHand, workspace: &Workspace) -> Frame {
     }
     if let Some(w) = &workspace.witness {
         add(w.point);
-        for pose in &w.fingers {
+        for (k, pose) in w.fingers.iter().enumerate() {
             add(pose.tip);
-            for p in finger_points(hand, pose) {
+            for p in finger_points(hand, pose, shown_mode(w, k)) {
                 add(p);
             }
         }
@@ -181,23 +202,6 @@ pub(crate) fn frame_for(hand: &PlanarHand, workspace: &Workspace) -> Frame {
     span *= 1.12;
     let (cx, cy) = (0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]));
     Frame::square(cx - 0.5 * span, cy - 0.5 * span, span)
-}
-
-/// The joint positions (base … tip) of the finger of `pose`, in its first configuration
-/// within the finger's limits (the first, without limits).
-fn finger_points(
-    hand: &PlanarHand,
-    pose: &handsynth_workspace::workspace::FingerPose,
-) -> Vec<Point> {
-    let mode = pose
-        .within_limits
-        .and_then(|w| w.iter().position(|&ok| ok))
-        .unwrap_or(0);
-    pose.finger
-        .checked_sub(1)
-        .and_then(|i| hand.fingers.get(i))
-        .map(|f| forward(f, &pose.configurations[mode]))
-        .unwrap_or_default()
 }
 
 /// The marker of the object's reference point P: a ring with four ticks, the centre left open
@@ -389,6 +393,36 @@ pub fn total_workspace_svg_with(
     draw_workspace(hand, &at_start, title, &orientation, options)
 }
 
+/// The name of the inset's clip path.
+const INSET_CLIP: &str = "zoom-inset";
+
+/// What the picture of a hand with limits or an object adds.
+struct Extras {
+    /// The hand's limits, if it has limits or an object.
+    limited: Option<Limited>,
+    /// The zoomed inset, if the region needs one.
+    inset: Option<Inset>,
+}
+
+/// The pixels of what the plot marks (bases, joints, contacts, centres, `P`), for the inset to
+/// keep clear of.
+fn busy_points(hand: &PlanarHand, workspace: &Workspace, frame: &Frame) -> Vec<(f64, f64)> {
+    let mut points: Vec<Point> = hand.fingers.iter().map(|f| f.base_point()).collect();
+    points.extend(workspace.annuli.iter().map(|a| a.center));
+    if let Some(w) = &workspace.witness {
+        points.push(w.point);
+        for (k, pose) in w.fingers.iter().enumerate() {
+            let joints = finger_points(hand, pose, shown_mode(w, k));
+            // The links between, too: an inset over a link would hide it.
+            for pair in joints.windows(2) {
+                points.extend([0.25, 0.5, 0.75].map(|t| pair[0] + (pair[1] - pair[0]) * t));
+            }
+            points.extend(joints);
+        }
+    }
+    points.into_iter().filter_map(|p| frame.px(p)).collect()
+}
+
 /// How the picture names the orientation: under the title, and in the panel.
 struct Orientation {
     subtitle: String,
@@ -403,10 +437,20 @@ fn draw_workspace(
     options: &SvgOptions,
 ) -> String {
     let frame = frame_for(hand, workspace);
+    let limited = Limited::of(hand, workspace);
+    // Only a hand with limits or an object gets the inset: the picture of a hand without is
+    // kept as it was.
+    let inset = limited
+        .as_ref()
+        .and_then(|_| inset::plan(workspace, &frame, &busy_points(hand, workspace, &frame)));
+    let extras = Extras { limited, inset };
     let title = page::title_line(title, WIDTH);
     let mut w = SvgWriter::open(WIDTH, HEIGHT, &title, options, HALO);
-    let clip = w.clip_rect("plot-area", PLOT.x, PLOT.y, PLOT.w, PLOT.h);
-    w.defs(&[clip]);
+    let mut clips = vec![w.clip_rect("plot-area", PLOT.x, PLOT.y, PLOT.w, PLOT.h)];
+    if let Some(i) = &extras.inset {
+        clips.push(w.clip_rect(INSET_CLIP, i.rect.x, i.rect.y, i.rect.w, i.rect.h));
+    }
+    w.defs(&clips);
     w.background();
     page::heading(&mut w, &title, &[&orientation.subtitle]);
 
@@ -434,11 +478,19 @@ fn draw_workspace(
     }
 
     w.clipped("plot-area");
-    draw_plot(&mut w, hand, workspace, &frame);
+    draw_plot(&mut w, hand, workspace, &frame, &extras);
     w.end_group();
     page::plot_frame(&mut w, PLOT);
 
-    draw_panel(&mut w, hand, workspace, &frame, step, &orientation.panel);
+    draw_panel(
+        &mut w,
+        hand,
+        workspace,
+        &frame,
+        step,
+        &orientation.panel,
+        &extras,
+    );
     w.finish()
 }
 
@@ -498,7 +550,13 @@ fn region_is_small(workspace: &Workspace, frame: &Frame) -> bool {
 }
 
 /// Everything inside the plot area.
-fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame: &Frame) {
+fn draw_plot(
+    w: &mut SvgWriter,
+    hand: &PlanarHand,
+    workspace: &Workspace,
+    frame: &Frame,
+    extras: &Extras,
+) {
     let tiny = 1e-6 * frame.span();
     let highlighted = |finger: usize, kind: CircleKind| {
         workspace.ruled_out_by.as_ref().is_some_and(|r: &RuledOut| {
@@ -513,6 +571,9 @@ fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame:
         PLOT_LEFT + PLOT_SIZE - 2.0,
         PLOT_TOP + PLOT_SIZE - 2.0,
     ]);
+    if let Some(i) = &extras.inset {
+        placer.reserve([i.rect.x, i.rect.y, i.rect.right(), i.rect.bottom()]);
+    }
 
     // A curve: its arcs, thick, open (no chord closes them).
     if workspace.outcome == Outcome::Curve {
@@ -537,7 +598,12 @@ fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame:
                 ),
             );
         }
-        if region_is_small(workspace, frame)
+        if let Some(i) = &extras.inset {
+            // The inset's mark says where the region is, as the ring would.
+            inset::draw_mark(w, i);
+            let m = i.mark;
+            placer.reserve([m[0] - 1.0, m[1] - 1.0, m[2] + 1.0, m[3] + 1.0]);
+        } else if region_is_small(workspace, frame)
             && let Some(b) = region_px(workspace, frame)
         {
             let c = (0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]));
@@ -631,15 +697,37 @@ fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame:
             .iter()
             .filter_map(|f| frame.px(f.tip))
             .collect();
-        w.poly(
-            &tips,
-            tips.len() > 2,
-            &format!(r#"fill="none" stroke="{OBJECT}" stroke-width="2.2" stroke-linejoin="round""#),
-        );
-        edges(&mut placer, &tips, true, 2.0);
-        for pose in &witness.fingers {
+        // The object: its outline where the hand has one, else the polygon of the contacts.
+        if let Some(outline) = pose::outline_px(hand, witness, workspace.phi, frame) {
+            w.poly(&outline, true, pose::OUTLINE_ATTRS);
+            edges(&mut placer, &outline, true, 1.5);
+        } else {
+            w.poly(
+                &tips,
+                tips.len() > 2,
+                &format!(
+                    r#"fill="none" stroke="{OBJECT}" stroke-width="2.2" stroke-linejoin="round""#
+                ),
+            );
+            edges(&mut placer, &tips, true, 2.0);
+        }
+        if let Some(limited) = &extras.limited {
+            for (k, pose) in witness.fingers.iter().enumerate() {
+                pose::draw_sectors(
+                    w,
+                    frame,
+                    hand,
+                    limited,
+                    pose,
+                    shown_mode(witness, k),
+                    workspace.phi,
+                );
+            }
+        }
+        pose::draw_collisions(w, frame, hand, witness, WARN);
+        for (k, pose) in witness.fingers.iter().enumerate() {
             let colour = finger_colour(pose.finger.saturating_sub(1));
-            let joints: Vec<(f64, f64)> = finger_points(hand, pose)
+            let joints: Vec<(f64, f64)> = finger_points(hand, pose, shown_mode(witness, k))
                 .into_iter()
                 .filter_map(|p| frame.px(p))
                 .collect();
@@ -705,6 +793,36 @@ fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame:
                 point_label(w, at, 13.0, OBJECT, &text);
             }
         }
+        // The elbow modes, beside each elbow on its outer side.
+        if extras.limited.is_some() {
+            for (k, pose) in witness.fingers.iter().enumerate() {
+                let mode = shown_mode(witness, k);
+                let joints = finger_points(hand, pose, mode);
+                let (Some(&base), Some(&elbow), Some(&tip)) =
+                    (joints.first(), joints.get(1), joints.last())
+                else {
+                    continue;
+                };
+                if joints.len() < 3 {
+                    continue;
+                }
+                if let Some(p) = frame.px(elbow) {
+                    let mid = (base + tip) * 0.5;
+                    let dir = screen(away(elbow, mid, k, count, tiny));
+                    let at = placer.place(p, dir, 6.0, 1, MODE_FONT);
+                    let colour = finger_colour(pose.finger.saturating_sub(1));
+                    w.label(
+                        at.0,
+                        at.1 + 0.36 * MODE_FONT,
+                        &format!(
+                            r#"class="elbow-mode" text-anchor="middle" font-size="{}" font-weight="bold" font-style="italic" fill="{colour}""#,
+                            n(MODE_FONT)
+                        ),
+                        if mode == 0 { "a" } else { "b" },
+                    );
+                }
+            }
+        }
     }
     let base_mid = centroid(&bases);
     for (i, &b) in bases.iter().enumerate() {
@@ -732,6 +850,69 @@ fn draw_plot(w: &mut SvgWriter, hand: &PlanarHand, workspace: &Workspace, frame:
             "workspace empty",
         );
     }
+    if let Some(i) = &extras.inset {
+        inset::draw(w, i, workspace, INSET_CLIP);
+    }
+}
+
+/// The size of the elbow-mode letters, pixels: smaller than the point labels.
+const MODE_FONT: f64 = 12.0;
+
+/// The lowest baseline of the panel's result lines, above the scale bar.
+const RESULT_BOTTOM: f64 = PLOT_TOP + PLOT_SIZE - 56.0;
+/// The lowest baseline of the interference lines: small text, clear of the scale bar's label
+/// (its baseline 32 px from the bottom, 12 px high).
+const INTERFERENCE_BOTTOM: f64 = PLOT_TOP + PLOT_SIZE - 48.0;
+/// The most characters of a line of the interference notes (11 px in the panel's width).
+const NOTE_CHARS: usize = 33;
+/// The spacing of the legend rows a hand with limits or an object adds: a little tighter, so
+/// the result below them keeps its room.
+const LIMITED_ROW: f64 = 19.0;
+
+/// The panel's lines on interference at the pose shown: how many collisions, that it is the
+/// pose's and not the region's, and the search for a free pose if there was one; cut at
+/// [`INTERFERENCE_BOTTOM`].
+fn interference_lines(
+    w: &mut SvgWriter,
+    y: &mut f64,
+    interference: &handsynth_workspace::interference::Interference,
+) {
+    let count = interference.collisions.len();
+    if *y + 17.0 > INTERFERENCE_BOTTOM {
+        return;
+    }
+    *y += 17.0;
+    if count == 0 {
+        PANEL.note(w, *y, 0.0, "", "no interference at this pose");
+    } else {
+        PANEL.note(
+            w,
+            *y,
+            0.0,
+            &format!(r#"font-weight="bold" fill="{WARN}""#),
+            &format!(
+                "{count} collision{} at this pose",
+                if count == 1 { "" } else { "s" }
+            ),
+        );
+    }
+    let mut notes = vec!["(checked at the pose shown, not over the region)".to_owned()];
+    if let Some(s) = &interference.search {
+        notes.push(if s.found {
+            format!("(a free pose found: {} points tried)", s.points)
+        } else {
+            format!("no free pose in {} points tried", s.points)
+        });
+    }
+    for note in notes {
+        for l in wrap(&note, NOTE_CHARS) {
+            if *y + 15.0 > INTERFERENCE_BOTTOM {
+                return;
+            }
+            *y += 15.0;
+            PANEL.small(w, *y, "#333333", &l);
+        }
+    }
 }
 
 /// The legend, the finger colours, the result and the scale bar.
@@ -742,6 +923,7 @@ fn draw_panel(
     frame: &Frame,
     step: Option<f64>,
     orientation: &str,
+    extras: &Extras,
 ) {
     let panel = PANEL;
     let x = panel.left();
@@ -810,19 +992,82 @@ fn draw_panel(
             );
         });
         y += 21.0;
-        panel.row(w, y, "object, contacts Bi", |w, x, y| {
-            page::line_sample(w, x, y, &format!(r#"stroke="{OBJECT}" stroke-width="2.2""#));
-            w.circle((x, y), 3.5, &format!(r#"fill="{OBJECT}""#));
-            w.circle((x + 30.0, y), 3.5, &format!(r#"fill="{OBJECT}""#));
-        });
+        if hand.object.is_some() {
+            panel.row(w, y, "object outline, Bi", |w, x, y| {
+                let triangle = [(x, y + 5.0), (x + 30.0, y + 5.0), (x + 15.0, y - 6.0)];
+                w.poly(&triangle, true, pose::OUTLINE_ATTRS);
+                w.circle((x, y + 5.0), 3.0, &format!(r#"fill="{OBJECT}""#));
+                w.circle((x + 30.0, y + 5.0), 3.0, &format!(r#"fill="{OBJECT}""#));
+            });
+        } else {
+            panel.row(w, y, "object, contacts Bi", |w, x, y| {
+                page::line_sample(w, x, y, &format!(r#"stroke="{OBJECT}" stroke-width="2.2""#));
+                w.circle((x, y), 3.5, &format!(r#"fill="{OBJECT}""#));
+                w.circle((x + 30.0, y), 3.5, &format!(r#"fill="{OBJECT}""#));
+            });
+        }
         y += 21.0;
         panel.row(w, y, "P  object's ref. point", |w, x, y| {
             p_marker(w, (x + 15.0, y));
         });
+        if extras.limited.is_some() {
+            y += LIMITED_ROW;
+            panel.row(w, y, "joint limits (allowed)", |w, x, y| {
+                let range = handsynth_workspace::limits::AngleRange {
+                    start: 0.0,
+                    width: FRAC_PI_2,
+                };
+                if let Some(d) = pose::sector_path((x + 8.0, y + 7.0), 16.0, range) {
+                    w.path(
+                        &d,
+                        &format!(
+                            r#"fill="{NEUTRAL}" fill-opacity="{}" stroke="{NEUTRAL}" stroke-opacity="0.6" stroke-width="1""#,
+                            pose::SECTOR_OPACITY
+                        ),
+                    );
+                }
+            });
+            y += LIMITED_ROW;
+            panel.row(w, y, "elbow mode", |w, x, y| {
+                w.text(
+                    x + 15.0,
+                    y + 4.0,
+                    &format!(
+                        r#"text-anchor="middle" font-size="{}" font-weight="bold" font-style="italic" fill="{NEUTRAL}""#,
+                        n(MODE_FONT)
+                    ),
+                    "a b",
+                );
+            });
+            // The convention of `inverse`: elbow a first, with θ2 ≤ 0 on two links.
+            y += 16.0;
+            w.text(
+                x + 38.0,
+                y,
+                r##"font-size="11" fill="#333333""##,
+                "a: θ2 ≤ 0,  b: θ2 ≥ 0",
+            );
+            y += 2.0;
+        }
+        let collisions = workspace
+            .witness
+            .as_ref()
+            .and_then(|wt| wt.interference.as_ref())
+            .is_some_and(|i| !i.collisions.is_empty());
+        if collisions {
+            y += LIMITED_ROW;
+            panel.row(w, y, "link in collision", |w, x, y| {
+                w.line((x, y), (x + 30.0, y), &pose::collision_attrs(WARN));
+                w.line((x, y), (x + 30.0, y), pose::COLLISION_GAP_ATTRS);
+                page::line_sample(w, x, y, &format!(r#"stroke="{NEUTRAL}" stroke-width="5""#));
+            });
+        }
     }
 
     // Finger colours.
-    y += 28.0;
+    // A hand with limits has more to say: its sections sit a little closer.
+    let tighter = if extras.limited.is_some() { 4.0 } else { 0.0 };
+    y += 28.0 - tighter;
     panel.heading(w, y, "Fingers");
     let count = hand.fingers.len().max(workspace.annuli.len());
     let shown = count.min(12);
@@ -852,7 +1097,7 @@ fn draw_panel(
     }
 
     // Result.
-    y += 30.0;
+    y += 30.0 - tighter;
     panel.heading(w, y, "Result");
     let line = |w: &mut SvgWriter, y: &mut f64, attrs: &str, text: &str| {
         *y += 17.0;
@@ -862,7 +1107,8 @@ fn draw_panel(
     match workspace.outcome {
         Outcome::Region => {
             line(w, &mut y, "", "outcome: region");
-            if region_is_small(workspace, frame) {
+            // With an inset, the inset says it (and the panel has the interference to say).
+            if extras.inset.is_none() && region_is_small(workspace, frame) {
                 line(w, &mut y, "", "(small at this scale: ringed)");
             }
             line(
@@ -905,6 +1151,9 @@ fn draw_panel(
                 number(witness.point.y)
             ),
         );
+        if let Some(i) = &witness.interference {
+            interference_lines(w, &mut y, i);
+        }
     }
     if let Some(r) = &workspace.ruled_out_by {
         let fingers: Vec<String> = r.fingers.iter().map(ToString::to_string).collect();
@@ -914,7 +1163,7 @@ fn draw_panel(
             "",
             &format!("ruled out by fingers {}:", fingers.join(", ")),
         );
-        let bottom = PLOT_TOP + PLOT_SIZE - 56.0;
+        let bottom = RESULT_BOTTOM;
         let lines = wrap(&r.reason, 29);
         for (k, l) in lines.iter().enumerate() {
             if y + 15.0 > bottom {
