@@ -898,10 +898,11 @@ fn interference_lines(
     }
     let mut notes = vec!["(checked at the pose shown, not over the region)".to_owned()];
     if let Some(s) = &interference.search {
+        let points = format!("{} point{}", s.points, if s.points == 1 { "" } else { "s" });
         notes.push(if s.found {
-            format!("(a free pose found: {} points tried)", s.points)
+            format!("(the deepest pose collides: this one was found in a search of {points})")
         } else {
-            format!("no free pose in {} points tried", s.points)
+            format!("no free pose in {points} tried")
         });
     }
     for note in notes {
