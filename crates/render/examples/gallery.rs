@@ -9,7 +9,7 @@ use handsynth_render::{
     svg_to_png, total_workspace_svg, workspace_svg,
 };
 use handsynth_workspace::{
-    SymmetricHand, constant_orientation, feasible_orientations, total_orientation,
+    PlanarHand, SymmetricHand, constant_orientation, feasible_orientations, total_orientation,
 };
 
 fn write(dir: &Path, name: &str, svg: &str) -> Result<(), Box<dyn std::error::Error>> {
@@ -49,6 +49,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "Total-orientation workspace, φ from 0° to 40°",
     );
     write(&dir, "total", &total)?;
+
+    // A hand with limits and an object (`examples/limited-hand.toml` with a triangle): the
+    // limits' sectors, the elbow modes, the collisions at the pose and the zoomed inset.
+    let limited = PlanarHand::from_toml(concat!(
+        include_str!("../../../examples/limited-hand.toml"),
+        "\n[object]\noutline = [[-0.15, -0.09], [0.15, -0.09], [0.0, 0.17]]\n"
+    ))?;
+    write(
+        &dir,
+        "workspace_limited",
+        &workspace_svg(
+            &limited,
+            &constant_orientation(&limited, 120f64.to_radians())?,
+            "A hand with limits holding a triangle, φ = 120°",
+        ),
+    )?;
 
     write(
         &dir,

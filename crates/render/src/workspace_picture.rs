@@ -328,6 +328,24 @@ fn region_path(arcs: &[Arc], frame: &Frame) -> Option<String> {
 ///   joint dots, the object's grasp polygon through the tips `B1`, `B2`, … and the witness
 ///   position of `P`.
 ///
+/// A hand with limits or an object (or a workspace computed with them) shows more:
+///
+/// - the pose in the elbow modes the interference check chose (else the first within the
+///   limits), each elbow labelled `a` (θ2 ≤ 0, `configurations[0]`) or `b`;
+/// - the object's outline placed at the witness (`P`, φ), in place of the grasp polygon;
+/// - each limited joint's range as a light sector in its finger's colour, from the effective
+///   limits ([`FingerLimits::of`](handsynth_workspace::limits::FingerLimits::of): the
+///   contact's cut by the outline): θ1 at the base, the distal link's direction θ1 + θ2 at the
+///   elbow, its direction from the contact ψ + φ at the tip;
+/// - the links in a collision at the pose shown outlined in dashed red, and the panel saying
+///   how many (checked at the pose shown, not over the region) and what the search for a free
+///   pose found;
+/// - if the region is under 1 % of the plot's area, an inset in a corner of the plot that
+///   covers neither the region nor, as far as it can, the hand: the region enlarged with the
+///   circles that bound it, `P`, the zoom and a scale bar, joined to a mark of where it is.
+///
+/// A hand without limits or an object is drawn exactly as before they were added.
+///
 /// The panel on the right holds the legend, the colour of each finger, the outcome (φ, area,
 /// `P`) and a scale bar. The title (XML-escaped) is at the top. Text uses the families
 /// "DejaVu Sans, Arial, Helvetica, sans-serif", with the symbols `l1`, `l2`, `l3`, `L` in a
