@@ -6,7 +6,7 @@ mod common;
 
 use common::{handsynth, json};
 
-/// The README's example hand (`examples/limited-hand.toml`).
+/// A hand with limits whose poses collide (`examples/limited-hand.toml`).
 fn example() -> String {
     format!(
         "{}/../../examples/limited-hand.toml",

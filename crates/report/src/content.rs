@@ -88,6 +88,7 @@ pub fn document(chosen: &ChosenHand) -> Result<Document> {
         closed_form_section()?,
         workspace_section(chosen)?,
         orientation_section(chosen)?,
+        real_fingers_section()?,
         charts_section(chosen)?,
         counterexamples_section(&grid, &surveys)?,
         conclusions(&check, &surveys),
@@ -671,6 +672,157 @@ fn orientation_section(chosen: &ChosenHand) -> Result<Section> {
     Ok(Section {
         id: "orientation",
         title: "Orientation workspace".to_owned(),
+        blocks,
+    })
+}
+
+/// The hand of the section on real fingers: `examples/real-hand.toml` of the repository.
+const REAL_HAND: &str = include_str!("../../../examples/real-hand.toml");
+
+/// Its orientation, degrees.
+const REAL_PHI: f64 = 30.0;
+
+/// Degrees of a limit, as the table shows it.
+fn limit_text(r: Option<handsynth_workspace::limits::AngleRange>) -> String {
+    r.map_or_else(
+        || "free".to_owned(),
+        |r| {
+            let a = r.start.to_degrees();
+            let a = if a > 180.0 { a - 360.0 } else { a };
+            format!("{}° .. {}°", num(a, 3), num(a + r.width.to_degrees(), 3))
+        },
+    )
+}
+
+/// Beyond the report: a hand with joint limits and an object with a shape, its exact
+/// workspace and orientations, and a pose inside the limits checked for interference.
+fn real_fingers_section() -> Result<Section> {
+    use handsynth_workspace::interference::Obstacle;
+    use handsynth_workspace::limits::FingerLimits;
+    let hand = PlanarHand::from_toml(REAL_HAND).map_err(bad)?;
+    let mut free = hand.clone();
+    free.object = None;
+    for f in &mut free.fingers {
+        f.joint_limits_deg = None;
+        f.contact_limits_deg = None;
+    }
+    let phi = REAL_PHI.to_radians();
+    let w = constant_orientation(&hand, phi).map_err(bad)?;
+    let w_free = constant_orientation(&free, phi).map_err(bad)?;
+    let set = feasible_orientations(&hand).map_err(bad)?;
+    let set_free = feasible_orientations(&free).map_err(bad)?;
+    let mut limits = Table::new(
+        Some("The limits each finger works within (ψ cut by the outline)"),
+        &["finger", "θ1", "θ2", "ψ"],
+    );
+    for n in 1..=hand.fingers.len() {
+        let l = FingerLimits::of(&hand, n).map_err(bad)?;
+        limits.push(vec![
+            n.to_string(),
+            limit_text(l.and_then(|l| l.theta1)),
+            limit_text(l.and_then(|l| l.theta2)),
+            limit_text(l.and_then(|l| l.psi)),
+        ]);
+    }
+    let mut compare = Table::new(
+        Some("With the limits and the object, and with neither"),
+        &["", "area at φ = 30°", "orientations held"],
+    );
+    for (name, ws, os) in [
+        ("with limits and object", &w, &set),
+        ("fingers turning freely, no object", &w_free, &set_free),
+    ] {
+        compare.push(vec![
+            name.to_owned(),
+            num(ws.region.area, 6),
+            format!(
+                "{}° in {}",
+                num(os.total.to_degrees(), 6),
+                intervals(
+                    &os.intervals
+                        .iter()
+                        .map(|i| i.map(f64::to_degrees))
+                        .collect::<Vec<_>>(),
+                    3
+                )
+            ),
+        ]);
+    }
+    let mut blocks = vec![
+        Block::Para(
+            "The report's fingers turn freely and its object is a point set. Real joints stop, \
+             and the distal link may not pass through the object. Here a hand of three \
+             two-link fingers with joint limits (each elbow of one sign: one working mode) \
+             holds a hexagon by three of its corners; the contact joint may point only where \
+             the hexagon is not. The workspace is still bounded by circular arcs (a limit on θ1 \
+             gives arcs of radius l2 about the elbow at the limit, on θ2 arcs about the base, \
+             on ψ arcs of radius l1), so it is computed exactly by the same arc engine; so are \
+             the orientations."
+                .to_owned(),
+        ),
+        Block::Table(limits),
+        Block::Table(compare),
+    ];
+    if let Some(wit) = &w.witness {
+        let mut pose = Table::new(
+            Some("The pose shown: P at the deepest point of the region, every angle in its limits"),
+            &["finger", "tip", "θ1", "θ2"],
+        );
+        let modes = wit.interference.as_ref().map(|i| i.modes.clone());
+        for (k, f) in wit.fingers.iter().enumerate() {
+            let m = modes.as_ref().map_or(0, |m| m[k]);
+            let q = &f.configurations[m].joint_angles;
+            pose.push(vec![
+                f.finger.to_string(),
+                format!("({}, {})", num(f.tip.x, 6), num(f.tip.y, 6)),
+                format!("{}°", num(q[0].to_degrees(), 3)),
+                format!("{}°", num(q[1].to_degrees(), 3)),
+            ]);
+        }
+        blocks.push(Block::Table(pose));
+        if let Some(i) = &wit.interference {
+            let said = if i.collisions.is_empty() {
+                "no link enters the object and no two fingers' links cross".to_owned()
+            } else {
+                i.collisions
+                    .iter()
+                    .map(|c| {
+                        let with = match c.with {
+                            Obstacle::Object => "the object".to_owned(),
+                            Obstacle::Link(l) => format!("finger {} link {}", l.finger, l.link),
+                        };
+                        format!(
+                            "finger {} link {} × {with} ({})",
+                            c.link.finger,
+                            c.link.link,
+                            num(c.depth, 6)
+                        )
+                    })
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            };
+            blocks.push(Block::Para(format!(
+                "Interference at P = ({}, {}), checked at this pose only, not over the region: {said}.",
+                num(wit.point.x, 6),
+                num(wit.point.y, 6)
+            )));
+        }
+    }
+    blocks.push(Block::Figure(Figure {
+        svg: workspace_svg_with(
+            &hand,
+            &w,
+            "Workspace of P at φ = 30° — examples/real-hand.toml",
+            &ids("real-hand"),
+        ),
+        file: "real-hand.svg".to_owned(),
+        caption: "examples/real-hand.toml at φ = 30°: the workspace within the limits, the \
+                  hexagon, and the fingers at the pose shown."
+            .to_owned(),
+    }));
+    Ok(Section {
+        id: "real-fingers",
+        title: "Beyond the report: real fingers (joint limits and the object's shape)".to_owned(),
         blocks,
     })
 }

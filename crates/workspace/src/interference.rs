@@ -86,7 +86,8 @@ pub struct PoseSearch {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Interference {
-    /// Each finger's elbow mode in the pose shown: 0 for elbow a, 1 for elbow b.
+    /// Each finger's elbow mode in the pose shown: 0 for elbow a (`θ2 ≤ 0`, the witness's
+    /// `configurations[0]`), 1 for elbow b (`θ2 ≥ 0`).
     pub modes: Vec<usize>,
     /// The collisions of that pose (none: it is free of interference).
     pub collisions: Vec<Collision>,

@@ -49,8 +49,11 @@ use crate::workspace::{
 /// slivers inside the tolerance's allowance are missed.
 pub const PROBE: f64 = 2.0;
 
-/// How close to the deepest point of the region the witness of a hand with limits is, as a
-/// fraction of the hand's size: the "to 1e-6 of the hand's size".
+/// How close to the deepest point of the region the witness of a hand with limits or an object
+/// is, as a fraction of the hand's size: the "to 1e-6 of the hand's size". (A hand
+/// without keeps the engine's first interior point: made the deepest, the property tests, which
+/// compute thousands of workspaces, took up to a hundred times as long in a debug build —
+/// measured, one file from 1.5 s to 153 s.)
 pub const DEPTH: f64 = 1e-6;
 
 /// An interval of angles, radians: from `start` counter-clockwise through `width`
@@ -363,7 +366,8 @@ impl LimitedFinger {
     }
 
     /// The two inverse-kinematics solutions `(θ1, θ2)` that put the tip at `P + R(φ)p`
-    /// (elbow `θ2 ≥ 0` first), or `None` if it is out of reach by more than `reach_slack`.
+    /// (`θ2 ≥ 0` first — elbow b; the witness's poses, from [`inverse`](crate::inverse), put
+    /// elbow a, `θ2 ≤ 0`, first), or `None` if it is out of reach by more than `reach_slack`.
     pub fn solutions(&self, p: Point, reach_slack: f64) -> Option<[(f64, f64); 2]> {
         let w = p + self.offset - self.base;
         let d = w.norm();

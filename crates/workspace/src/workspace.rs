@@ -134,9 +134,9 @@ pub struct Witness {
     pub point: Point,
     /// Each finger's pose.
     pub fingers: Vec<FingerPose>,
-    /// For a hand with limits or an object: which elbow modes the pose shown takes, its
-    /// collisions, and the search for a free pose if the deepest one collided (checked at this
-    /// pose, not over the region).
+    /// For a hand with limits or an object: which elbow modes the pose shown takes (0: elbow a,
+    /// `θ2 ≤ 0`; 1: elbow b, `θ2 ≥ 0`), its collisions, and the search for a free pose if the
+    /// deepest one collided (checked at this pose, not over the region).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub interference: Option<crate::interference::Interference>,
 }
