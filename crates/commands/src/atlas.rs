@@ -93,6 +93,18 @@ pub fn parse_metric(text: &str) -> Result<AtlasMetric, String> {
     }
 }
 
+impl AtlasRequest {
+    /// Whether its designs take limits or an object (each then a run of the arc engine).
+    pub fn is_real(&self) -> bool {
+        self.joint_limits.is_some() || self.contact_limits.is_some() || self.object.is_some()
+    }
+
+    /// Whether it maps the orientation metric.
+    pub fn maps_orientations(&self) -> bool {
+        self.metric == AtlasMetric::Orientation
+    }
+}
+
 /// The CSV column and JSON name of a metric.
 fn column(metric: AtlasMetric) -> &'static str {
     match metric {

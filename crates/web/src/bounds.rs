@@ -52,6 +52,9 @@ fn limits(l: &handsynth_commands::LimitOptions, limits: &Limits) -> Result<(), S
     at_most("max-joints", l.max_joints, limits.max_joints)
 }
 
+/// The largest atlas grid side the web takes for the orientation metric of a hand with limits.
+const LIMITED_ORIENTATION_GRID: u32 = 5;
+
 /// Checks `request` against the web's `limits`.
 pub(crate) fn check(request: &Request, limits: &Limits) -> Result<(), String> {
     match request {
@@ -73,7 +76,15 @@ pub(crate) fn check(request: &Request, limits: &Limits) -> Result<(), String> {
             self::limits(&r.limits, limits)
         }
         Request::Orientation(r) => at_most("profile", r.profile, limits.max_profile),
-        Request::Atlas(r) => at_most("grid", Some(r.grid), limits.max_atlas_grid),
+        Request::Atlas(r) => {
+            if r.is_real() && r.maps_orientations() {
+                // With limits each design's orientations take the arc engine tens of
+                // milliseconds (17 designs a second on two cores): 25 fit the time limit.
+                at_most("grid", Some(r.grid), LIMITED_ORIENTATION_GRID)
+            } else {
+                at_most("grid", Some(r.grid), limits.max_atlas_grid)
+            }
+        }
         _ => Ok(()),
     }
 }

@@ -207,6 +207,10 @@ async fn requests_over_the_limits_are_refused() {
             "/api/atlas?grid=41&l1=0..1&l2=0..1&base-side=1&grasp-radius=0.3",
             "'41' for '--grid'",
         ),
+        (
+            "/api/atlas?grid=6&l1=0..1&l2=0..1&base-side=1&grasp-radius=0.3&metric=orientation&object=triangle",
+            "'6' for '--grid'",
+        ),
         ("/api/synthesize?fingers=3..9", "'3..9' for '--fingers'"),
         ("/api/synthesize?mobility=100", "'100' for '--mobility'"),
         (
