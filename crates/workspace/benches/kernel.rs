@@ -135,5 +135,38 @@ fn bench_orientation(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_kernel, bench_orientation);
+/// The area of a hand with limits (issue 13): three two-link fingers with every limit set, and
+/// the same hand with the grasp triangle as its object, by the arc engine (the area kernel does
+/// not take limits yet); the unlimited kernel on the same hand beside them.
+fn bench_limits(c: &mut Criterion) {
+    use handsynth_workspace::SymmetricLimits;
+    use handsynth_workspace::limits::area_at;
+    let s = symmetric(0.6, 0.4, 0.3);
+    let limits = SymmetricLimits {
+        joints: Some([[-60.0, 120.0], [-170.0, 170.0]]),
+        contact: Some([120.0, 300.0]),
+        triangle: false,
+    };
+    let limited = limits.apply(s.hand().expect("valid")).expect("valid");
+    let shaped = SymmetricLimits {
+        triangle: true,
+        ..limits
+    }
+    .apply(s.hand().expect("valid"))
+    .expect("valid");
+    let phi = 20f64.to_radians();
+    let mut group = c.benchmark_group("limits");
+    group.bench_function("engine_area/all_limits", |b| {
+        b.iter(|| area_at(black_box(&limited), phi))
+    });
+    group.bench_function("engine_area/all_limits_and_triangle", |b| {
+        b.iter(|| area_at(black_box(&shaped), phi))
+    });
+    group.bench_function("kernel_area/no_limits", |b| {
+        b.iter(|| handsynth_workspace::kernel::symmetric_area(black_box(&s), phi))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_kernel, bench_orientation, bench_limits);
 criterion_main!(benches);
