@@ -466,7 +466,14 @@ fn the_witness_is_the_deepest_point_of_the_region() {
                 .fold(f64::INFINITY, f64::min)
         };
         let witness = w.witness.as_ref().expect("a witness");
-        let deepest = depth(witness.point);
+        let searched = witness
+            .interference
+            .as_ref()
+            .and_then(|i| i.search.as_ref())
+            .map(|s| s.from);
+        // If the deepest pose collided and a free one was found, the search started from the
+        // deepest point: that is the one to check.
+        let deepest = depth(searched.unwrap_or(witness.point));
         let b = w.region.bbox.expect("a box");
         let n = 120;
         let (s, c) = phi.sin_cos();
