@@ -18,7 +18,7 @@ use serde::Serialize;
 use crate::geometry::Point;
 use crate::hand::PlanarHand;
 use crate::kinematics::forward;
-use crate::object::{cross, segments_meet};
+use crate::object::{cross, polygon_contains, segments_meet};
 use crate::region::ArcRegion;
 use crate::tolerance::Tolerance;
 use crate::workspace::Witness;
@@ -169,22 +169,9 @@ fn length_inside(a: Point, b: Point, v: &[Point]) -> f64 {
     cuts.sort_by(f64::total_cmp);
     let len = d.norm();
     cuts.windows(2)
-        .filter(|w| w[1] > w[0] && inside(a + d * (0.5 * (w[0] + w[1])), v))
+        .filter(|w| w[1] > w[0] && polygon_contains(a + d * (0.5 * (w[0] + w[1])), v))
         .map(|w| (w[1] - w[0]) * len)
         .sum()
-}
-
-/// Whether `p` is strictly inside the polygon `v` (crossing number).
-fn inside(p: Point, v: &[Point]) -> bool {
-    let mut odd = false;
-    for k in 0..v.len() {
-        let (a, b) = (v[k], v[(k + 1) % v.len()]);
-        if (a.y > p.y) != (b.y > p.y) {
-            let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-            odd ^= p.x < x;
-        }
-    }
-    odd
 }
 
 /// How deep two links cross: the shortest of the pieces their crossing point cuts them into,
@@ -303,13 +290,6 @@ pub fn settle(
         (((x1 - x0) / spacing).ceil() as usize).clamp(1, SEARCH_POINTS),
         (((y1 - y0) / spacing).ceil() as usize).clamp(1, SEARCH_POINTS),
     );
-    let depth = |p: Point| {
-        region
-            .arcs
-            .iter()
-            .map(|a| a.distance_to(p))
-            .fold(f64::INFINITY, f64::min)
-    };
     let mut points: Vec<(f64, Point)> = (0..nx * ny)
         .map(|k| {
             Point::new(
@@ -318,7 +298,7 @@ pub fn settle(
             )
         })
         .filter(|&p| inside(p))
-        .map(|p| (depth(p), p))
+        .map(|p| (region.distance_to_boundary(p), p))
         .collect();
     points.sort_by(|a, b| b.0.total_cmp(&a.0));
     points.truncate(SEARCH_POINTS);

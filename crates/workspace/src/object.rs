@@ -179,24 +179,14 @@ impl ObjectShape {
         AngleRange { start, width }
     }
 
-    /// Whether `p` is strictly inside the outline (crossing number; points on it are not).
+    /// Whether `p` is strictly inside the outline ([`polygon_contains`]).
     pub fn contains(&self, p: Point) -> bool {
-        let n = self.outline.len();
-        let v = |k: usize| {
-            let [x, y] = self.outline[k % n];
-            Point::new(x, y)
-        };
-        let mut inside = false;
-        for k in 0..n {
-            let (a, b) = (v(k), v(k + 1));
-            if (a.y > p.y) != (b.y > p.y) {
-                let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-                if p.x < x {
-                    inside = !inside;
-                }
-            }
-        }
-        inside
+        let v: Vec<Point> = self
+            .outline
+            .iter()
+            .map(|&[x, y]| Point::new(x, y))
+            .collect();
+        polygon_contains(p, &v)
     }
 
     /// The outline moved to the object at `(origin, phi)`: `origin + R(φ)v` for each vertex.
@@ -206,6 +196,19 @@ impl ObjectShape {
             .map(|&[x, y]| origin + Point::new(x, y).rotated(phi))
             .collect()
     }
+}
+
+/// Whether `p` is strictly inside the polygon `v` (crossing number; points on it are not).
+pub fn polygon_contains(p: Point, v: &[Point]) -> bool {
+    let mut odd = false;
+    for k in 0..v.len() {
+        let (a, b) = (v[k], v[(k + 1) % v.len()]);
+        if (a.y > p.y) != (b.y > p.y) {
+            let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
+            odd ^= p.x < x;
+        }
+    }
+    odd
 }
 
 /// Twice the signed area of a polygon (positive counter-clockwise).

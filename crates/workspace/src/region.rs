@@ -177,6 +177,14 @@ pub struct Tangency {
 }
 
 impl ArcRegion {
+    /// The distance from `p` to the nearest boundary arc (infinite without arcs).
+    pub fn distance_to_boundary(&self, p: Point) -> f64 {
+        self.arcs
+            .iter()
+            .map(|a| a.distance_to(p))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// The boundary with consecutive pieces of one circle joined: the engine cuts every circle
     /// wherever another crosses it, boundary or not, so one visible arc can be several pieces.
     /// Pieces join when one ends where the next starts, to [`Tolerance::RELATIVE`] radians
@@ -492,13 +500,7 @@ pub fn deepest_point(
     if region.arcs.is_empty() {
         return None;
     }
-    let depth = |p: Point| {
-        region
-            .arcs
-            .iter()
-            .map(|a| a.distance_to(p))
-            .fold(f64::INFINITY, f64::min)
-    };
+    let depth = |p: Point| region.distance_to_boundary(p);
     // A square's bound. From a centre inside, `d(c) + h·√2`. From a centre outside, a point
     // of the square inside is at most `h·√2` from the boundary (the segment to the centre
     // crosses it), and a square whose centre is farther than `h·√2` from the boundary holds
