@@ -136,11 +136,13 @@ fn bench_orientation(c: &mut Criterion) {
 }
 
 /// The area of a hand with limits (issue 13): three two-link fingers with every limit set, and
-/// the same hand with the grasp triangle as its object, by the arc engine (the area kernel does
-/// not take limits yet); the unlimited kernel on the same hand beside them.
+/// the same hand with the grasp triangle as its object — by the area kernel, by the engine it
+/// reproduces, and from the hand (`area_at`, what `atlas` calls) — and the unlimited kernel on
+/// the same hand beside them.
 fn bench_limits(c: &mut Criterion) {
     use handsynth_workspace::SymmetricLimits;
-    use handsynth_workspace::limits::area_at;
+    use handsynth_workspace::kernel::AreaKernel;
+    use handsynth_workspace::limits::{area_at, limited_fingers, limited_region_area};
     let s = symmetric(0.6, 0.4, 0.3);
     let limits = SymmetricLimits {
         joints: Some([[-60.0, 120.0], [-170.0, 170.0]]),
@@ -156,12 +158,25 @@ fn bench_limits(c: &mut Criterion) {
     .expect("valid");
     let phi = 20f64.to_radians();
     let mut group = c.benchmark_group("limits");
-    group.bench_function("engine_area/all_limits", |b| {
-        b.iter(|| area_at(black_box(&limited), phi))
-    });
-    group.bench_function("engine_area/all_limits_and_triangle", |b| {
-        b.iter(|| area_at(black_box(&shaped), phi))
-    });
+    // The kernel alone: the fingers at φ built once, its arrays kept between calls.
+    for (name, hand) in [
+        ("all_limits", &limited),
+        ("all_limits_and_triangle", &shaped),
+    ] {
+        let fingers = limited_fingers(hand, phi).expect("two-link fingers");
+        let tol = hand.tolerance();
+        let mut kernel = AreaKernel::new();
+        group.bench_function(format!("kernel_area/{name}"), |b| {
+            b.iter(|| kernel.limited_area(black_box(&fingers), black_box(&tol)))
+        });
+        group.bench_function(format!("engine_area/{name}"), |b| {
+            b.iter(|| limited_region_area(black_box(&fingers), black_box(&tol)))
+        });
+        // From the hand: validated, in its own frame, the fingers built, then the kernel.
+        group.bench_function(format!("area_at/{name}"), |b| {
+            b.iter(|| area_at(black_box(hand), phi))
+        });
+    }
     group.bench_function("kernel_area/no_limits", |b| {
         b.iter(|| handsynth_workspace::kernel::symmetric_area(black_box(&s), phi))
     });

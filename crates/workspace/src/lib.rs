@@ -16,6 +16,7 @@
 //! | points, circles, how two circles meet | [`Point`], [`Circle`], [`intersect`] → [`CircleIntersection`] |
 //! | degrees given by a user, in radians (reduced modulo a turn exactly) | [`degrees_to_radians`], [`degree_range_to_radians`] |
 //! | regions bounded by arcs: boundary, area (Green), perimeter, bbox | [`trace`], [`Membership`], [`ArcRegion`], [`Arc`] |
+//! | the one arrangement core behind the engine and the area kernels (circles split, pieces classified, arcs collected) | [`arrangement`] |
 //! | hands: any, from TOML, or the report's symmetric one | [`PlanarHand`], [`PlanarFinger`], [`SymmetricHand`], [`Annulus`] |
 //! | inverse and forward kinematics of a finger | [`inverse`], [`forward`] |
 //! | the constant-orientation workspace, with witness or reason | [`constant_orientation`] → [`Workspace`], [`Outcome`] |
@@ -30,6 +31,7 @@
 //! | the report's Eq. 19–25 and the exact answer for the symmetric hand | [`criteria`] |
 //! | bad input | [`HandError`] |
 
+pub mod arrangement;
 pub mod atlas;
 pub mod criteria;
 pub mod frame;

@@ -33,6 +33,7 @@ use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
 
+use crate::arrangement::{Band, normalize};
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
 use crate::hand::{HandError, PlanarHand};
@@ -82,7 +83,8 @@ impl AngleRange {
 
     /// Whether `theta` lies in the interval, or within `slack` radians of it.
     pub fn contains(&self, theta: f64, slack: f64) -> bool {
-        let t = normalize_angle(theta - self.start);
+        // (`normalize`: `normalize_angle`'s bits, mostly without its `fmod`.)
+        let t = normalize(theta - self.start);
         t <= self.width + slack || t >= TAU - slack
     }
 
@@ -321,6 +323,11 @@ impl LimitedFinger {
         })
     }
 
+    /// The reach of the tip from the base, `(l1 + l2, |l1 − l2|)`: outer and inner radius.
+    pub fn reach(&self) -> (f64, f64) {
+        (self.l1 + self.l2, (self.l1 - self.l2).abs())
+    }
+
     /// The tip's distance from the base at elbow angle `theta2`.
     fn reach_at(&self, theta2: f64) -> f64 {
         let (a, b) = (self.l1, self.l2);
@@ -437,6 +444,81 @@ impl Membership for LimitedMembership<'_> {
         self.fingers
             .iter()
             .all(|f| f.reaches(point, Some(&self.tol)))
+    }
+
+    /// The kernel's fast path: a piece whose probes on both sides lie out of some finger's
+    /// reach, for every midpoint within `e` of `point` (and so every probe within about `2e`
+    /// of the engine's), is no boundary; otherwise the engine's midpoint decides.
+    fn sides_near(
+        &self,
+        point: Point,
+        on: &[usize],
+        _fate: u64,
+        circles: &[Circle],
+        _bands: &[Band],
+    ) -> Option<(bool, bool)> {
+        let c = circles[*on.first()?];
+        let e = crate::arrangement::MIDPOINT
+            * (c.radius + c.center.x.abs() + c.center.y.abs() + PROBE * self.tol.length);
+        let out = (point - c.center) * (1.0 / c.radius);
+        let by = PROBE * self.tol.length;
+        let margin = 4.0 * e;
+        (self.certainly_out_of_reach(point - out * by, margin)
+            && self.certainly_out_of_reach(point + out * by, margin))
+        .then_some((false, false))
+    }
+
+    /// The kernel's fast path: a circle every point of which, probes included, lies outside
+    /// some other finger's reach (its annulus `|l1 − l2| ≤ |P − (E − R(φ)p)| ≤ l1 + l2`, by a
+    /// margin for rounding) bounds nothing — inverse kinematics rejects every probe of it.
+    fn fate(&self, i: usize, on: &[usize], circles: &[Circle], e: f64) -> Option<u64> {
+        let circle = circles[i];
+        let by = e + PROBE * self.tol.length;
+        for (k, f) in self.fingers.iter().enumerate() {
+            if on.iter().any(|&c| c / CIRCLES == k) {
+                continue;
+            }
+            let (outer, inner) = f.reach();
+            let d = circle.center.distance(f.base - f.offset);
+            let margin = 1e-12 * (d + circle.radius + outer) + by;
+            let (near, far) = ((d - circle.radius).abs(), d + circle.radius);
+            if near > outer + margin || far < inner - margin {
+                return None;
+            }
+        }
+        Some(u64::MAX)
+    }
+}
+
+impl LimitedMembership<'_> {
+    /// Whether `probe` lies outside some finger's reach by more than `margin`: then inverse
+    /// kinematics rejects it, and every point within `margin` of it.
+    fn certainly_out_of_reach(&self, probe: Point, margin: f64) -> bool {
+        self.fingers.iter().any(|f| {
+            let (outer, inner) = f.reach();
+            let d = probe.distance(f.base - f.offset);
+            let m = margin + 1e-12 * (d + outer);
+            d > outer + m || d < inner - m
+        })
+    }
+
+    /// Whether two fingers' reaches lie apart by more than the probes could bridge (outer
+    /// disks apart, or one inside the other's hole): then no piece of any circle bounds the
+    /// workspace, and its area is 0.
+    pub(crate) fn reaches_apart(&self) -> bool {
+        let margin = |a: &LimitedFinger, b: &LimitedFinger| {
+            let size = |f: &LimitedFinger| f.base.norm() + f.offset.norm() + f.l1 + f.l2;
+            1e-12 * (size(a) + size(b)) + 2.0 * PROBE * self.tol.length
+        };
+        self.fingers.iter().enumerate().any(|(k, a)| {
+            self.fingers[..k].iter().any(|b| {
+                let d = (a.base - a.offset).distance(b.base - b.offset);
+                let (ra, ia) = a.reach();
+                let (rb, ib) = b.reach();
+                let m = margin(a, b);
+                d > ra + rb + m || d + ra < ib - m || d + rb < ia - m
+            })
+        })
     }
 }
 
@@ -580,17 +662,26 @@ pub(crate) fn limited_region(
     classify_traced(region, &circles, &membership, tol)
 }
 
+/// The engine's area of the workspace of `fingers` (at one orientation, with limits): the
+/// boundary traced and classified, as [`constant_orientation`](crate::constant_orientation)
+/// has it (0 unless the workspace has interior) — what
+/// [`limited_area`](crate::kernel::limited_area) reproduces without the boundary.
+pub fn limited_region_area(fingers: &[LimitedFinger], tol: &Tolerance) -> f64 {
+    limited_region(fingers, tol).1.area
+}
+
 /// The area alone of the workspace of `hand` (with or without limits) at `phi` (radians): what
 /// [`constant_orientation`](crate::constant_orientation) measures, without its witness (for
-/// sweeps over designs).
+/// sweeps over designs), by the area kernel ([`limited_area`](crate::kernel::limited_area))
+/// for a hand with limits.
 pub fn area_at(hand: &PlanarHand, phi: f64) -> Result<f64, HandError> {
     hand.validate()?;
     let frame = HandFrame::of(hand);
     let own = frame.own(hand);
     let tol = own.tolerance();
     if has_limits(&own)? {
-        let (_, region, _) = limited_region(&limited_fingers(&own, phi)?, &tol);
-        Ok(frame.area(region.area))
+        let area = crate::kernel::limited_area(&limited_fingers(&own, phi)?, &tol);
+        Ok(frame.area(area))
     } else {
         Ok(crate::constant_orientation(hand, phi)?.region.area)
     }

@@ -16,7 +16,8 @@ use std::f64::consts::TAU;
 
 use serde::Serialize;
 
-use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
+use crate::arrangement::{Band, Boundary, Heap, arrange};
+use crate::geometry::{Circle, Point, normalize_angle};
 use crate::tolerance::Tolerance;
 
 /// Which side of a circle.
@@ -41,6 +42,76 @@ pub trait Membership {
 
     /// Whether `point` lies in the closed region, within the tolerance.
     fn contains(&self, point: Point) -> bool;
+
+    /// [`contains_beside`](Self::contains_beside) for both sides at once, `(inside, outside)`:
+    /// a region may answer both with one pass.
+    fn sides(&self, point: Point, on: &[usize], circles: &[Circle]) -> (bool, bool) {
+        (
+            self.contains_beside(point, on, Side::Inside, circles),
+            self.contains_beside(point, on, Side::Outside, circles),
+        )
+    }
+
+    /// A fast path of the area kernels (see [`arrangement`](crate::arrangement)): `None` if no
+    /// piece of candidate circle `i` (which stands for the circles `on`) can bound the region,
+    /// whichever its midpoint, to within `e`; otherwise bits of the region's own (passed to
+    /// [`sides_near`](Self::sides_near)). The default says nothing.
+    fn fate(&self, _i: usize, _on: &[usize], _circles: &[Circle], _e: f64) -> Option<u64> {
+        Some(u64::MAX)
+    }
+
+    /// A fast path of the area kernels: [`sides`](Self::sides) at every point within `e` of
+    /// `point` (a piece's midpoint, so computed), if they all agree; `None` if they might
+    /// not, or the region cannot tell (the default). `fate` is what [`fate`](Self::fate) said
+    /// of the circle; `bands` decide, for each candidate circle, whether every point within
+    /// `e` of a point is certainly inside it or outside.
+    fn sides_near(
+        &self,
+        _point: Point,
+        _on: &[usize],
+        _fate: u64,
+        _circles: &[Circle],
+        _bands: &[Band],
+    ) -> Option<(bool, bool)> {
+        None
+    }
+
+    /// A fast path of the area kernels: whether this region's pieces may be classified by
+    /// counting crossings along a circle (see
+    /// [`crossing_weight`](crate::arrangement::crossing_weight)), given its candidate
+    /// `circles`: [`disks_holding`](Self::disks_holding) and
+    /// [`counted_sides`](Self::counted_sides) then say how. The default: no.
+    fn counts(&self, _circles: &[Circle]) -> bool {
+        false
+    }
+
+    /// For counting crossings: the candidate circles (a bit set) whose disks hold `point`, the
+    /// midpoint of the first piece of circle `i`, if that is certain for every point within
+    /// `e` of it (by `bands`, as in [`sides_near`](Self::sides_near)); `None` otherwise (the
+    /// default).
+    fn disks_holding(
+        &self,
+        _point: Point,
+        _i: usize,
+        _fate: u64,
+        _circles: &[Circle],
+        _bands: &[Band],
+    ) -> Option<u64> {
+        None
+    }
+
+    /// For counting crossings: the sides of a piece of circle `i` the region holds, from the
+    /// disks its midpoint lies in (`inside`, kept from [`disks_holding`](Self::disks_holding)
+    /// by flipping a circle's bit at each crossing with it).
+    fn counted_sides(
+        &self,
+        _inside: u64,
+        _i: usize,
+        _fate: u64,
+        _circles: &[Circle],
+    ) -> (bool, bool) {
+        (false, false)
+    }
 }
 
 /// A piece of boundary: an arc of one candidate circle, oriented with the region on its left.
@@ -246,126 +317,17 @@ pub fn trace_with(
     membership: &impl Membership,
     tol: &Tolerance,
 ) -> ArcRegion {
-    let n = circles.len();
-    // A circle of radius within the tolerance is a point: it bounds nothing and cuts nothing.
-    let live = |i: usize| circles[i].radius > tol.length;
-    // Circles that coincide are one boundary curve: the first of each group stands for all.
-    // Grouping is transitive (a circle coinciding with any member joins the group), so a
-    // chain of nearly equal circles is one curve, never a tangle of phantom tangencies.
-    let mut group_of: Vec<usize> = (0..n).collect();
-    for i in (0..n).filter(|&i| live(i)) {
-        for j in (0..i).filter(|&j| live(j)) {
-            if intersect(&circles[i], &circles[j], tol) == CircleIntersection::Coincident {
-                let (from, to) = (group_of[i].max(group_of[j]), group_of[i].min(group_of[j]));
-                for g in group_of.iter_mut() {
-                    if *g == from {
-                        *g = to;
-                    }
-                }
-            }
-        }
-    }
-
-    // Every member of a group takes its leader's geometry.
-    let snapped: Vec<Circle> = (0..n).map(|i| circles[group_of[i]]).collect();
-
-    let mut vertices = Vec::new();
-    let mut splits: Vec<Vec<f64>> = vec![Vec::new(); n];
-    // A tangency between two groups stands for every meeting of those groups.
-    let touching: Vec<(usize, usize, Point)> = tangencies
-        .iter()
-        .filter(|t| t.first < n && t.second < n && live(t.first) && live(t.second))
-        .map(|t| (group_of[t.first], group_of[t.second], t.point))
-        .filter(|&(a, b, _)| a != b)
-        .collect();
-    for &(a, b, p) in &touching {
-        vertices.push(p);
-        splits[a].push(normalize_angle(circles[a].angle_of(p)));
-        splits[b].push(normalize_angle(circles[b].angle_of(p)));
-    }
-    for i in (0..n).filter(|&i| live(i) && group_of[i] == i) {
-        for j in (0..i).filter(|&j| live(j) && group_of[j] == j) {
-            if touching
-                .iter()
-                .any(|&(a, b, _)| (a, b) == (i, j) || (a, b) == (j, i))
-            {
-                continue;
-            }
-            let (points, count) = match intersect(&circles[i], &circles[j], tol) {
-                CircleIntersection::TwoPoints(ps) => (ps, 2),
-                CircleIntersection::Tangent { point, .. } => ([point, point], 1),
-                _ => ([Point::default(); 2], 0),
-            };
-            for &p in &points[..count] {
-                vertices.push(p);
-                splits[i].push(normalize_angle(circles[i].angle_of(p)));
-                splits[j].push(normalize_angle(circles[j].angle_of(p)));
-            }
-        }
-    }
-
-    let origin = circles.first().map_or(Point::default(), |c| c.center);
-    let mut arcs = Vec::new();
-    let mut samples = Vec::new();
-    for i in (0..n).filter(|&i| live(i) && group_of[i] == i) {
-        let circle = circles[i];
-        let on: Vec<usize> = (0..n).filter(|&k| group_of[k] == i).collect();
-        let mut angles = std::mem::take(&mut splits[i]);
-        angles.sort_by(f64::total_cmp);
-        angles.dedup_by(|b, a| (*b - *a).abs() <= tol.angle);
-        if angles.len() > 1 && angles[0] + TAU - angles[angles.len() - 1] <= tol.angle {
-            angles.pop();
-        }
-        let pieces: Vec<(f64, f64)> = if angles.is_empty() {
-            vec![(0.0, TAU)]
-        } else {
-            (0..angles.len())
-                .map(|k| {
-                    let a = angles[k];
-                    let b = if k + 1 < angles.len() {
-                        angles[k + 1]
-                    } else {
-                        angles[0] + TAU
-                    };
-                    (a, b)
-                })
-                .collect()
-        };
-        for (a, b) in pieces {
-            let mid = circle.point_at(0.5 * (a + b));
-            samples.push(mid);
-            let inside = membership.contains_beside(mid, &on, Side::Inside, &snapped);
-            let outside = membership.contains_beside(mid, &on, Side::Outside, &snapped);
-            let arc = match (inside, outside) {
-                (true, false) => Arc {
-                    circle,
-                    index: i,
-                    start: a,
-                    sweep: b - a,
-                },
-                (false, true) => Arc {
-                    circle,
-                    index: i,
-                    start: normalize_angle(b),
-                    sweep: a - b,
-                },
-                _ => continue,
-            };
-            arcs.push(arc);
-        }
-    }
-
-    let area: f64 = arcs.iter().map(|a| a.green_term(origin)).sum();
-    let perimeter = arcs.iter().map(Arc::length).sum();
-    let bbox = arcs_bbox(&arcs);
-    ArcRegion {
-        arcs,
-        area: area.max(0.0),
-        perimeter,
-        bbox,
-        vertices,
-        samples,
-    }
+    let mut boundary = Boundary::default();
+    // The heap holds any number of circles.
+    arrange(
+        circles,
+        tangencies,
+        membership,
+        tol,
+        &mut Heap::default(),
+        &mut boundary,
+    );
+    boundary.region(circles.first().map_or(Point::default(), |c| c.center))
 }
 
 impl ArcRegion {

@@ -11,7 +11,7 @@ use crate::hand::{Annulus, HandError, PlanarHand};
 use crate::kinematics::{Configuration, inverse};
 use crate::limits::{has_limits, limited_constant_orientation};
 use crate::orientation::{EVENT_RESOLUTION, feasible_orientations, wrap};
-use crate::region::{Arc, ArcRegion, Membership, Side, arcs_bbox, interior_point, trace};
+use crate::region::{Arc, ArcRegion, Membership, arcs_bbox, interior_point, trace};
 use crate::tolerance::Tolerance;
 
 /// Whether the workspace is empty, a single point, or a region with area.
@@ -79,37 +79,6 @@ pub struct AnnuliMembership<'a> {
     pub annuli: &'a [Annulus],
     /// The tolerance.
     pub tol: Tolerance,
-}
-
-impl Membership for AnnuliMembership<'_> {
-    fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
-        (0..self.annuli.len()).all(|k| {
-            let (outer, inner) = (circles[2 * k], circles[2 * k + 1]);
-            // Exact comparisons: a piece's midpoint lies on no circle but its own (and those
-            // that coincide with it, `on`), and the pieces were cut where the circles cross;
-            // a tolerance here would count pieces just outside a nearby circle as inside.
-            let outer_ok = if on.contains(&(2 * k)) {
-                side == Side::Inside
-            } else {
-                point.distance(outer.center) <= outer.radius
-            };
-            let inner_ok = if inner.radius <= self.tol.length {
-                true
-            } else if on.contains(&(2 * k + 1)) {
-                side == Side::Outside
-            } else {
-                point.distance(inner.center) >= inner.radius
-            };
-            outer_ok && inner_ok
-        })
-    }
-
-    fn contains(&self, point: Point) -> bool {
-        self.annuli.iter().all(|a| {
-            let d = point.distance(a.center);
-            d <= a.outer + self.tol.length && d >= a.inner - self.tol.length
-        })
-    }
 }
 
 /// A finger's reach of the witness: its contact point and both elbow modes.

@@ -11,7 +11,8 @@ use std::sync::{Mutex, MutexGuard, PoisonError};
 
 use handsynth_workspace::kernel::{MAX_FINGERS, intersection_area, symmetric_area};
 use handsynth_workspace::{
-    Annulus, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, Tolerance, classify,
+    Annulus, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, SymmetricLimits, Tolerance,
+    classify,
 };
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 
@@ -356,7 +357,7 @@ fn degenerate_arrangements_match_the_engine() {
 }
 
 #[test]
-fn more_fingers_than_the_stack_holds_fall_back_to_the_engine() {
+fn more_fingers_than_the_stack_holds_take_the_heap_and_match_the_engine() {
     let _serial = serial();
     let mut rng = Rng::new(0x5EED_4B45_524E_0004);
     let mut tally = Tally::default();
@@ -370,7 +371,9 @@ fn more_fingers_than_the_stack_holds_fall_back_to_the_engine() {
             &format!("{n} fingers #{k}"),
         );
     }
-    assert_eq!(tally.bit_identical, tally.cases, "{tally:?}");
+    // (`Tally::check` holds each to the engine's area within rounding; the same core, its
+    // working arrays on the heap.)
+    assert_eq!(tally.cases, 40, "{tally:?}");
     // No annuli, one annulus: nothing to intersect, or the annulus itself.
     let tol = Tolerance::for_scale(1.0);
     assert_eq!(intersection_area(&[], &tol), 0.0);
@@ -455,4 +458,36 @@ fn the_kernel_does_not_allocate() {
     });
     assert_eq!(allocations, 0, "symmetric_area allocated");
     assert!(total > 0.0);
+}
+
+#[test]
+fn the_kernel_with_limits_does_not_allocate_once_its_arrays_have_grown() {
+    use handsynth_workspace::kernel::AreaKernel;
+    use handsynth_workspace::limits::limited_fingers;
+    let _serial = serial();
+    let s = symmetric(1.0, 0.6, 0.4, 0.3);
+    let limits = SymmetricLimits {
+        joints: Some([[-30.0, 150.0], [-150.0, 0.0]]),
+        contact: Some([60.0, 240.0]),
+        triangle: true,
+    };
+    let hand = limits
+        .apply(s.hand().expect("a valid hand"))
+        .expect("valid limits");
+    let tol = hand.tolerance();
+    let mut kernel = AreaKernel::new();
+    let phis = [-0.4, -0.1, 0.0, 0.2, 0.5];
+    let fingers: Vec<_> = phis
+        .iter()
+        .map(|&phi| limited_fingers(&hand, phi).expect("two-link fingers"))
+        .collect();
+    for f in &fingers {
+        kernel.limited_area(f, &tol);
+    }
+    let allocations = fewest_allocations(|| {
+        for f in &fingers {
+            black_box(kernel.limited_area(black_box(f), &tol));
+        }
+    });
+    assert_eq!(allocations, 0);
 }

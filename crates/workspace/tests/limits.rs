@@ -697,3 +697,50 @@ fn the_interference_at_the_pose_shown_is_what_sampling_the_links_finds() {
     );
     eprintln!("free {free}, colliding {colliding}, moved by the search {moved}, tries {tries}");
 }
+
+#[test]
+fn the_area_kernel_with_limits_decides_as_the_engine_does() {
+    // The same arrangement core with its fast paths (circles outside another finger's reach
+    // not split, reaches apart ending the call, the first arc proving interior) against the
+    // engine's exact classification of every piece: hands of 2–6 fingers, random limits, with
+    // and without outlines, at random orientations. The same outcome, the area to rounding.
+    use handsynth_workspace::limits::area_at;
+    let mut rng = ChaCha8Rng::seed_from_u64(0x5EED_4C49_4D4B_0001);
+    let (mut regions, mut zero) = (0, 0);
+    for case in 0..160 {
+        let n = 2 + case % 5;
+        let mut hand = random_hand(&mut rng, n);
+        random_limits(&mut rng, &mut hand);
+        if case % 3 == 0 {
+            random_outline(&mut rng, &mut hand);
+        }
+        let phi = rng.random_range(-0.6..0.6);
+        // A hand whose outline cuts a contact's limits in two is refused by both alike.
+        let Ok(engine) = constant_orientation(&hand, phi) else {
+            assert!(area_at(&hand, phi).is_err(), "case {case}: {hand:?}");
+            continue;
+        };
+        let kernel = area_at(&hand, phi).expect("the engine took the hand");
+        let scale2 = hand.tolerance().scale.powi(2);
+        assert!(
+            (kernel - engine.region.area).abs() <= 1e-12 * engine.region.area.max(scale2),
+            "case {case}: kernel {kernel}, engine {} ({:?}), {hand:?}, phi {phi}",
+            engine.region.area,
+            engine.outcome
+        );
+        assert_eq!(
+            kernel > 0.0,
+            engine.outcome == Outcome::Region,
+            "case {case}"
+        );
+        if kernel > 0.0 {
+            regions += 1;
+        } else {
+            zero += 1;
+        }
+    }
+    assert!(
+        regions >= 20 && zero >= 20,
+        "{regions} regions, {zero} empty"
+    );
+}
