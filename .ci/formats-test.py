@@ -1,6 +1,6 @@
 """Every CSV the commands print, read as a program would: Python's csv module and pandas,
-without cleaning. The command lines are crates/cli/tests/format_cases.txt (the Rust test
-crates/cli/tests/formats.rs reads the same file). Run with the release binary built."""
+without cleaning. The command lines are crates/cli/tests/cli/format_cases.txt (the Rust test
+crates/cli/tests/cli/formats.rs reads the same file). Run with the release binary built."""
 
 import csv
 import io
@@ -13,7 +13,7 @@ import pandas
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 BINARY = ROOT / "target" / "release" / "handsynth"
-CASES = ROOT / "crates" / "cli" / "tests" / "format_cases.txt"
+CASES = ROOT / "crates" / "cli" / "tests" / "cli" / "format_cases.txt"
 
 
 def main() -> int:

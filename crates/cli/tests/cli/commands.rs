@@ -14,13 +14,9 @@ const TEXT_WIDTH: usize = 80;
 
 /// Runs `handsynth --format FORMAT ARGS…`, checks that it succeeded quietly and returns stdout.
 fn run(format: &str, args: &[&str]) -> String {
-    let output = Command::cargo_bin("handsynth")
-        .expect("the handsynth binary is built for integration tests")
-        .arg("--format")
-        .arg(format)
-        .args(args)
-        .output()
-        .expect("handsynth runs");
+    let mut all = vec!["--format", format];
+    all.extend(args);
+    let output = crate::common::handsynth(&all);
     let stdout = String::from_utf8(output.stdout).expect("stdout is UTF-8");
     let stderr = String::from_utf8(output.stderr).expect("stderr is UTF-8");
     assert!(

@@ -1,6 +1,6 @@
 //! End-to-end runs of `workspace`, `criteria` and the workspace part of `paper-check`.
 
-mod common;
+use crate::common;
 
 use common::{handsynth, json};
 use serde_json::Value;

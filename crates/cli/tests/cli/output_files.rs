@@ -2,7 +2,7 @@
 //! (a FIFO, a device) is written in place, never replaced; a write that fails (a full device)
 //! is an error; a folder is refused before any work.
 
-mod common;
+use crate::common;
 
 use common::handsynth;
 

@@ -1,7 +1,7 @@
 //! `handsynth serve` end to end: the built binary serves on a free loopback port, and its API
 //! answers exactly what the same command line prints.
 
-mod common;
+use crate::common;
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;

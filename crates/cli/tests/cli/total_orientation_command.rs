@@ -1,6 +1,6 @@
 //! End-to-end runs of `workspace --phi-range`: the total-orientation workspace.
 
-mod common;
+use crate::common;
 
 use common::{handsynth, json};
 

@@ -1,6 +1,6 @@
 //! End-to-end runs of `handsynth orientation`.
 
-mod common;
+use crate::common;
 
 use common::{handsynth, json};
 use serde_json::Value;

@@ -1,19 +1,13 @@
 //! Snapshots of what `handsynth` prints, so that any change to the tables a user reads is seen
 //! in review: the text of every command (Table 1, the recomputed Table 4, its counts, the
 //! planar structures, the closed-form explanation, the paper check, one mobility verdict) and
-//! the Markdown and LaTeX of one synthesis. Snapshots live in `tests/snapshots/`; after an
+//! the Markdown and LaTeX of one synthesis. Snapshots live in `tests/cli/snapshots/`; after an
 //! intended change, review them with `cargo insta review` (or regenerate with
 //! `INSTA_UPDATE=always`).
 
-use assert_cmd::Command;
-
 /// Runs `handsynth ARGS…`, checks that it succeeded without a word on stderr, returns stdout.
 fn stdout_of(args: &[&str]) -> String {
-    let output = Command::cargo_bin("handsynth")
-        .expect("the handsynth binary is built for integration tests")
-        .args(args)
-        .output()
-        .expect("handsynth runs");
+    let output = crate::common::handsynth(args);
     let stderr = String::from_utf8(output.stderr).expect("stderr is UTF-8");
     assert!(
         output.status.success(),

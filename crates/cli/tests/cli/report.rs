@@ -2,7 +2,7 @@
 //! section of the research report and every difference from its printed tables; the Markdown
 //! form with the SVG files it links to; bad input refused in one line, leaving no file behind.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

@@ -4,7 +4,7 @@
 //! command lines are `format_cases.txt`, which `.ci/formats-test.py` also reads with Python's
 //! `csv` module and pandas.
 
-mod common;
+use crate::common;
 
 use common::handsynth;
 

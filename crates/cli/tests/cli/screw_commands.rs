@@ -1,7 +1,7 @@
 //! End-to-end runs of the screw-theory check: `mobility --generic`, `synthesize --verify`, the
 //! generic section of `paper-check`, and the bad input they refuse.
 
-mod common;
+use crate::common;
 
 use common::{handsynth, json};
 use serde_json::Value;

@@ -1,6 +1,6 @@
 //! Every `$ handsynth …` example in README.md is real: this test runs each one and compares
 //! its output with what the README shows. `UPDATE_README=1 cargo test -p handsynth-cli --test
-//! readme` rewrites the outputs from a fresh run instead (then read the diff).
+//! cli readme::` rewrites the outputs from a fresh run instead (then read the diff).
 
 use std::path::PathBuf;
 
@@ -120,7 +120,7 @@ fn readme_examples_are_real_output() {
             shown,
             actual.trim_end_matches('\n'),
             "README example `handsynth {}` is not what the command prints; \
-             run UPDATE_README=1 cargo test -p handsynth-cli --test readme",
+             run UPDATE_README=1 cargo test -p handsynth-cli --test cli readme::",
             e.args.join(" ")
         );
     }

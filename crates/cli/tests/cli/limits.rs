@@ -2,7 +2,7 @@
 //! orientations within the limits, the poses marked, and every bad limit refused in one line
 //! with exit code 2.
 
-mod common;
+use crate::common;
 
 use common::{handsynth, json};
 
