@@ -49,7 +49,7 @@
 use std::f64::consts::TAU;
 
 use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
-use crate::region::{Arc, ArcRegion, Membership, Tangency, arcs_bbox};
+use crate::region::{Arc, ArcRegion, Membership, Tangency, arcs_bbox, interior_candidates};
 use crate::tolerance::Tolerance;
 
 /// A place where a circle is split, at a point `p` where it meets another circle.
@@ -1005,38 +1005,18 @@ fn proves_interior(
     membership: &impl Membership,
     tol: &Tolerance,
 ) -> bool {
-    const ALONG: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
-    let live = || circles.iter().filter(|c| c.radius > tol.length);
-    for t in ALONG {
-        let m = circle.point_at(start + t * sweep);
-        let outward = (m - circle.center) * (1.0 / circle.radius);
-        let inward = if sweep >= 0.0 { -outward } else { outward };
-        let mut first = f64::INFINITY;
-        for c in live() {
-            // The arc's own circle (or one coinciding with it) passes through m: skip its root
-            // at t = 0, keep the other.
-            let own = tol.same_length(c.radius, circle.radius)
-                && norm_at_most(c.center - circle.center, tol.length);
-            let w = m - c.center;
-            let half_b = inward.dot(w);
-            let disc = half_b * half_b - (w.dot(w) - c.radius * c.radius);
-            if disc < 0.0 {
-                continue;
-            }
-            let root = disc.sqrt();
-            let beyond = if own { tol.length } else { 0.0 };
-            for t in [-half_b - root, -half_b + root] {
-                if t > beyond {
-                    first = first.min(t);
-                }
-            }
-        }
-        if !first.is_finite() {
-            continue;
-        }
-        let p = m + inward * (0.5 * first);
+    let arc = Arc {
+        circle: *circle,
+        index: 0,
+        start,
+        sweep,
+    };
+    for p in interior_candidates(&arc, circles, tol) {
         // The engine's clearance, min |d − r| over live circles, above the tolerance.
-        let clear = !live().any(|c| near(p - c.center, c.radius, tol.length));
+        let clear = !circles
+            .iter()
+            .filter(|c| c.radius > tol.length)
+            .any(|c| near(p - c.center, c.radius, tol.length));
         if clear && membership.contains(p) {
             return true;
         }

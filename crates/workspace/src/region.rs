@@ -16,7 +16,7 @@ use std::f64::consts::TAU;
 
 use serde::Serialize;
 
-use crate::arrangement::{Band, Boundary, Heap, arrange};
+use crate::arrangement::{Band, Boundary, Heap, arrange, norm_at_most};
 use crate::geometry::{Circle, Point, normalize_angle};
 use crate::tolerance::Tolerance;
 
@@ -534,46 +534,18 @@ pub const DEEPEST_CELLS: usize = 20_000;
 ///
 /// From points along each boundary arc (its middle, quarters and eighths: one point alone can
 /// fall where the region is thinnest), half way along the inward normal to the first candidate
-/// circle the ray meets; the candidate with the largest clearance wins.
+/// circle the ray meets ([`interior_candidates`]); the candidate with the largest clearance
+/// wins.
 pub fn interior_point(
     region: &ArcRegion,
     circles: &[Circle],
     membership: &impl Membership,
     tol: &Tolerance,
 ) -> Option<(Point, f64)> {
-    const ALONG: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
     let live = || circles.iter().filter(|c| c.radius > tol.length);
     let mut best: Option<(Point, f64)> = None;
     for arc in &region.arcs {
-        for t in ALONG {
-            let m = arc.point_at(t);
-            let outward = (m - arc.circle.center) * (1.0 / arc.circle.radius);
-            let inward = if arc.sweep >= 0.0 { -outward } else { outward };
-            let mut first = f64::INFINITY;
-            for c in live() {
-                // The arc's own circle (or one coinciding with it) passes through m: skip its
-                // root at t = 0, keep the other. Every other circle counts, however close.
-                let own = tol.same_length(c.radius, arc.circle.radius)
-                    && c.center.distance(arc.circle.center) <= tol.length;
-                // |m + t·n − c|² = r²  ⇔  t² + 2t n·(m − c) + |m − c|² − r² = 0.
-                let w = m - c.center;
-                let half_b = inward.dot(w);
-                let disc = half_b * half_b - (w.dot(w) - c.radius * c.radius);
-                if disc < 0.0 {
-                    continue;
-                }
-                let root = disc.sqrt();
-                let beyond = if own { tol.length } else { 0.0 };
-                for t in [-half_b - root, -half_b + root] {
-                    if t > beyond {
-                        first = first.min(t);
-                    }
-                }
-            }
-            if !first.is_finite() {
-                continue;
-            }
-            let p = m + inward * (0.5 * first);
+        for p in interior_candidates(arc, circles, tol) {
             let clearance = live()
                 .map(|c| (p.distance(c.center) - c.radius).abs())
                 .fold(f64::INFINITY, f64::min);
@@ -583,6 +555,45 @@ pub fn interior_point(
         }
     }
     best
+}
+
+/// The points the interior search tries for one boundary arc: from points along it (its
+/// middle, quarters and eighths), half way along the inward normal to the first live candidate
+/// circle the ray meets. (The engine's [`interior_point`] keeps the one with the most
+/// clearance; the area kernels stop at the first that proves interior.)
+pub(crate) fn interior_candidates<'a>(
+    arc: &'a Arc,
+    circles: &'a [Circle],
+    tol: &'a Tolerance,
+) -> impl Iterator<Item = Point> + 'a {
+    const ALONG: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
+    ALONG.into_iter().filter_map(move |t| {
+        let m = arc.point_at(t);
+        let outward = (m - arc.circle.center) * (1.0 / arc.circle.radius);
+        let inward = if arc.sweep >= 0.0 { -outward } else { outward };
+        let mut first = f64::INFINITY;
+        for c in circles.iter().filter(|c| c.radius > tol.length) {
+            // The arc's own circle (or one coinciding with it) passes through m: skip its
+            // root at t = 0, keep the other. Every other circle counts, however close.
+            let own = tol.same_length(c.radius, arc.circle.radius)
+                && norm_at_most(c.center - arc.circle.center, tol.length);
+            // |m + t·n − c|² = r²  ⇔  t² + 2t n·(m − c) + |m − c|² − r² = 0.
+            let w = m - c.center;
+            let half_b = inward.dot(w);
+            let disc = half_b * half_b - (w.dot(w) - c.radius * c.radius);
+            if disc < 0.0 {
+                continue;
+            }
+            let root = disc.sqrt();
+            let beyond = if own { tol.length } else { 0.0 };
+            for t in [-half_b - root, -half_b + root] {
+                if t > beyond {
+                    first = first.min(t);
+                }
+            }
+        }
+        first.is_finite().then(|| m + inward * (0.5 * first))
+    })
 }
 
 #[cfg(test)]
