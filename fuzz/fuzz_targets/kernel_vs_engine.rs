@@ -7,10 +7,9 @@
 //! The comparison is `tests/kernel.rs`'s, with its allowance near degenerate geometry: the area
 //! to 1e-12 relative, or to 1e-12·scale² where the area is near zero; and the same outcome —
 //! the kernel's area is 0 wherever the engine finds no region, and non-zero wherever it finds
-//! one of area beyond that allowance. The checked
-//! variant (`intersection_area_checked`) must return the same bits and see no piece whose
-//! counted classification disagrees with its midpoint's (debug assertions are on, so the
-//! kernel's own `debug_assert`s run too).
+//! one of area beyond that allowance. Debug assertions are on, so the arrangement core's
+//! `debug_assert` checks every piece the kernel classifies by counting crossings against its
+//! midpoint's classification.
 
 #![no_main]
 
@@ -18,7 +17,7 @@ use std::f64::consts::{PI, TAU};
 
 use arbitrary::{Arbitrary, Unstructured};
 use handsynth_fuzz::{Num, in_range};
-use handsynth_workspace::kernel::{intersection_area, intersection_area_checked, symmetric_area};
+use handsynth_workspace::kernel::{intersection_area, symmetric_area};
 use handsynth_workspace::{
     Annulus, Outcome, PlanarFinger, PlanarHand, Point, SymmetricHand, Tolerance, classify,
 };
@@ -44,16 +43,6 @@ fn check(annuli: &[Annulus], tol: &Tolerance) {
     let (outcome, region, _) = classify(annuli, tol);
     let engine = region.area;
     let kernel = intersection_area(annuli, tol);
-    let checked = intersection_area_checked(annuli, tol);
-    assert_eq!(
-        checked.area.to_bits(),
-        kernel.to_bits(),
-        "the checked kernel's area differs: {checked:?} vs {kernel}"
-    );
-    assert_eq!(
-        checked.disagreements, 0,
-        "counted pieces disagree with their midpoints: {checked:?}, annuli {annuli:?}, {tol:?}"
-    );
     let diff = (kernel - engine).abs();
     let scale2 = tol.scale * tol.scale;
     assert!(

@@ -348,18 +348,15 @@ pub(crate) fn interference_lines(i: &handsynth_workspace::interference::Interfer
             i.collisions.len()
         ));
         for c in &i.collisions {
-            let (with, how) = match c.with {
-                Obstacle::Object => ("the object".to_owned(), "inside it"),
-                Obstacle::Link(l) => (
-                    format!("finger {} link {}", l.finger, l.link),
-                    "deep (the shortest piece the crossing cuts)",
-                ),
+            let how = match c.with {
+                Obstacle::Object => "inside it",
+                Obstacle::Link(_) => "deep (the shortest piece the crossing cuts)",
             };
             out.push_str(&format!(
-                "  finger {} link {} × {with}: {} {how}
+                "  {} × {}: {} {how}
 ",
-                c.link.finger,
-                c.link.link,
+                c.link,
+                c.with,
                 num(c.depth, 6)
             ));
         }

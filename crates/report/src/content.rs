@@ -687,9 +687,8 @@ fn limit_text(r: Option<handsynth_workspace::limits::AngleRange>) -> String {
     r.map_or_else(
         || "free".to_owned(),
         |r| {
-            let a = r.start.to_degrees();
-            let a = if a > 180.0 { a - 360.0 } else { a };
-            format!("{}° .. {}°", num(a, 3), num(a + r.width.to_degrees(), 3))
+            let [a, b] = r.signed_degrees();
+            format!("{}° .. {}°", num(a, 3), num(b, 3))
         },
     )
 }
@@ -697,7 +696,6 @@ fn limit_text(r: Option<handsynth_workspace::limits::AngleRange>) -> String {
 /// Beyond the report: a hand with joint limits and an object with a shape, its exact
 /// workspace and orientations, and a pose inside the limits checked for interference.
 fn real_fingers_section() -> Result<Section> {
-    use handsynth_workspace::interference::Obstacle;
     use handsynth_workspace::limits::FingerLimits;
     let hand = PlanarHand::from_toml(REAL_HAND).map_err(bad)?;
     let mut free = hand.clone();
@@ -786,18 +784,7 @@ fn real_fingers_section() -> Result<Section> {
             } else {
                 i.collisions
                     .iter()
-                    .map(|c| {
-                        let with = match c.with {
-                            Obstacle::Object => "the object".to_owned(),
-                            Obstacle::Link(l) => format!("finger {} link {}", l.finger, l.link),
-                        };
-                        format!(
-                            "finger {} link {} × {with} ({})",
-                            c.link.finger,
-                            c.link.link,
-                            num(c.depth, 6)
-                        )
-                    })
+                    .map(|c| format!("{} × {} ({})", c.link, c.with, num(c.depth, 6)))
                     .collect::<Vec<_>>()
                     .join("; ")
             };

@@ -41,6 +41,23 @@ pub struct LinkRef {
     pub link: usize,
 }
 
+impl std::fmt::Display for LinkRef {
+    /// `finger 2 link 1`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "finger {} link {}", self.finger, self.link)
+    }
+}
+
+impl std::fmt::Display for Obstacle {
+    /// `the object`, or the other link.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Obstacle::Object => f.write_str("the object"),
+            Obstacle::Link(l) => l.fmt(f),
+        }
+    }
+}
+
 /// What a link collides with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]

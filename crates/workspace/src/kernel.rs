@@ -100,7 +100,7 @@ impl AreaKernel {
     /// other finger's reach is not split, two fingers whose reaches lie apart end the call,
     /// and the first arc that proves interior ends the search for it.
     pub fn limited_area(&mut self, fingers: &[LimitedFinger], tol: &Tolerance) -> f64 {
-        let membership = LimitedMembership { fingers, tol: *tol };
+        let membership = LimitedMembership::new(fingers, tol);
         if membership.reaches_apart() {
             return 0.0;
         }

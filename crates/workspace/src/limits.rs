@@ -29,6 +29,7 @@
 //! hand whose limits are all full turns gives exactly the answers of the same hand without
 //! them (the hand goes through [`classify`](crate::workspace::classify) unchanged).
 
+use std::cell::Cell;
 use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
@@ -86,6 +87,14 @@ impl AngleRange {
         // (`normalize`: `normalize_angle`'s bits, mostly without its `fmod`.)
         let t = normalize(theta - self.start);
         t <= self.width + slack || t >= TAU - slack
+    }
+
+    /// Its two ends in degrees, the start written in (−180°, 180°] (the turn a reader
+    /// expects) and the end that plus the width.
+    pub fn signed_degrees(&self) -> [f64; 2] {
+        let a = self.start.to_degrees();
+        let a = if a > 180.0 { a - 360.0 } else { a };
+        [a, a + self.width.to_degrees()]
     }
 
     /// Its two ends, radians.
@@ -150,10 +159,7 @@ impl FingerLimits {
                     None => Some(free),
                     Some(own) => Some(own.intersect(&free).map_err(|pieces| {
                         let [lo, hi] = finger.contact_limits_deg.unwrap_or([0.0, 0.0]);
-                        // Written from (−180°, 180°]: the turn a reader expects.
-                        let a = free.start.to_degrees();
-                        let a = if a > 180.0 { a - 360.0 } else { a };
-                        let b = a + free.width.to_degrees();
+                        let [a, b] = free.signed_degrees();
                         HandError::ContactAgainstOutline {
                             finger: n,
                             lo,
@@ -376,6 +382,13 @@ impl LimitedFinger {
     /// (`θ2 ≥ 0` first — elbow b; the witness's poses, from [`inverse`](crate::inverse), put
     /// elbow a, `θ2 ≤ 0`, first), or `None` if it is out of reach by more than `reach_slack`.
     pub fn solutions(&self, p: Point, reach_slack: f64) -> Option<[(f64, f64); 2]> {
+        let (heading, t2) = self.elbow(p, reach_slack)?;
+        Some([t2, -t2].map(|theta2| self.solution(heading, theta2)))
+    }
+
+    /// The direction from the base to the tip and the elbow's `|θ2|` that put the tip at
+    /// `P + R(φ)p`, or `None` out of reach by more than `reach_slack`.
+    fn elbow(&self, p: Point, reach_slack: f64) -> Option<(f64, f64)> {
         let w = p + self.offset - self.base;
         let d = w.norm();
         let (a, b) = (self.l1, self.l2);
@@ -383,12 +396,16 @@ impl LimitedFinger {
             return None;
         }
         let cos2 = ((d * d - a * a - b * b) / (2.0 * a * b)).clamp(-1.0, 1.0);
-        let t2 = cos2.acos();
-        let heading = w.angle();
-        Some([t2, -t2].map(|theta2| {
-            let theta1 = heading - (b * theta2.sin()).atan2(a + b * theta2.cos());
-            (theta1, theta2)
-        }))
+        Some((w.angle(), cos2.acos()))
+    }
+
+    /// The solution `(θ1, θ2)` of elbow angle `theta2` for the tip in direction `heading`.
+    fn solution(&self, heading: f64, theta2: f64) -> (f64, f64) {
+        let (a, b) = (self.l1, self.l2);
+        (
+            heading - (b * theta2.sin()).atan2(a + b * theta2.cos()),
+            theta2,
+        )
     }
 
     /// Whether the solution `(θ1, θ2)` keeps every angle within its limit, or within `slack`
@@ -410,8 +427,11 @@ impl LimitedFinger {
     /// the tolerance (its length in reach, and the angle that moves the tip by it).
     pub fn reaches(&self, p: Point, tol: Option<&Tolerance>) -> bool {
         let (reach, angle) = tol.map_or((0.0, 0.0), |t| (t.length, self.angle_slack(t)));
-        self.solutions(p, reach)
-            .is_some_and(|s| s.iter().any(|&q| self.allows(q, angle)))
+        // `solutions`' arithmetic, the second elbow only if the first is out of its limits.
+        self.elbow(p, reach).is_some_and(|(heading, t2)| {
+            self.allows(self.solution(heading, t2), angle)
+                || self.allows(self.solution(heading, -t2), angle)
+        })
     }
 }
 
@@ -421,23 +441,67 @@ pub struct LimitedMembership<'a> {
     pub fingers: &'a [LimitedFinger],
     /// The tolerance.
     pub tol: Tolerance,
+    /// The finger that last turned a probe away, asked first next time (consecutive pieces
+    /// mostly lie in the same cells; every finger must accept a probe, in any order, so the
+    /// answer is the same).
+    first: Cell<usize>,
+}
+
+impl<'a> LimitedMembership<'a> {
+    /// Membership in the workspace of `fingers`, decided with `tol`.
+    pub fn new(fingers: &'a [LimitedFinger], tol: &Tolerance) -> Self {
+        LimitedMembership {
+            fingers,
+            tol: *tol,
+            first: Cell::new(0),
+        }
+    }
+
+    /// Whether every finger reaches `probe` exactly, within its limits.
+    fn all_reach(&self, probe: Point) -> bool {
+        let first = self.first.get();
+        if self
+            .fingers
+            .get(first)
+            .is_some_and(|f| !f.reaches(probe, None))
+        {
+            return false;
+        }
+        for (k, f) in self.fingers.iter().enumerate() {
+            if k != first && !f.reaches(probe, None) {
+                self.first.set(k);
+                return false;
+            }
+        }
+        true
+    }
+
+    /// The points beside `point` (on the circles `on`), probed along the first one's normal:
+    /// inside and outside.
+    fn probes(&self, point: Point, on: &[usize], circles: &[Circle]) -> [Point; 2] {
+        match on.first().map(|&k| circles[k]) {
+            Some(c) if c.radius > 0.0 => {
+                let out = (point - c.center) * (1.0 / c.radius);
+                let by = PROBE * self.tol.length;
+                [point - out * by, point + out * by]
+            }
+            _ => [point; 2],
+        }
+    }
 }
 
 impl Membership for LimitedMembership<'_> {
     fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
-        // The points beside `point` off the circle it lies on, probed along its normal.
-        let probe = match on.first().map(|&k| circles[k]) {
-            Some(c) if c.radius > 0.0 => {
-                let out = (point - c.center) * (1.0 / c.radius);
-                let by = PROBE * self.tol.length;
-                match side {
-                    Side::Inside => point - out * by,
-                    Side::Outside => point + out * by,
-                }
-            }
-            _ => point,
-        };
-        self.fingers.iter().all(|f| f.reaches(probe, None))
+        let [inside, outside] = self.probes(point, on, circles);
+        self.all_reach(match side {
+            Side::Inside => inside,
+            Side::Outside => outside,
+        })
+    }
+
+    fn sides(&self, point: Point, on: &[usize], circles: &[Circle]) -> (bool, bool) {
+        let [inside, outside] = self.probes(point, on, circles);
+        (self.all_reach(inside), self.all_reach(outside))
     }
 
     fn contains(&self, point: Point) -> bool {
@@ -543,10 +607,7 @@ pub(crate) fn limited_constant_orientation(
     if outcome == Outcome::Region {
         // The pose a designer would believe: the point deepest inside the region, where every
         // finger has the most room (issue 13), not the first point the search found.
-        let membership = LimitedMembership {
-            fingers: &fingers,
-            tol,
-        };
+        let membership = LimitedMembership::new(&fingers, &tol);
         if let Some((deepest, _, _)) = deepest_point(&region, &membership, DEPTH * tol.scale) {
             point = Some(deepest);
         }
@@ -657,7 +718,7 @@ pub(crate) fn limited_region(
     tol: &Tolerance,
 ) -> (Outcome, crate::region::ArcRegion, Option<Point>) {
     let circles = limited_circles(fingers);
-    let membership = LimitedMembership { fingers, tol: *tol };
+    let membership = LimitedMembership::new(fingers, tol);
     let region = trace(&circles, &membership, tol);
     classify_traced(region, &circles, &membership, tol)
 }
