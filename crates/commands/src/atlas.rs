@@ -94,7 +94,7 @@ pub fn parse_metric(text: &str) -> Result<AtlasMetric, String> {
 }
 
 impl AtlasRequest {
-    /// Whether its designs take limits or an object (each then a run of the arc engine).
+    /// Whether its designs take limits or an object (each then traced with its limits: slower).
     pub fn is_real(&self) -> bool {
         self.joint_limits.is_some() || self.contact_limits.is_some() || self.object.is_some()
     }
@@ -475,8 +475,11 @@ fn text(a: &AtlasAnswer, label: &str) -> String {
         a.base_side, a.grasp_radius
     );
     if let Some(limits) = &a.limits {
-        // The limits make each design a run of the arc engine, not of the area kernel.
-        out.push_str(&format!("With {limits} (exact, by the arc engine)\n"));
+        // Each design traced with its limits (the area kernel with limits; the orientation
+        // engine): exact, slower than the report's free fingers.
+        out.push_str(&format!(
+            "With {limits} (exact, each design traced with its limits)\n"
+        ));
     }
     out.push_str(&format!(
         "Grid:   {g} × {g} = {}\n",

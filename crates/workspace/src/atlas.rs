@@ -25,8 +25,8 @@ pub enum AtlasMetric {
 
 impl AtlasMetric {
     /// The value of one design at orientation `phi` (radians; the orientation metric covers
-    /// every φ and ignores it), with `limits` (none: the area kernel; some: the arc engine with
-    /// limits, exact, slower).
+    /// every φ and ignores it), with `limits` (none: the area kernel of annuli; some: the area
+    /// kernel with limits, exact, slower).
     pub fn eval(
         self,
         hand: &SymmetricHand,
