@@ -16,9 +16,10 @@
 //!   exactly); two annuli that certainly share no point end the call at once with area 0;
 //! - **fingers with limits**: see [`limits`](crate::limits).
 //!
-//! (An earlier kernel also decided most pieces by counting crossings along a circle instead
-//! of classifying their midpoints; measured again when the core was made one, it bought too
-//! little to keep: ARCHITECTURE.md, "One arrangement core".)
+//! The annuli also decide most pieces by counting crossings along a circle instead of
+//! classifying their midpoints ([`counts`](Membership::counts)); measured again when the core
+//! was made one, the kernel without it was 11 % slower than the old copy and 8 % with it
+//! (ARCHITECTURE.md, "The geometry: engine and kernel").
 //!
 //! The tests (`tests/kernel.rs`, and the unit tests here, which aim at the thresholds) check
 //! kernel against engine on thousands of hands, degenerate ones included: the same outcome, the

@@ -20,7 +20,8 @@
 //! The object's reference point is `P = B − R(φ)p`, so each circle moves by `−R(φ)p`; the engine
 //! splits them all at their crossings and keeps the pieces with the workspace on exactly one
 //! side. A point's membership is decided by inverse kinematics: both elbow solutions, each with
-//! its three angles tested against the limits. Beside a circle the engine asks about the points
+//! its three angles tested against the limits (as directions, by the signs of cross products
+//! with the limits' ends: no trigonometry, see [`LimitedFinger::reaches`]). Beside a circle the engine asks about the points
 //! just off it: they are probed at [`PROBE`] tolerances along its normal (a sliver of the
 //! workspace thinner than that is not seen: its area is below `PROBE·tol.length` times its
 //! length, inside the tolerance's allowance).
@@ -123,6 +124,61 @@ impl AngleRange {
         let e = (b + v - TAU).min(w);
         if b > w { Ok(piece(0.0, e)) } else { Err(2) }
     }
+}
+
+/// An [`AngleRange`] as the unit vectors of its ends, for membership by the signs of cross
+/// products: a direction of any length is tested without `atan2` (which took most of the
+/// kernel's time with limits), to the same rounding.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Sector {
+    /// The direction of the start.
+    from: Point,
+    /// The direction of the end.
+    to: Point,
+    /// Whether it is wider than a half turn.
+    wide: bool,
+}
+
+impl Sector {
+    fn of(range: &AngleRange) -> Sector {
+        let [a, b] = range.ends();
+        Sector {
+            from: Point::unit(a),
+            to: Point::unit(b),
+            wide: range.width > PI,
+        }
+    }
+
+    /// Whether the direction of `v` (not zero) lies in the range: counter-clockwise of its
+    /// start and clockwise of its end, both within a half turn (or either, for a range wider
+    /// than one).
+    fn holds(&self, v: Point) -> bool {
+        let after_start = cross(self.from, v);
+        let before_end = cross(v, self.to);
+        if self.wide {
+            after_start >= 0.0 || before_end >= 0.0
+        } else {
+            // Both zero only along the ends of a range of no width, or opposite them.
+            after_start >= 0.0
+                && before_end >= 0.0
+                && (after_start > 0.0 || before_end > 0.0 || v.dot(self.from) > 0.0)
+        }
+    }
+}
+
+/// `a × b`.
+fn cross(a: Point, b: Point) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// The product of `a` and `b` as complex numbers: directions add.
+fn times(a: Point, b: Point) -> Point {
+    Point::new(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x)
+}
+
+/// The product of `a` and `b`'s conjugate: `b`'s direction taken from `a`'s.
+fn over(a: Point, b: Point) -> Point {
+    Point::new(a.x * b.x + a.y * b.y, a.y * b.x - a.x * b.y)
 }
 
 /// A two-link finger's limits, radians; `None` where a joint turns freely.
@@ -296,6 +352,11 @@ pub struct LimitedFinger {
     pub phi: f64,
     /// The limits (all `None`: the finger's annulus).
     pub limits: FingerLimits,
+    /// The limits as [`Sector`]s, `θ1`, `θ2`, `ψ`, for [`reaches`](Self::reaches) without a
+    /// tolerance.
+    sectors: [Option<Sector>; 3],
+    /// `u(φ)`: a direction in the hand's frame is `ψ`'s, in the object's, taken from it.
+    turn: Point,
 }
 
 impl LimitedFinger {
@@ -319,19 +380,55 @@ impl LimitedFinger {
                 why: "a hand with limits is computed exactly when every finger has two links",
             });
         }
-        Ok(LimitedFinger {
-            base: finger.base_point(),
-            l1: finger.links[0],
-            l2: finger.links[1],
-            offset: finger.contact_vector().rotated(phi),
+        Ok(LimitedFinger::of(
+            finger.base_point(),
+            [finger.links[0], finger.links[1]],
+            finger.contact_vector().rotated(phi),
             phi,
             limits,
-        })
+        ))
+    }
+
+    /// The finger of base `base`, links `l1, l2`, tip `offset` from `P`, at orientation `phi`.
+    fn of(
+        base: Point,
+        [l1, l2]: [f64; 2],
+        offset: Point,
+        phi: f64,
+        limits: FingerLimits,
+    ) -> LimitedFinger {
+        let sector = |r: Option<AngleRange>| r.as_ref().map(Sector::of);
+        LimitedFinger {
+            base,
+            l1,
+            l2,
+            offset,
+            phi,
+            limits,
+            sectors: [
+                sector(limits.theta1),
+                sector(limits.theta2),
+                sector(limits.psi),
+            ],
+            turn: Point::unit(phi),
+        }
     }
 
     /// The reach of the tip from the base, `(l1 + l2, |l1 − l2|)`: outer and inner radius.
     pub fn reach(&self) -> (f64, f64) {
         (self.l1 + self.l2, (self.l1 - self.l2).abs())
+    }
+
+    /// Where the object's reference point `P` must lie for the tip to be in reach, with no
+    /// limits: the ring [`reach_ring`](Self::reach_ring) about `E − R(φ)p`.
+    pub fn reach_centre(&self) -> Point {
+        self.base - self.offset
+    }
+
+    /// The reach as a ring, `(|l1 − l2|, l1 + l2)`: inner and outer radius.
+    fn reach_ring(&self) -> (f64, f64) {
+        let (outer, inner) = self.reach();
+        (inner, outer)
     }
 
     /// The tip's distance from the base at elbow angle `theta2`.
@@ -426,12 +523,86 @@ impl LimitedFinger {
     /// Whether the tip reaches `P + R(φ)p` within the limits: exactly (`tol` None), or within
     /// the tolerance (its length in reach, and the angle that moves the tip by it).
     pub fn reaches(&self, p: Point, tol: Option<&Tolerance>) -> bool {
-        let (reach, angle) = tol.map_or((0.0, 0.0), |t| (t.length, self.angle_slack(t)));
+        let Some(tol) = tol else {
+            return self.reaches_exactly(p);
+        };
+        let angle = self.angle_slack(tol);
         // `solutions`' arithmetic, the second elbow only if the first is out of its limits.
-        self.elbow(p, reach).is_some_and(|(heading, t2)| {
+        self.elbow(p, tol.length).is_some_and(|(heading, t2)| {
             self.allows(self.solution(heading, t2), angle)
                 || self.allows(self.solution(heading, -t2), angle)
         })
+    }
+
+    /// [`reaches`](Self::reaches) without a tolerance, by directions instead of angles: the
+    /// elbow's `(cos θ2, ±sin θ2)` from the law of cosines, `u(θ1)` along
+    /// `w·conj(l1 + l2·u(θ2))` (`w` the tip from the base, which is `u(θ1)` times that), and
+    /// `ψ`'s along `−u(θ1)·u(θ2)·conj(u(φ))`, each tested by [`Sector::holds`]. One square root
+    /// and no trigonometry; the same decisions as the angles', but for rounding.
+    fn reaches_exactly(&self, p: Point) -> bool {
+        let w = p + self.offset - self.base;
+        let d2 = w.dot(w);
+        let (a, b) = (self.l1, self.l2);
+        if d2 > (a + b) * (a + b) || d2 < (a - b) * (a - b) {
+            return false;
+        }
+        let cos2 = ((d2 - a * a - b * b) / (2.0 * a * b)).clamp(-1.0, 1.0);
+        let sin2 = (1.0 - cos2 * cos2).max(0.0).sqrt();
+        self.admits(w, Point::new(cos2, sin2)) || self.admits(w, Point::new(cos2, -sin2))
+    }
+
+    /// Whether the pose with the tip at `w` from the base and the elbow's direction `elbow`
+    /// (`u(θ2)`) keeps every angle within its limit.
+    fn admits(&self, w: Point, elbow: Point) -> bool {
+        if self.sectors[1].is_some_and(|s| !s.holds(elbow)) {
+            return false;
+        }
+        let proximal = over(w, Point::new(self.l1, 0.0) + elbow * self.l2);
+        self.keeps(proximal, elbow, 1)
+    }
+
+    /// Whether the pose of directions `proximal` (`u(θ1)`) and `elbow` (`u(θ2)`), of any
+    /// lengths, keeps the angles other than joint `fixed` (0: `θ1`, 1: `θ2`, 2: `ψ`) within
+    /// their limits.
+    fn keeps(&self, proximal: Point, elbow: Point, fixed: usize) -> bool {
+        let [theta1, theta2, psi] = &self.sectors;
+        (fixed == 0 || theta1.is_none_or(|s| s.holds(proximal)))
+            && (fixed == 1 || theta2.is_none_or(|s| s.holds(elbow)))
+            && (fixed == 2 || psi.is_none_or(|s| s.holds(over(-times(proximal, elbow), self.turn))))
+    }
+
+    /// Whether `p`, a point of this finger's candidate circle `kind`, lies on the arc of it
+    /// that can bound the finger's reach: the image of the edge of the joints' domain that the
+    /// circle is, where the other joints keep within their limits (the finger stretched or
+    /// folded: the tip's direction and `ψ`; an elbow limit: `θ1` and `ψ`; a proximal limit:
+    /// `θ2` and `ψ`; a contact limit: `θ1` and `θ2`). Off that arc the finger's reach is the
+    /// same on both sides of the circle, near it.
+    fn bounds_along(&self, kind: LimitCircle, p: Point) -> bool {
+        let w = p + self.offset - self.base;
+        let (a, b) = (self.l1, self.l2);
+        let [theta1, theta2, psi] = &self.sectors;
+        let end = |s: &Option<Sector>, start: bool| s.map(|s| if start { s.from } else { s.to });
+        let elbow_at = |elbow: Point| self.keeps(over(w, Point::new(a, 0.0) + elbow * b), elbow, 1);
+        match kind {
+            LimitCircle::Stretched => elbow_at(Point::new(1.0, 0.0)),
+            LimitCircle::Folded => elbow_at(Point::new(-1.0, 0.0)),
+            LimitCircle::ElbowAtStart | LimitCircle::ElbowAtEnd => {
+                end(theta2, kind == LimitCircle::ElbowAtStart).is_some_and(elbow_at)
+            }
+            LimitCircle::ProximalAtStart | LimitCircle::ProximalAtEnd => {
+                end(theta1, kind == LimitCircle::ProximalAtStart).is_some_and(|proximal| {
+                    self.keeps(proximal, over(w - proximal * a, proximal), 0)
+                })
+            }
+            LimitCircle::ContactAtStart | LimitCircle::ContactAtEnd => {
+                end(psi, kind == LimitCircle::ContactAtStart).is_some_and(|contact| {
+                    // The distal link from the contact along `u(ψ + φ)`: `u(θ1 + θ2)` is minus it.
+                    let distal = times(contact, self.turn);
+                    let proximal = w + distal * b;
+                    self.keeps(proximal, over(-distal, proximal), 2)
+                })
+            }
+        }
     }
 }
 
@@ -510,9 +681,11 @@ impl Membership for LimitedMembership<'_> {
             .all(|f| f.reaches(point, Some(&self.tol)))
     }
 
-    /// The kernel's fast path: a piece whose probes on both sides lie out of some finger's
-    /// reach, for every midpoint within `e` of `point` (and so every probe within about `2e`
-    /// of the engine's), is no boundary; otherwise the engine's midpoint decides.
+    /// The kernel's fast paths, for every midpoint within `e` of `point` (and so every probe
+    /// within about `2e` of the engine's): a piece whose probes on both sides lie out of some
+    /// finger's reach is no boundary; nor is a piece off the arcs of its circles that can bound
+    /// their fingers' reaches ([`LimitedFinger::bounds_along`]) with no other circle as near
+    /// as the probes. Otherwise the engine's midpoint decides.
     fn sides_near(
         &self,
         point: Point,
@@ -527,9 +700,29 @@ impl Membership for LimitedMembership<'_> {
         let out = (point - c.center) * (1.0 / c.radius);
         let by = PROBE * self.tol.length;
         let margin = 4.0 * e;
-        (self.certainly_out_of_reach(point - out * by, margin)
-            && self.certainly_out_of_reach(point + out * by, margin))
-        .then_some((false, false))
+        if self.certainly_out_of_reach(point - out * by, margin)
+            && self.certainly_out_of_reach(point + out * by, margin)
+        {
+            return Some((false, false));
+        }
+        // A piece off the arcs of its circles that bound their fingers' reaches, with no other
+        // circle as near as the probes (so no finger's reach changes between them), bounds
+        // nothing: the engine's probes find the same on both sides.
+        let reach = (by + e) * (1.0 + 1e-9) + margin;
+        let off = on.iter().all(|&k| {
+            let (finger, kind) = limit_circle_ref(k);
+            !self.fingers[finger - 1].bounds_along(kind, point)
+        });
+        let alone = || {
+            circles.iter().enumerate().all(|(k, c)| {
+                let d2 = (point - c.center).dot(point - c.center);
+                c.radius <= 0.0
+                    || d2 > (c.radius + reach) * (c.radius + reach)
+                    || (c.radius > reach && d2 < (c.radius - reach) * (c.radius - reach))
+                    || on.contains(&k)
+            })
+        };
+        (off && c.radius > 10.0 * reach && alone()).then_some((false, false))
     }
 
     /// The kernel's fast path: a circle every point of which, probes included, lies outside
@@ -542,11 +735,9 @@ impl Membership for LimitedMembership<'_> {
             if on.iter().any(|&c| c / CIRCLES == k) {
                 continue;
             }
-            let (outer, inner) = f.reach();
-            let d = circle.center.distance(f.base - f.offset);
-            let margin = 1e-12 * (d + circle.radius + outer) + by;
-            let (near, far) = ((d - circle.radius).abs(), d + circle.radius);
-            if near > outer + margin || far < inner - margin {
+            let d = circle.center.distance(f.reach_centre());
+            let margin = 1e-12 * (d + circle.radius + f.l1 + f.l2) + by;
+            if rings_apart(d, (circle.radius, circle.radius), f.reach_ring(), margin) {
                 return None;
             }
         }
@@ -559,10 +750,9 @@ impl LimitedMembership<'_> {
     /// kinematics rejects it, and every point within `margin` of it.
     fn certainly_out_of_reach(&self, probe: Point, margin: f64) -> bool {
         self.fingers.iter().any(|f| {
-            let (outer, inner) = f.reach();
-            let d = probe.distance(f.base - f.offset);
-            let m = margin + 1e-12 * (d + outer);
-            d > outer + m || d < inner - m
+            let d = probe.distance(f.reach_centre());
+            let m = margin + 1e-12 * (d + f.l1 + f.l2);
+            rings_apart(d, (0.0, 0.0), f.reach_ring(), m)
         })
     }
 
@@ -576,14 +766,25 @@ impl LimitedMembership<'_> {
         };
         self.fingers.iter().enumerate().any(|(k, a)| {
             self.fingers[..k].iter().any(|b| {
-                let d = (a.base - a.offset).distance(b.base - b.offset);
-                let (ra, ia) = a.reach();
-                let (rb, ib) = b.reach();
-                let m = margin(a, b);
-                d > ra + rb + m || d + ra < ib - m || d + rb < ia - m
+                let d = a.reach_centre().distance(b.reach_centre());
+                rings_apart(d, a.reach_ring(), b.reach_ring(), margin(a, b))
             })
         })
     }
+}
+
+/// Whether two rings (annuli, given as `(inner, outer)` radii; a circle is a ring of no
+/// width, a point one of radius 0) whose centres lie `d` apart share no point, by more than
+/// `margin`: the outer disks apart, or one ring inside the other's hole.
+fn rings_apart(
+    d: f64,
+    (inner_a, outer_a): (f64, f64),
+    (inner_b, outer_b): (f64, f64),
+    margin: f64,
+) -> bool {
+    d > outer_a + outer_b + margin
+        || d + outer_a < inner_b - margin
+        || d + outer_b < inner_a - margin
 }
 
 /// Every finger's candidate circles, [`CIRCLES`] a finger (see [`limit_circle_ref`]).
@@ -764,6 +965,162 @@ pub fn outcome_at(hand: &PlanarHand, phi: f64) -> Result<Outcome, HandError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A random limit, or none a quarter of the time.
+    fn random_range(rng: &mut ChaCha8Rng) -> Option<AngleRange> {
+        let lo = rng.random_range(-360.0..360.0);
+        rng.random_bool(0.75)
+            .then(|| AngleRange::from_degrees([lo, lo + rng.random_range(0.0..359.0)]))
+            .flatten()
+    }
+
+    /// A random finger with random limits.
+    fn random_finger(rng: &mut ChaCha8Rng) -> LimitedFinger {
+        let mut point = || Point::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+        let (base, offset) = (point(), point());
+        let limits = FingerLimits {
+            theta1: random_range(rng),
+            theta2: random_range(rng),
+            psi: random_range(rng),
+        };
+        let links = [rng.random_range(0.1..1.0), rng.random_range(0.1..1.0)];
+        LimitedFinger::of(base, links, offset, rng.random_range(-PI..PI), limits)
+    }
+
+    /// Whether `theta` lies within `by` of an end of `range`.
+    fn near_end(range: &Option<AngleRange>, theta: f64, by: f64) -> bool {
+        range.is_some_and(|r| {
+            r.ends().iter().any(|&end| {
+                let d = normalize_angle(theta - end);
+                d.min(TAU - d) < by
+            })
+        })
+    }
+
+    /// Directions against angles: the same verdict, wherever the angle is not within
+    /// rounding of an end.
+    #[test]
+    fn sectors_hold_the_directions_of_the_angles_their_ranges_contain() {
+        let mut rng = ChaCha8Rng::seed_from_u64(13);
+        for _ in 0..20_000 {
+            let Some(range) = random_range(&mut rng) else {
+                continue;
+            };
+            let theta = rng.random_range(-10.0..10.0);
+            if near_end(&Some(range), theta, 1e-9) {
+                continue;
+            }
+            let v = Point::unit(theta) * rng.random_range(1e-3..1e3);
+            assert_eq!(
+                Sector::of(&range).holds(v),
+                range.contains(theta, 0.0),
+                "{range:?} at {theta}"
+            );
+        }
+        // A range of no width holds its own direction, and not the opposite one.
+        let point = AngleRange::from_degrees([30.0, 30.0]).expect("a limit");
+        let sector = Sector::of(&point);
+        assert!(sector.holds(sector.from));
+        assert!(!sector.holds(-sector.from));
+    }
+
+    /// `reaches` without a tolerance (directions) against the angles of `solutions` and
+    /// `allows`, on random fingers and points, away from the limits and the reach's bounds.
+    #[test]
+    fn reaching_by_directions_is_reaching_by_angles() {
+        let mut rng = ChaCha8Rng::seed_from_u64(14);
+        let (mut reached, mut checked) = (0, 0);
+        while checked < 20_000 {
+            let f = random_finger(&mut rng);
+            let p = Point::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+            let d = (p + f.offset - f.base).norm();
+            let (outer, inner) = f.reach();
+            if (d - outer).abs() < 1e-9 || (d - inner).abs() < 1e-9 {
+                continue;
+            }
+            let by_angles = f.solutions(p, 0.0).map(|poses| {
+                let borderline = poses.iter().any(|&(t1, t2)| {
+                    let l = &f.limits;
+                    near_end(&l.theta1, t1, 1e-9)
+                        || near_end(&l.theta2, t2, 1e-9)
+                        || near_end(&l.psi, t1 + t2 + PI - f.phi, 1e-9)
+                });
+                (borderline, poses.iter().any(|&q| f.allows(q, 0.0)))
+            });
+            let want = match by_angles {
+                Some((true, _)) => continue,
+                Some((false, allowed)) => allowed,
+                None => false,
+            };
+            assert_eq!(f.reaches(p, None), want, "{f:?} at {p:?}");
+            checked += 1;
+            reached += usize::from(want);
+        }
+        // Both answers were tried, many times.
+        assert!(reached > 1_000 && reached < 19_000, "{reached} reached");
+    }
+
+    /// `bounds_along` against the joints' angles: a point of a candidate circle, put there by
+    /// the angles of its edge (one joint at its limit, or the elbow at 0 or π), lies on the
+    /// bounding arc exactly when the other joints' angles keep within their limits.
+    #[test]
+    fn the_bounding_arcs_are_the_edges_of_the_joints_domain() {
+        let mut rng = ChaCha8Rng::seed_from_u64(15);
+        let mut seen = [[0usize; 2]; CIRCLES];
+        for _ in 0..4_000 {
+            let f = random_finger(&mut rng);
+            let l = f.limits;
+            for (k, kind) in LimitCircle::ALL.into_iter().enumerate() {
+                if f.circles()[k].radius == 0.0 {
+                    continue;
+                }
+                let t = rng.random_range(-PI..PI);
+                let end = |r: Option<AngleRange>, start: bool| {
+                    r.map(|r| r.ends()[usize::from(!start)]).expect("a limit")
+                };
+                // Its angles (θ1, θ2), and which joint the edge fixes.
+                let start = k % 2 == 0;
+                let ((t1, t2), fixed) = match kind {
+                    LimitCircle::Stretched => ((t, 0.0), 1),
+                    LimitCircle::Folded => ((t, PI), 1),
+                    LimitCircle::ElbowAtStart | LimitCircle::ElbowAtEnd => {
+                        ((t, end(l.theta2, start)), 1)
+                    }
+                    LimitCircle::ProximalAtStart | LimitCircle::ProximalAtEnd => {
+                        ((end(l.theta1, start), t), 0)
+                    }
+                    LimitCircle::ContactAtStart | LimitCircle::ContactAtEnd => {
+                        ((t, end(l.psi, start) + f.phi - PI - t), 2)
+                    }
+                };
+                let angles = [t1, t2, t1 + t2 + PI - f.phi];
+                let ranges = [l.theta1, l.theta2, l.psi];
+                if (0..3).any(|j| j != fixed && near_end(&ranges[j], angles[j], 1e-9)) {
+                    continue;
+                }
+                let want = (0..3)
+                    .all(|j| j == fixed || ranges[j].is_none_or(|r| r.contains(angles[j], 0.0)));
+                let tip = f.base + Point::unit(t1) * f.l1 + Point::unit(t1 + t2) * f.l2;
+                let p = tip - f.offset;
+                assert!(
+                    (p.distance(f.circles()[k].center) - f.circles()[k].radius).abs() < 1e-12,
+                    "the point lies on its circle"
+                );
+                assert_eq!(f.bounds_along(kind, p), want, "{kind:?} of {f:?} at {t}");
+                seen[k][usize::from(want)] += 1;
+            }
+        }
+        // Every kind of circle was tried on and off its arc.
+        for (k, [off, on]) in seen.iter().enumerate() {
+            assert!(
+                *off > 100 && *on > 100,
+                "{:?}: {off} off, {on} on",
+                LimitCircle::ALL[k]
+            );
+        }
+    }
 
     fn deg(lo: f64, hi: f64) -> AngleRange {
         AngleRange::from_degrees([lo, hi]).expect("narrower than a turn")

@@ -64,7 +64,9 @@ pub trait Membership {
     /// `point` (a piece's midpoint, so computed), if they all agree; `None` if they might
     /// not, or the region cannot tell (the default). `fate` is what [`fate`](Self::fate) said
     /// of the circle; `bands` decide, for each candidate circle, whether every point within
-    /// `e` of a point is certainly inside it or outside.
+    /// `e` of a point is certainly inside it or outside. A piece that certainly bounds nothing
+    /// (the same on both sides) may be answered `(false, false)` whichever that is: the kernels
+    /// keep boundary arcs only.
     fn sides_near(
         &self,
         _point: Point,
