@@ -1,0 +1,297 @@
+//! Closed intervals of reals, for bounds that certify where a function has no zero.
+//!
+//! Each operation returns an interval holding every value the operation takes on its
+//! operands' intervals, widened outward by a few units in the last place (the rounding of the
+//! floating-point ends), so that a bound that excludes zero does so for the exact function.
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// `[lo, hi]`, `lo ≤ hi`; the whole line where nothing is known.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Interval {
+    /// The least value.
+    pub lo: f64,
+    /// The greatest value.
+    pub hi: f64,
+}
+
+/// The relative widening of every end: far above the rounding of one operation (1.1e-16).
+const OUTWARD: f64 = 4e-16;
+
+impl Interval {
+    /// Every real.
+    pub const ALL: Interval = Interval {
+        lo: f64::NEG_INFINITY,
+        hi: f64::INFINITY,
+    };
+
+    /// `[lo, hi]` widened outward for rounding.
+    pub fn new(lo: f64, hi: f64) -> Interval {
+        let lo = lo - OUTWARD * lo.abs() - f64::MIN_POSITIVE;
+        let hi = hi + OUTWARD * hi.abs() + f64::MIN_POSITIVE;
+        if lo.is_nan() || hi.is_nan() {
+            Interval::ALL
+        } else {
+            Interval { lo, hi }
+        }
+    }
+
+    /// The single value `x`.
+    pub fn point(x: f64) -> Interval {
+        Interval { lo: x, hi: x }
+    }
+
+    /// Whether it holds 0.
+    pub fn holds_zero(&self) -> bool {
+        self.lo <= 0.0 && self.hi >= 0.0
+    }
+
+    /// Its square (not the product with itself: `[−1, 1]² = [0, 1]`).
+    pub fn square(self) -> Interval {
+        let (a, b) = (self.lo * self.lo, self.hi * self.hi);
+        if self.holds_zero() {
+            Interval::new(0.0, a.max(b)).clamp_low(0.0)
+        } else {
+            Interval::new(a.min(b), a.max(b)).clamp_low(0.0)
+        }
+    }
+
+    /// `√max(x, 0)` over it.
+    pub fn sqrt(self) -> Interval {
+        Interval::new(self.lo.max(0.0).sqrt(), self.hi.max(0.0).sqrt()).clamp_low(0.0)
+    }
+
+    /// Its reciprocal, or every real if it holds 0.
+    pub fn recip(self) -> Interval {
+        if self.holds_zero() {
+            Interval::ALL
+        } else {
+            Interval::new(1.0 / self.hi, 1.0 / self.lo)
+        }
+    }
+
+    fn clamp_low(self, at: f64) -> Interval {
+        Interval {
+            lo: self.lo.max(at),
+            hi: self.hi,
+        }
+    }
+}
+
+impl Add for Interval {
+    type Output = Interval;
+    fn add(self, o: Interval) -> Interval {
+        Interval::new(self.lo + o.lo, self.hi + o.hi)
+    }
+}
+
+impl Sub for Interval {
+    type Output = Interval;
+    fn sub(self, o: Interval) -> Interval {
+        Interval::new(self.lo - o.hi, self.hi - o.lo)
+    }
+}
+
+impl Neg for Interval {
+    type Output = Interval;
+    fn neg(self) -> Interval {
+        Interval {
+            lo: -self.hi,
+            hi: -self.lo,
+        }
+    }
+}
+
+impl Mul for Interval {
+    type Output = Interval;
+    fn mul(self, o: Interval) -> Interval {
+        let p = [
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        ];
+        // 0 · ∞ is NaN: `new` makes it every real.
+        let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if p.iter().any(|x| x.is_nan()) {
+            Interval::ALL
+        } else {
+            Interval::new(lo, hi)
+        }
+    }
+}
+
+impl Mul<f64> for Interval {
+    type Output = Interval;
+    fn mul(self, k: f64) -> Interval {
+        self * Interval::point(k)
+    }
+}
+
+/// What `g` is computed with: plain floating point at a point, intervals over a box, or
+/// intervals with their gradient (for the centred form, see [`Slope`]). One generic function
+/// is the only formula of `g`.
+pub(crate) trait Num:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// The constant `c`.
+    fn constant(c: f64) -> Self;
+    /// `√max(x, 0)`.
+    fn sqrt(self) -> Self;
+    /// `1 / x`.
+    fn recip(self) -> Self;
+    /// Whether every value lies above `hi` or below `lo`.
+    fn outside(&self, lo: f64, hi: f64) -> bool;
+}
+
+impl Num for f64 {
+    fn constant(c: f64) -> f64 {
+        c
+    }
+    fn sqrt(self) -> f64 {
+        self.max(0.0).sqrt()
+    }
+    fn recip(self) -> f64 {
+        1.0 / self
+    }
+    fn outside(&self, lo: f64, hi: f64) -> bool {
+        *self > hi || *self < lo || *self == 0.0
+    }
+}
+
+impl Num for Interval {
+    fn constant(c: f64) -> Interval {
+        Interval::point(c)
+    }
+    fn sqrt(self) -> Interval {
+        Interval::sqrt(self)
+    }
+    fn recip(self) -> Interval {
+        Interval::recip(self)
+    }
+    fn outside(&self, lo: f64, hi: f64) -> bool {
+        self.lo > hi * (1.0 + 1e-12) || self.hi < lo * (1.0 - 1e-12)
+    }
+}
+
+/// An interval with intervals of its partial derivatives in `x` and `y` over a box: forward
+/// differentiation in interval arithmetic. With them `g` over the box lies in
+/// `g(c) + ∂g/∂x·(X − c_x) + ∂g/∂y·(Y − c_y)` (the mean-value theorem), a bound whose excess
+/// shrinks with the square of the box, not with its side as plain intervals' does.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Slope {
+    pub(crate) value: Interval,
+    pub(crate) dx: Interval,
+    pub(crate) dy: Interval,
+}
+
+impl Add for Slope {
+    type Output = Slope;
+    fn add(self, o: Slope) -> Slope {
+        Slope {
+            value: self.value + o.value,
+            dx: self.dx + o.dx,
+            dy: self.dy + o.dy,
+        }
+    }
+}
+
+impl Sub for Slope {
+    type Output = Slope;
+    fn sub(self, o: Slope) -> Slope {
+        Slope {
+            value: self.value - o.value,
+            dx: self.dx - o.dx,
+            dy: self.dy - o.dy,
+        }
+    }
+}
+
+impl Neg for Slope {
+    type Output = Slope;
+    fn neg(self) -> Slope {
+        Slope {
+            value: -self.value,
+            dx: -self.dx,
+            dy: -self.dy,
+        }
+    }
+}
+
+impl Mul for Slope {
+    type Output = Slope;
+    fn mul(self, o: Slope) -> Slope {
+        Slope {
+            value: self.value * o.value,
+            dx: self.value * o.dx + o.value * self.dx,
+            dy: self.value * o.dy + o.value * self.dy,
+        }
+    }
+}
+
+impl Num for Slope {
+    fn constant(c: f64) -> Slope {
+        let zero = Interval::point(0.0);
+        Slope {
+            value: Interval::point(c),
+            dx: zero,
+            dy: zero,
+        }
+    }
+    fn sqrt(self) -> Slope {
+        let s = self.value.sqrt();
+        let half = (s * 2.0).recip();
+        Slope {
+            value: s,
+            dx: self.dx * half,
+            dy: self.dy * half,
+        }
+    }
+    fn recip(self) -> Slope {
+        let r = self.value.recip();
+        let d = -(r.square());
+        Slope {
+            value: r,
+            dx: self.dx * d,
+            dy: self.dy * d,
+        }
+    }
+    fn outside(&self, lo: f64, hi: f64) -> bool {
+        self.value.outside(lo, hi)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Every operation holds the values it takes at random points of its operands.
+    #[test]
+    fn operations_hold_every_value_they_take() {
+        let mut rng = ChaCha8Rng::seed_from_u64(14);
+        for _ in 0..10_000 {
+            let mut interval = || {
+                let (a, b) = (rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
+                Interval::new(f64::min(a, b), f64::max(a, b))
+            };
+            let (x, y) = (interval(), interval());
+            let t = rng.random_range(0.0..=1.0);
+            let s = rng.random_range(0.0..=1.0);
+            let (a, b) = (x.lo + t * (x.hi - x.lo), y.lo + s * (y.hi - y.lo));
+            let holds = |i: Interval, v: f64| i.lo <= v && v <= i.hi;
+            assert!(holds(x + y, a + b));
+            assert!(holds(x - y, a - b));
+            assert!(holds(x * y, a * b));
+            assert!(holds(x.square(), a * a));
+            assert!(holds(x.sqrt(), a.max(0.0).sqrt()));
+            if !x.holds_zero() {
+                assert!(holds(x.recip(), 1.0 / a));
+            }
+        }
+        assert_eq!(Interval::new(-1.0, 2.0).square().lo, 0.0);
+        assert_eq!(Interval::new(-1.0, 2.0).recip(), Interval::ALL);
+    }
+}

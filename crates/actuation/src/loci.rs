@@ -1,0 +1,582 @@
+//! Type II singularity loci at one orientation: where the forces the actuated fingers transmit
+//! leave the object a freedom, traced per working mode and certified by interval bounds.
+//!
+//! # What is traced
+//!
+//! With the object at `P` (orientation φ fixed), finger `i`'s contact is `B = P + R(φ)p` and its
+//! elbow `A` one of the two inverse-kinematics solutions (the working mode, `θ2`'s sign). Each
+//! finger transmits, actuators locked, one force along a line ([`Actuated::Base`]: through `A`
+//! and `B`; [`Actuated::Elbow`]: through `E` and `B`) or two through `B`
+//! ([`Actuated::Both`]). A force along direction `f` through a point `Q` is the planar wrench
+//! `(f_x, f_y, Q × f)`; with three actuators the mechanism is singular where the 3×3 matrix of
+//! those rows is singular ([`singularity_value`], its determinant `g(P)`): three lines
+//! concurrent, or parallel.
+//!
+//! # How, and what is certified
+//!
+//! The region's bounding box is covered by a square of [`GRID`]² cells (the resolution: its
+//! side over [`GRID`]). A quadtree over it drops every node where some finger certainly cannot
+//! reach, or where an interval bound of `g` over the node excludes zero ([`Interval`]: `g`
+//! evaluated in interval arithmetic, ends widened for rounding); only the cells left are
+//! examined. In a cell whose corners' values change sign the curve is drawn by marching
+//! squares (a saddle decided by the centre), each vertex found by bisection along the cell's
+//! edge to [`VERTEX`] of the hand's size (so within that of a zero of `g`). A cell left whose
+//! corners agree could still hold a small closed branch, or a branch entering and leaving
+//! through one edge: it is examined again in [`REFINE`] levels of sub-cells, and counted
+//! `unresolved` if a sub-cell still cannot be cleared — so every zero of `g` in the region lies
+//! on a traced cell or on a cell counted there. A cell with a corner outside the mode's
+//! workspace is not drawn (the curves stop within a cell of the workspace's boundary).
+
+use handsynth_workspace::limits::{LimitedFinger, limited_fingers};
+use handsynth_workspace::{PlanarHand, Point};
+use serde::Serialize;
+use std::collections::HashMap;
+
+use crate::interval::{Interval, Num, Slope};
+use crate::scheme::{Actuated, ActuationError, Scheme};
+
+/// Cells along each side of the square traced over the region's box, by default (a power of
+/// two: the quadtree halves it).
+pub const GRID: usize = 256;
+
+/// How close to the curve a vertex is put, as a fraction of the hand's size: below the
+/// issue's 1e-9.
+pub const VERTEX: f64 = 1e-10;
+
+/// Levels of sub-cells (each a quarter of its parent) in which a cell that interval bounds
+/// could not clear, and whose corners agree, is examined again. (Three levels cut the
+/// unresolved cells of the report's hand twentyfold but took 1.4 s a mode: the bounds are
+/// not yet tight enough to pay for it; ARCHITECTURE.md, "Actuation and singularities".)
+pub const REFINE: usize = 0;
+
+/// A working mode: `θ2`'s sign for each finger, `1` where positive, `−1` where negative.
+pub type Mode = Vec<i8>;
+
+/// Every working mode of `fingers` fingers, finger 1's sign varying slowest, `1` before `−1`.
+pub fn modes(fingers: usize) -> Vec<Mode> {
+    (0..1usize << fingers)
+        .map(|k| {
+            (0..fingers)
+                .map(|i| {
+                    if k >> (fingers - 1 - i) & 1 == 0 {
+                        1
+                    } else {
+                        -1
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The loci of one working mode.
+#[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct ModeLoci {
+    /// The mode: `θ2`'s sign, finger by finger.
+    pub mode: Mode,
+    /// The curves, each a polyline (closed when its last point is its first).
+    pub curves: Vec<Vec<Point>>,
+    /// Cells of the grid in which a zero of `g` could not be ruled out nor traced.
+    pub unresolved: usize,
+}
+
+/// The Type II loci of a hand at one orientation.
+#[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Loci {
+    /// The actuation.
+    pub scheme: Scheme,
+    /// More actuators than the mobility: no curves are traced (see [`Scheme::redundant`]).
+    pub redundant: bool,
+    /// The side of a grid cell: no branch is missed outside the unresolved cells.
+    pub resolution: f64,
+    /// One entry a working mode, in [`modes`] order (none for a redundant scheme).
+    pub modes: Vec<ModeLoci>,
+}
+
+/// One finger at the orientation: its geometry, limits and actuation.
+struct Leg {
+    finger: LimitedFinger,
+    actuated: Actuated,
+}
+
+/// A point whose coordinates are numbers of kind `T`.
+#[derive(Clone, Copy)]
+struct P2<T> {
+    x: T,
+    y: T,
+}
+
+impl<T: Num> P2<T> {
+    fn at(p: Point) -> P2<T> {
+        P2 {
+            x: T::constant(p.x),
+            y: T::constant(p.y),
+        }
+    }
+    fn minus(self, o: P2<T>) -> P2<T> {
+        P2 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+        }
+    }
+}
+
+impl Leg {
+    /// The elbow for the tip at `b` in `mode` (`1`: `θ2 > 0`); `None` if the tip certainly
+    /// cannot reach `b`.
+    fn elbow<T: Num>(&self, b: P2<T>, mode: i8) -> Option<P2<T>> {
+        let f = &self.finger;
+        let (l1, l2) = (f.l1, f.l2);
+        let w = b.minus(P2::at(f.base));
+        let d2 = w.x * w.x + w.y * w.y;
+        if d2.outside((l1 - l2) * (l1 - l2), (l1 + l2) * (l1 + l2)) {
+            return None;
+        }
+        // `A = E + k·w ∓ h·w⊥`, `|A − E| = l1`; `θ2 > 0` is `(A − E) × (B − A) > 0`, which is
+        // the minus sign.
+        let inv = d2.recip();
+        let k = (d2 + T::constant(l1 * l1 - l2 * l2)) * inv * T::constant(0.5);
+        let h = (inv * T::constant(l1 * l1) - k * k).sqrt() * T::constant(-f64::from(mode));
+        Some(P2 {
+            x: T::constant(f.base.x) + w.x * k - w.y * h,
+            y: T::constant(f.base.y) + w.y * k + w.x * h,
+        })
+    }
+}
+
+/// The wrench of a force along `f` through `q`: `(f_x, f_y, q × f)`.
+fn line<T: Num>(q: P2<T>, f: P2<T>) -> [T; 3] {
+    [f.x, f.y, q.x * f.y - q.y * f.x]
+}
+
+/// Every finger's rows with the object at `(x, y)` in `mode`, each given to `push`; `None`
+/// where some finger certainly does not reach.
+fn rows<T: Num>(
+    legs: &[Leg],
+    x: T,
+    y: T,
+    mode: &[i8],
+    push: &mut impl FnMut([T; 3]),
+) -> Option<()> {
+    for (leg, &s) in legs.iter().zip(mode) {
+        let off = leg.finger.offset;
+        let b = P2 {
+            x: x + T::constant(off.x),
+            y: y + T::constant(off.y),
+        };
+        let a = leg.elbow(b, s)?;
+        let base = P2::at(leg.finger.base);
+        match leg.actuated {
+            Actuated::None => {}
+            Actuated::Base => push(line(a, b.minus(a))),
+            Actuated::Elbow => push(line(base, b.minus(base))),
+            Actuated::Both => {
+                push(line(b, P2::at(Point::new(1.0, 0.0))));
+                push(line(b, P2::at(Point::new(0.0, 1.0))));
+            }
+        }
+    }
+    Some(())
+}
+
+/// `g` at `(x, y)`: the determinant of the three rows (the scheme has three actuators).
+fn g<T: Num>(legs: &[Leg], x: T, y: T, mode: &[i8]) -> Option<T> {
+    let zero = T::constant(0.0);
+    let mut m = [[zero; 3]; 3];
+    let mut n = 0;
+    rows(legs, x, y, mode, &mut |r| {
+        if n < 3 {
+            m[n] = r;
+        }
+        n += 1;
+    })?;
+    let [a, b, c] = m;
+    Some(
+        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]),
+    )
+}
+
+/// The wrenches finger by finger (`(f_x, f_y, Q × f)`, a row a driven joint) with the object at
+/// `p`, in `mode`; `None` where some finger does not reach.
+pub fn wrench_rows(
+    hand: &PlanarHand,
+    phi: f64,
+    scheme: &Scheme,
+    p: Point,
+    mode: &[i8],
+) -> Option<Vec<[f64; 3]>> {
+    let legs = legs(hand, phi, scheme).ok()?;
+    let mut out = Vec::new();
+    rows(&legs, p.x, p.y, mode, &mut |r| out.push(r))?;
+    Some(out)
+}
+
+/// `g(P)`: the determinant of the three transmitted wrenches with the object at `p` in
+/// `mode` (zero on the loci); `None` where some finger does not reach, or the scheme has
+/// other than three actuators.
+pub fn singularity_value(
+    hand: &PlanarHand,
+    phi: f64,
+    scheme: &Scheme,
+    p: Point,
+    mode: &[i8],
+) -> Option<f64> {
+    let legs = legs(hand, phi, scheme).ok()?;
+    (scheme.actuators() == 3).then_some(())?;
+    value(&legs, p, mode)
+}
+
+fn value(legs: &[Leg], p: Point, mode: &[i8]) -> Option<f64> {
+    g(legs, p.x, p.y, mode)
+}
+
+/// A bound of `g` over the box `x × y`: the centred form (the value at the centre, in
+/// intervals, plus the gradient's bound over the box times the box's offsets from it),
+/// narrowed by the plain interval bound; `None` where some finger certainly reaches no point.
+fn bound(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval> {
+    let (one, zero) = (Interval::point(1.0), Interval::point(0.0));
+    let sx = Slope {
+        value: x,
+        dx: one,
+        dy: zero,
+    };
+    let sy = Slope {
+        value: y,
+        dx: zero,
+        dy: one,
+    };
+    let slope = g(legs, sx, sy, mode)?;
+    let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
+    let Some(at_centre) = g(legs, Interval::point(cx), Interval::point(cy), mode) else {
+        return Some(slope.value);
+    };
+    let centred =
+        at_centre + slope.dx * (x - Interval::point(cx)) + slope.dy * (y - Interval::point(cy));
+    Some(Interval {
+        lo: centred.lo.max(slope.value.lo),
+        hi: centred.hi.min(slope.value.hi),
+    })
+}
+
+fn legs(hand: &PlanarHand, phi: f64, scheme: &Scheme) -> Result<Vec<Leg>, ActuationError> {
+    let n = hand.fingers.len();
+    if scheme.fingers.len() != n {
+        return Err(ActuationError::FingerCount {
+            given: scheme.fingers.len(),
+            fingers: n,
+        });
+    }
+    if let Some((i, f)) = hand
+        .fingers
+        .iter()
+        .enumerate()
+        .find(|(_, f)| f.links.len() != 2)
+    {
+        return Err(ActuationError::Links {
+            finger: i + 1,
+            links: f.links.len(),
+        });
+    }
+    let fingers = limited_fingers(hand, phi).map_err(|e| ActuationError::Hand(e.to_string()))?;
+    Ok(fingers
+        .into_iter()
+        .zip(&scheme.fingers)
+        .map(|(finger, &actuated)| Leg { finger, actuated })
+        .collect())
+}
+
+/// The Type II loci of `hand` at orientation `phi` (radians) under `scheme`, over `bbox`
+/// (`[x_min, y_min, x_max, y_max]`, the workspace's box; `None`: the workspace is empty, and so
+/// are the loci), every working mode (or those of `only`), on a square of `grid`² cells
+/// (`grid` rounded up to a power of two; [`GRID`] by default).
+pub fn trace_loci(
+    hand: &PlanarHand,
+    phi: f64,
+    scheme: &Scheme,
+    bbox: Option<[f64; 4]>,
+    grid: usize,
+    only: Option<&[Mode]>,
+) -> Result<Loci, ActuationError> {
+    let grid = grid.max(2).next_power_of_two();
+    scheme.check()?;
+    let n = hand.fingers.len();
+    if n > 6 {
+        return Err(ActuationError::TooManyFingers { fingers: n });
+    }
+    let legs = legs(hand, phi, scheme)?;
+    let scale = hand.tolerance().scale;
+    let square = bbox.map(|b| Square::over(b, grid));
+    let redundant = scheme.redundant();
+    let wanted = only.map_or_else(|| modes(n), <[Mode]>::to_vec);
+    let modes = match (&square, redundant) {
+        (Some(sq), false) => wanted
+            .into_iter()
+            .map(|m| trace_mode(&legs, sq, m, scale))
+            .collect(),
+        (None, false) => wanted
+            .into_iter()
+            .map(|mode| ModeLoci {
+                mode,
+                curves: Vec::new(),
+                unresolved: 0,
+            })
+            .collect(),
+        (_, true) => Vec::new(),
+    };
+    Ok(Loci {
+        scheme: scheme.clone(),
+        redundant,
+        resolution: square.map_or(0.0, |s| s.cell),
+        modes,
+    })
+}
+
+/// The square of [`GRID`]² cells over a box.
+#[derive(Debug, Clone, Copy)]
+struct Square {
+    x0: f64,
+    y0: f64,
+    cell: f64,
+    grid: usize,
+}
+
+impl Square {
+    fn over([x0, y0, x1, y1]: [f64; 4], grid: usize) -> Square {
+        // A little larger than the box, so that its edges are inside cells, not on their sides.
+        let side = (x1 - x0).max(y1 - y0) * (1.0 + 4.0 / grid as f64);
+        let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        Square {
+            x0: cx - 0.5 * side,
+            y0: cy - 0.5 * side,
+            cell: side / grid as f64,
+            grid,
+        }
+    }
+
+    fn corner(&self, i: usize, j: usize) -> Point {
+        Point::new(
+            self.x0 + i as f64 * self.cell,
+            self.y0 + j as f64 * self.cell,
+        )
+    }
+
+    /// The box of `size` cells from corner `(i, j)`, as intervals.
+    fn cells(&self, i: f64, j: f64, size: f64) -> (Interval, Interval) {
+        let x = self.x0 + i * self.cell;
+        let y = self.y0 + j * self.cell;
+        (
+            Interval::new(x, x + size * self.cell),
+            Interval::new(y, y + size * self.cell),
+        )
+    }
+}
+
+/// Whether the object at `p` is in `mode`'s workspace: every finger reaches it in its mode,
+/// within its limits.
+fn in_mode(legs: &[Leg], p: Point, mode: &[i8]) -> bool {
+    legs.iter().zip(mode).all(|(leg, &s)| {
+        leg.finger.solutions(p, 0.0).is_some_and(|[b, a]| {
+            let pose = if s > 0 { b } else { a };
+            leg.finger.allows(pose, 0.0)
+        })
+    })
+}
+
+/// The loci of one mode over `square`.
+fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci {
+    // Cells a quadtree cannot clear.
+    let mut leaves = Vec::new();
+    let mut stack = vec![(0usize, 0usize, square.grid)];
+    while let Some((i, j, size)) = stack.pop() {
+        let (x, y) = square.cells(i as f64, j as f64, size as f64);
+        match bound(legs, x, y, &mode) {
+            None => continue,
+            Some(g) if !g.holds_zero() => continue,
+            Some(_) => {}
+        }
+        if size == 1 {
+            leaves.push((i, j));
+        } else {
+            let h = size / 2;
+            stack.extend([(i, j, h), (i + h, j, h), (i, j + h, h), (i + h, j + h, h)]);
+        }
+    }
+    // The corners' values: NaN not yet computed, infinite outside the mode's workspace.
+    let side = square.grid + 1;
+    let mut corners = vec![f64::NAN; side * side];
+    let mut at = |i: usize, j: usize| -> f64 {
+        let k = j * side + i;
+        if corners[k].is_nan() {
+            let p = square.corner(i, j);
+            corners[k] = if in_mode(legs, p, &mode) {
+                value(legs, p, &mode).unwrap_or(f64::INFINITY)
+            } else {
+                f64::INFINITY
+            };
+        }
+        corners[k]
+    };
+    let close = VERTEX * scale;
+    let mut crossings: HashMap<usize, Option<Point>> = HashMap::new();
+    let mut segments: Vec<(usize, usize)> = Vec::new();
+    let mut unresolved = 0;
+    for &(i, j) in &leaves {
+        let g = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+        if g.iter().any(|v| v.is_infinite()) {
+            continue;
+        }
+        let corner = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+        // Edges: bottom, right, top, left, each from corner k to k + 1.
+        let id = |k: usize| {
+            let ((a, b), (c, d)) = (corner[k], corner[(k + 1) % 4]);
+            let (lo, horizontal) = if b == d {
+                ((a.min(c), b), true)
+            } else {
+                ((a, b.min(d)), false)
+            };
+            2 * (lo.1 * side + lo.0) + usize::from(!horizontal)
+        };
+        let changes: Vec<usize> = (0..4)
+            .filter(|&k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0))
+            .collect();
+        if changes.is_empty() {
+            if !cleared(legs, square, i, j, &mode) {
+                unresolved += 1;
+            }
+            continue;
+        }
+        for &k in &changes {
+            crossings.entry(id(k)).or_insert_with(|| {
+                let (a, b) = (corner[k], corner[(k + 1) % 4]);
+                bisect(
+                    legs,
+                    square.corner(a.0, a.1),
+                    square.corner(b.0, b.1),
+                    g[k],
+                    &mode,
+                    close,
+                )
+            });
+        }
+        let pairs: Vec<(usize, usize)> = match changes.as_slice() {
+            [a, b] => vec![(*a, *b)],
+            [a, b, c, d] => {
+                // A saddle: the centre's sign says which corners are joined.
+                let centre = square.corner(i, j) + Point::new(0.5, 0.5) * square.cell;
+                let gc = value(legs, centre, &mode).unwrap_or(0.0);
+                if (gc > 0.0) == (g[0] > 0.0) {
+                    vec![(*a, *b), (*c, *d)]
+                } else {
+                    vec![(*d, *a), (*b, *c)]
+                }
+            }
+            _ => Vec::new(),
+        };
+        for (a, b) in pairs {
+            let (ea, eb) = (id(a), id(b));
+            if crossings[&ea].is_some() && crossings[&eb].is_some() {
+                segments.push((ea, eb));
+            }
+        }
+    }
+    let curves = chain(&segments, &crossings);
+    ModeLoci {
+        mode,
+        curves,
+        unresolved,
+    }
+}
+
+/// Whether sub-cells of cell `(i, j)`, down to [`REFINE`] levels, clear it: each is cleared by
+/// its interval bound, or by a finger that cannot reach it.
+fn cleared(legs: &[Leg], square: &Square, i: usize, j: usize, mode: &[i8]) -> bool {
+    let mut stack = vec![(i as f64, j as f64, 1.0, 0)];
+    while let Some((x, y, size, level)) = stack.pop() {
+        let (bx, by) = square.cells(x, y, size);
+        match bound(legs, bx, by, mode) {
+            None => continue,
+            Some(g) if !g.holds_zero() => continue,
+            Some(_) if level == REFINE => return false,
+            Some(_) => {
+                let h = size / 2.0;
+                stack.extend([
+                    (x, y, h, level + 1),
+                    (x + h, y, h, level + 1),
+                    (x, y + h, h, level + 1),
+                    (x + h, y + h, h, level + 1),
+                ]);
+            }
+        }
+    }
+    true
+}
+
+/// A zero of `g` between `a` (where it is `ga`) and `b`, to within `close`; `None` if the
+/// segment leaves the workspace.
+fn bisect(
+    legs: &[Leg],
+    mut a: Point,
+    mut b: Point,
+    ga: f64,
+    mode: &[i8],
+    close: f64,
+) -> Option<Point> {
+    let positive = ga > 0.0;
+    while a.distance(b) > close {
+        let m = (a + b) * 0.5;
+        if m == a || m == b {
+            break;
+        }
+        let gm = value(legs, m, mode)?;
+        if (gm > 0.0) == positive {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    Some((a + b) * 0.5)
+}
+
+/// Segments (pairs of edge ids) joined into polylines through their shared crossings.
+fn chain(
+    segments: &[(usize, usize)],
+    crossings: &HashMap<usize, Option<Point>>,
+) -> Vec<Vec<Point>> {
+    let mut at: HashMap<usize, Vec<usize>> = HashMap::new();
+    for (k, &(a, b)) in segments.iter().enumerate() {
+        at.entry(a).or_default().push(k);
+        at.entry(b).or_default().push(k);
+    }
+    let mut used = vec![false; segments.len()];
+    let mut curves = Vec::new();
+    let point = |e: usize| crossings[&e].expect("kept segments have both crossings");
+    // Open chains first (from an end, a crossing of one segment), then closed loops.
+    let mut starts: Vec<usize> = at
+        .iter()
+        .filter(|(_, s)| s.len() == 1)
+        .map(|(&e, _)| e)
+        .collect();
+    starts.sort_unstable();
+    let mut loops: Vec<usize> = segments.iter().map(|s| s.0).collect();
+    loops.sort_unstable();
+    for start in starts.into_iter().chain(loops) {
+        let mut edge = start;
+        let mut line = Vec::new();
+        while let Some(&k) = at[&edge].iter().find(|&&k| !used[k]) {
+            if line.is_empty() {
+                line.push(point(edge));
+            }
+            used[k] = true;
+            let (a, b) = segments[k];
+            edge = if a == edge { b } else { a };
+            line.push(point(edge));
+        }
+        if line.len() >= 2 {
+            curves.push(line);
+        }
+    }
+    curves
+}

@@ -1,0 +1,282 @@
+//! The Type II loci against independent computations: the lines of the fingers' forces from
+//! the workspace crate's own inverse kinematics, the determinant's sign across the curves and
+//! on a finer grid, and the symmetric hand's concurrency at its centre, derived by symmetry.
+
+use handsynth_actuation::{
+    Actuated, ActuationError, Loci, Mode, Scheme, singularity_value, trace_loci,
+};
+use handsynth_workspace::{
+    PlanarHand, Point, SymmetricHand, constant_orientation, forward, inverse,
+};
+
+/// The report's symmetric hand.
+fn report_hand() -> PlanarHand {
+    SymmetricHand {
+        base_side: 1.0,
+        l1: 0.6,
+        l2: 0.4,
+        grasp_radius: 0.3,
+    }
+    .hand()
+    .expect("valid")
+}
+
+/// A grid coarse enough for a debug build.
+const TEST_GRID: usize = 64;
+
+fn loci(hand: &PlanarHand, phi: f64, actuated: Actuated, only: &[Mode]) -> Loci {
+    let w = constant_orientation(hand, phi).expect("a workspace");
+    trace_loci(
+        hand,
+        phi,
+        &Scheme::uniform(actuated, hand.fingers.len()),
+        w.region.bbox,
+        TEST_GRID,
+        Some(only),
+    )
+    .expect("three actuators")
+}
+
+/// The line of finger `i`'s force (through `from` along `dir`) at the object's pose, from the
+/// workspace crate's inverse kinematics in `mode`; `None` out of reach.
+fn force_line(
+    hand: &PlanarHand,
+    i: usize,
+    p: Point,
+    phi: f64,
+    mode: i8,
+    actuated: Actuated,
+) -> Option<(Point, Point)> {
+    let finger = &hand.fingers[i];
+    let tip = p + finger.contact_vector().rotated(phi);
+    let configs = inverse(finger, tip, &hand.tolerance())?;
+    let config = configs
+        .iter()
+        .find(|c| (c.joint_angles[1] > 0.0) == (mode > 0))?;
+    let joints = forward(finger, config);
+    let (e, a) = (joints[0], joints[1]);
+    Some(match actuated {
+        Actuated::Base => (a, tip - a),
+        _ => (e, tip - e),
+    })
+}
+
+/// How far the three lines are from meeting in a point: the distance of line 3 from where
+/// lines 1 and 2 cross, over the hand's size (0 for concurrent lines; parallel ones, 0 too).
+fn non_concurrency(lines: [(Point, Point); 3], size: f64) -> f64 {
+    let cross = |a: Point, b: Point| a.x * b.y - a.y * b.x;
+    let [(q1, d1), (q2, d2), (q3, d3)] = lines;
+    let den = cross(d1, d2);
+    if den.abs() < 1e-12 * d1.norm() * d2.norm() {
+        // Lines 1 and 2 parallel: singular if line 3 is parallel too.
+        return (cross(d1, d3) / (d1.norm() * d3.norm())).abs();
+    }
+    let t = cross(q2 - q1, d2) / den;
+    let x = q1 + d1 * t;
+    (cross(x - q3, d3) / d3.norm()).abs() / size
+}
+
+#[test]
+fn every_vertex_is_where_the_three_forces_meet() {
+    let hand = report_hand();
+    let phi = 20f64.to_radians();
+    let size = hand.tolerance().scale;
+    for actuated in [Actuated::Base, Actuated::Elbow] {
+        let modes = [vec![1, 1, 1], vec![-1, 1, -1]];
+        let loci = loci(&hand, phi, actuated, &modes);
+        let mut checked = 0;
+        for m in &loci.modes {
+            for p in m.curves.iter().flatten() {
+                let lines: Vec<_> = (0..3)
+                    .filter_map(|i| force_line(&hand, i, *p, phi, m.mode[i], actuated))
+                    .collect();
+                let lines: [(Point, Point); 3] = lines.try_into().expect("every finger reaches");
+                let off = non_concurrency(lines, size);
+                assert!(off < 1e-7, "{actuated:?} {:?} at {p:?}: {off}", m.mode);
+                checked += 1;
+            }
+        }
+        assert!(checked > 50, "{actuated:?}: {checked} vertices");
+    }
+}
+
+#[test]
+fn the_determinant_changes_sign_across_every_curve() {
+    let hand = report_hand();
+    let phi = 20f64.to_radians();
+    let scheme = Scheme::uniform(Actuated::Base, 3);
+    let by = 1e-4 * hand.tolerance().scale;
+    let loci = loci(&hand, phi, Actuated::Base, &[vec![1, 1, 1], vec![1, -1, 1]]);
+    let (mut across, mut tried) = (0, 0);
+    for m in &loci.modes {
+        for curve in &m.curves {
+            for w in curve.windows(3) {
+                let t = w[2] - w[0];
+                let n = Point::new(-t.y, t.x) * (1.0 / t.norm());
+                let g = |q: Point| singularity_value(&hand, phi, &scheme, q, &m.mode);
+                if let (Some(a), Some(b)) = (g(w[1] + n * by), g(w[1] - n * by)) {
+                    tried += 1;
+                    across += usize::from((a > 0.0) != (b > 0.0));
+                }
+            }
+        }
+    }
+    // Every vertex but where a curve turns sharply within 1e-4 of the hand's size.
+    assert!(
+        tried > 50 && across * 100 >= tried * 98,
+        "{across} of {tried}"
+    );
+}
+
+#[test]
+fn every_sign_change_on_a_finer_grid_lies_near_a_traced_curve() {
+    let hand = report_hand();
+    let phi = 20f64.to_radians();
+    let scheme = Scheme::uniform(Actuated::Base, 3);
+    let mode = vec![1, 1, 1];
+    let loci = loci(&hand, phi, Actuated::Base, std::slice::from_ref(&mode));
+    let vertices: Vec<Point> = loci.modes[0].curves.iter().flatten().copied().collect();
+    let bbox = constant_orientation(&hand, phi)
+        .expect("a workspace")
+        .region
+        .bbox
+        .expect("a region");
+    let n = 3 * TEST_GRID;
+    let step = (
+        (bbox[2] - bbox[0]) / n as f64,
+        (bbox[3] - bbox[1]) / n as f64,
+    );
+    let at = |i: usize, j: usize| {
+        let p = Point::new(bbox[0] + i as f64 * step.0, bbox[1] + j as f64 * step.1);
+        (p, singularity_value(&hand, phi, &scheme, p, &mode))
+    };
+    let (mut changes, mut far) = (0, 0);
+    for i in 0..n {
+        for j in 0..n {
+            let (p, g) = at(i, j);
+            for (q, h) in [at(i + 1, j), at(i, j + 1)] {
+                if let (Some(g), Some(h)) = (g, h)
+                    && (g > 0.0) != (h > 0.0)
+                {
+                    changes += 1;
+                    let mid = (p + q) * 0.5;
+                    let near = vertices
+                        .iter()
+                        .any(|v| v.distance(mid) <= 2.0 * loci.resolution);
+                    far += usize::from(!near);
+                }
+            }
+        }
+    }
+    // Those not near a curve are where it meets the workspace's boundary (a cell with a
+    // corner outside is not drawn), a few.
+    assert!(changes > 100, "{changes} sign changes");
+    assert!(
+        far * 50 <= changes,
+        "{far} of {changes} sign changes far from the curves"
+    );
+}
+
+/// The symmetric hand with its object at the centre `O` of the base triangle is symmetric
+/// under a third of a turn, and so are its three distal links: they are concurrent exactly
+/// when each passes through `O` (three lines turned by 120° about `O` meet in a point only
+/// there, or form a triangle). Find the orientation at which finger 1's distal link is radial
+/// by bisection on its own geometry, then check that the determinant vanishes there and that
+/// the traced locus passes through `O`.
+#[test]
+fn the_symmetric_hand_is_singular_where_its_distal_links_are_radial() {
+    let hand = report_hand();
+    let centre = hand
+        .fingers
+        .iter()
+        .fold(Point::new(0.0, 0.0), |s, f| s + f.base_point())
+        * (1.0 / 3.0);
+    let mode = vec![1, 1, 1];
+    let size = hand.tolerance().scale;
+    // The distance of O from finger 1's distal line, signed.
+    let radial = |phi: f64| {
+        force_line(&hand, 0, centre, phi, 1, Actuated::Base).map(|(a, d)| {
+            let v = centre - a;
+            (v.x * d.y - v.y * d.x) / d.norm()
+        })
+    };
+    let mut found = None;
+    let steps = 720;
+    for k in 0..steps {
+        let (a, b) = (
+            k as f64 * std::f64::consts::TAU / steps as f64,
+            (k + 1) as f64 * std::f64::consts::TAU / steps as f64,
+        );
+        if let (Some(fa), Some(fb)) = (radial(a), radial(b))
+            && (fa > 0.0) != (fb > 0.0)
+            && (fa - fb).abs() < 0.1 * size
+        {
+            let (mut lo, mut hi, flo) = (a, b, fa);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                match radial(mid) {
+                    Some(f) if (f > 0.0) == (flo > 0.0) => lo = mid,
+                    _ => hi = mid,
+                }
+            }
+            found = Some(0.5 * (lo + hi));
+            break;
+        }
+    }
+    let phi = found.expect("an orientation with finger 1's distal link radial");
+    let lines: Vec<_> = (0..3)
+        .filter_map(|i| force_line(&hand, i, centre, phi, 1, Actuated::Base))
+        .collect();
+    let lines: [(Point, Point); 3] = lines.try_into().expect("every finger reaches O");
+    assert!(
+        non_concurrency(lines, size) < 1e-9,
+        "the three distal links meet at O"
+    );
+    let scheme = Scheme::uniform(Actuated::Base, 3);
+    let g = singularity_value(&hand, phi, &scheme, centre, &mode).expect("reached");
+    let rows =
+        handsynth_actuation::wrench_rows(&hand, phi, &scheme, centre, &mode).expect("reached");
+    let norm: f64 = rows
+        .iter()
+        .map(|r| r.iter().map(|x| x * x).sum::<f64>().sqrt())
+        .product();
+    assert!(g.abs() < 1e-9 * norm, "g(O) = {g}, against {norm}");
+    let loci = loci(&hand, phi, Actuated::Base, &[mode]);
+    let nearest = loci.modes[0]
+        .curves
+        .iter()
+        .flatten()
+        .map(|v| v.distance(centre))
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        nearest <= loci.resolution,
+        "the locus passes {nearest} from O"
+    );
+}
+
+#[test]
+fn redundant_and_under_actuated_schemes_are_said_so() {
+    let hand = report_hand();
+    let bbox = constant_orientation(&hand, 0.0)
+        .expect("a workspace")
+        .region
+        .bbox;
+    let all = Scheme::uniform(Actuated::Both, 3);
+    let loci = trace_loci(&hand, 0.0, &all, bbox, TEST_GRID, None).expect("redundant is fine");
+    assert!(loci.redundant && loci.modes.is_empty());
+    let two = Scheme {
+        fingers: vec![Actuated::Base, Actuated::Base, Actuated::None],
+    };
+    assert_eq!(
+        trace_loci(&hand, 0.0, &two, bbox, TEST_GRID, None).expect_err("two actuators"),
+        ActuationError::UnderActuated { actuators: 2 }
+    );
+    let four = Scheme::uniform(Actuated::Base, 4);
+    assert!(matches!(
+        trace_loci(&hand, 0.0, &four, bbox, TEST_GRID, None),
+        Err(ActuationError::FingerCount {
+            given: 4,
+            fingers: 3
+        })
+    ));
+}
