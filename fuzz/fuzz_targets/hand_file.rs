@@ -131,6 +131,8 @@ fn reading(text: &str) -> Option<Vec<PlanarFinger>> {
                 contact: point("contact")?,
                 joint_limits_deg,
                 contact_limits_deg,
+                // (A file with `actuated` keys is not read here: see the key check above.)
+                actuated: None,
             })
         })
         .collect()

@@ -2,7 +2,7 @@
 //! target: under 20 ms), at the default grid and a coarser one.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use handsynth_actuation::{Actuated, GRID, Scheme, trace_loci};
+use handsynth_actuation::{Actuated, GRID, MAP, Scheme, conditioning, trace_loci};
 use handsynth_workspace::{SymmetricHand, constant_orientation};
 use std::hint::black_box;
 
@@ -30,6 +30,10 @@ fn bench_loci(c: &mut Criterion) {
                 b.iter(|| trace_loci(black_box(&hand), phi, &scheme, bbox, grid, Some(&mode)))
             });
         }
+        let region = bbox.expect("a region");
+        group.bench_function(format!("{actuated:?}/conditioning_{MAP}"), |b| {
+            b.iter(|| conditioning(black_box(&hand), phi, &scheme, region, MAP, &mode[0], 1.0))
+        });
     }
     group.finish();
 }

@@ -1,8 +1,10 @@
 //! Closed intervals of reals, for bounds that certify where a function has no zero.
 //!
 //! Each operation returns an interval holding every value the operation takes on its
-//! operands' intervals, widened outward by a few units in the last place (the rounding of the
-//! floating-point ends), so that a bound that excludes zero does so for the exact function.
+//! operands' intervals, each end moved one unit in the last place outward (`next_down`,
+//! `next_up`: a correctly rounded operation is within half of one), so that a bound that
+//! excludes zero does so for the exact function. An operand with an infinite end makes every
+//! real.
 
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -15,9 +17,6 @@ pub struct Interval {
     pub hi: f64,
 }
 
-/// The relative widening of every end: far above the rounding of one operation (1.1e-16).
-const OUTWARD: f64 = 4e-16;
-
 impl Interval {
     /// Every real.
     pub const ALL: Interval = Interval {
@@ -25,15 +24,23 @@ impl Interval {
         hi: f64::INFINITY,
     };
 
-    /// `[lo, hi]` widened outward for rounding.
+    /// `[lo, hi]` (each computed with one rounding) widened outward for it.
+    #[inline]
     pub fn new(lo: f64, hi: f64) -> Interval {
-        let lo = lo - OUTWARD * lo.abs() - f64::MIN_POSITIVE;
-        let hi = hi + OUTWARD * hi.abs() + f64::MIN_POSITIVE;
-        if lo.is_nan() || hi.is_nan() {
-            Interval::ALL
+        if lo.is_finite() && hi.is_finite() {
+            Interval {
+                lo: lo.next_down(),
+                hi: hi.next_up(),
+            }
         } else {
-            Interval { lo, hi }
+            Interval::ALL
         }
+    }
+
+    /// Whether both ends are finite.
+    #[inline]
+    fn finite(&self) -> bool {
+        self.lo.is_finite() && self.hi.is_finite()
     }
 
     /// The single value `x`.
@@ -47,6 +54,7 @@ impl Interval {
     }
 
     /// Its square (not the product with itself: `[−1, 1]² = [0, 1]`).
+    #[inline]
     pub fn square(self) -> Interval {
         let (a, b) = (self.lo * self.lo, self.hi * self.hi);
         if self.holds_zero() {
@@ -80,6 +88,7 @@ impl Interval {
 
 impl Add for Interval {
     type Output = Interval;
+    #[inline]
     fn add(self, o: Interval) -> Interval {
         Interval::new(self.lo + o.lo, self.hi + o.hi)
     }
@@ -87,6 +96,7 @@ impl Add for Interval {
 
 impl Sub for Interval {
     type Output = Interval;
+    #[inline]
     fn sub(self, o: Interval) -> Interval {
         Interval::new(self.lo - o.hi, self.hi - o.lo)
     }
@@ -104,21 +114,22 @@ impl Neg for Interval {
 
 impl Mul for Interval {
     type Output = Interval;
+    #[inline]
     fn mul(self, o: Interval) -> Interval {
-        let p = [
+        // (Infinite ends first: `f64::min` passes over the NaN of 0 · ∞.)
+        if !(self.finite() && o.finite()) {
+            return Interval::ALL;
+        }
+        let (a, b, c, d) = (
             self.lo * o.lo,
             self.lo * o.hi,
             self.hi * o.lo,
             self.hi * o.hi,
-        ];
-        // 0 · ∞ is NaN: `new` makes it every real.
-        let lo = p.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = p.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        if p.iter().any(|x| x.is_nan()) {
-            Interval::ALL
-        } else {
-            Interval::new(lo, hi)
-        }
+        );
+        // (Finite operands make no NaN, so plain comparisons do for `min` and `max`.)
+        let lo = |x: f64, y: f64| if x < y { x } else { y };
+        let hi = |x: f64, y: f64| if x > y { x } else { y };
+        Interval::new(lo(lo(a, b), lo(c, d)), hi(hi(a, b), hi(c, d)))
     }
 }
 
@@ -141,6 +152,8 @@ pub(crate) trait Num:
     fn sqrt(self) -> Self;
     /// `1 / x`.
     fn recip(self) -> Self;
+    /// `x²` (over an interval, not the product of two: `[−1, 1]² = [0, 1]`).
+    fn square(self) -> Self;
     /// Whether every value lies above `hi` or below `lo`.
     fn outside(&self, lo: f64, hi: f64) -> bool;
 }
@@ -154,6 +167,9 @@ impl Num for f64 {
     }
     fn recip(self) -> f64 {
         1.0 / self
+    }
+    fn square(self) -> f64 {
+        self * self
     }
     fn outside(&self, lo: f64, hi: f64) -> bool {
         *self > hi || *self < lo || *self == 0.0
@@ -169,6 +185,9 @@ impl Num for Interval {
     }
     fn recip(self) -> Interval {
         Interval::recip(self)
+    }
+    fn square(self) -> Interval {
+        Interval::square(self)
     }
     fn outside(&self, lo: f64, hi: f64) -> bool {
         self.lo > hi * (1.0 + 1e-12) || self.hi < lo * (1.0 - 1e-12)
@@ -188,6 +207,7 @@ pub(crate) struct Slope {
 
 impl Add for Slope {
     type Output = Slope;
+    #[inline]
     fn add(self, o: Slope) -> Slope {
         Slope {
             value: self.value + o.value,
@@ -199,6 +219,7 @@ impl Add for Slope {
 
 impl Sub for Slope {
     type Output = Slope;
+    #[inline]
     fn sub(self, o: Slope) -> Slope {
         Slope {
             value: self.value - o.value,
@@ -221,6 +242,7 @@ impl Neg for Slope {
 
 impl Mul for Slope {
     type Output = Slope;
+    #[inline]
     fn mul(self, o: Slope) -> Slope {
         Slope {
             value: self.value * o.value,
@@ -255,6 +277,14 @@ impl Num for Slope {
             value: r,
             dx: self.dx * d,
             dy: self.dy * d,
+        }
+    }
+    fn square(self) -> Slope {
+        let two = self.value * 2.0;
+        Slope {
+            value: self.value.square(),
+            dx: self.dx * two,
+            dy: self.dy * two,
         }
     }
     fn outside(&self, lo: f64, hi: f64) -> bool {

@@ -17,11 +17,15 @@
 //! | each finger's transmitted wrenches at a pose, and their determinant | [`wrench_rows`], [`singularity_value`] |
 //! | closed intervals of reals, for certified bounds | [`Interval`] |
 //! | the Type II loci at one orientation, per working mode, traced and certified | [`trace_loci`] → [`Loci`], [`ModeLoci`] |
+//! | dexterity: the Jacobian's inverse condition number, its map and average (GCI) | [`inverse_condition`], [`conditioning`] → [`Conditioning`] |
 //! | bad input | [`ActuationError`] |
 
+mod dexterity;
 mod interval;
 mod loci;
 mod scheme;
+
+pub use dexterity::{Conditioning, MAP, conditioning, inverse_condition, inverse_condition_number};
 
 pub use interval::Interval;
 pub use loci::{

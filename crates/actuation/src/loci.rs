@@ -29,6 +29,7 @@
 
 use handsynth_workspace::limits::{LimitedFinger, limited_fingers};
 use handsynth_workspace::{PlanarHand, Point};
+use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
 
@@ -96,20 +97,20 @@ pub struct Loci {
 }
 
 /// One finger at the orientation: its geometry, limits and actuation.
-struct Leg {
-    finger: LimitedFinger,
-    actuated: Actuated,
+pub(crate) struct Leg {
+    pub(crate) finger: LimitedFinger,
+    pub(crate) actuated: Actuated,
 }
 
 /// A point whose coordinates are numbers of kind `T`.
 #[derive(Clone, Copy)]
-struct P2<T> {
-    x: T,
-    y: T,
+pub(crate) struct P2<T> {
+    pub(crate) x: T,
+    pub(crate) y: T,
 }
 
 impl<T: Num> P2<T> {
-    fn at(p: Point) -> P2<T> {
+    pub(crate) fn at(p: Point) -> P2<T> {
         P2 {
             x: T::constant(p.x),
             y: T::constant(p.y),
@@ -126,7 +127,7 @@ impl<T: Num> P2<T> {
 impl Leg {
     /// The elbow for the tip at `b` in `mode` (`1`: `θ2 > 0`); `None` if the tip certainly
     /// cannot reach `b`.
-    fn elbow<T: Num>(&self, b: P2<T>, mode: i8) -> Option<P2<T>> {
+    pub(crate) fn elbow<T: Num>(&self, b: P2<T>, mode: i8) -> Option<P2<T>> {
         let f = &self.finger;
         let (l1, l2) = (f.l1, f.l2);
         let w = b.minus(P2::at(f.base));
@@ -136,9 +137,21 @@ impl Leg {
         }
         // `A = E + k·w ∓ h·w⊥`, `|A − E| = l1`; `θ2 > 0` is `(A − E) × (B − A) > 0`, which is
         // the minus sign.
-        let inv = d2.recip();
-        let k = (d2 + T::constant(l1 * l1 - l2 * l2)) * inv * T::constant(0.5);
-        let h = (inv * T::constant(l1 * l1) - k * k).sqrt() * T::constant(-f64::from(mode));
+        // In `t = 1/d²`, each written with `t` once (interval arithmetic overestimates every
+        // repeated operand): `k = ½ + (c/2)·t` with `c = l1² − l2²`, and
+        // `h² = l1²·t − k² = α(t − t0)² + β`, a parabola in `t`.
+        let t = d2.recip();
+        let c = l1 * l1 - l2 * l2;
+        let k = T::constant(0.5) + t * T::constant(0.5 * c);
+        let h2 = if c == 0.0 {
+            t * T::constant(l1 * l1) - T::constant(0.25)
+        } else {
+            let alpha = -0.25 * c * c;
+            let t0 = (l1 * l1 - 0.5 * c) / (0.5 * c * c);
+            let beta = -0.25 + (l1 * l1 - 0.5 * c).powi(2) / (c * c);
+            (t - T::constant(t0)).square() * T::constant(alpha) + T::constant(beta)
+        };
+        let h = h2.sqrt() * T::constant(-f64::from(mode));
         Some(P2 {
             x: T::constant(f.base.x) + w.x * k - w.y * h,
             y: T::constant(f.base.y) + w.y * k + w.x * h,
@@ -146,20 +159,24 @@ impl Leg {
     }
 }
 
-/// The wrench of a force along `f` through `q`: `(f_x, f_y, q × f)`.
-fn line<T: Num>(q: P2<T>, f: P2<T>) -> [T; 3] {
-    [f.x, f.y, q.x * f.y - q.y * f.x]
-}
-
-/// Every finger's rows with the object at `(x, y)` in `mode`, each given to `push`; `None`
-/// where some finger certainly does not reach.
+/// Every finger's rows with the object at `(x, y)` in `mode`, moments about `origin`, each
+/// given to `push`; `None` where some finger certainly does not reach. (The determinant does
+/// not depend on the point moments are taken about — moving it adds multiples of the force
+/// columns to the moment column — so a bound may take them where they are smallest.)
 fn rows<T: Num>(
     legs: &[Leg],
     x: T,
     y: T,
     mode: &[i8],
+    origin: Point,
     push: &mut impl FnMut([T; 3]),
 ) -> Option<()> {
+    // The wrench of a force along `f` through `q`: `(f_x, f_y, (q − origin) × f)`.
+    let o = P2::at(origin);
+    let line = |q: P2<T>, f: P2<T>| {
+        let r = q.minus(o);
+        [f.x, f.y, r.x * f.y - r.y * f.x]
+    };
     for (leg, &s) in legs.iter().zip(mode) {
         let off = leg.finger.offset;
         let b = P2 {
@@ -181,12 +198,13 @@ fn rows<T: Num>(
     Some(())
 }
 
-/// `g` at `(x, y)`: the determinant of the three rows (the scheme has three actuators).
-fn g<T: Num>(legs: &[Leg], x: T, y: T, mode: &[i8]) -> Option<T> {
+/// `g` at `(x, y)`: the determinant of the three rows (the scheme has three actuators), moments
+/// about `origin`.
+fn g<T: Num>(legs: &[Leg], x: T, y: T, mode: &[i8], origin: Point) -> Option<T> {
     let zero = T::constant(0.0);
     let mut m = [[zero; 3]; 3];
     let mut n = 0;
-    rows(legs, x, y, mode, &mut |r| {
+    rows(legs, x, y, mode, origin, &mut |r| {
         if n < 3 {
             m[n] = r;
         }
@@ -210,7 +228,9 @@ pub fn wrench_rows(
 ) -> Option<Vec<[f64; 3]>> {
     let legs = legs(hand, phi, scheme).ok()?;
     let mut out = Vec::new();
-    rows(&legs, p.x, p.y, mode, &mut |r| out.push(r))?;
+    rows(&legs, p.x, p.y, mode, Point::new(0.0, 0.0), &mut |r| {
+        out.push(r)
+    })?;
     Some(out)
 }
 
@@ -230,7 +250,7 @@ pub fn singularity_value(
 }
 
 fn value(legs: &[Leg], p: Point, mode: &[i8]) -> Option<f64> {
-    g(legs, p.x, p.y, mode)
+    g(legs, p.x, p.y, mode, Point::new(0.0, 0.0))
 }
 
 /// A bound of `g` over the box `x × y`: the centred form (the value at the centre, in
@@ -248,9 +268,11 @@ fn bound(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval
         dx: zero,
         dy: one,
     };
-    let slope = g(legs, sx, sy, mode)?;
     let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
-    let Some(at_centre) = g(legs, Interval::point(cx), Interval::point(cy), mode) else {
+    // Moments about the box's centre: the smallest near it.
+    let origin = Point::new(cx, cy);
+    let slope = g(legs, sx, sy, mode, origin)?;
+    let Some(at_centre) = g(legs, Interval::point(cx), Interval::point(cy), mode, origin) else {
         return Some(slope.value);
     };
     let centred =
@@ -261,7 +283,11 @@ fn bound(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval
     })
 }
 
-fn legs(hand: &PlanarHand, phi: f64, scheme: &Scheme) -> Result<Vec<Leg>, ActuationError> {
+pub(crate) fn legs(
+    hand: &PlanarHand,
+    phi: f64,
+    scheme: &Scheme,
+) -> Result<Vec<Leg>, ActuationError> {
     let n = hand.fingers.len();
     if scheme.fingers.len() != n {
         return Err(ActuationError::FingerCount {
@@ -312,8 +338,9 @@ pub fn trace_loci(
     let redundant = scheme.redundant();
     let wanted = only.map_or_else(|| modes(n), <[Mode]>::to_vec);
     let modes = match (&square, redundant) {
+        // The modes on all cores.
         (Some(sq), false) => wanted
-            .into_iter()
+            .into_par_iter()
             .map(|m| trace_mode(&legs, sq, m, scale))
             .collect(),
         (None, false) => wanted
@@ -336,15 +363,15 @@ pub fn trace_loci(
 
 /// The square of [`GRID`]² cells over a box.
 #[derive(Debug, Clone, Copy)]
-struct Square {
+pub(crate) struct Square {
     x0: f64,
     y0: f64,
-    cell: f64,
+    pub(crate) cell: f64,
     grid: usize,
 }
 
 impl Square {
-    fn over([x0, y0, x1, y1]: [f64; 4], grid: usize) -> Square {
+    pub(crate) fn over([x0, y0, x1, y1]: [f64; 4], grid: usize) -> Square {
         // A little larger than the box, so that its edges are inside cells, not on their sides.
         let side = (x1 - x0).max(y1 - y0) * (1.0 + 4.0 / grid as f64);
         let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
@@ -356,7 +383,7 @@ impl Square {
         }
     }
 
-    fn corner(&self, i: usize, j: usize) -> Point {
+    pub(crate) fn corner(&self, i: usize, j: usize) -> Point {
         Point::new(
             self.x0 + i as f64 * self.cell,
             self.y0 + j as f64 * self.cell,
@@ -376,7 +403,7 @@ impl Square {
 
 /// Whether the object at `p` is in `mode`'s workspace: every finger reaches it in its mode,
 /// within its limits.
-fn in_mode(legs: &[Leg], p: Point, mode: &[i8]) -> bool {
+pub(crate) fn in_mode(legs: &[Leg], p: Point, mode: &[i8]) -> bool {
     legs.iter().zip(mode).all(|(leg, &s)| {
         leg.finger.solutions(p, 0.0).is_some_and(|[b, a]| {
             let pose = if s > 0 { b } else { a };

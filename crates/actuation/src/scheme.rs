@@ -1,5 +1,6 @@
 //! Which joints of each finger are driven.
 
+use handsynth_workspace::{DrivenJoint, PlanarHand};
 use serde::{Deserialize, Serialize};
 
 /// The mobility of a planar hand of two-link fingers with frictional point contacts, whatever
@@ -32,26 +33,17 @@ impl Actuated {
         }
     }
 
-    /// From a hand file's list of joint names (`"base"`, `"elbow"`); the error names the one
-    /// that is neither, or is repeated.
-    pub fn from_names<S: AsRef<str>>(names: &[S]) -> Result<Actuated, String> {
-        let (mut base, mut elbow) = (false, false);
-        for name in names {
-            let seen = match name.as_ref() {
-                "base" => std::mem::replace(&mut base, true),
-                "elbow" => std::mem::replace(&mut elbow, true),
-                other => return Err(format!("{other:?} (expected \"base\" or \"elbow\")")),
-            };
-            if seen {
-                return Err(format!("{:?} given twice", name.as_ref()));
-            }
-        }
-        Ok(match (base, elbow) {
+    /// From a hand file's `actuated` list (checked by the hand: no joint twice).
+    pub fn from_joints(joints: &[DrivenJoint]) -> Actuated {
+        match (
+            joints.contains(&DrivenJoint::Base),
+            joints.contains(&DrivenJoint::Elbow),
+        ) {
             (true, true) => Actuated::Both,
             (true, false) => Actuated::Base,
             (false, true) => Actuated::Elbow,
             (false, false) => Actuated::None,
-        })
+        }
     }
 }
 
@@ -64,6 +56,14 @@ pub enum ActuationError {
          the object is not controlled anywhere (drive one joint of each of three fingers, or more)"
     )]
     UnderActuated {
+        /// How many.
+        actuators: usize,
+    },
+    /// More actuators than the mobility, where a square Jacobian is needed.
+    #[error(
+        "the actuation drives {actuators} joints for mobility {MOBILITY}: its Jacobian is not square, and the conditioning is computed for exactly {MOBILITY} actuators"
+    )]
+    NotSquare {
         /// How many.
         actuators: usize,
     },
@@ -114,6 +114,25 @@ impl Scheme {
         }
     }
 
+    /// The actuation a hand file gives (its fingers' `actuated` keys; a finger without one is
+    /// not driven), or `None` if no finger has the key.
+    pub fn of_hand(hand: &PlanarHand) -> Option<Scheme> {
+        hand.fingers
+            .iter()
+            .any(|f| f.actuated.is_some())
+            .then(|| Scheme {
+                fingers: hand
+                    .fingers
+                    .iter()
+                    .map(|f| {
+                        f.actuated
+                            .as_deref()
+                            .map_or(Actuated::None, Actuated::from_joints)
+                    })
+                    .collect(),
+            })
+    }
+
     /// How many actuators in all.
     pub fn actuators(&self) -> usize {
         self.fingers.iter().map(|a| a.actuators()).sum()
@@ -133,6 +152,15 @@ impl Scheme {
         match self.actuators() {
             n if n < MOBILITY => Err(ActuationError::UnderActuated { actuators: n }),
             _ => Ok(()),
+        }
+    }
+
+    /// An error unless it has exactly [`MOBILITY`] actuators (a square Jacobian).
+    pub fn check_exact(&self) -> Result<(), ActuationError> {
+        self.check()?;
+        match self.actuators() {
+            MOBILITY => Ok(()),
+            n => Err(ActuationError::NotSquare { actuators: n }),
         }
     }
 
@@ -165,20 +193,36 @@ mod tests {
     use super::*;
 
     #[test]
-    fn joint_names_make_the_finger_s_actuation() {
-        assert_eq!(Actuated::from_names(&["base"]), Ok(Actuated::Base));
-        assert_eq!(Actuated::from_names(&["elbow", "base"]), Ok(Actuated::Both));
-        assert_eq!(Actuated::from_names::<&str>(&[]), Ok(Actuated::None));
-        assert!(
-            Actuated::from_names(&["knee"])
-                .expect_err("refused")
-                .contains("\"knee\"")
+    fn a_hand_file_s_keys_make_the_scheme() {
+        use DrivenJoint::{Base, Elbow};
+        assert_eq!(Actuated::from_joints(&[Base]), Actuated::Base);
+        assert_eq!(Actuated::from_joints(&[Elbow, Base]), Actuated::Both);
+        assert_eq!(Actuated::from_joints(&[]), Actuated::None);
+        let text = |second: &str| {
+            format!(
+                "[[finger]]\nbase = [0, 0]\nlinks = [1, 1]\ncontact = [0.1, 0]\nactuated = [\"base\"]\n\
+                 [[finger]]\nbase = [2, 0]\nlinks = [1, 1]\ncontact = [-0.1, 0]\n{second}"
+            )
+        };
+        let hand = PlanarHand::from_toml(&text("actuated = [\"elbow\"]\n")).expect("valid");
+        assert_eq!(
+            Scheme::of_hand(&hand).expect("given").fingers,
+            [Actuated::Base, Actuated::Elbow]
         );
-        assert!(
-            Actuated::from_names(&["base", "base"])
-                .expect_err("refused")
-                .contains("twice")
+        let hand = PlanarHand::from_toml(&text("")).expect("valid");
+        assert_eq!(
+            Scheme::of_hand(&hand).expect("given").fingers,
+            [Actuated::Base, Actuated::None]
         );
+        let twice = PlanarHand::from_toml(&text("actuated = [\"base\", \"base\"]\n"));
+        assert!(
+            twice
+                .expect_err("refused")
+                .to_string()
+                .contains("finger 2 actuated names base twice")
+        );
+        let knee = PlanarHand::from_toml(&text("actuated = [\"knee\"]\n"));
+        assert!(knee.expect_err("refused").to_string().contains("knee"));
     }
 
     #[test]

@@ -5,7 +5,8 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use handsynth_commands::values::{
     parse_angle, parse_angle_range, parse_angle_ranges, parse_count, parse_length,
-    parse_length_range, parse_lengths, parse_list, parse_range, parse_seed, parse_trials,
+    parse_length_range, parse_lengths, parse_list, parse_positive_length, parse_range, parse_seed,
+    parse_trials,
 };
 use handsynth_synthesis::IntRange;
 
@@ -134,6 +135,16 @@ pub(crate) struct WorkspaceArgs {
     /// full turn).
     #[arg(long, value_name = "A..B", value_parser = parse_angle_range, allow_hyphen_values = true, conflicts_with = "phi")]
     pub(crate) phi_range: Option<(f64, f64)>,
+    /// Drive these joints of every finger — base (θ1), elbow (θ2) or all — and trace the Type
+    /// II singularity loci at φ, per working mode (a hand file may say it per finger instead,
+    /// with actuated = ["base"] keys).
+    #[arg(long, value_name = "JOINTS", value_parser = clap::builder::PossibleValuesParser::new(handsynth_commands::ACTUATIONS))]
+    pub(crate) actuated: Option<String>,
+    /// With an actuation: the length L that makes the object's rotation commensurate with its
+    /// translation in the Jacobian's conditioning (default: the hand's size, its fingers' mean
+    /// length).
+    #[arg(long, value_name = "L", value_parser = parse_positive_length, allow_hyphen_values = true)]
+    pub(crate) characteristic_length: Option<f64>,
     /// Also draw the hand and its workspace as SVG into FILE.
     #[arg(long, value_name = "FILE")]
     pub(crate) svg: Option<std::path::PathBuf>,

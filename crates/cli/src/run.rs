@@ -29,9 +29,16 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
                 hand: hand(&args.hand)?,
                 phi: args.phi,
                 phi_range: args.phi_range,
+                actuated: args.actuated.clone(),
+                characteristic_length: args.characteristic_length,
             };
             let pictures = Pictures::checked(&args.svg, &args.png)?;
-            let answer = commands::workspace(&request)?;
+            // Tracing the loci of every working mode can take a second or two.
+            let answer = if request.actuated.is_some() {
+                crate::progress::while_working("workspace", || commands::workspace(&request))?
+            } else {
+                commands::workspace(&request)?
+            };
             pictures.write(|| answer.svg())?;
             answer.render(format)?
         }

@@ -68,8 +68,8 @@ pub use synthesize::{
     CountRow, SYNTHESIZE, StructureRow, SynthesizeAnswer, SynthesizeRequest, synthesize,
 };
 pub use workspace::{
-    ConstantWorkspaceAnswer, TotalWorkspaceAnswer, WORKSPACE, WorkspaceAnswer, WorkspaceRequest,
-    workspace,
+    ACTUATIONS, ActuationRow, ConstantWorkspaceAnswer, TotalWorkspaceAnswer, WORKSPACE,
+    WorkspaceAnswer, WorkspaceRequest, workspace,
 };
 
 use std::borrow::Cow;

@@ -82,6 +82,18 @@ pub fn parse_length(text: &str) -> Result<f64, String> {
     Ok(value)
 }
 
+/// A length above 0, within the lengths the tool takes (1e-100 to 1e100).
+pub fn parse_positive_length(text: &str) -> Result<f64, String> {
+    let value = parse_length(text)?;
+    if !(1e-100..=1e100).contains(&value) {
+        return Err(format!(
+            "{} is out of range: expected a length from 1e-100 to 1e100",
+            text.trim()
+        ));
+    }
+    Ok(value)
+}
+
 /// Comma-separated lengths, at least one.
 pub fn parse_lengths(text: &str) -> Result<Vec<f64>, String> {
     if text.trim().is_empty() {

@@ -1,6 +1,9 @@
 //! `workspace`: the exact constant-orientation workspace of a planar hand, or with a range of
 //! orientations the total-orientation workspace ([`total`]).
 
+use handsynth_actuation::{
+    Actuated, Conditioning, GRID, Loci, MAP, MOBILITY, ModeLoci, Scheme, VERTEX, trace_loci,
+};
 use handsynth_workspace::CircleKind;
 use handsynth_workspace::criteria::{exact_nonempty, report_eq20_holds};
 use handsynth_workspace::limits::limit_circle_ref;
@@ -15,13 +18,16 @@ use crate::error::{Error, Result};
 use crate::hand::{ChosenHand, HAND_OPTIONS, HandFile, HandOptions, REAL_FINGER_OPTIONS, choose};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::table::{Table, json, markdown_text, num, tex_comment};
-use crate::values::{parse_angle, parse_angle_range};
+use crate::values::{parse_angle, parse_angle_range, parse_choice, parse_positive_length};
 
 mod total;
 
 pub use total::TotalWorkspaceAnswer;
 
-const WORKSPACE_OWN: [OptionSpec; 2] = [
+/// What `--actuated` names: the same joints driven on every finger.
+pub const ACTUATIONS: [&str; 3] = ["base", "elbow", "all"];
+
+const WORKSPACE_OWN: [OptionSpec; 4] = [
     OptionSpec::new(
         "phi",
         ValueKind::Angle,
@@ -33,6 +39,16 @@ const WORKSPACE_OWN: [OptionSpec; 2] = [
         "phi-range",
         ValueKind::AngleRange,
         "Instead of one orientation: the total-orientation workspace, the points from which the object can turn through every orientation in [A, B] degrees (A ≤ B; B − A ≥ 360 is a full turn).",
+    ),
+    OptionSpec::new(
+        "actuated",
+        ValueKind::Choice(&ACTUATIONS),
+        "Drive these joints of every finger — base (θ1), elbow (θ2) or all — and trace the Type II singularity loci at φ, per working mode (a hand file may say it per finger instead, with actuated = [\"base\"] keys).",
+    ),
+    OptionSpec::new(
+        "characteristic-length",
+        ValueKind::Length,
+        "With an actuation: the length L that makes the object's rotation commensurate with its translation in the Jacobian's conditioning (default: the hand's size, its fingers' mean length).",
     ),
 ];
 
@@ -55,6 +71,10 @@ pub struct WorkspaceRequest {
     pub phi: f64,
     /// Instead of one orientation, every orientation of `[A, B]`, degrees.
     pub phi_range: Option<(f64, f64)>,
+    /// The joints driven on every finger, one of [`ACTUATIONS`]: then the singularity loci.
+    pub actuated: Option<String>,
+    /// The conditioning's characteristic length (default: the fingers' mean length).
+    pub characteristic_length: Option<f64>,
 }
 
 impl WorkspaceRequest {
@@ -65,6 +85,8 @@ impl WorkspaceRequest {
             hand: HandOptions::from_query(query, file)?,
             phi: query.value_or("phi", parse_angle)?,
             phi_range: query.value("phi-range", parse_angle_range)?,
+            actuated: query.value("actuated", |t| parse_choice(t, &ACTUATIONS))?,
+            characteristic_length: query.value("characteristic-length", parse_positive_length)?,
         })
     }
 }
@@ -82,12 +104,123 @@ pub enum WorkspaceAnswer {
 /// The workspace the request asks for.
 pub fn workspace(args: &WorkspaceRequest) -> Result<WorkspaceAnswer> {
     let chosen = choose(&args.hand)?;
+    let scheme = scheme(&chosen, args.actuated.as_deref())?;
     if let Some((a, b)) = args.phi_range {
+        if scheme.is_some() {
+            return Err(Error::BadInput(
+                "--actuated traces the singularity loci at one orientation: give --phi, not --phi-range"
+                    .to_owned(),
+            ));
+        }
         return total::total(chosen, a, b).map(WorkspaceAnswer::Total);
     }
-    let w = constant_orientation(&chosen.hand, degrees_to_radians(args.phi))
-        .map_err(|e| Error::BadInput(e.to_string()))?;
-    Ok(WorkspaceAnswer::Constant(answer(chosen, w, args.phi)))
+    if args.characteristic_length.is_some() && scheme.is_none() {
+        return Err(Error::BadInput(
+            "--characteristic-length scales the conditioning of an actuation: give --actuated (or a hand file's actuated keys)"
+                .to_owned(),
+        ));
+    }
+    let phi = degrees_to_radians(args.phi);
+    let w = constant_orientation(&chosen.hand, phi).map_err(|e| Error::BadInput(e.to_string()))?;
+    let bad = |e: handsynth_actuation::ActuationError| Error::BadInput(e.to_string());
+    let actuation = scheme
+        .as_ref()
+        .map(|s| trace_loci(&chosen.hand, phi, s, w.region.bbox, GRID, None).map_err(bad))
+        .transpose()?;
+    // The conditioning of the mode of the pose shown, for three actuators and a region.
+    let length = args
+        .characteristic_length
+        .unwrap_or_else(|| mean_finger_length(&chosen.hand));
+    let mode = shown_mode(&w, chosen.hand.fingers.len());
+    let conditioning = match (&scheme, w.region.bbox, w.outcome) {
+        (Some(s), Some(bbox), Outcome::Region) if s.actuators() == MOBILITY => Some(
+            handsynth_actuation::conditioning(&chosen.hand, phi, s, bbox, MAP, &mode, length)
+                .map_err(bad)?,
+        ),
+        _ => None,
+    };
+    let mut a = answer(chosen, w, args.phi);
+    a.actuation = actuation.as_ref().map(ActuationRow::of);
+    a.singularities = actuation.map(|l| l.modes);
+    a.conditioning = conditioning;
+    Ok(WorkspaceAnswer::Constant(a))
+}
+
+/// The hand's size for the conditioning, by default: its fingers' mean length (the sum of a
+/// finger's links; 1 for the report's hand of `l1 + l2 = 1`).
+fn mean_finger_length(hand: &handsynth_workspace::PlanarHand) -> f64 {
+    let total: f64 = hand
+        .fingers
+        .iter()
+        .map(|f| f.links.iter().sum::<f64>())
+        .sum();
+    total / hand.fingers.len().max(1) as f64
+}
+
+/// The working mode of the pose the picture draws: the interference check's modes with
+/// limits or an object, else every finger's first configuration (elbow a, `θ2 ≤ 0`).
+fn shown_mode(w: &Workspace, fingers: usize) -> Vec<i8> {
+    match w.witness.as_ref().and_then(|w| w.interference.as_ref()) {
+        Some(i) => i
+            .modes
+            .iter()
+            .map(|&m| if m == 0 { -1 } else { 1 })
+            .collect(),
+        None => vec![-1; fingers],
+    }
+}
+
+/// The actuation `--actuated` names for every finger, or the hand file's; both is an error.
+fn scheme(chosen: &ChosenHand, flag: Option<&str>) -> Result<Option<Scheme>> {
+    let fingers = chosen.hand.fingers.len();
+    let from_file = Scheme::of_hand(&chosen.hand);
+    match (flag, from_file) {
+        (Some(_), Some(_)) => Err(Error::BadInput(
+            "the hand file gives its fingers' actuated joints: give --actuated or the file's keys, not both"
+                .to_owned(),
+        )),
+        (Some(name), None) => {
+            let driven = match name {
+                "base" => Actuated::Base,
+                "elbow" => Actuated::Elbow,
+                _ => Actuated::Both,
+            };
+            Ok(Some(Scheme::uniform(driven, fingers)))
+        }
+        (None, file) => Ok(file),
+    }
+}
+
+/// The actuation, as the answer gives it.
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
+pub struct ActuationRow {
+    /// The joints driven, finger by finger.
+    pub fingers: Vec<Actuated>,
+    /// How many actuators in all.
+    pub actuators: usize,
+    /// The hand's mobility, 3.
+    pub mobility: usize,
+    /// More actuators than the mobility: singular only where every three transmitted forces
+    /// are dependent (generically no curves, none traced).
+    pub redundant: bool,
+    /// The side of the grid cells the loci were traced on: a branch is missed only inside a
+    /// cell counted `unresolved`.
+    pub resolution: f64,
+    /// How close to the true curve each vertex lies, as a fraction of the hand's size.
+    pub vertex_tolerance: f64,
+}
+
+impl ActuationRow {
+    fn of(loci: &Loci) -> ActuationRow {
+        ActuationRow {
+            fingers: loci.scheme.fingers.clone(),
+            actuators: loci.scheme.actuators(),
+            mobility: MOBILITY,
+            redundant: loci.redundant,
+            resolution: loci.resolution,
+            vertex_tolerance: VERTEX,
+        }
+    }
 }
 
 impl WorkspaceAnswer {
@@ -210,6 +343,17 @@ pub struct ConstantWorkspaceAnswer {
     pub report_criterion: Option<ReportCriterion>,
     /// The tolerance the engine decided with.
     pub tolerance: handsynth_workspace::Tolerance,
+    /// With an actuation: which joints are driven.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub actuation: Option<ActuationRow>,
+    /// With an actuation of three actuators: the Type II singularity loci, one entry a working
+    /// mode (`θ2`'s sign finger by finger, `1` positive), each with its curves (polylines).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub singularities: Option<Vec<ModeLoci>>,
+    /// With three actuators: the Jacobian's inverse condition number over the workspace, for
+    /// the mode of the pose shown, and its average (the global conditioning index).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub conditioning: Option<Conditioning>,
     #[serde(skip)]
     chosen: ChosenHand,
     #[serde(skip)]
@@ -278,6 +422,9 @@ fn answer(chosen: ChosenHand, w: Workspace, phi_deg: f64) -> ConstantWorkspaceAn
             exact_nonempty: exact_nonempty(&s, w.phi),
         }),
         tolerance: w.tolerance,
+        actuation: None,
+        singularities: None,
+        conditioning: None,
         chosen,
         workspace: w,
     }
@@ -404,7 +551,30 @@ impl ConstantWorkspaceAnswer {
             num(self.phi_deg, 3),
             self.chosen.label
         );
-        handsynth_render::workspace_svg(&self.chosen.hand, &self.workspace, &title)
+        match self.drawn_loci() {
+            Some(loci) => handsynth_render::workspace_svg_with_loci(
+                &self.chosen.hand,
+                &self.workspace,
+                &title,
+                &loci,
+            ),
+            None => handsynth_render::workspace_svg(&self.chosen.hand, &self.workspace, &title),
+        }
+    }
+
+    /// The loci of the working mode of the pose the picture draws ([`shown_mode`]).
+    fn drawn_loci(&self) -> Option<handsynth_render::SingularLoci> {
+        let modes = self.singularities.as_ref()?;
+        let mode = shown_mode(&self.workspace, self.chosen.hand.fingers.len());
+        let found = modes.iter().find(|m| m.mode == mode)?;
+        let signs: Vec<&str> = mode
+            .iter()
+            .map(|&s| if s > 0 { "+" } else { "−" })
+            .collect();
+        Some(handsynth_render::SingularLoci {
+            mode: format!("({})", signs.join(",")),
+            curves: found.curves.clone(),
+        })
     }
 
     /// The answer in `format`.
@@ -447,6 +617,32 @@ fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> (String, String) {
             out.push_str(&interference_lines(i));
         }
     }
+    if let Some(act) = &a.actuation {
+        out.push_str(&actuation_lines(
+            act,
+            a.singularities.as_deref().unwrap_or(&[]),
+        ));
+    }
+    if let Some(c) = &a.conditioning {
+        let mode: Vec<&str> = c
+            .mode
+            .iter()
+            .map(|&s| if s > 0 { "+" } else { "−" })
+            .collect();
+        out.push_str(&format!(
+            "Conditioning of mode ({}), the pose's (the Jacobian's inverse condition number, rotation\n\
+             scaled by L = {}): global conditioning index {} over {} points of a {} × {} grid,\n\
+             from {} to {}\n",
+            mode.join(","),
+            num(c.characteristic_length, 6),
+            num(c.gci, 4),
+            c.points,
+            c.grid,
+            c.grid,
+            num(c.range[0], 4),
+            num(c.range[1], 4)
+        ));
+    }
     if let Some(c) = &a.report_criterion {
         let verdict = |b: bool| if b { "non-empty" } else { "empty" };
         let mut line = format!(
@@ -476,6 +672,46 @@ fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> (String, String) {
         ));
     }
     (out, boundary)
+}
+
+/// The actuation and the loci, mode by mode.
+fn actuation_lines(act: &ActuationRow, loci: &[ModeLoci]) -> String {
+    let scheme = Scheme {
+        fingers: act.fingers.clone(),
+    };
+    let mut out = format!("Actuation: {}\n", scheme.describe());
+    if act.redundant {
+        return out;
+    }
+    out.push_str(&format!(
+        "Type II singularity loci (three force lines concurrent or parallel), per working mode\n\
+         (θ2's sign, finger by finger), on a grid of cell {}; vertices within {:e} of the hand's size:\n",
+        num(act.resolution, 6),
+        act.vertex_tolerance
+    ));
+    for m in loci {
+        let mode: Vec<&str> = m
+            .mode
+            .iter()
+            .map(|&s| if s > 0 { "+" } else { "−" })
+            .collect();
+        let vertices: usize = m.curves.iter().map(Vec::len).sum();
+        let length: f64 = m
+            .curves
+            .iter()
+            .flat_map(|c| c.windows(2))
+            .map(|w| w[0].distance(w[1]))
+            .sum();
+        out.push_str(&format!(
+            "  ({}): {} curve(s), {} vertices, length {}; {} cell(s) unresolved\n",
+            mode.join(","),
+            m.curves.len(),
+            vertices,
+            num(length, 4),
+            m.unresolved
+        ));
+    }
+    out
 }
 
 /// The `Outcome:` line (with `said`, what empty and point mean here) and, for a region, its

@@ -366,14 +366,40 @@ pub fn workspace_svg_with(
     title: &str,
     options: &SvgOptions,
 ) -> String {
-    let phi = number(workspace.phi.to_degrees());
-    let orientation = Orientation {
-        subtitle: format!(
-            "Where the object's reference point P can be at orientation φ = {phi}° (hand frame, y up)"
-        ),
-        panel: format!("φ = {phi}°"),
-    };
-    draw_workspace(hand, workspace, title, &orientation, options)
+    let orientation = Orientation::at(workspace.phi);
+    draw_workspace(hand, workspace, title, &orientation, options, None)
+}
+
+impl Orientation {
+    /// The subtitle and panel line of a workspace at one orientation `phi` (radians).
+    fn at(phi: f64) -> Orientation {
+        let phi = number(phi.to_degrees());
+        Orientation {
+            subtitle: format!(
+                "Where the object's reference point P can be at orientation φ = {phi}° (hand frame, y up)"
+            ),
+            panel: format!("φ = {phi}°"),
+        }
+    }
+}
+
+/// [`workspace_svg`] with the Type II singularity loci of the pose's working mode drawn over
+/// the region, and named in the legend.
+pub fn workspace_svg_with_loci(
+    hand: &PlanarHand,
+    workspace: &Workspace,
+    title: &str,
+    loci: &SingularLoci,
+) -> String {
+    let orientation = Orientation::at(workspace.phi);
+    draw_workspace(
+        hand,
+        workspace,
+        title,
+        &orientation,
+        &SvgOptions::default(),
+        Some(loci.clone()),
+    )
 }
 
 /// The total-orientation workspace over `[A, B]`: as [`workspace_svg`], with the region of the
@@ -408,7 +434,7 @@ pub fn total_workspace_svg_with(
         ),
         panel: format!("φ ∈ [{a_deg}°, {b_deg}°]"),
     };
-    draw_workspace(hand, &at_start, title, &orientation, options)
+    draw_workspace(hand, &at_start, title, &orientation, options, None)
 }
 
 /// The name of the inset's clip path.
@@ -420,7 +446,22 @@ struct Extras {
     limited: Option<Limited>,
     /// The zoomed inset, if the region needs one.
     inset: Option<Inset>,
+    /// The singularity loci of the working mode of the pose drawn, if asked for.
+    singular: Option<SingularLoci>,
 }
+
+/// Type II singularity loci to draw over the region: the curves of one working mode (that of
+/// the pose drawn), and the mode as the legend names it, e.g. `(−,−,−)`.
+#[derive(Debug, Clone, Default)]
+pub struct SingularLoci {
+    /// The mode, as written in the legend.
+    pub mode: String,
+    /// Its curves, polylines in the hand frame.
+    pub curves: Vec<Vec<Point>>,
+}
+
+/// The colour of singularity loci: dark magenta, apart from every finger's colour.
+const SINGULAR: &str = "#8e24aa";
 
 /// The pixels of what the plot marks (bases, joints, contacts, centres, `P`), for the inset to
 /// keep clear of.
@@ -453,6 +494,7 @@ fn draw_workspace(
     title: &str,
     orientation: &Orientation,
     options: &SvgOptions,
+    singular: Option<SingularLoci>,
 ) -> String {
     let frame = frame_for(hand, workspace);
     let limited = Limited::of(hand, workspace);
@@ -461,7 +503,11 @@ fn draw_workspace(
     let inset = limited
         .as_ref()
         .and_then(|_| inset::plan(workspace, &frame, &busy_points(hand, workspace, &frame)));
-    let extras = Extras { limited, inset };
+    let extras = Extras {
+        limited,
+        inset,
+        singular,
+    };
     let title = page::title_line(title, WIDTH);
     let mut w = SvgWriter::open(WIDTH, HEIGHT, &title, options, HALO);
     let mut clips = vec![w.clip_rect("plot-area", PLOT.x, PLOT.y, PLOT.w, PLOT.h)];
@@ -631,6 +677,20 @@ fn draw_plot(
             );
             w.circle(c, r, &ring);
             placer.obstacle(c, r + 1.0);
+        }
+    }
+
+    // The singularity loci, over the region.
+    if let Some(s) = &extras.singular {
+        for curve in &s.curves {
+            let px: Vec<(f64, f64)> = curve.iter().filter_map(|&p| frame.px(p)).collect();
+            w.poly(
+                &px,
+                false,
+                &format!(
+                    r#"fill="none" stroke="{SINGULAR}" stroke-width="2" stroke-linejoin="round" stroke-linecap="round""#
+                ),
+            );
         }
     }
 
@@ -1029,6 +1089,13 @@ fn draw_panel(
         panel.row(w, y, "P  object's ref. point", |w, x, y| {
             p_marker(w, (x + 15.0, y));
         });
+        if let Some(s) = &extras.singular {
+            y += 21.0;
+            let label = format!("Type II singular {}", s.mode);
+            panel.row(w, y, &label, |w, x, y| {
+                page::line_sample(w, x, y, &format!(r#"stroke="{SINGULAR}" stroke-width="2""#));
+            });
+        }
         if extras.limited.is_some() {
             y += LIMITED_ROW;
             panel.row(w, y, "joint limits (allowed)", |w, x, y| {

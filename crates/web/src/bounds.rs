@@ -96,7 +96,16 @@ pub(crate) fn heavy(request: &Request) -> bool {
     match request {
         Request::Synthesize(_) | Request::PaperCheck | Request::Atlas(_) => true,
         Request::Orientation(r) => r.profile.is_some(),
-        Request::Workspace(r) => r.phi_range.is_some(),
+        // The singularity loci: every working mode traced on a grid (from the flag, or an
+        // uploaded hand file's `actuated` keys).
+        Request::Workspace(r) => {
+            r.phi_range.is_some()
+                || r.actuated.is_some()
+                || r.hand
+                    .file
+                    .as_ref()
+                    .is_some_and(|f| f.text.contains("actuated"))
+        }
         Request::Contacts | Request::Mobility(_) | Request::Criteria(_) | Request::Chart(_) => {
             false
         }
@@ -133,6 +142,7 @@ mod tests {
             ("orientation", with(&[("profile", "10")]), true),
             ("orientation", with(&[]), false),
             ("workspace", with(&[("phi-range", "0..10")]), true),
+            ("workspace", with(&[("actuated", "base")]), true),
             ("workspace", with(&[]), false),
             ("contacts", vec![], false),
             (

@@ -100,6 +100,8 @@ async fn a_query_becomes_the_typed_request_with_json_output() {
             },
             phi: -20.0,
             phi_range: None,
+            actuated: None,
+            characteristic_length: None,
         })
     );
     // The JSON is the command line's.

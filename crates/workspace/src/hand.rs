@@ -107,6 +107,14 @@ pub enum HandError {
         /// How many links it has.
         links: usize,
     },
+    /// An `actuated` list that repeats a joint, or drives a finger of other than two links.
+    #[error("finger {finger} actuated {what}")]
+    BadActuation {
+        /// The finger, 1-based.
+        finger: usize,
+        /// What is wrong.
+        what: String,
+    },
     /// An object outline that is not a simple polygon.
     #[error("object outline {fault}")]
     BadOutline {
@@ -204,6 +212,21 @@ pub struct PlanarFinger {
         deserialize_with = "interval"
     )]
     pub contact_limits_deg: Option<Point2>,
+    /// The joints an actuator drives, `["base"]`, `["elbow"]` or `["base", "elbow"]` (for the
+    /// singularity loci, `handsynth-actuation`); none: the finger is not driven. A hand file
+    /// with no `actuated` key anywhere says nothing of its actuation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub actuated: Option<Vec<DrivenJoint>>,
+}
+
+/// A joint of a two-link finger that an actuator can drive (the contact joint never is).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DrivenJoint {
+    /// The proximal joint `θ1`, at the palm.
+    Base,
+    /// The elbow `θ2`.
+    Elbow,
 }
 
 /// `[x, y]` as it appears in files and JSON.
@@ -509,6 +532,23 @@ impl PlanarHand {
             }
             if let Some(l) = f.contact_limits_deg {
                 limit(&format!("finger {n} contact_limits_deg"), l)?;
+            }
+            if let Some(driven) = &f.actuated {
+                if let Some(k) = (1..driven.len()).find(|&k| driven[..k].contains(&driven[k])) {
+                    return Err(HandError::BadActuation {
+                        finger: n,
+                        what: format!("names {:?} twice", driven[k]).to_lowercase(),
+                    });
+                }
+                if !driven.is_empty() && f.links.len() != 2 {
+                    return Err(HandError::BadActuation {
+                        finger: n,
+                        what: format!(
+                            "drives joints of a finger of {} link(s): actuation is analysed for two-link fingers",
+                            f.links.len()
+                        ),
+                    });
+                }
             }
         }
         if let Some(object) = &self.object {

@@ -53,7 +53,8 @@ pub use geometry::{
     intersect,
 };
 pub use hand::{
-    Annulus, HandError, MAX_HAND_FINGERS, PlanarFinger, PlanarHand, SymmetricHand, SymmetricLimits,
+    Annulus, DrivenJoint, HandError, MAX_HAND_FINGERS, PlanarFinger, PlanarHand, SymmetricHand,
+    SymmetricLimits,
 };
 pub use kinematics::{Configuration, forward, inverse};
 pub use orientation::{OrientationSet, ProfileSample, area_profile, feasible_orientations};

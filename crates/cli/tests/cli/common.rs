@@ -7,6 +7,16 @@ use std::sync::{Arc, Mutex, OnceLock, PoisonError};
 use assert_cmd::Command;
 use serde_json::Value;
 
+/// The report's symmetric hand, `L = 1, l1 = 0.6, l2 = 0.4, l3 = 0.3`, as flags.
+pub(crate) const REPORT_HAND: [&str; 6] = [
+    "--base-side",
+    "1",
+    "--links",
+    "0.6,0.4",
+    "--grasp-radius",
+    "0.3",
+];
+
 /// Runs `handsynth` with `args` and returns what it did.
 ///
 /// `paper-check` (which takes seconds: it checks 16,779 structures by screw theory) is pure and

@@ -5,6 +5,7 @@
 
 mod common;
 
+mod actuation;
 mod atlas;
 mod bad_input;
 mod chart;
