@@ -520,7 +520,17 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
 /// Whether sub-cells of cell `(i, j)`, down to [`REFINE`] levels, clear it: each is cleared by
 /// its interval bound, or by a finger that cannot reach it.
 fn cleared(legs: &[Leg], square: &Square, i: usize, j: usize, mode: &[i8]) -> bool {
-    let mut stack = vec![(i as f64, j as f64, 1.0, 0)];
+    // (The quadtree bounded the cell itself already: only its sub-cells can clear it.)
+    if REFINE == 0 {
+        return false;
+    }
+    let (x, y) = (i as f64, j as f64);
+    let mut stack = vec![
+        (x, y, 0.5, 1),
+        (x + 0.5, y, 0.5, 1),
+        (x, y + 0.5, 0.5, 1),
+        (x + 0.5, y + 0.5, 0.5, 1),
+    ];
     while let Some((x, y, size, level)) = stack.pop() {
         let (bx, by) = square.cells(x, y, size);
         match bound(legs, bx, by, mode) {

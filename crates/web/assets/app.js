@@ -263,6 +263,19 @@ function interferenceText(witness) {
   return `${list.join(", ")} (${at}${none})`;
 }
 
+/** What the answer says of the actuation: the loci of the pose's mode and its conditioning. */
+function singularitiesText(answer) {
+  const a = answer.actuation;
+  if (!a) return "choose the actuated joints to trace the Type II loci";
+  if (a.redundant) return `redundant: ${a.actuators} actuators for mobility ${a.mobility}, no curves`;
+  const c = answer.conditioning;
+  const mode = c ? c.mode : answer.singularities.length ? answer.singularities[0].mode : [];
+  const loci = answer.singularities.find((m) => m.mode.join() === mode.join());
+  const signs = mode.map((s) => (s > 0 ? "+" : "−")).join(",");
+  const curves = loci ? `${loci.curves.length} curve(s) in mode (${signs}), the pose's` : "none";
+  return c ? `${curves}; global conditioning index ${fmt(c.gci, 3)} (L = ${fmt(c.characteristic_length, 3)})` : curves;
+}
+
 const redrawWorkspace = latestWins(() =>
   attempt("workspace", async () => {
     workspaceShown = true;
@@ -270,7 +283,9 @@ const redrawWorkspace = latestWins(() =>
     const params = { ...handParams(v), phi: v.phi };
     const body = handFile ? handFile.text : null;
     const started = performance.now();
-    const { answer, svg } = await view("workspace", params, body);
+    // The actuation is the workspace's alone (not the orientation profile's).
+    const actuated = $("ws-actuated").value;
+    const { answer, svg } = await view("workspace", actuated ? { ...params, actuated } : params, body);
     const ms = performance.now() - started;
     $("plot").innerHTML = svg;
     $("plot").dataset.phi = v.phi;
@@ -281,6 +296,7 @@ const redrawWorkspace = latestWins(() =>
       ? `P = (${fmt(answer.witness.point[0] ?? answer.witness.point.x, 4)}, ${fmt(answer.witness.point[1] ?? answer.witness.point.y, 4)})`
       : "none: the workspace is empty";
     $("interference").textContent = interferenceText(answer.witness);
+    $("singularities").textContent = singularitiesText(answer);
     $("latency").textContent = `${ms.toFixed(0)} ms`;
     const c = answer.report_criterion;
     if (c) {
@@ -326,6 +342,7 @@ for (const k of KEYS) {
 }
 for (const k of ["theta1", "theta2", "psi"]) $(`ws-${k}`).addEventListener("change", () => redrawWorkspace());
 $("ws-object").addEventListener("change", () => redrawWorkspace());
+$("ws-actuated").addEventListener("change", () => redrawWorkspace());
 $("ws-form").addEventListener("submit", (ev) => ev.preventDefault());
 
 $("ws-hand").addEventListener("change", async () => {

@@ -220,6 +220,31 @@ async function main() {
     );
   });
 
+  await step("the actuated joints trace the API's singularity loci and conditioning", async () => {
+    // (The API first, then the page: one heavy request at a time.)
+    const expected = await apiJson(base, `/api/workspace?${hand(0.6, 0.4, 20)}&actuated=base`);
+    await page.selectOption("#ws-actuated", "base");
+    const mode = expected.conditioning.mode;
+    const loci = expected.singularities.find((m) => m.mode.join() === mode.join());
+    check(expected.singularities.length === 8, "one entry a working mode");
+    const want = `${loci.curves.length} curve(s) in mode`;
+    await page.waitForFunction(
+      (w) => (document.querySelector("#singularities").textContent || "").includes(w),
+      want,
+      { timeout: 20000 },
+    );
+    const said = await page.locator("#singularities").textContent();
+    check(said.includes(expected.conditioning.gci.toFixed(3).slice(0, 4)), `the GCI shown: ${said}`);
+    const plot = await page.locator("#plot").innerHTML();
+    check(plot.includes("Type II singular"), "the plot draws the loci");
+    await page.selectOption("#ws-actuated", "");
+    await page.waitForFunction(
+      () => (document.querySelector("#singularities").textContent || "").startsWith("choose"),
+      null,
+      { timeout: 10000 },
+    );
+  });
+
   await step("the Atlas tab draws the CSV's grid (as atlas --svg's heat map); a click loads the design", async () => {
     await page.click("#tab-atlas");
     await page.locator("#a-grid").fill("15");

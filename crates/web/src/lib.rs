@@ -391,7 +391,7 @@ async fn answer(
             return failure(
                 StatusCode::SERVICE_UNAVAILABLE,
                 &format!(
-                    "the server is busy: {} heavy requests (synthesize, paper-check, atlas, orientation with a profile, a total-orientation workspace) are running; try again in a moment",
+                    "the server is busy: {} heavy requests (synthesize, paper-check, atlas, orientation with a profile, a total-orientation workspace, singularity loci) are running; try again in a moment",
                     limits.max_heavy.max(1)
                 ),
             );
