@@ -18,15 +18,19 @@
 //! | closed intervals of reals, for certified bounds | [`Interval`] |
 //! | the Type II loci at one orientation, per working mode, traced and certified | [`trace_loci`] → [`Loci`], [`ModeLoci`] |
 //! | dexterity: the Jacobian's inverse condition number, its map and average (GCI) | [`inverse_condition`], [`conditioning`] → [`Conditioning`] |
-//! | bad input | [`ActuationError`] |
+//! | the singularity-free workspace about a pose: its area (Green's theorem), error bound and outline | [`singularity_free`] → [`SingularityFree`] |
+//! | bad input | [`ActuationError`], [`FreeError`] |
 
 mod dexterity;
+mod follow;
+mod free;
 mod interval;
 mod loci;
 mod scheme;
 
 pub use dexterity::{Conditioning, MAP, conditioning, inverse_condition, inverse_condition_number};
 
+pub use free::{FreeError, SingularityFree, singularity_free};
 pub use interval::Interval;
 pub use loci::{
     GRID, Loci, Mode, ModeLoci, REFINE, VERTEX, modes, singularity_value, trace_loci, wrench_rows,

@@ -33,6 +33,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
 
+use crate::follow::follow_to_edge;
 use crate::interval::{Interval, Num, Slope};
 use crate::scheme::{Actuated, ActuationError, Scheme};
 
@@ -80,6 +81,14 @@ pub struct ModeLoci {
     pub curves: Vec<Vec<Point>>,
     /// Cells of the grid in which a zero of `g` could not be ruled out nor traced.
     pub unresolved: usize,
+    /// Those cells, `[x_min, y_min, x_max, y_max]` (for the singularity-free area's bound).
+    #[serde(skip)]
+    pub uncertain: Vec<[f64; 4]>,
+    /// `g` vanishes wherever the mode's workspace was sampled, to within rounding: the
+    /// mechanism is singular everywhere at this orientation (an architecture singularity, such
+    /// as the symmetric hand's three elbow-driven lines, all through one point at `φ = 0`), and
+    /// no curves are traced.
+    pub everywhere: bool,
 }
 
 /// The Type II loci of a hand at one orientation.
@@ -200,7 +209,7 @@ fn rows<T: Num>(
 
 /// `g` at `(x, y)`: the determinant of the three rows (the scheme has three actuators), moments
 /// about `origin`.
-fn g<T: Num>(legs: &[Leg], x: T, y: T, mode: &[i8], origin: Point) -> Option<T> {
+pub(crate) fn g<T: Num>(legs: &[Leg], x: T, y: T, mode: &[i8], origin: Point) -> Option<T> {
     let zero = T::constant(0.0);
     let mut m = [[zero; 3]; 3];
     let mut n = 0;
@@ -249,14 +258,14 @@ pub fn singularity_value(
     value(&legs, p, mode)
 }
 
-fn value(legs: &[Leg], p: Point, mode: &[i8]) -> Option<f64> {
+pub(crate) fn value(legs: &[Leg], p: Point, mode: &[i8]) -> Option<f64> {
     g(legs, p.x, p.y, mode, Point::new(0.0, 0.0))
 }
 
 /// A bound of `g` over the box `x × y`: the centred form (the value at the centre, in
 /// intervals, plus the gradient's bound over the box times the box's offsets from it),
 /// narrowed by the plain interval bound; `None` where some finger certainly reaches no point.
-fn bound(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval> {
+pub(crate) fn bound(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval> {
     let (one, zero) = (Interval::point(1.0), Interval::point(0.0));
     let sx = Slope {
         value: x,
@@ -349,6 +358,8 @@ pub fn trace_loci(
                 mode,
                 curves: Vec::new(),
                 unresolved: 0,
+                uncertain: Vec::new(),
+                everywhere: false,
             })
             .collect(),
         (_, true) => Vec::new(),
@@ -414,6 +425,15 @@ pub(crate) fn in_mode(legs: &[Leg], p: Point, mode: &[i8]) -> bool {
 
 /// The loci of one mode over `square`.
 fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci {
+    if singular_everywhere(legs, square, &mode) {
+        return ModeLoci {
+            mode,
+            curves: Vec::new(),
+            unresolved: 0,
+            uncertain: Vec::new(),
+            everywhere: true,
+        };
+    }
     // Cells a quadtree cannot clear.
     let mut leaves = Vec::new();
     let mut stack = vec![(0usize, 0usize, square.grid)];
@@ -449,7 +469,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
     let close = VERTEX * scale;
     let mut crossings: HashMap<usize, Option<Point>> = HashMap::new();
     let mut segments: Vec<(usize, usize)> = Vec::new();
-    let mut unresolved = 0;
+    let mut uncertain = Vec::new();
     for &(i, j) in &leaves {
         let g = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
         if g.iter().any(|v| v.is_infinite()) {
@@ -471,7 +491,8 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             .collect();
         if changes.is_empty() {
             if !cleared(legs, square, i, j, &mode) {
-                unresolved += 1;
+                let (x, y) = square.cells(i as f64, j as f64, 1.0);
+                uncertain.push([x.lo, y.lo, x.hi, y.hi]);
             }
             continue;
         }
@@ -509,12 +530,49 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             }
         }
     }
-    let curves = chain(&segments, &crossings);
+    let chained = chain(&segments, &crossings);
+    let curves = follow_to_edge(legs, &mode, chained, square.cell, close);
     ModeLoci {
         mode,
         curves,
-        unresolved,
+        unresolved: uncertain.len(),
+        uncertain,
+        everywhere: false,
     }
+}
+
+/// Whether `g` is zero to within rounding at every point of a 9 × 9 lattice over `square` that
+/// lies in the mode's workspace (at least four of them): below `ROUNDING` times Hadamard's
+/// bound, the product of the rows' lengths.
+fn singular_everywhere(legs: &[Leg], square: &Square, mode: &[i8]) -> bool {
+    const ROUNDING: f64 = 1e-12;
+    let mut inside = 0;
+    for a in 1..10 {
+        for b in 1..10 {
+            let p = square.corner(a * square.grid / 10, b * square.grid / 10);
+            if !in_mode(legs, p, mode) {
+                continue;
+            }
+            let mut hadamard = 1.0;
+            let mut n = 0;
+            if rows(legs, p.x, p.y, mode, p, &mut |r: [f64; 3]| {
+                if n < 3 {
+                    hadamard *= (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+                }
+                n += 1;
+            })
+            .is_none()
+            {
+                continue;
+            }
+            match g(legs, p.x, p.y, mode, p) {
+                Some(v) if v.abs() <= ROUNDING * hadamard => inside += 1,
+                Some(_) => return false,
+                None => {}
+            }
+        }
+    }
+    inside >= 4
 }
 
 /// Whether sub-cells of cell `(i, j)`, down to [`REFINE`] levels, clear it: each is cleared by

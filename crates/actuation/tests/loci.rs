@@ -62,18 +62,27 @@ fn force_line(
 }
 
 /// How far the three lines are from meeting in a point: the distance of line 3 from where
-/// lines 1 and 2 cross, over the hand's size (0 for concurrent lines; parallel ones, 0 too).
+/// lines 1 and 2 cross, over the hand's size, signed by the side of line 3 it lies on (0 for
+/// concurrent lines; parallel ones, 0 too).
 fn non_concurrency(lines: [(Point, Point); 3], size: f64) -> f64 {
     let cross = |a: Point, b: Point| a.x * b.y - a.y * b.x;
     let [(q1, d1), (q2, d2), (q3, d3)] = lines;
     let den = cross(d1, d2);
     if den.abs() < 1e-12 * d1.norm() * d2.norm() {
         // Lines 1 and 2 parallel: singular if line 3 is parallel too.
-        return (cross(d1, d3) / (d1.norm() * d3.norm())).abs();
+        return cross(d1, d3) / (d1.norm() * d3.norm());
     }
     let t = cross(q2 - q1, d2) / den;
     let x = q1 + d1 * t;
-    (cross(x - q3, d3) / d3.norm()).abs() / size
+    cross(x - q3, d3) / d3.norm() / size
+}
+
+/// The distance from `p` to the edge of the hand's workspace at `phi`.
+fn near_edge(hand: &PlanarHand, phi: f64, p: Point) -> f64 {
+    constant_orientation(hand, phi)
+        .expect("a workspace")
+        .region
+        .distance_to_boundary(p)
 }
 
 #[test]
@@ -84,19 +93,57 @@ fn every_vertex_is_where_the_three_forces_meet() {
     for actuated in [Actuated::Base, Actuated::Elbow] {
         let modes = [vec![1, 1, 1], vec![-1, 1, -1]];
         let loci = loci(&hand, phi, actuated, &modes);
-        let mut checked = 0;
+        let (mut checked, mut ends) = (0, 0);
         for m in &loci.modes {
-            for p in m.curves.iter().flatten() {
-                let lines: Vec<_> = (0..3)
-                    .filter_map(|i| force_line(&hand, i, *p, phi, m.mode[i], actuated))
-                    .collect();
-                let lines: [(Point, Point); 3] = lines.try_into().expect("every finger reaches");
-                let off = non_concurrency(lines, size);
-                assert!(off < 1e-7, "{actuated:?} {:?} at {p:?}: {off}", m.mode);
-                checked += 1;
+            for curve in &m.curves {
+                for (k, p) in curve.iter().enumerate() {
+                    let lines_at = |q: Point| -> Option<[(Point, Point); 3]> {
+                        let lines: Vec<_> = (0..3)
+                            .filter_map(|i| force_line(&hand, i, q, phi, m.mode[i], actuated))
+                            .collect();
+                        lines.try_into().ok()
+                    };
+                    let lines = lines_at(*p).expect("every finger reaches");
+                    let off = non_concurrency(lines, size).abs();
+                    if off >= 1e-7 {
+                        // Near a stretched or folded finger the lines turn fast with the
+                        // object: there, the lines' signed offset must change sign within
+                        // 1e-9 of the hand's size across the curve (nearer, within 1e-9 of the
+                        // edge: both sides in the workspace), or the vertex be a curve's end on
+                        // the edge to within 1e-9.
+                        let (a, b) = (
+                            curve[k.saturating_sub(1)],
+                            curve[(k + 1).min(curve.len() - 1)],
+                        );
+                        let t = b - a;
+                        let n = Point::new(-t.y, t.x) * (1e-9 * size / t.norm());
+                        let side = |q: Point| lines_at(q).map(|l| non_concurrency(l, size) > 0.0);
+                        let (mut left, mut right) = (side(*p + n), side(*p - n));
+                        let mut by = 1.0;
+                        while (left.is_none() || right.is_none()) && by > 1e-3 {
+                            by *= 0.5;
+                            (left, right) = (side(*p + n * by), side(*p - n * by));
+                        }
+                        let crossed = left.is_some() && right.is_some() && left != right;
+                        let end = (k == 0 || k + 1 == curve.len())
+                            && near_edge(&hand, phi, *p) < 1e-9 * size;
+                        assert!(
+                            crossed || end,
+                            "{actuated:?} {:?} at {p:?} (vertex {k} of {}): {off}, no sign change within 1e-9",
+                            m.mode,
+                            curve.len()
+                        );
+                        ends += usize::from(!crossed);
+                    }
+                    checked += 1;
+                }
             }
         }
         assert!(checked > 50, "{actuated:?}: {checked} vertices");
+        assert!(
+            ends * 10 < checked,
+            "{actuated:?}: {ends} ends of {checked} vertices"
+        );
     }
 }
 
@@ -229,7 +276,7 @@ fn the_symmetric_hand_is_singular_where_its_distal_links_are_radial() {
         .collect();
     let lines: [(Point, Point); 3] = lines.try_into().expect("every finger reaches O");
     assert!(
-        non_concurrency(lines, size) < 1e-9,
+        non_concurrency(lines, size).abs() < 1e-9,
         "the three distal links meet at O"
     );
     let scheme = Scheme::uniform(Actuated::Base, 3);

@@ -2,7 +2,8 @@
 //! orientations the total-orientation workspace ([`total`]).
 
 use handsynth_actuation::{
-    Actuated, Conditioning, GRID, Loci, MAP, MOBILITY, ModeLoci, Scheme, VERTEX, trace_loci,
+    Actuated, Conditioning, GRID, Loci, MAP, MOBILITY, ModeLoci, Scheme, SingularityFree, VERTEX,
+    singularity_free, trace_loci,
 };
 use handsynth_workspace::CircleKind;
 use handsynth_workspace::criteria::{exact_nonempty, report_eq20_holds};
@@ -139,7 +140,20 @@ pub fn workspace(args: &WorkspaceRequest) -> Result<WorkspaceAnswer> {
         ),
         _ => None,
     };
+    // The singularity-free part about the pose, for the same mode.
+    let free = match (&scheme, &actuation, &w.witness) {
+        (Some(s), Some(loci), Some(wit)) if conditioning.is_some() => loci
+            .modes
+            .iter()
+            .find(|m| m.mode == mode)
+            .map(|m| singularity_free(&chosen.hand, phi, s, m, loci.resolution, wit.point)),
+        _ => None,
+    };
     let mut a = answer(chosen, w, args.phi);
+    if let Some(free) = free {
+        a.free_outline = free.as_ref().map(|f| f.outline.clone()).unwrap_or_default();
+        a.singularity_free = Some(Box::new(FreeRow::of(&mode, free)));
+    }
     a.actuation = actuation.as_ref().map(ActuationRow::of);
     a.singularities = actuation.map(|l| l.modes);
     a.conditioning = conditioning;
@@ -188,6 +202,50 @@ fn scheme(chosen: &ChosenHand, flag: Option<&str>) -> Result<Option<Scheme>> {
             Ok(Some(Scheme::uniform(driven, fingers)))
         }
         (None, file) => Ok(file),
+    }
+}
+
+/// The singularity-free workspace, as the answer gives it.
+#[derive(Debug, Clone, Serialize, utoipa::ToSchema)]
+pub struct FreeRow {
+    /// The working mode (the pose's): `θ2`'s sign finger by finger.
+    pub mode: Vec<i8>,
+    /// The area of the part of the mode's workspace reached from the pose without crossing a
+    /// locus (Green's theorem over the region's arcs and the traced curves); `null` with `why`.
+    pub area: Option<f64>,
+    /// What the tracing allows `area` to be off by: the curves' chords, the cells it left
+    /// uncertain, the stretches of edge it could not bound (ARCHITECTURE.md, "Actuation and
+    /// singularities").
+    pub error_bound: Option<f64>,
+    /// The area of the mode's whole workspace at the orientation.
+    pub mode_area: Option<f64>,
+    /// Why there is no area: the pose singular, the mode singular everywhere, the curves not
+    /// closed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub why: Option<String>,
+}
+
+impl FreeRow {
+    fn of(
+        mode: &[i8],
+        free: std::result::Result<SingularityFree, handsynth_actuation::FreeError>,
+    ) -> FreeRow {
+        match free {
+            Ok(f) => FreeRow {
+                mode: f.mode,
+                area: Some(f.area),
+                error_bound: Some(f.error_bound),
+                mode_area: Some(f.mode_area),
+                why: None,
+            },
+            Err(e) => FreeRow {
+                mode: mode.to_vec(),
+                area: None,
+                error_bound: None,
+                mode_area: None,
+                why: Some(e.to_string()),
+            },
+        }
     }
 }
 
@@ -354,8 +412,14 @@ pub struct ConstantWorkspaceAnswer {
     /// the mode of the pose shown, and its average (the global conditioning index).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub conditioning: Option<Conditioning>,
+    /// With three actuators: the part of the pose's mode's workspace the object reaches from
+    /// the pose without crossing a locus, and its area.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub singularity_free: Option<Box<FreeRow>>,
     #[serde(skip)]
     chosen: ChosenHand,
+    #[serde(skip)]
+    free_outline: Vec<Vec<Point>>,
     #[serde(skip)]
     workspace: Workspace,
 }
@@ -425,6 +489,8 @@ fn answer(chosen: ChosenHand, w: Workspace, phi_deg: f64) -> ConstantWorkspaceAn
         actuation: None,
         singularities: None,
         conditioning: None,
+        singularity_free: None,
+        free_outline: Vec::new(),
         chosen,
         workspace: w,
     }
@@ -574,6 +640,7 @@ impl ConstantWorkspaceAnswer {
         Some(handsynth_render::SingularLoci {
             mode: format!("({})", signs.join(",")),
             curves: found.curves.clone(),
+            free: self.free_outline.clone(),
         })
     }
 
@@ -643,6 +710,9 @@ fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> (String, String) {
             num(c.range[1], 4)
         ));
     }
+    if let Some(f) = &a.singularity_free {
+        out.push_str(&free_line(f));
+    }
     if let Some(c) = &a.report_criterion {
         let verdict = |b: bool| if b { "non-empty" } else { "empty" };
         let mut line = format!(
@@ -674,6 +744,30 @@ fn text(chosen: &ChosenHand, a: &ConstantWorkspaceAnswer) -> (String, String) {
     (out, boundary)
 }
 
+/// The singularity-free workspace's line.
+fn free_line(f: &FreeRow) -> String {
+    let mode: Vec<&str> = f
+        .mode
+        .iter()
+        .map(|&s| if s > 0 { "+" } else { "−" })
+        .collect();
+    match (f.area, f.error_bound, f.mode_area, &f.why) {
+        (Some(area), Some(bound), Some(whole), _) => format!(
+            "Singularity-free from the pose, mode ({}): area {} ± {:.1e}, {} % of the mode's {}\n",
+            mode.join(","),
+            num(area, 6),
+            bound,
+            num(100.0 * area / whole, 3),
+            num(whole, 6)
+        ),
+        (_, _, _, why) => format!(
+            "Singularity-free from the pose, mode ({}): no area: {}\n",
+            mode.join(","),
+            why.as_deref().unwrap_or("not computed")
+        ),
+    }
+}
+
 /// The actuation and the loci, mode by mode.
 fn actuation_lines(act: &ActuationRow, loci: &[ModeLoci]) -> String {
     let scheme = Scheme {
@@ -695,6 +789,13 @@ fn actuation_lines(act: &ActuationRow, loci: &[ModeLoci]) -> String {
             .iter()
             .map(|&s| if s > 0 { "+" } else { "−" })
             .collect();
+        if m.everywhere {
+            out.push_str(&format!(
+                "  ({}): singular everywhere at this orientation (the three force lines always meet)\n",
+                mode.join(",")
+            ));
+            continue;
+        }
         let vertices: usize = m.curves.iter().map(Vec::len).sum();
         let length: f64 = m
             .curves

@@ -458,6 +458,9 @@ pub struct SingularLoci {
     pub mode: String,
     /// Its curves, polylines in the hand frame.
     pub curves: Vec<Vec<Point>>,
+    /// The part of the mode's workspace free of them about the pose, if known: its outer
+    /// boundary then its holes, closed polylines (filled by the even-odd rule).
+    pub free: Vec<Vec<Point>>,
 }
 
 /// The colour of singularity loci: dark magenta, apart from every finger's colour.
@@ -680,8 +683,26 @@ fn draw_plot(
         }
     }
 
-    // The singularity loci, over the region.
+    // The singularity loci, over the region, and the part free of them about the pose.
     if let Some(s) = &extras.singular {
+        let mut d = String::new();
+        for ring in &s.free {
+            let px: Vec<(f64, f64)> = ring.iter().filter_map(|&p| frame.px(p)).collect();
+            for (k, (x, y)) in px.iter().enumerate() {
+                d.push_str(&format!("{}{x:.2} {y:.2} ", if k == 0 { "M" } else { "L" }));
+            }
+            if !px.is_empty() {
+                d.push_str("Z ");
+            }
+        }
+        if !d.is_empty() {
+            w.path(
+                d.trim_end(),
+                &format!(
+                    r#"fill="{SINGULAR}" fill-opacity="0.14" fill-rule="evenodd" stroke="none""#
+                ),
+            );
+        }
         for curve in &s.curves {
             let px: Vec<(f64, f64)> = curve.iter().filter_map(|&p| frame.px(p)).collect();
             w.poly(
@@ -1095,6 +1116,17 @@ fn draw_panel(
             panel.row(w, y, &label, |w, x, y| {
                 page::line_sample(w, x, y, &format!(r#"stroke="{SINGULAR}" stroke-width="2""#));
             });
+            if !s.free.is_empty() {
+                y += 21.0;
+                panel.row(w, y, "free of them from P", |w, x, y| {
+                    page::swatch(
+                        w,
+                        x,
+                        y,
+                        &format!(r#"fill="{SINGULAR}" fill-opacity="0.14" stroke="none""#),
+                    );
+                });
+            }
         }
         if extras.limited.is_some() {
             y += LIMITED_ROW;

@@ -273,7 +273,14 @@ function singularitiesText(answer) {
   const loci = answer.singularities.find((m) => m.mode.join() === mode.join());
   const signs = mode.map((s) => (s > 0 ? "+" : "−")).join(",");
   const curves = loci ? `${loci.curves.length} curve(s) in mode (${signs}), the pose's` : "none";
-  return c ? `${curves}; global conditioning index ${fmt(c.gci, 3)} (L = ${fmt(c.characteristic_length, 3)})` : curves;
+  if (loci && loci.everywhere) return `mode (${signs}), the pose's, is singular everywhere at this φ`;
+  const f = answer.singularity_free;
+  const free = !f
+    ? ""
+    : f.area === null
+      ? `; no singularity-free part: ${f.why}`
+      : `; singularity-free from the pose: area ${fmt(f.area, 4)} ± ${f.error_bound.toExponential(1)}`;
+  return c ? `${curves}; global conditioning index ${fmt(c.gci, 3)} (L = ${fmt(c.characteristic_length, 3)})${free}` : curves;
 }
 
 const redrawWorkspace = latestWins(() =>

@@ -235,8 +235,11 @@ async function main() {
     );
     const said = await page.locator("#singularities").textContent();
     check(said.includes(expected.conditioning.gci.toFixed(3).slice(0, 4)), `the GCI shown: ${said}`);
+    const shown = Number((said.match(/singularity-free from the pose: area ([0-9.]+)/) || [])[1]);
+    check(Math.abs(shown - expected.singularity_free.area) < 1e-3 * expected.singularity_free.area, `the free area shown: ${said}`);
     const plot = await page.locator("#plot").innerHTML();
     check(plot.includes("Type II singular"), "the plot draws the loci");
+    check(plot.includes("free of them from P"), "the plot tints the singularity-free part");
     await page.selectOption("#ws-actuated", "");
     await page.waitForFunction(
       () => (document.querySelector("#singularities").textContent || "").startsWith("choose"),

@@ -156,6 +156,68 @@ fn the_text_says_the_scheme_and_each_mode_and_the_picture_draws_one() {
 }
 
 #[test]
+fn the_singularity_free_part_about_the_pose_has_an_area_bounded_and_drawn() {
+    let svg = std::env::temp_dir().join(format!("handsynth-free-{}.svg", std::process::id()));
+    let svg = svg.display().to_string();
+    let args = workspace(&["--actuated", "base", "--svg", &svg]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let answer = json(&args);
+    let free = &answer["singularity_free"];
+    assert_eq!(
+        free["mode"], answer["conditioning"]["mode"],
+        "the pose's mode"
+    );
+    let area = free["area"].as_f64().expect("an area");
+    let bound = free["error_bound"].as_f64().expect("a bound");
+    let whole = free["mode_area"].as_f64().expect("the mode's area");
+    let region = answer["area"].as_f64().expect("the region's area");
+    assert!(
+        0.0 < area && area <= whole + bound,
+        "{area} ± {bound} of {whole}"
+    );
+    assert!(bound < 1e-2 * area, "{area} ± {bound}");
+    assert!(
+        (whole - region).abs() < 1e-9 * region,
+        "no limits: the mode's is the region"
+    );
+    assert!(free.get("why").is_none());
+    let out = handsynth(&args[..args.len() - 2]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("Singularity-free from the pose, mode (−,−,−): area "),
+        "{text}"
+    );
+    let picture = std::fs::read_to_string(&svg).expect("the picture");
+    assert!(picture.contains("free of them from P") && picture.contains(r#"fill-rule="evenodd""#));
+    // Elbow-driven at φ = 0 the symmetric hand's three lines always meet: no free part.
+    let mut args = workspace(&["--actuated", "elbow"]);
+    args[2] = "0".to_owned();
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let answer = json(&args);
+    let free = &answer["singularity_free"];
+    assert!(free["area"].is_null(), "{free}");
+    assert!(
+        free["why"]
+            .as_str()
+            .expect("why")
+            .contains("singular everywhere"),
+        "{free}"
+    );
+    assert!(
+        answer["singularities"]
+            .as_array()
+            .expect("modes")
+            .iter()
+            .all(|m| m["everywhere"] == true && m["curves"] == serde_json::json!([]))
+    );
+    let text = String::from_utf8_lossy(&handsynth(&args).stdout).to_string();
+    assert!(
+        text.contains("singular everywhere at this orientation"),
+        "{text}"
+    );
+}
+
+#[test]
 fn a_hand_file_gives_its_actuation_finger_by_finger() {
     let driven = r#"actuated = ["elbow"]"#;
     let file = hand_file("driven", &three_fingers([driven, driven, driven]));
