@@ -641,6 +641,16 @@ impl ConstantWorkspaceAnswer {
             mode: format!("({})", signs.join(",")),
             curves: found.curves.clone(),
             free: self.free_outline.clone(),
+            map: self
+                .conditioning
+                .as_ref()
+                .map(|c| handsynth_render::ConditioningMap {
+                    origin: c.origin,
+                    spacing: c.spacing,
+                    grid: c.grid,
+                    values: c.values.clone(),
+                    top: c.range[1],
+                }),
         })
     }
 

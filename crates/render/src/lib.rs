@@ -65,6 +65,6 @@ pub use profile::{profile_svg, profile_svg_with};
 pub use raster::svg_to_png;
 pub use svg_writer::SvgOptions;
 pub use workspace_picture::{
-    SingularLoci, total_workspace_svg, total_workspace_svg_with, workspace_svg, workspace_svg_with,
-    workspace_svg_with_loci,
+    ConditioningMap, SingularLoci, total_workspace_svg, total_workspace_svg_with, workspace_svg,
+    workspace_svg_with, workspace_svg_with_loci,
 };

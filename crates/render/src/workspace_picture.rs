@@ -19,9 +19,11 @@ use crate::page::{self, INK, Panel, REGION_FILL, REGION_OPACITY, REGION_STROKE, 
 use crate::svg_writer::{SvgOptions, SvgWriter, n};
 use crate::text::{number, truncate, wrap};
 
+mod dexterity;
 mod inset;
 mod pose;
 
+pub use dexterity::ConditioningMap;
 use inset::Inset;
 use pose::{Limited, finger_points, shown_mode};
 
@@ -440,6 +442,9 @@ pub fn total_workspace_svg_with(
 /// The name of the inset's clip path.
 const INSET_CLIP: &str = "zoom-inset";
 
+/// The name of the dexterity map's clip path: the region.
+const MAP_CLIP: &str = "region-clip";
+
 /// What the picture of a hand with limits or an object adds.
 struct Extras {
     /// The hand's limits, if it has limits or an object.
@@ -448,6 +453,8 @@ struct Extras {
     inset: Option<Inset>,
     /// The singularity loci of the working mode of the pose drawn, if asked for.
     singular: Option<SingularLoci>,
+    /// With a dexterity map: the region's outline (an SVG path), which clips it.
+    map_clip: Option<String>,
 }
 
 /// Type II singularity loci to draw over the region: the curves of one working mode (that of
@@ -459,8 +466,10 @@ pub struct SingularLoci {
     /// Its curves, polylines in the hand frame.
     pub curves: Vec<Vec<Point>>,
     /// The part of the mode's workspace free of them about the pose, if known: its outer
-    /// boundary then its holes, closed polylines (filled by the even-odd rule).
+    /// boundary then its holes, closed polylines (outlined).
     pub free: Vec<Vec<Point>>,
+    /// The mode's dexterity map, drawn under the loci, if known.
+    pub map: Option<ConditioningMap>,
 }
 
 /// The colour of singularity loci: dark magenta, apart from every finger's colour.
@@ -506,16 +515,28 @@ fn draw_workspace(
     let inset = limited
         .as_ref()
         .and_then(|_| inset::plan(workspace, &frame, &busy_points(hand, workspace, &frame)));
+    // The dexterity map is cut to the region's exact outline (its cells are a lattice's).
+    let map_clip = singular
+        .as_ref()
+        .filter(|s| s.map.is_some())
+        .and_then(|_| region_path(&workspace.region.arcs, &frame));
     let extras = Extras {
         limited,
         inset,
         singular,
+        map_clip,
     };
     let title = page::title_line(title, WIDTH);
     let mut w = SvgWriter::open(WIDTH, HEIGHT, &title, options, HALO);
     let mut clips = vec![w.clip_rect("plot-area", PLOT.x, PLOT.y, PLOT.w, PLOT.h)];
     if let Some(i) = &extras.inset {
         clips.push(w.clip_rect(INSET_CLIP, i.rect.x, i.rect.y, i.rect.w, i.rect.h));
+    }
+    if let Some(d) = &extras.map_clip {
+        clips.push(format!(
+            r#"<clipPath id="{}"><path d="{d}"/></clipPath>"#,
+            w.id(MAP_CLIP)
+        ));
     }
     w.defs(&clips);
     w.background();
@@ -685,21 +706,24 @@ fn draw_plot(
 
     // The singularity loci, over the region, and the part free of them about the pose.
     if let Some(s) = &extras.singular {
-        let mut d = String::new();
+        if let (Some(map), Some(_)) = (&s.map, &extras.map_clip) {
+            w.clipped(MAP_CLIP);
+            dexterity::draw(w, frame, map);
+            w.end_group();
+        }
         for ring in &s.free {
             let px: Vec<(f64, f64)> = ring.iter().filter_map(|&p| frame.px(p)).collect();
-            for (k, (x, y)) in px.iter().enumerate() {
-                d.push_str(&format!("{}{x:.2} {y:.2} ", if k == 0 { "M" } else { "L" }));
-            }
-            if !px.is_empty() {
-                d.push_str("Z ");
-            }
-        }
-        if !d.is_empty() {
-            w.path(
-                d.trim_end(),
+            // White under dashes, to show over the map's dark and light alike.
+            w.poly(
+                &px,
+                true,
+                r#"fill="none" stroke="white" stroke-width="3.5" stroke-linejoin="round""#,
+            );
+            w.poly(
+                &px,
+                true,
                 &format!(
-                    r#"fill="{SINGULAR}" fill-opacity="0.14" fill-rule="evenodd" stroke="none""#
+                    r#"class="singularity-free" fill="none" stroke="{SINGULAR}" stroke-width="1.8" stroke-dasharray="6 3" stroke-linejoin="round""#
                 ),
             );
         }
@@ -1119,12 +1143,30 @@ fn draw_panel(
             if !s.free.is_empty() {
                 y += 21.0;
                 panel.row(w, y, "free of them from P", |w, x, y| {
-                    page::swatch(
+                    page::line_sample(
                         w,
                         x,
                         y,
-                        &format!(r#"fill="{SINGULAR}" fill-opacity="0.14" stroke="none""#),
+                        &format!(
+                            r#"stroke="{SINGULAR}" stroke-width="1.8" stroke-dasharray="6 3""#
+                        ),
                     );
+                });
+            }
+            if let Some(map) = &s.map {
+                y += 21.0;
+                let label = format!("σmin/σmax, 0 to {}", number(map.top));
+                panel.row(w, y, &label, |w, x, y| {
+                    for k in 0..6 {
+                        let v = map.top * k as f64 / 5.0;
+                        w.rect(
+                            x + 5.0 * k as f64,
+                            y - 6.0,
+                            5.3,
+                            12.0,
+                            &format!(r#"fill="{}" stroke="none""#, dexterity::colour(v, map.top)),
+                        );
+                    }
                 });
             }
         }

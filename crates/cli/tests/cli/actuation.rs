@@ -188,7 +188,11 @@ fn the_singularity_free_part_about_the_pose_has_an_area_bounded_and_drawn() {
         "{text}"
     );
     let picture = std::fs::read_to_string(&svg).expect("the picture");
-    assert!(picture.contains("free of them from P") && picture.contains(r#"fill-rule="evenodd""#));
+    assert!(
+        picture.contains("free of them from P") && picture.contains(r#"class="singularity-free""#)
+    );
+    // The dexterity map under the loci, cut to the region, its scale in the legend.
+    assert!(picture.contains("σmin/σmax, 0 to 0.284") && picture.contains("region-clip"));
     // Elbow-driven at φ = 0 the symmetric hand's three lines always meet: no free part.
     let mut args = workspace(&["--actuated", "elbow"]);
     args[2] = "0".to_owned();
