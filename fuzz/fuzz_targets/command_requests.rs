@@ -210,6 +210,8 @@ fn affordable(request: &Request) -> bool {
             };
             r.grid <= most || r.grid > 4000
         }
+        // Thousands of evaluations, even for the cheapest metric: run only what it refuses.
+        Request::Optimize(r) => r.validate().is_err(),
     }
 }
 

@@ -4,9 +4,9 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use handsynth_commands::values::{
-    parse_angle, parse_angle_range, parse_angle_ranges, parse_count, parse_length,
-    parse_length_range, parse_lengths, parse_list, parse_positive_length, parse_range, parse_seed,
-    parse_trials,
+    parse_angle, parse_angle_range, parse_angle_ranges, parse_count, parse_dimension,
+    parse_dimensions, parse_length, parse_length_range, parse_lengths, parse_list,
+    parse_positive_length, parse_range, parse_seed, parse_trials,
 };
 use handsynth_synthesis::IntRange;
 
@@ -62,6 +62,10 @@ pub(crate) enum Command {
     /// An atlas of designs: a metric of the report's symmetric hand over an N × N grid of
     /// (l1, l2), as CSV and a heat map.
     Atlas(AtlasArgs),
+    /// The dimensions of the report's symmetric hand that maximise a metric: every dimension
+    /// given as a range A..B is a variable (seeded multi-start Nelder-Mead, beside the best
+    /// cell of an atlas over the same space).
+    Optimize(OptimizeArgs),
     /// The research report reproduced section by section — Table 1, Tables 2-4 recomputed with
     /// every difference explained, the closed form, the workspace of its symmetric hand, the
     /// orientation profile, the design charts and the counterexamples — as one self-contained
@@ -223,6 +227,53 @@ pub(crate) struct AtlasArgs {
     /// Also draw the heat map as SVG into FILE.
     #[arg(long, value_name = "FILE")]
     pub(crate) svg: Option<std::path::PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub(crate) struct OptimizeArgs {
+    /// What to maximise: area at --phi, orientation (the total orientation range, degrees),
+    /// total-area over --phi-range, volume (∫ area dφ over --phi-range, a full turn by default),
+    /// singularity-free (the area free of Type II loci about the pose shown, at --phi) or gci
+    /// (the global conditioning index at --phi), the last two with --actuated.
+    #[arg(long, value_name = "METRIC", default_value = "area", value_parser = clap::builder::PossibleValuesParser::new(handsynth_commands::OPTIMIZE_METRICS))]
+    pub(crate) metric: String,
+    /// Orientation φ of the object, degrees, for area, singularity-free and gci [default: 0].
+    #[arg(long, value_name = "DEG", value_parser = parse_angle, allow_hyphen_values = true)]
+    pub(crate) phi: Option<f64>,
+    /// Orientations A..B, degrees: for total-area (required) and volume (default: a full turn).
+    #[arg(long, value_name = "A..B", value_parser = parse_angle_range, allow_hyphen_values = true)]
+    pub(crate) phi_range: Option<(f64, f64)>,
+    /// Side L of the base triangle, or a range A..B: a variable.
+    #[arg(long, value_name = "L|A..B", value_parser = parse_dimension, allow_hyphen_values = true)]
+    pub(crate) base_side: (f64, f64),
+    /// Link lengths l1,l2 of every finger, each a length or a range A..B (a variable).
+    #[arg(long, value_name = "L1,L2", value_parser = parse_dimensions, allow_hyphen_values = true)]
+    pub(crate) links: ::std::vec::Vec<(f64, f64)>,
+    /// Circumradius l3 of the grasp triangle (the object's size), or a range A..B: a variable.
+    #[arg(long, value_name = "L3|A..B", value_parser = parse_dimension, allow_hyphen_values = true)]
+    pub(crate) grasp_radius: (f64, f64),
+    /// Fix l1 + l2 to this length: l2 is what l1 leaves of it (the design trades their ratio).
+    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) total_length: Option<f64>,
+    /// The joint driven on every finger, for singularity-free and gci [default: base].
+    #[arg(long, value_name = "JOINT", value_parser = clap::builder::PossibleValuesParser::new(["base", "elbow"]))]
+    pub(crate) actuated: Option<String>,
+    /// Seed of the starts after the first (the space's centre) [default: 1].
+    #[arg(long, value_name = "N", value_parser = parse_seed, allow_hyphen_values = true)]
+    pub(crate) seed: Option<u64>,
+    /// Nelder-Mead starts, 1 to 64 [default: 8].
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    pub(crate) starts: Option<u32>,
+    /// Nelder-Mead iterations a start, at most, 1 to 10000 [default: 300].
+    #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
+    pub(crate) max_iterations: Option<u32>,
+    /// Also draw the convergence (best so far against evaluations, a line a start) as SVG
+    /// into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) svg: Option<std::path::PathBuf>,
+    /// Also draw it as PNG into FILE.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) png: Option<std::path::PathBuf>,
 }
 
 /// The quantity an atlas maps.

@@ -59,6 +59,28 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
             answer.render(format)?
         }
         Command::Atlas(args) => crate::atlas::run(args, format)?,
+        Command::Optimize(args) => {
+            let request = commands::OptimizeRequest {
+                metric: args.metric.clone(),
+                phi: args.phi,
+                phi_range: args.phi_range,
+                base_side: args.base_side,
+                links: args.links.clone(),
+                grasp_radius: args.grasp_radius,
+                total_length: args.total_length,
+                actuated: args.actuated.clone(),
+                seed: args.seed,
+                starts: args.starts,
+                max_iterations: args.max_iterations,
+            };
+            request.validate()?;
+            let pictures = Pictures::checked(&args.svg, &args.png)?;
+            let answer = crate::progress::while_working("optimize", || {
+                commands::optimize(&request, &|_| {})
+            })?;
+            pictures.write(|| answer.svg())?;
+            answer.render(format)?
+        }
         Command::Report(args) => crate::report_command::run(args, cli.format)?,
         Command::Serve(args) => crate::serve::run(args)?,
     })

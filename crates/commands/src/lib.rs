@@ -28,6 +28,7 @@
 //! | `chart` | [`ChartRequest`] → [`ChartAnswer`] | [`chart()`] |
 //! | `orientation` | [`OrientationRequest`] → [`OrientationAnswer`] | [`orientation()`] |
 //! | `atlas` | [`AtlasRequest`] → [`AtlasAnswer`] | [`atlas()`] |
+//! | `optimize` | [`OptimizeRequest`] → [`OptimizeAnswer`] | [`optimize()`] |
 //!
 //! Every answer is `serde::Serialize`: its JSON is [`Format::Json`]'s rendering. Files are the
 //! caller's: an answer gives its picture as SVG text (PNG through
@@ -43,6 +44,7 @@ mod generic;
 mod hand;
 mod limits;
 mod mobility;
+mod optimize;
 mod options;
 mod orientation;
 mod paper_check;
@@ -59,6 +61,9 @@ pub use error::{Error, Result, readable};
 pub use hand::{ChosenHand, HandFile, HandOptions, OBJECTS, choose, symmetric};
 pub use limits::LimitOptions;
 pub use mobility::{MOBILITY, MobilityAnswer, MobilityRequest, mobility};
+pub use optimize::{
+    DesignRow, MAX_STARTS, OPTIMIZE, OPTIMIZE_METRICS, OptimizeAnswer, OptimizeRequest, optimize,
+};
 pub use options::{CommandSpec, OptionSpec, Query, ValueKind};
 pub use orientation::{
     MAX_PROFILE, ORIENTATION, OrientationAnswer, OrientationRequest, orientation,
@@ -99,7 +104,7 @@ pub enum Format {
 
 /// Every command of the layer, in the order the command line lists them. `report` (a folder of
 /// files) and `serve` (the web server) are the command line's own and are not here.
-pub const COMMANDS: [&CommandSpec; 9] = [
+pub const COMMANDS: [&CommandSpec; 10] = [
     &CONTACTS,
     &MOBILITY,
     &SYNTHESIZE,
@@ -109,6 +114,7 @@ pub const COMMANDS: [&CommandSpec; 9] = [
     &CHART,
     &ORIENTATION,
     &ATLAS,
+    &OPTIMIZE,
 ];
 
 /// The command called `name`.
@@ -147,6 +153,8 @@ pub enum Request {
     Orientation(OrientationRequest),
     /// `atlas`.
     Atlas(AtlasRequest),
+    /// `optimize`.
+    Optimize(OptimizeRequest),
 }
 
 impl Request {
@@ -172,7 +180,8 @@ impl Request {
             "criteria" => Request::Criteria(CriteriaRequest::from_query(&query)?),
             "chart" => Request::Chart(ChartRequest::from_query(&query)?),
             "orientation" => Request::Orientation(OrientationRequest::from_query(&query, hand)?),
-            _ => Request::Atlas(AtlasRequest::from_query(&query)?),
+            "atlas" => Request::Atlas(AtlasRequest::from_query(&query)?),
+            _ => Request::Optimize(OptimizeRequest::from_query(&query)?),
         })
     }
 
@@ -200,6 +209,7 @@ impl Request {
             Request::Chart(_) => &CHART,
             Request::Orientation(_) => &ORIENTATION,
             Request::Atlas(_) => &ATLAS,
+            Request::Optimize(_) => &OPTIMIZE,
         }
     }
 }
@@ -227,6 +237,8 @@ pub enum Answer {
     Orientation(OrientationAnswer),
     /// `atlas`.
     Atlas(AtlasAnswer),
+    /// `optimize`.
+    Optimize(OptimizeAnswer),
 }
 
 /// The JSON schema of `command`'s answer, as [`Format::Json`] writes it: a reference to one of
@@ -279,7 +291,8 @@ fn answer_type(spec: &CommandSpec) -> AnswerType {
         "criteria" => AnswerType::of::<CriteriaAnswer>(),
         "chart" => AnswerType::of::<ChartAnswer>(),
         "orientation" => AnswerType::of::<OrientationAnswer>(),
-        _ => AnswerType::of::<AtlasAnswer>(),
+        "atlas" => AnswerType::of::<AtlasAnswer>(),
+        _ => AnswerType::of::<OptimizeAnswer>(),
     }
 }
 
@@ -357,6 +370,7 @@ pub fn run_cancellable(request: &Request, cancel: &Cancel) -> Result<Answer> {
             Answer::Orientation(orientation::orientation_cancellable(r, cancel)?)
         }
         Request::Atlas(r) => Answer::Atlas(atlas(r, &|_| {})?),
+        Request::Optimize(r) => Answer::Optimize(optimize(r, &|_| {})?),
     };
     cancel.check()?;
     Ok(answer)
@@ -375,6 +389,7 @@ impl Answer {
             Answer::Chart(a) => a.render(format),
             Answer::Orientation(a) => a.render(format),
             Answer::Atlas(a) => a.render(format),
+            Answer::Optimize(a) => a.render(format),
         }
     }
 
@@ -385,6 +400,7 @@ impl Answer {
             Answer::Chart(a) => Some(a.svg()),
             Answer::Orientation(a) => Some(a.svg()),
             Answer::Atlas(a) => Some(a.svg()),
+            Answer::Optimize(a) => Some(a.svg()),
             _ => None,
         }
     }

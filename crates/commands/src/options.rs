@@ -25,6 +25,10 @@ pub enum ValueKind {
     Lengths,
     /// `A..B`, two lengths.
     LengthRange,
+    /// A length, or `A..B`: fixed, or a variable between two lengths.
+    Dimension,
+    /// Comma-separated lengths or `A..B` ranges.
+    Dimensions,
     /// An angle in degrees.
     Angle,
     /// Comma-separated angles in degrees.

@@ -132,6 +132,24 @@ pub fn parse_length_range(text: &str) -> Result<(f64, f64), String> {
     Ok((min, max))
 }
 
+/// A length, or `A..B` (two lengths, `A ≤ B`): a dimension that is fixed, or varies between
+/// the two; as `(A, B)`, equal when fixed.
+pub fn parse_dimension(text: &str) -> Result<(f64, f64), String> {
+    if text.contains("..") {
+        parse_length_range(text)
+    } else {
+        parse_length(text).map(|v| (v, v))
+    }
+}
+
+/// Comma-separated dimensions ([`parse_dimension`]), at least one.
+pub fn parse_dimensions(text: &str) -> Result<Vec<(f64, f64)>, String> {
+    if text.trim().is_empty() {
+        return Err("expected comma-separated lengths or ranges A..B, got nothing".to_owned());
+    }
+    text.split(',').map(parse_dimension).collect()
+}
+
 /// A finite angle in degrees.
 pub fn parse_angle(text: &str) -> Result<f64, String> {
     let t = text.trim();

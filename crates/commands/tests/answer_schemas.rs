@@ -311,6 +311,16 @@ const EXAMPLES: &[(&str, &[(&str, &str)])] = &[
             ("metric", "orientation"),
         ],
     ),
+    (
+        "optimize",
+        &[
+            ("base-side", "0.5..2"),
+            ("links", "0.1..0.9,0.1..0.9"),
+            ("grasp-radius", "0.3"),
+            ("total-length", "1"),
+            ("starts", "2"),
+        ],
+    ),
 ];
 
 /// The answer's JSON twice: as `/api/<command>` gives it (its JSON rendering, parsed) and as

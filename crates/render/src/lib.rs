@@ -19,6 +19,7 @@
 //! | design charts: `l3` against `φ` (exact and Eq. 20 sets), against `l1 + l2` or `\|l1 − l2\|` (Eq. 20 hyperbolas) | [`phi_chart_svg`], [`reach_chart_svg`] (and `_with`), [`ReachAxis`] | `chart.rs` |
 //! | a heat map of a grid of values (an atlas of designs), SVG or PNG | [`heatmap_svg`], [`heatmap_svg_with`], [`heatmap_png`] ← [`HeatMap`] | `heatmap.rs` |
 //! | the orientation profile: workspace area against φ | [`profile_svg`], [`profile_svg_with`] | `profile.rs` |
+//! | an optimisation's convergence: best so far against evaluations, a line a start | [`convergence_svg`] | `convergence.rs` |
 //! | any SVG document rasterised to PNG bytes, and what can go wrong | [`svg_to_png`], [`RenderError`] | `raster.rs`, `error.rs` |
 //! | numbers and markup for a reader, the same everywhere (true minus sign, no `−0`) | [`text::number`], [`text::number_with`], [`text::escape_xml`], [`text::escape_xml_lines`] | `text.rs` |
 //!
@@ -46,6 +47,7 @@
 
 mod axes;
 pub mod chart;
+pub mod convergence;
 mod error;
 pub mod heatmap;
 mod label_placement;
@@ -59,6 +61,7 @@ mod workspace_picture;
 pub use chart::{
     ReachAxis, phi_chart_svg, phi_chart_svg_with, reach_chart_svg, reach_chart_svg_with,
 };
+pub use convergence::convergence_svg;
 pub use error::RenderError;
 pub use heatmap::{HeatMap, heatmap_png, heatmap_svg, heatmap_svg_with};
 pub use profile::{profile_svg, profile_svg_with};

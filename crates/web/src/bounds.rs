@@ -85,16 +85,36 @@ pub(crate) fn check(request: &Request, limits: &Limits) -> Result<(), String> {
                 at_most("grid", Some(r.grid), limits.max_atlas_grid)
             }
         }
+        Request::Optimize(r) => {
+            if r.is_actuated() {
+                // Every design's loci or conditioning map: tens to hundreds of milliseconds a
+                // design, thousands of designs.
+                return Err(format!(
+                    "invalid value '{}' for '--metric': the web page offers area, orientation, total-area and volume (the command line also singularity-free and gci)",
+                    r.metric
+                ));
+            }
+            at_most("starts", r.starts, OPTIMIZE_STARTS)?;
+            at_most("max-iterations", r.max_iterations, OPTIMIZE_ITERATIONS)
+        }
         _ => Ok(()),
     }
 }
+
+/// The most `optimize --starts` the web takes (its default).
+const OPTIMIZE_STARTS: u32 = 8;
+
+/// The most `optimize --max-iterations` the web takes (its default).
+const OPTIMIZE_ITERATIONS: u32 = 300;
 
 /// Whether `request` is heavy, for [`Limits::max_heavy`]: work that within the web's bounds
 /// can take a good part of a second or more (a search, a grid, a sweep over orientations), where
 /// the light commands answer in milliseconds.
 pub(crate) fn heavy(request: &Request) -> bool {
     match request {
-        Request::Synthesize(_) | Request::PaperCheck | Request::Atlas(_) => true,
+        Request::Synthesize(_) | Request::PaperCheck | Request::Atlas(_) | Request::Optimize(_) => {
+            true
+        }
         Request::Orientation(r) => r.profile.is_some(),
         // The singularity loci: every working mode traced on a grid (from the flag, or an
         // uploaded hand file's `actuated` keys).

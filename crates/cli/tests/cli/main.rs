@@ -12,6 +12,7 @@ mod chart;
 mod commands;
 mod formats;
 mod limits;
+mod optimize;
 mod orientation_command;
 mod output_files;
 mod readme;
