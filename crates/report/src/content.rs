@@ -90,6 +90,7 @@ pub fn document(chosen: &ChosenHand) -> Result<Document> {
         orientation_section(chosen)?,
         real_fingers_section()?,
         charts_section(chosen)?,
+        dimensions_section()?,
         counterexamples_section(&grid, &surveys)?,
         conclusions(&check, &surveys),
     ]);
@@ -996,6 +997,163 @@ fn survey_tables(surveys: &[CriterionSurvey]) -> (Table, Table) {
         }
     }
     (counts, worst)
+}
+
+/// The design question of "Choosing the dimensions": the palm from 0.5 to 2, `l1 + l2 = 1`, the
+/// object's circumradius 0.3.
+const DESIGN_SPACE: handsynth_design::DesignSpace = handsynth_design::DesignSpace {
+    base_side: handsynth_design::Dimension::Between(0.5, 2.0),
+    l1: handsynth_design::Dimension::Between(0.1, 0.9),
+    l2: handsynth_design::Dimension::Between(0.1, 0.9),
+    grasp_radius: handsynth_design::Dimension::Fixed(0.3),
+    total_length: Some(1.0),
+};
+
+/// The section's optimiser: fewer starts and a smaller atlas than `optimize`'s defaults, so that
+/// the page is built in seconds (every start agrees on this smooth problem).
+const DESIGN_SETTINGS: handsynth_design::Settings = handsynth_design::Settings {
+    seed: 1,
+    starts: 4,
+    max_iterations: 300,
+    atlas_designs: 256,
+};
+
+fn dimensions_section() -> Result<Section> {
+    use handsynth_design::{Metric, Objective, optimize};
+    let never = std::sync::atomic::AtomicBool::new(false);
+    let objective = |range: Option<(f64, f64)>| Objective {
+        metric: Metric::Volume,
+        phi: 0.0,
+        phi_range: range,
+        actuated: handsynth_actuation::Actuated::Base,
+    };
+    let near = Some((-30f64.to_radians(), 30f64.to_radians()));
+    let mut table = Table::new(
+        Some(
+            "The symmetric hand's best dimensions for the pose-space volume ∫ area(φ) dφ, l1 + l2 = 1, l3 = 0.3, L from 0.5 to 2",
+        ),
+        &[
+            "φ over",
+            "L",
+            "l1",
+            "l2",
+            "l2/l1",
+            "palm circumradius L/√3",
+            "volume",
+            "atlas's best",
+            "starts agreeing",
+            "evaluations",
+        ],
+    );
+    let mut found = Vec::new();
+    for (label, range) in [("±30°", near), ("a full turn", None)] {
+        let o = optimize(
+            &DESIGN_SPACE,
+            &objective(range),
+            &DESIGN_SETTINGS,
+            &|_| {},
+            &never,
+        )
+        .map_err(bad)?;
+        let agree = o
+            .runs
+            .iter()
+            .filter(|r| (r.value - o.value).abs() <= 1e-6 * o.value)
+            .count();
+        table.push(vec![
+            label.to_owned(),
+            num(o.base_side, 4),
+            num(o.l1, 4),
+            num(o.l2, 4),
+            num(o.l2 / o.l1, 4),
+            num(o.base_side / 3f64.sqrt(), 4),
+            num(o.value, 6),
+            num(o.atlas.value, 6),
+            format!("{agree} of {}", o.runs.len()),
+            o.evaluations.to_string(),
+        ]);
+        found.push(o);
+    }
+    let near_best = &found[0];
+    let runs: Vec<Vec<f64>> = near_best.runs.iter().map(|r| r.history.clone()).collect();
+    let blocks = vec![
+        Block::Para(
+            "An atlas over (l1, l2) always puts its best design at the longest links: the \
+             workspace grows with reach. What a designer trades is the split of a given finger \
+             length between the links, and the palm against the object. So: fix l1 + l2 = 1 and \
+             the object's circumradius l3 = 0.3, let the palm's side L run from 0.5 to 2, and \
+             maximise the volume of the pose space, the workspace's area integrated over the \
+             orientations φ (Simpson's rule on 2° steps of the exact area), by Nelder–Mead from \
+             seeded starts and the best cell of an atlas (handsynth optimize)."
+                .to_owned(),
+        ),
+        Block::Table(table),
+        Block::Figure(Figure {
+            file: "dimensions.svg".to_owned(),
+            svg: handsynth_render::convergence_svg(
+                &runs,
+                near_best.atlas.value,
+                "Optimising the pose-space volume over ±30° — l1 + l2 = 1, l3 = 0.3, L from 0.5 to 2",
+                "pose-space volume ∫ area dφ",
+            ),
+            caption: "Each start's best volume so far against its evaluations; the atlas's best \
+                      cell dashed"
+                .to_owned(),
+        }),
+        Block::List(vec![
+            (
+                "Equal links win, whatever the range: for a fixed l1 + l2 a finger's annulus has \
+                 area π((l1 + l2)² − (l1 − l2)²) = 4π·l1·l2, greatest at l1 = l2, and the \
+                 optimiser lands there from every start."
+                    .to_owned(),
+                false,
+            ),
+            (
+                format!(
+                    "For orientations near the grasp's own (±30°) the best palm is L = {}: its \
+                     circumradius {} is just under the object's 0.3, the palm whose triangle \
+                     matches the grasp triangle, so that at φ = 0 the three annuli coincide.",
+                    num(near_best.base_side, 4),
+                    num(near_best.base_side / 3f64.sqrt(), 4)
+                ),
+                false,
+            ),
+            (
+                format!(
+                    "Over a full turn the smallest palm allowed wins (L = {}): as the palm \
+                     shrinks to a point the annuli's centres run on one circle and the area is \
+                     the same at every φ. The planar model has no bodies — it lets the fingers \
+                     pass through each other and the object — so this is the model's optimum, not \
+                     a design: a palm smaller than the object needs the bodies (joint limits and \
+                     the object's outline, above) to be judged.",
+                    num(found[1].base_side, 4)
+                ),
+                true,
+            ),
+        ]),
+        Block::Heading("Against the literature".to_owned()),
+        Block::Para(
+            "Borràs and Dollar (Dimensional synthesis of three-fingered robot hands for maximal \
+             precision manipulation workspace, IJRR 34(14), 2015, 1731–1746) optimise the \
+             workspace of a spatial tripod grasp over nine parameters of hand and object, and \
+             find the distal link best at 1 to 1.2 times the proximal, the fingers and contacts \
+             symmetric, and the palm's radius about half a finger length larger than the \
+             object's. The planar model agrees on the links (a ratio of 1, the lower end of \
+             theirs) and on symmetry (the symmetric hand is where the optimum lies here by \
+             construction). It disagrees on the palm: here the palm's circumradius matches the \
+             object's. The difference is the geometry, not the method: in their hand each \
+             finger moves in a plane through the palm's axis and reaches up and in to an object \
+             held above the palm, so a palm wider than the object gives the fingers room to \
+             move it; in the report's planar hand the fingers lie in the object's plane, and \
+             the workspace is largest where the three annuli nearly coincide."
+                .to_owned(),
+        ),
+    ];
+    Ok(Section {
+        id: "dimensions",
+        title: "Choosing the dimensions".to_owned(),
+        blocks,
+    })
 }
 
 fn counterexamples_section(grid: &SurveyGrid, surveys: &[CriterionSurvey]) -> Result<Section> {

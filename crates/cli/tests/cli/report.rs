@@ -10,7 +10,7 @@ use common::handsynth;
 use handsynth_synthesis::paper;
 
 /// The headings the page must have, one a section of the research report.
-const SECTIONS: [&str; 13] = [
+const SECTIONS: [&str; 14] = [
     "About this page",
     "Table 1. Contact geometry and degree of freedom",
     "Constraint conditions and the two examples",
@@ -22,6 +22,7 @@ const SECTIONS: [&str; 13] = [
     "Orientation workspace",
     "Beyond the report: real fingers (joint limits and the object's shape)",
     "Design charts: the report's Eq. 20, 24 and 25 beside the exact sets",
+    "Choosing the dimensions",
     "Counterexamples to the report's workspace criteria",
     "Conclusions, recomputed",
 ];
@@ -113,7 +114,7 @@ fn html_report_is_one_self_contained_page_with_every_section_and_difference() {
     let page_path = out_dir.join("index.html");
     assert!(
         line == format!(
-            "wrote {} (13 sections, 10 pictures inline): open it in a browser\n",
+            "wrote {} (14 sections, 11 pictures inline): open it in a browser\n",
             page_path.display()
         ),
         "{line}"
@@ -144,8 +145,8 @@ fn html_report_is_one_self_contained_page_with_every_section_and_difference() {
         .collect();
     assert_eq!(
         svgs.len(),
-        10,
-        "4 workspaces, profile, the real hand, 3 charts, counterexample"
+        11,
+        "4 workspaces, profile, the real hand, 3 charts, the optimisation, counterexample"
     );
     for svg in &svgs {
         assert_eq!(
@@ -216,7 +217,7 @@ fn markdown_report_writes_the_svg_files_it_links_to() {
     let out = tmp.path().to_str().expect("UTF-8 path");
     let line = run_ok(&["report", "--out", out, "--format", "md"]);
     assert!(
-        line.contains("index.md and 10 SVG files beside it"),
+        line.contains("index.md and 11 SVG files beside it"),
         "{line}"
     );
     let text = std::fs::read_to_string(tmp.path().join("index.md")).expect("index.md");
@@ -230,7 +231,7 @@ fn markdown_report_writes_the_svg_files_it_links_to() {
         .filter_map(|rest| rest.split(')').next())
         .filter(|target| target.ends_with(".svg"))
         .collect();
-    assert_eq!(links.len(), 10, "{links:?}");
+    assert_eq!(links.len(), 11, "{links:?}");
     let mut expected: Vec<String> = links.iter().map(|l| (*l).to_owned()).collect();
     expected.push("index.md".to_owned());
     expected.sort();
