@@ -193,18 +193,29 @@ pub(crate) struct CriteriaArgs {
 
 #[derive(Debug, Args)]
 pub(crate) struct AtlasArgs {
-    /// Side L of the base triangle.
+    /// Side L of the base triangle (with --l1 and --l2).
     #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
-    pub(crate) base_side: f64,
+    pub(crate) base_side: Option<f64>,
     /// Circumradius l3 of the grasp triangle.
     #[arg(long, value_name = "L3", value_parser = parse_length, allow_hyphen_values = true)]
     pub(crate) grasp_radius: f64,
     /// Range of the proximal link l1, A..B: N evenly spaced values, both ends included.
     #[arg(long, value_name = "A..B", value_parser = parse_length_range, allow_hyphen_values = true)]
-    pub(crate) l1: (f64, f64),
+    pub(crate) l1: Option<(f64, f64)>,
     /// Range of the distal link l2, A..B: N evenly spaced values, both ends included.
     #[arg(long, value_name = "A..B", value_parser = parse_length_range, allow_hyphen_values = true)]
-    pub(crate) l2: (f64, f64),
+    pub(crate) l2: Option<(f64, f64)>,
+    /// Instead of --base-side, --l1 and --l2: fix l1 + l2 to this length, and map the designer's
+    /// proportions, --ratio (l2/l1) and --palm (L/l3).
+    #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
+    pub(crate) total_length: Option<f64>,
+    /// With --total-length: the range of the distal-to-proximal ratio l2/l1, A..B (A > 0).
+    #[arg(long, value_name = "A..B", value_parser = parse_length_range, allow_hyphen_values = true)]
+    pub(crate) ratio: Option<(f64, f64)>,
+    /// With --total-length: the range of the palm against the object, L/l3 (the base
+    /// triangle's side over the grasp triangle's circumradius), A..B (A > 0).
+    #[arg(long, value_name = "A..B", value_parser = parse_length_range, allow_hyphen_values = true)]
+    pub(crate) palm: Option<(f64, f64)>,
     /// Values per axis: N × N designs, N from 1 to 4000.
     #[arg(long, value_name = "N", value_parser = parse_count, allow_hyphen_values = true)]
     pub(crate) grid: u32,

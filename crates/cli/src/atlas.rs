@@ -86,6 +86,9 @@ pub(crate) fn run(args: &AtlasArgs, format: Format) -> anyhow::Result<String> {
         grasp_radius: args.grasp_radius,
         l1: args.l1,
         l2: args.l2,
+        total_length: args.total_length,
+        ratio: args.ratio,
+        palm: args.palm,
         grid: args.grid,
         metric: match args.metric {
             args::AtlasMetric::Area => AtlasMetric::Area,

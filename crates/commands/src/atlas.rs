@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use handsynth_render::HeatMap;
 use handsynth_workspace::atlas::{
-    AtlasGrid, AtlasMetric, AtlasSpec, AtlasSummary, BestDesign, atlas_grid,
+    AtlasAxes, AtlasGrid, AtlasMetric, AtlasSpec, AtlasSummary, BestDesign, atlas_grid,
 };
 use handsynth_workspace::{SymmetricLimits, degrees_to_radians};
 use rayon::prelude::*;
@@ -28,11 +28,11 @@ pub const MAX_GRID: u32 = 4000;
 /// The words `--metric` takes.
 const METRICS: [&str; 2] = ["area", "orientation"];
 
-const ATLAS_OWN: [OptionSpec; 7] = [
+const ATLAS_OWN: [OptionSpec; 10] = [
     OptionSpec::new(
         "base-side",
         ValueKind::Length,
-        "Side L of the base triangle.",
+        "Side L of the base triangle (with --l1 and --l2).",
     )
     .with_example("1"),
     OptionSpec::new(
@@ -53,6 +53,21 @@ const ATLAS_OWN: [OptionSpec; 7] = [
         "Range of the distal link l2, A..B: N evenly spaced values, both ends included.",
     )
     .with_example("0.1..1.5"),
+    OptionSpec::new(
+        "total-length",
+        ValueKind::Length,
+        "Instead of --base-side, --l1 and --l2: fix l1 + l2 to this length, and map the designer's proportions, --ratio (l2/l1) and --palm (L/l3).",
+    ),
+    OptionSpec::new(
+        "ratio",
+        ValueKind::LengthRange,
+        "With --total-length: the range of the distal-to-proximal ratio l2/l1, A..B (A > 0).",
+    ),
+    OptionSpec::new(
+        "palm",
+        ValueKind::LengthRange,
+        "With --total-length: the range of the palm against the object, L/l3 (the base triangle's side over the grasp triangle's circumradius), A..B (A > 0).",
+    ),
     OptionSpec::new(
         "grid",
         ValueKind::Count,
@@ -132,14 +147,20 @@ fn zero_label(metric: AtlasMetric) -> &'static str {
 /// A grid of designs of the report's symmetric hand.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AtlasRequest {
-    /// Side L of the base triangle.
-    pub base_side: f64,
+    /// Side L of the base triangle (the links' axes).
+    pub base_side: Option<f64>,
     /// Circumradius l3 of the grasp triangle.
     pub grasp_radius: f64,
-    /// The range of l1.
-    pub l1: (f64, f64),
-    /// The range of l2.
-    pub l2: (f64, f64),
+    /// The range of l1 (the links' axes).
+    pub l1: Option<(f64, f64)>,
+    /// The range of l2 (the links' axes).
+    pub l2: Option<(f64, f64)>,
+    /// `l1 + l2`: the proportions' axes instead of the links'.
+    pub total_length: Option<f64>,
+    /// The range of `l2/l1` (the proportions' axes).
+    pub ratio: Option<(f64, f64)>,
+    /// The range of `L/l3` (the proportions' axes).
+    pub palm: Option<(f64, f64)>,
     /// Values per axis.
     pub grid: u32,
     /// What to compute.
@@ -158,10 +179,13 @@ impl AtlasRequest {
     /// The request a query describes.
     pub fn from_query(query: &Query) -> Result<AtlasRequest> {
         Ok(AtlasRequest {
-            base_side: query.required("base-side", parse_length)?,
+            base_side: query.value("base-side", parse_length)?,
             grasp_radius: query.required("grasp-radius", parse_length)?,
-            l1: query.required("l1", parse_length_range)?,
-            l2: query.required("l2", parse_length_range)?,
+            l1: query.value("l1", parse_length_range)?,
+            l2: query.value("l2", parse_length_range)?,
+            total_length: query.value("total-length", parse_length)?,
+            ratio: query.value("ratio", parse_length_range)?,
+            palm: query.value("palm", parse_length_range)?,
             grid: query.required("grid", parse_count)?,
             metric: query.value_or("metric", parse_metric)?,
             phi: query.value("phi", parse_angle)?,
@@ -180,19 +204,43 @@ impl AtlasRequest {
                 format!("expected 1 to {MAX_GRID} values per axis"),
             ));
         }
-        if self.base_side <= 0.0 {
+        let axes = self.axes()?;
+        if let AtlasAxes::Links { base_side } = axes
+            && base_side <= 0.0
+        {
             return Err(bad_value(
                 "--base-side",
-                self.base_side,
+                base_side,
                 "expected a positive length",
             ));
         }
-        for (flag, (a, b)) in [("--l1", self.l1), ("--l2", self.l2)] {
+        let (x, y) = self.ranges()?;
+        let names = match axes {
+            AtlasAxes::Links { .. } => ["--l1", "--l2"],
+            AtlasAxes::Proportions { .. } => ["--ratio", "--palm"],
+        };
+        for (flag, (a, b)) in names.into_iter().zip([x, y]) {
             if a <= 0.0 {
                 return Err(bad_value(
                     flag,
                     format!("{a}..{b}"),
-                    "links must be positive: expected A > 0",
+                    "expected A > 0 (links, ratios and palms are positive)",
+                ));
+            }
+        }
+        if let AtlasAxes::Proportions { total_length } = axes {
+            if total_length <= 0.0 {
+                return Err(bad_value(
+                    "--total-length",
+                    total_length,
+                    "expected a positive length",
+                ));
+            }
+            if self.grasp_radius <= 0.0 {
+                return Err(bad_value(
+                    "--grasp-radius",
+                    self.grasp_radius,
+                    "--palm is L/l3: expected a positive l3",
                 ));
             }
         }
@@ -225,13 +273,68 @@ impl AtlasRequest {
         )
     }
 
+    /// The axes: the links' (`--base-side`, `--l1`, `--l2`) or the proportions'
+    /// (`--total-length`, `--ratio`, `--palm`), one set whole and nothing of the other.
+    fn axes(&self) -> Result<AtlasAxes> {
+        let links = [
+            ("--base-side", self.base_side.is_some()),
+            ("--l1", self.l1.is_some()),
+            ("--l2", self.l2.is_some()),
+        ];
+        let proportions = [
+            ("--total-length", self.total_length.is_some()),
+            ("--ratio", self.ratio.is_some()),
+            ("--palm", self.palm.is_some()),
+        ];
+        let given = |set: &[(&'static str, bool)]| -> Vec<&'static str> {
+            set.iter().filter(|(_, g)| *g).map(|(n, _)| *n).collect()
+        };
+        let missing = |set: &[(&'static str, bool)]| -> Vec<&'static str> {
+            set.iter().filter(|(_, g)| !*g).map(|(n, _)| *n).collect()
+        };
+        let (l, p) = (given(&links), given(&proportions));
+        match (l.is_empty(), p.is_empty()) {
+            (false, false) => Err(Error::BadInput(format!(
+                "{} and {} are two kinds of axes: give --base-side, --l1 and --l2, or --total-length, --ratio and --palm",
+                l.join(", "),
+                p.join(", ")
+            ))),
+            (_, true) if l.len() < 3 => Err(Error::BadInput(format!(
+                "missing {}: the links' axes need --base-side, --l1 and --l2 (or the proportions': --total-length, --ratio and --palm)",
+                missing(&links).join(", ")
+            ))),
+            (true, false) if p.len() < 3 => Err(Error::BadInput(format!(
+                "missing {}: the proportions' axes need --total-length, --ratio and --palm",
+                missing(&proportions).join(", ")
+            ))),
+            (_, true) => Ok(AtlasAxes::Links {
+                base_side: self.base_side.unwrap_or(0.0),
+            }),
+            _ => Ok(AtlasAxes::Proportions {
+                total_length: self.total_length.unwrap_or(0.0),
+            }),
+        }
+    }
+
+    /// The two axes' ranges.
+    fn ranges(&self) -> Result<((f64, f64), (f64, f64))> {
+        Ok(match self.axes()? {
+            AtlasAxes::Links { .. } => (self.l1.unwrap_or_default(), self.l2.unwrap_or_default()),
+            AtlasAxes::Proportions { .. } => (
+                self.ratio.unwrap_or_default(),
+                self.palm.unwrap_or_default(),
+            ),
+        })
+    }
+
     fn spec(&self) -> Result<AtlasSpec> {
+        let (x, y) = self.ranges()?;
         Ok(AtlasSpec {
             limits: self.limits()?.0,
-            base_side: self.base_side,
+            axes: self.axes()?,
             grasp_radius: self.grasp_radius,
-            l1: [self.l1.0, self.l1.1],
-            l2: [self.l2.0, self.l2.1],
+            x: [x.0, x.1],
+            y: [y.0, y.1],
             n: self.grid as usize,
             metric: self.metric,
             phi: degrees_to_radians(self.phi.unwrap_or(0.0)),
@@ -257,18 +360,29 @@ pub struct AtlasAnswer {
     pub metric: &'static str,
     /// The orientation of the area metric, degrees.
     pub phi_deg: Option<f64>,
-    /// Side L of the base triangle.
-    pub base_side: f64,
+    /// Side L of the base triangle (`null` with the proportions' axes: it varies).
+    pub base_side: Option<f64>,
     /// Circumradius l3 of the grasp triangle.
     pub grasp_radius: f64,
     /// Values per axis.
     pub grid: usize,
     /// Designs in all.
     pub designs: usize,
-    /// The range of l1.
-    pub l1: [f64; 2],
-    /// The range of l2.
-    pub l2: [f64; 2],
+    /// The range of l1 (the links' axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub l1: Option<[f64; 2]>,
+    /// The range of l2 (the links' axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub l2: Option<[f64; 2]>,
+    /// `l1 + l2` (the proportions' axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub total_length: Option<f64>,
+    /// The range of `l2/l1` (the proportions' axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ratio: Option<[f64; 2]>,
+    /// The range of `L/l3` (the proportions' axes).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub palm: Option<[f64; 2]>,
     /// `null` when every design's value is 0.
     pub best: Option<BestDesign>,
     /// How many designs reach the best value (the best is the first of them in CSV order).
@@ -293,6 +407,8 @@ pub struct AtlasAnswer {
     #[serde(skip)]
     kind: AtlasMetric,
     #[serde(skip)]
+    axes: AtlasAxes,
+    #[serde(skip)]
     started: Instant,
 }
 
@@ -311,7 +427,9 @@ pub fn atlas(args: &AtlasRequest, progress: &(dyn Fn(usize) + Sync)) -> Result<A
         best,
         best_count,
         nonzero,
-    } = values.summary();
+    } = values.summary(&spec);
+    let links = matches!(spec.axes, AtlasAxes::Links { .. });
+    let (x, y) = (Some(spec.x), Some(spec.y));
     let designs = n * n;
     Ok(AtlasAnswer {
         metric: column(args.metric),
@@ -320,8 +438,11 @@ pub fn atlas(args: &AtlasRequest, progress: &(dyn Fn(usize) + Sync)) -> Result<A
         grasp_radius: args.grasp_radius,
         grid: n,
         designs,
-        l1: spec.l1,
-        l2: spec.l2,
+        l1: x.filter(|_| links),
+        l2: y.filter(|_| links),
+        total_length: args.total_length,
+        ratio: x.filter(|_| !links),
+        palm: y.filter(|_| !links),
         best,
         best_count,
         nonzero,
@@ -333,29 +454,50 @@ pub fn atlas(args: &AtlasRequest, progress: &(dyn Fn(usize) + Sync)) -> Result<A
         limits: (!limits_said.is_empty()).then_some(limits_said),
         values,
         kind: args.metric,
+        axes: spec.axes,
         started,
     })
 }
 
 impl AtlasAnswer {
-    /// Every design as CSV, `l1,l2,<metric>`, one row a design (l1, then l2, ascending), at full
-    /// precision. Rows are formatted on all cores.
+    /// The axes' names: in the CSV header, and for people.
+    fn axis_names(&self) -> [(&'static str, &'static str); 2] {
+        match self.axes {
+            AtlasAxes::Links { .. } => [("l1", "l1"), ("l2", "l2")],
+            AtlasAxes::Proportions { .. } => {
+                [("l2_over_l1", "l2/l1"), ("palm_over_object", "L/l3")]
+            }
+        }
+    }
+
+    /// The axes' ranges.
+    fn ranges(&self) -> [[f64; 2]; 2] {
+        [
+            self.l1.or(self.ratio).unwrap_or_default(),
+            self.l2.or(self.palm).unwrap_or_default(),
+        ]
+    }
+
+    /// Every design as CSV, `l1,l2,<metric>` (with the proportions' axes
+    /// `l2_over_l1,palm_over_object,<metric>`), one row a design (the first axis, then the
+    /// second, ascending), at full precision. Rows are formatted on all cores.
     pub fn table_csv(&self) -> String {
-        let header = format!("l1,l2,{}\n", self.metric);
+        let [(x_name, _), (y_name, _)] = self.axis_names();
+        let header = format!("{x_name},{y_name},{}\n", self.metric);
         let n = self.grid;
-        // Each l2 is written n times: format it once.
-        let l2_text: Vec<String> = self.values.l2.iter().map(f64::to_string).collect();
+        // Each y is written n times: format it once.
+        let y_text: Vec<String> = self.values.y.iter().map(f64::to_string).collect();
         let columns: Vec<String> = self
             .values
-            .l1
+            .x
             .par_iter()
             .enumerate()
-            .map(|(i, l1)| {
+            .map(|(i, x)| {
                 let mut csv = String::with_capacity(n * 48);
-                let l1_text = format!("{l1},");
-                for (l2_text, v) in l2_text.iter().zip(&self.values.values[i * n..(i + 1) * n]) {
-                    csv.push_str(&l1_text);
-                    csv.push_str(l2_text);
+                let x_text = format!("{x},");
+                for (y_text, v) in y_text.iter().zip(&self.values.values[i * n..(i + 1) * n]) {
+                    csv.push_str(&x_text);
+                    csv.push_str(y_text);
                     let _ = writeln!(csv, ",{v}");
                 }
                 csv
@@ -375,10 +517,18 @@ impl AtlasAnswer {
         let n = self.grid;
         let label = label(self.kind, self.phi_deg.unwrap_or(0.0));
         let title = format!("Atlas of the report's symmetric hand: {label}");
-        let subtitle = format!(
-            "L = {}, l3 = {}; {n} × {n} designs, l1 (proximal link) {} .. {}, l2 (distal link) {} .. {}",
-            self.base_side, self.grasp_radius, self.l1[0], self.l1[1], self.l2[0], self.l2[1]
-        );
+        let [x, y] = self.ranges();
+        let subtitle = match self.axes {
+            AtlasAxes::Links { base_side } => format!(
+                "L = {base_side}, l3 = {}; {n} × {n} designs, l1 (proximal link) {} .. {}, l2 (distal link) {} .. {}",
+                self.grasp_radius, x[0], x[1], y[0], y[1]
+            ),
+            AtlasAxes::Proportions { total_length } => format!(
+                "l1 + l2 = {total_length}, l3 = {}; {n} × {n} designs, l2/l1 {} .. {}, palm L/l3 {} .. {}",
+                self.grasp_radius, x[0], x[1], y[0], y[1]
+            ),
+        };
+        let [(_, x_label), (_, y_label)] = self.axis_names();
         let best_note = if self.best_count > 1 {
             format!(
                 "(the first of {} with this value)",
@@ -392,13 +542,16 @@ impl AtlasAnswer {
             values: &grid,
             columns: n,
             rows: n,
-            x_range: [self.values.l1[0], self.values.l1[n - 1]],
-            y_range: [self.values.l2[0], self.values.l2[n - 1]],
-            x_label: "l1",
-            y_label: "l2",
+            x_range: [self.values.x[0], self.values.x[n - 1]],
+            y_range: [self.values.y[0], self.values.y[n - 1]],
+            x_label,
+            y_label,
             metric_label: &label,
             zero_label: Some(zero_label(self.kind)),
-            best: self.best.map(|b| [b.l1, b.l2, b.value]),
+            best: self.best.map(|b| match (b.l2_over_l1, b.palm_over_object) {
+                (Some(r), Some(p)) => [r, p, b.value],
+                _ => [b.l1, b.l2, b.value],
+            }),
             best_note: &best_note,
             title: &title,
             subtitle: &subtitle,
@@ -470,10 +623,16 @@ fn duration(seconds: f64) -> String {
 /// The text answer: every line but those naming files within 80 columns.
 fn text(a: &AtlasAnswer, label: &str) -> String {
     const INDENT: &str = "        ";
-    let mut out = format!(
-        "Atlas: {label}\nThe report's symmetric hand, L = {}, l3 = {}\n",
-        a.base_side, a.grasp_radius
-    );
+    let mut out = match a.axes {
+        AtlasAxes::Links { base_side } => format!(
+            "Atlas: {label}\nThe report's symmetric hand, L = {base_side}, l3 = {}\n",
+            a.grasp_radius
+        ),
+        AtlasAxes::Proportions { total_length } => format!(
+            "Atlas: {label}\nThe report's symmetric hand, l1 + l2 = {total_length}, l3 = {}\n",
+            a.grasp_radius
+        ),
+    };
     if let Some(limits) = &a.limits {
         // Each design traced with its limits (the area kernel with limits; the orientation
         // engine): exact, slower than the report's free fingers.
@@ -486,7 +645,8 @@ fn text(a: &AtlasAnswer, label: &str) -> String {
         designs(a.designs),
         g = a.grid
     ));
-    for (name, r) in [("l1", a.l1), ("l2", a.l2)] {
+    let [(_, x_name), (_, y_name)] = a.axis_names();
+    for (name, r) in [x_name, y_name].into_iter().zip(a.ranges()) {
         if a.grid > 1 {
             out.push_str(&format!(
                 "{INDENT}{name} = {} .. {}, step {}\n",
@@ -510,9 +670,15 @@ fn text(a: &AtlasAnswer, label: &str) -> String {
                 b.l1,
                 b.l2
             ));
+            if let (Some(r), Some(p), Some(l)) = (b.l2_over_l1, b.palm_over_object, b.base_side) {
+                out.push_str(&format!(
+                    "{INDENT}(l2/l1 = {r}, L/l3 = {p}: L = {})\n",
+                    num(l, 9)
+                ));
+            }
             if a.best_count > 1 {
                 out.push_str(&format!(
-                    "{INDENT}(the first, by l1 then l2, of {} with this value)\n",
+                    "{INDENT}(the first, by {x_name} then {y_name}, of {} with this value)\n",
                     designs(a.best_count)
                 ));
             }
@@ -540,7 +706,9 @@ fn text(a: &AtlasAnswer, label: &str) -> String {
     let mut lead = "Wrote:  ";
     if let Some(csv) = &a.files.csv {
         out.push_str(&format!(
-            "{lead}{csv} (CSV: l1,l2,{}, a row a design)\n",
+            "{lead}{csv} (CSV: {},{},{}, a row a design)\n",
+            a.axis_names()[0].0,
+            a.axis_names()[1].0,
             a.metric
         ));
         lead = INDENT;
@@ -561,17 +729,29 @@ fn table(a: &AtlasAnswer) -> Table {
     if let Some(phi) = a.phi_deg {
         row("phi_deg", phi.to_string());
     }
-    row("base_side", a.base_side.to_string());
+    if let Some(l) = a.base_side {
+        row("base_side", l.to_string());
+    }
+    if let Some(t) = a.total_length {
+        row("total_length", t.to_string());
+    }
     row("grasp_radius", a.grasp_radius.to_string());
     row("grid", a.grid.to_string());
     row("designs", a.designs.to_string());
-    row("l1_from", a.l1[0].to_string());
-    row("l1_to", a.l1[1].to_string());
-    row("l2_from", a.l2[0].to_string());
-    row("l2_to", a.l2[1].to_string());
+    let [(x, _), (y, _)] = a.axis_names();
+    let [xr, yr] = a.ranges();
+    row(&format!("{x}_from"), xr[0].to_string());
+    row(&format!("{x}_to"), xr[1].to_string());
+    row(&format!("{y}_from"), yr[0].to_string());
+    row(&format!("{y}_to"), yr[1].to_string());
     if let Some(b) = &a.best {
         row("best_l1", b.l1.to_string());
         row("best_l2", b.l2.to_string());
+        if let (Some(r), Some(p), Some(l)) = (b.l2_over_l1, b.palm_over_object, b.base_side) {
+            row("best_l2_over_l1", r.to_string());
+            row("best_palm_over_object", p.to_string());
+            row("best_base_side", l.to_string());
+        }
         row(&format!("best_{}", a.metric), b.value.to_string());
         row("best_count", a.best_count.to_string());
     }

@@ -312,6 +312,16 @@ const EXAMPLES: &[(&str, &[(&str, &str)])] = &[
         ],
     ),
     (
+        "atlas",
+        &[
+            ("total-length", "1"),
+            ("ratio", "0.5..2"),
+            ("palm", "1..3"),
+            ("grasp-radius", "0.3"),
+            ("grid", "3"),
+        ],
+    ),
+    (
         "optimize",
         &[
             ("base-side", "0.5..2"),

@@ -1,5 +1,7 @@
 //! An atlas of designs: a metric of the report's symmetric hand for every design of an
-//! `n × n` grid of link lengths `(l1, l2)`, computed on every core, and its best design.
+//! `n × n` grid — of link lengths `(l1, l2)`, or of proportions at a fixed finger length (the
+//! distal-to-proximal ratio `l2/l1` and the palm against the object `L/l3`) — computed on every
+//! core, and its best design.
 //!
 //! Designs are evaluated in parallel (rayon), one `l1` value a task, and collected in order, so
 //! the values are the same whatever the number of threads.
@@ -43,17 +45,34 @@ impl AtlasMetric {
     }
 }
 
-/// What an atlas covers: the fixed dimensions, the two link ranges and the grid.
+/// The two axes of an atlas.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AtlasAxes {
+    /// `x = l1`, `y = l2`, the palm's side fixed.
+    Links {
+        /// Side L of the base triangle.
+        base_side: f64,
+    },
+    /// `x = l2/l1`, `y = L/l3` (the palm's side over the object's circumradius), at a fixed
+    /// `l1 + l2`: the trades a designer makes, where the links' axes only say that longer
+    /// fingers reach farther.
+    Proportions {
+        /// `l1 + l2`.
+        total_length: f64,
+    },
+}
+
+/// What an atlas covers: the axes, their ranges, the object and the grid.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AtlasSpec {
-    /// Side L of the base triangle.
-    pub base_side: f64,
+    /// What the axes are (and the dimension they fix).
+    pub axes: AtlasAxes,
     /// Circumradius l3 of the grasp triangle.
     pub grasp_radius: f64,
-    /// The range of the proximal link `l1`, both ends included.
-    pub l1: [f64; 2],
-    /// The range of the distal link `l2`, both ends included.
-    pub l2: [f64; 2],
+    /// The range of the first axis (`l1`, or `l2/l1`), both ends included.
+    pub x: [f64; 2],
+    /// The range of the second (`l2`, or `L/l3`), both ends included.
+    pub y: [f64; 2],
     /// Values per axis.
     pub n: usize,
     /// What to compute.
@@ -67,15 +86,15 @@ pub struct AtlasSpec {
 /// The values of every design of an atlas.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AtlasGrid {
-    /// The `l1` values, ascending.
-    pub l1: Vec<f64>,
-    /// The `l2` values, ascending.
-    pub l2: Vec<f64>,
-    /// `values[i * n + j]` is the design `(l1[i], l2[j])`.
+    /// The first axis's values, ascending.
+    pub x: Vec<f64>,
+    /// The second's, ascending.
+    pub y: Vec<f64>,
+    /// `values[i * n + j]` is the design `(x[i], y[j])`.
     pub values: Vec<f64>,
 }
 
-/// The best design of an atlas: the greatest value, the first (by `l1`, then `l2`) among equals.
+/// The best design of an atlas: the greatest value, the first (by `x`, then `y`) among equals.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct BestDesign {
@@ -85,6 +104,15 @@ pub struct BestDesign {
     pub l2: f64,
     /// Its value.
     pub value: f64,
+    /// With the proportions' axes: its palm's side `L`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub base_side: Option<f64>,
+    /// With the proportions' axes: `l2/l1`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub l2_over_l1: Option<f64>,
+    /// With the proportions' axes: `L/l3`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub palm_over_object: Option<f64>,
 }
 
 /// What the values of an atlas add up to.
@@ -114,20 +142,43 @@ pub fn grid_axis([a, b]: [f64; 2], n: usize) -> Vec<f64> {
 }
 
 impl AtlasSpec {
-    /// The design `(l1, l2)`.
-    pub fn design(&self, l1: f64, l2: f64) -> SymmetricHand {
-        SymmetricHand {
-            base_side: self.base_side,
-            l1,
-            l2,
-            grasp_radius: self.grasp_radius,
+    /// The design at `(x, y)`: `(l1, l2)`, or `(l2/l1, L/l3)` at the fixed total length.
+    pub fn design(&self, x: f64, y: f64) -> SymmetricHand {
+        match self.axes {
+            AtlasAxes::Links { base_side } => SymmetricHand {
+                base_side,
+                l1: x,
+                l2: y,
+                grasp_radius: self.grasp_radius,
+            },
+            AtlasAxes::Proportions { total_length } => SymmetricHand {
+                base_side: y * self.grasp_radius,
+                l1: total_length / (1.0 + x),
+                l2: total_length * x / (1.0 + x),
+                grasp_radius: self.grasp_radius,
+            },
         }
     }
 
-    /// Checks both corners of the grid: every design lies between them.
+    /// The best design's record at `(x, y)`.
+    fn best(&self, x: f64, y: f64, value: f64) -> BestDesign {
+        let d = self.design(x, y);
+        let proportions = matches!(self.axes, AtlasAxes::Proportions { .. });
+        BestDesign {
+            l1: d.l1,
+            l2: d.l2,
+            value,
+            base_side: proportions.then_some(d.base_side),
+            l2_over_l1: proportions.then_some(x),
+            palm_over_object: proportions.then_some(y),
+        }
+    }
+
+    /// Checks both corners of the grid: every design lies between them (for the proportions,
+    /// every link and palm is monotone in its axis).
     pub fn validate(&self) -> Result<(), HandError> {
-        for (l1, l2) in [(self.l1[0], self.l2[0]), (self.l1[1], self.l2[1])] {
-            let design = self.design(l1, l2);
+        for (x, y) in [(self.x[0], self.y[0]), (self.x[1], self.y[1])] {
+            let design = self.design(x, y);
             design.validate()?;
             self.limits.apply(design.hand()?)?;
         }
@@ -145,15 +196,15 @@ pub fn atlas_grid(
     const BATCH: usize = 64;
     spec.validate()?;
     let n = spec.n;
-    let (l1s, l2s) = (grid_axis(spec.l1, n), grid_axis(spec.l2, n));
-    let columns = l1s
+    let (xs, ys) = (grid_axis(spec.x, n), grid_axis(spec.y, n));
+    let columns = xs
         .par_iter()
-        .map(|&l1| -> Result<Vec<f64>, HandError> {
+        .map(|&x| -> Result<Vec<f64>, HandError> {
             let mut column = Vec::with_capacity(n);
-            for (j, &l2) in l2s.iter().enumerate() {
+            for (j, &y) in ys.iter().enumerate() {
                 column.push(
                     spec.metric
-                        .eval(&spec.design(l1, l2), &spec.limits, spec.phi)?,
+                        .eval(&spec.design(x, y), &spec.limits, spec.phi)?,
                 );
                 if (j + 1).is_multiple_of(BATCH) {
                     progress(BATCH);
@@ -164,16 +215,16 @@ pub fn atlas_grid(
         })
         .collect::<Result<Vec<Vec<f64>>, HandError>>()?;
     Ok(AtlasGrid {
-        l1: l1s,
-        l2: l2s,
+        x: xs,
+        y: ys,
         values: columns.concat(),
     })
 }
 
 impl AtlasGrid {
-    /// The best design, how many share its value, and how many are not 0.
-    pub fn summary(&self) -> AtlasSummary {
-        let n = self.l2.len();
+    /// The best design (as `spec` makes it), how many share its value, and how many are not 0.
+    pub fn summary(&self, spec: &AtlasSpec) -> AtlasSummary {
+        let n = self.y.len();
         let mut s = AtlasSummary {
             best: None,
             best_count: 0,
@@ -184,11 +235,7 @@ impl AtlasGrid {
                 s.nonzero += 1;
             }
             if v > 0.0 && s.best.is_none_or(|b| v > b.value) {
-                s.best = Some(BestDesign {
-                    l1: self.l1[k / n],
-                    l2: self.l2[k % n],
-                    value: v,
-                });
+                s.best = Some(spec.best(self.x[k / n], self.y[k % n], v));
                 s.best_count = 0;
             }
             if s.best.is_some_and(|b| v == b.value) {
@@ -198,9 +245,9 @@ impl AtlasGrid {
         s
     }
 
-    /// The values as rows of `l2` and columns of `l1` (`[j * n + i]`), as a heat map wants them.
+    /// The values as rows of `y` and columns of `x` (`[j * n + i]`), as a heat map wants them.
     pub fn transposed(&self) -> Vec<f64> {
-        let (n1, n2) = (self.l1.len(), self.l2.len());
+        let (n1, n2) = (self.x.len(), self.y.len());
         let mut out = vec![0.0; n1 * n2];
         for (k, &v) in self.values.iter().enumerate() {
             out[(k % n2) * n1 + k / n2] = v;
@@ -222,17 +269,30 @@ mod tests {
     #[test]
     fn the_best_is_the_first_of_equals_and_zeros_are_counted() {
         let grid = AtlasGrid {
-            l1: vec![1.0, 2.0],
-            l2: vec![10.0, 20.0],
+            x: vec![1.0, 2.0],
+            y: vec![10.0, 20.0],
             values: vec![0.0, 3.0, 3.0, 1.0],
         };
-        let s = grid.summary();
+        let spec = AtlasSpec {
+            axes: AtlasAxes::Links { base_side: 1.0 },
+            grasp_radius: 0.3,
+            x: [1.0, 2.0],
+            y: [10.0, 20.0],
+            n: 2,
+            metric: AtlasMetric::Area,
+            phi: 0.0,
+            limits: SymmetricLimits::default(),
+        };
+        let s = grid.summary(&spec);
         assert_eq!(
             s.best,
             Some(BestDesign {
                 l1: 1.0,
                 l2: 20.0,
-                value: 3.0
+                value: 3.0,
+                base_side: None,
+                l2_over_l1: None,
+                palm_over_object: None,
             })
         );
         assert_eq!((s.best_count, s.nonzero), (2, 3));

@@ -410,3 +410,133 @@ fn the_table_is_optional_and_can_go_to_standard_output() {
     assert!(text.starts_with("l1,l2,area\n"), "{text}");
     assert_eq!(text.lines().count(), 10, "{text}");
 }
+
+#[test]
+fn the_proportions_axes_trade_the_links_split_and_the_palm_at_a_fixed_length() {
+    // l1 + l2 = 1, l3 = 0.3; l2/l1 from 0.5 to 2, L/l3 from 1 to 3, a 31 × 31 grid.
+    let dir = folder("proportions");
+    let csv = dir.join("p.csv");
+    let mut cmd = handsynth();
+    cmd.args([
+        "atlas",
+        "--total-length",
+        "1",
+        "--ratio",
+        "0.5..2",
+        "--palm",
+        "1..3",
+        "--grasp-radius",
+        "0.3",
+        "--grid",
+        "31",
+        "--format",
+        "json",
+        "--csv",
+    ])
+    .arg(&csv);
+    let out = cmd.output().expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let a: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(a["ratio"], serde_json::json!([0.5, 2.0]));
+    assert_eq!(a["palm"], serde_json::json!([1.0, 3.0]));
+    assert!(a["base_side"].is_null() && a.get("l1").is_none());
+    let text = std::fs::read_to_string(&csv).expect("the CSV");
+    assert!(
+        text.starts_with("l2_over_l1,palm_over_object,area\n"),
+        "{text:.80}"
+    );
+    // Every row is the library's area of the design it names.
+    for [r, p, area] in rows(&text).into_iter().step_by(37) {
+        let design = SymmetricHand {
+            base_side: p * 0.3,
+            l1: 1.0 / (1.0 + r),
+            l2: r / (1.0 + r),
+            grasp_radius: 0.3,
+        };
+        assert_eq!(area, kernel::symmetric_area(&design, 0.0), "{r}, {p}");
+    }
+    // The area at φ = 0 is greatest where the links are equal (4π·l1·l2 at a fixed sum) and
+    // the three annuli coincide (L = √3·l3): the best cell is the grid's nearest to both.
+    let best = &a["best"];
+    let (r, p) = (
+        best["l2_over_l1"].as_f64().expect("r"),
+        best["palm_over_object"].as_f64().expect("p"),
+    );
+    assert!(
+        (r - 1.0).abs() <= 0.05 && (p - 3f64.sqrt()).abs() <= 0.067,
+        "{best}"
+    );
+    let (l1, l2) = (
+        best["l1"].as_f64().expect("l1"),
+        best["l2"].as_f64().expect("l2"),
+    );
+    assert!(
+        (l1 + l2 - 1.0).abs() < 1e-12 && (l2 / l1 - r).abs() < 1e-12,
+        "{best}"
+    );
+    // The two kinds of axes do not mix, and each needs all three of its options.
+    refused(
+        &[
+            "atlas",
+            "--total-length",
+            "1",
+            "--l1",
+            "0.1..1",
+            "--ratio",
+            "0.5..2",
+            "--palm",
+            "1..3",
+            "--grasp-radius",
+            "0.3",
+            "--grid",
+            "3",
+        ],
+        &["two kinds of axes"],
+    );
+    refused(
+        &[
+            "atlas",
+            "--total-length",
+            "1",
+            "--ratio",
+            "0.5..2",
+            "--grasp-radius",
+            "0.3",
+            "--grid",
+            "3",
+        ],
+        &["missing --palm"],
+    );
+    refused(
+        &[
+            "atlas",
+            "--total-length",
+            "1",
+            "--ratio",
+            "0..2",
+            "--palm",
+            "1..3",
+            "--grasp-radius",
+            "0.3",
+            "--grid",
+            "3",
+        ],
+        &["--ratio", "A > 0"],
+    );
+    refused(
+        &[
+            "atlas",
+            "--total-length",
+            "1",
+            "--ratio",
+            "0.5..2",
+            "--palm",
+            "1..3",
+            "--grasp-radius",
+            "0",
+            "--grid",
+            "3",
+        ],
+        &["--grasp-radius", "positive l3"],
+    );
+}
