@@ -414,7 +414,7 @@ function gridValues([a, b], n) {
 /** Lays a transparent target over each cell of the heat map `svg` (as its plot area's `data-`
  * attributes place them), holding the cell's rounded l1 and l2; a click on it calls
  * `pick({l1, l2})`. The picture itself is the server's. */
-function cellTargets(svg, pick) {
+function cellTargets(svg, pick, [xName, yName] = ["l1", "l2"]) {
   const frame = svg.querySelector("rect.plot-area");
   if (!frame) return;
   const columns = Number(frame.dataset.columns);
@@ -444,7 +444,7 @@ function cellTargets(svg, pick) {
       rect.dataset.l1 = String(l1);
       rect.dataset.l2 = String(l2);
       const title = document.createElementNS(ns, "title");
-      title.textContent = `l1 = ${l1}, l2 = ${l2}: click to load this design`;
+      title.textContent = `${xName} = ${l1}, ${yName} = ${l2}: click to load this design`;
       rect.appendChild(title);
       rect.addEventListener("click", () => pick({ l1, l2 }));
       layer.appendChild(rect);
@@ -453,13 +453,23 @@ function cellTargets(svg, pick) {
   svg.appendChild(layer);
 }
 
+/** Shows the inputs of the chosen axes: the links' at a palm, or the proportions' at a total. */
+function showAtlasAxes() {
+  const proportions = $("a-axes").value === "proportions";
+  for (const el of document.querySelectorAll(".a-links")) el.hidden = proportions;
+  for (const el of document.querySelectorAll(".a-proportions")) el.hidden = !proportions;
+}
+$("a-axes").addEventListener("change", showAtlasAxes);
+
 const runAtlas = () =>
   attempt("atlas", async () => {
+    const proportions = $("a-axes").value === "proportions";
+    const axes = proportions
+      ? { "total-length": $("a-total").value.trim(), ratio: $("a-ratio").value.trim(), palm: $("a-palm").value.trim() }
+      : { "base-side": $("a-base-side").value.trim(), l1: $("a-l1").value.trim(), l2: $("a-l2").value.trim() };
     const params = {
-      "base-side": $("a-base-side").value.trim(),
+      ...axes,
       "grasp-radius": $("a-grasp-radius").value.trim(),
-      l1: $("a-l1").value.trim(),
-      l2: $("a-l2").value.trim(),
       grid: $("a-grid").value.trim(),
       metric: $("a-metric").value,
       phi: $("a-metric").value === "area" ? $("a-phi").value.trim() : "",
@@ -468,18 +478,31 @@ const runAtlas = () =>
     const { answer, svg } = await view("atlas", params);
     const box = $("heatmap");
     box.innerHTML = svg;
-    cellTargets(box.querySelector("svg"), ({ l1, l2 }) =>
-      loadDesign({
-        "base-side": params["base-side"],
-        "grasp-radius": params["grasp-radius"],
-        l1,
-        l2,
-        ...(params.phi !== "" ? { phi: params.phi } : {}),
-      }),
+    // A cell is (l1, l2), or (l2/l1, L/l3) made a design at the total length.
+    const design = ({ l1: x, l2: y }) => {
+      if (!proportions) return { "base-side": params["base-side"], l1: x, l2: y };
+      const total = Number(params["total-length"]);
+      const l3 = Number(params["grasp-radius"]);
+      const round = (v) => Number(v.toPrecision(9));
+      return { "base-side": round(y * l3), l1: round(total / (1 + x)), l2: round((total * x) / (1 + x)) };
+    };
+    cellTargets(
+      box.querySelector("svg"),
+      (cell) =>
+        loadDesign({
+          ...design(cell),
+          "grasp-radius": params["grasp-radius"],
+          ...(params.phi !== "" ? { phi: params.phi } : {}),
+        }),
+      proportions ? ["l2/l1", "L/l3"] : ["l1", "l2"],
     );
-    const best = answer.best
-      ? `the best ${fmt(answer.best.value)} at l1 = ${fmt(answer.best.l1)}, l2 = ${fmt(answer.best.l2)} (ringed)`
-      : `none is better than 0`;
+    const b = answer.best;
+    const at = !b
+      ? ""
+      : b.l2_over_l1 !== undefined
+        ? `l2/l1 = ${fmt(b.l2_over_l1)}, L/l3 = ${fmt(b.palm_over_object)} (l1 = ${fmt(b.l1)}, l2 = ${fmt(b.l2)}, L = ${fmt(b.base_side)})`
+        : `l1 = ${fmt(b.l1)}, l2 = ${fmt(b.l2)}`;
+    const best = b ? `the best ${fmt(b.value)} at ${at} (ringed)` : `none is better than 0`;
     $("a-summary").textContent =
       `${answer.designs} designs, ${answer.nonzero} with a non-zero ${answer.metric}; ${best}.`;
   });

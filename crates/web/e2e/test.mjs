@@ -370,6 +370,38 @@ async function main() {
     });
   });
 
+  await step("the Atlas tab maps l2/l1 against L/l3 at l1 + l2, as the API; a cell loads its design", async () => {
+    const query = "total-length=1&ratio=0.5..2&palm=1..3&grasp-radius=0.3&grid=9";
+    const expected = await apiJson(base, `/api/atlas?${query}`);
+    await page.click("#tab-atlas");
+    await page.selectOption("#a-axes", "proportions");
+    check(await page.locator("#a-base-side").isHidden(), "the palm's input stays shown");
+    await page.locator("#a-total").fill("1");
+    await page.locator("#a-ratio").fill("0.5..2");
+    await page.locator("#a-palm").fill("1..3");
+    await page.locator("#a-grid").fill("9");
+    await page.click("#a-run");
+    await page.waitForFunction(() => document.querySelectorAll("#heatmap rect.cell").length === 81, null, {
+      timeout: 20000,
+    });
+    const said = await page.locator("#a-summary").textContent();
+    const b = expected.best;
+    check(said.includes(`l2/l1 = ${Number(b.l2_over_l1.toPrecision(6))}`), `the best shown: ${said}`);
+    // The centre cell: l2/l1 = 1.25, L/l3 = 2, so l1 = 1/2.25, l2 = 1.25/2.25, L = 0.6.
+    await page.locator("#heatmap rect.cell").nth(40).click();
+    await page.waitForSelector("#panel-workspace:not([hidden])", { timeout: 5000 });
+    const l1 = await page.locator("#ws-l1").inputValue();
+    const side = await page.locator("#ws-base-side").inputValue();
+    check(Math.abs(Number(l1) - 1 / 2.25) < 1e-6 && Math.abs(Number(side) - 0.6) < 1e-9, `loaded l1 = ${l1}, L = ${side}`);
+    await page.click("#tab-atlas");
+    await page.selectOption("#a-axes", "links");
+    await page.locator("#a-grid").fill("15");
+    await page.click("#a-run");
+    await page.waitForFunction(() => document.querySelectorAll("#heatmap rect.cell").length === 225, null, {
+      timeout: 20000,
+    });
+  });
+
   await step("an error is cleared when another tab's request succeeds", async () => {
     // The Workspace's error...
     await page.click("#tab-workspace");
