@@ -1,8 +1,11 @@
 //! The Type II loci of the report's hand at one orientation and working mode (issue 14's
-//! target: under 20 ms), at the default grid and a coarser one.
+//! target: under 20 ms), at the default grid and a coarser one; the conditioning map (under 50 ms
+//! at 200 × 200) and the singularity-free part about the pose.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use handsynth_actuation::{Actuated, GRID, MAP, Scheme, conditioning, trace_loci};
+use handsynth_actuation::{
+    Actuated, GRID, MAP, Scheme, conditioning, singularity_free, trace_loci,
+};
 use handsynth_workspace::{SymmetricHand, constant_orientation};
 use std::hint::black_box;
 
@@ -31,6 +34,25 @@ fn bench_loci(c: &mut Criterion) {
             });
         }
         let region = bbox.expect("a region");
+        // The singularity-free part about the pose, the loci given (the default grid).
+        let witness = constant_orientation(&hand, phi)
+            .expect("a workspace")
+            .witness
+            .expect("a pose")
+            .point;
+        let loci = trace_loci(&hand, phi, &scheme, bbox, GRID, Some(&mode)).expect("loci");
+        group.bench_function(format!("{actuated:?}/singularity_free_{GRID}"), |b| {
+            b.iter(|| {
+                singularity_free(
+                    black_box(&hand),
+                    phi,
+                    &scheme,
+                    &loci.modes[0],
+                    loci.resolution,
+                    witness,
+                )
+            })
+        });
         group.bench_function(format!("{actuated:?}/conditioning_{MAP}"), |b| {
             b.iter(|| conditioning(black_box(&hand), phi, &scheme, region, MAP, &mode[0], 1.0))
         });
