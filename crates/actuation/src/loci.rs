@@ -262,6 +262,68 @@ pub(crate) fn value(legs: &[Leg], p: Point, mode: &[i8]) -> Option<f64> {
     g(legs, p.x, p.y, mode, Point::new(0.0, 0.0))
 }
 
+/// An enclosure of `g`'s gradient over a box: `(∂g/∂x, ∂g/∂y)`, moments about the box's centre.
+type Gradient = (Interval, Interval);
+
+/// Whether `g` certainly has no zero in `x × y`, from `gradient`, an enclosure of its gradient
+/// over a box holding this one (moments about that box's centre: the determinant does not
+/// depend on the point moments are taken about, so the value may be taken about any).
+fn clears_with(legs: &[Leg], x: Interval, y: Interval, mode: &[i8], gradient: Gradient) -> bool {
+    let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
+    let Some(at_centre) = g(
+        legs,
+        Interval::point(cx),
+        Interval::point(cy),
+        mode,
+        Point::new(cx, cy),
+    ) else {
+        return false;
+    };
+    let (dx, dy) = gradient;
+    let bound = at_centre + dx * (x - Interval::point(cx)) + dy * (y - Interval::point(cy));
+    !bound.holds_zero()
+}
+
+/// [`bound`], with the gradient's enclosure it used (none where the plain bound sufficed).
+fn bound_with_gradient(
+    legs: &[Leg],
+    x: Interval,
+    y: Interval,
+    mode: &[i8],
+) -> Option<(Interval, Option<Gradient>)> {
+    let (one, zero) = (Interval::point(1.0), Interval::point(0.0));
+    let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
+    let origin = Point::new(cx, cy);
+    let plain = g(legs, x, y, mode, origin)?;
+    if !plain.holds_zero() {
+        return Some((plain, None));
+    }
+    let sx = Slope {
+        value: x,
+        dx: one,
+        dy: zero,
+    };
+    let sy = Slope {
+        value: y,
+        dx: zero,
+        dy: one,
+    };
+    let slope = g(legs, sx, sy, mode, origin)?;
+    let gradient = Some((slope.dx, slope.dy));
+    let Some(at_centre) = g(legs, Interval::point(cx), Interval::point(cy), mode, origin) else {
+        return Some((slope.value, gradient));
+    };
+    let centred =
+        at_centre + slope.dx * (x - Interval::point(cx)) + slope.dy * (y - Interval::point(cy));
+    Some((
+        Interval {
+            lo: centred.lo.max(slope.value.lo),
+            hi: centred.hi.min(slope.value.hi),
+        },
+        gradient,
+    ))
+}
+
 /// A bound of `g` over the box `x × y`: the centred form (the value at the centre, in
 /// intervals, plus the gradient's bound over the box times the box's offsets from it),
 /// narrowed by the plain interval bound; `None` where some finger certainly reaches no point.
@@ -280,6 +342,11 @@ pub(crate) fn bound(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Opti
     let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
     // Moments about the box's centre: the smallest near it.
     let origin = Point::new(cx, cy);
+    // The plain bound first, a quarter of the work: it clears many boxes alone.
+    let plain = g(legs, x, y, mode, origin)?;
+    if !plain.holds_zero() {
+        return Some(plain);
+    }
     let slope = g(legs, sx, sy, mode, origin)?;
     let Some(at_centre) = g(legs, Interval::point(cx), Interval::point(cy), mode, origin) else {
         return Some(slope.value);
@@ -434,21 +501,42 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             everywhere: true,
         };
     }
-    // Cells a quadtree cannot clear.
+    // Cells a quadtree cannot clear. A node is tried first with its parent's gradient
+    // enclosure (valid over the parent's box, so over its own) about its own centre: an interval
+    // value and two products, a fraction of a slope evaluation; only if that fails is its own
+    // bound (and gradient, for its children) computed.
     let mut leaves = Vec::new();
-    let mut stack = vec![(0usize, 0usize, square.grid)];
-    while let Some((i, j, size)) = stack.pop() {
+    let mut stack: Vec<(usize, usize, usize, Option<Gradient>)> =
+        vec![(0usize, 0usize, square.grid, None)];
+    while let Some((i, j, size, parent)) = stack.pop() {
         let (x, y) = square.cells(i as f64, j as f64, size as f64);
-        match bound(legs, x, y, &mode) {
-            None => continue,
-            Some(g) if !g.holds_zero() => continue,
-            Some(_) => {}
+        if parent.is_some_and(|p| clears_with(legs, x, y, &mode, p)) {
+            continue;
         }
-        if size == 1 {
-            leaves.push((i, j));
+        let gradient = match bound_with_gradient(legs, x, y, &mode) {
+            None => continue,
+            Some((g, _)) if !g.holds_zero() => continue,
+            Some((_, gradient)) => gradient.or(parent),
+        };
+        if size == 2 {
+            // The cells themselves are bounded only if their corners show no crossing: a cell
+            // a curve crosses needs no bound (most of the leaves, and of the time, otherwise).
+            leaves.extend([
+                (i, j, gradient),
+                (i + 1, j, gradient),
+                (i, j + 1, gradient),
+                (i + 1, j + 1, gradient),
+            ]);
+        } else if size == 1 {
+            leaves.push((i, j, gradient));
         } else {
             let h = size / 2;
-            stack.extend([(i, j, h), (i + h, j, h), (i, j + h, h), (i + h, j + h, h)]);
+            stack.extend([
+                (i, j, h, gradient),
+                (i + h, j, h, gradient),
+                (i, j + h, h, gradient),
+                (i + h, j + h, h, gradient),
+            ]);
         }
     }
     // The corners' values: NaN not yet computed, infinite outside the mode's workspace.
@@ -470,7 +558,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
     let mut crossings: HashMap<usize, Option<Point>> = HashMap::new();
     let mut segments: Vec<(usize, usize)> = Vec::new();
     let mut uncertain = Vec::new();
-    for &(i, j) in &leaves {
+    for &(i, j, parent) in &leaves {
         let g = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
         if g.iter().any(|v| v.is_infinite()) {
             continue;
@@ -490,6 +578,12 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             .filter(|&k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0))
             .collect();
         if changes.is_empty() {
+            let (x, y) = square.cells(i as f64, j as f64, 1.0);
+            if parent.is_some_and(|p| clears_with(legs, x, y, &mode, p))
+                || bound(legs, x, y, &mode).is_none_or(|g| !g.holds_zero())
+            {
+                continue;
+            }
             if !cleared(legs, square, i, j, &mode) {
                 let (x, y) = square.cells(i as f64, j as f64, 1.0);
                 uncertain.push([x.lo, y.lo, x.hi, y.hi]);
