@@ -501,64 +501,71 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             everywhere: true,
         };
     }
-    // Cells a quadtree cannot clear. A node is tried first with its parent's gradient
-    // enclosure (valid over the parent's box, so over its own) about its own centre: an interval
-    // value and two products, a fraction of a slope evaluation; only if that fails is its own
-    // bound (and gradient, for its children) computed.
+    // Cells a quadtree cannot clear, its larger nodes on all cores.
     let mut leaves = Vec::new();
-    let mut stack: Vec<(usize, usize, usize, Option<Gradient>)> =
-        vec![(0usize, 0usize, square.grid, None)];
-    while let Some((i, j, size, parent)) = stack.pop() {
-        let (x, y) = square.cells(i as f64, j as f64, size as f64);
-        if parent.is_some_and(|p| clears_with(legs, x, y, &mode, p)) {
-            continue;
-        }
-        let gradient = match bound_with_gradient(legs, x, y, &mode) {
-            None => continue,
-            Some((g, _)) if !g.holds_zero() => continue,
-            Some((_, gradient)) => gradient.or(parent),
-        };
-        if size == 2 {
-            // The cells themselves are bounded only if their corners show no crossing: a cell
-            // a curve crosses needs no bound (most of the leaves, and of the time, otherwise).
-            leaves.extend([
-                (i, j, gradient),
-                (i + 1, j, gradient),
-                (i, j + 1, gradient),
-                (i + 1, j + 1, gradient),
-            ]);
-        } else if size == 1 {
-            leaves.push((i, j, gradient));
-        } else {
-            let h = size / 2;
-            stack.extend([
-                (i, j, h, gradient),
-                (i + h, j, h, gradient),
-                (i, j + h, h, gradient),
-                (i + h, j + h, h, gradient),
-            ]);
-        }
-    }
-    // The corners' values: NaN not yet computed, infinite outside the mode's workspace.
+    quadtree(legs, square, &mode, (0, 0, square.grid), None, &mut leaves);
+    // The corners' values, every leaf's, on all cores: infinite outside the mode's workspace.
     let side = square.grid + 1;
-    let mut corners = vec![f64::NAN; side * side];
-    let mut at = |i: usize, j: usize| -> f64 {
-        let k = j * side + i;
-        if corners[k].is_nan() {
-            let p = square.corner(i, j);
-            corners[k] = if in_mode(legs, p, &mode) {
+    let mut needed: Vec<usize> = leaves
+        .iter()
+        .flat_map(|&(i, j, _)| {
+            let k = j * side + i;
+            [k, k + 1, k + side, k + side + 1]
+        })
+        .collect();
+    needed.sort_unstable();
+    needed.dedup();
+    let values: Vec<f64> = needed
+        .par_iter()
+        .map(|&k| {
+            let p = square.corner(k % side, k / side);
+            if in_mode(legs, p, &mode) {
                 value(legs, p, &mode).unwrap_or(f64::INFINITY)
             } else {
                 f64::INFINITY
-            };
-        }
-        corners[k]
-    };
+            }
+        })
+        .collect();
+    let mut corners = vec![f64::INFINITY; side * side];
+    for (&k, v) in needed.iter().zip(values) {
+        corners[k] = v;
+    }
+    let at = |i: usize, j: usize| corners[j * side + i];
+    // The leaves no curve crosses: certainly free of zeros (cleared), or not (uncertain), on
+    // all cores; `None` for the others.
+    let verdicts: Vec<Option<bool>> = leaves
+        .par_iter()
+        .map(|&(i, j, parent)| {
+            let g = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+            let crossed = (0..4).any(|k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0));
+            if crossed || g.iter().any(|v| v.is_infinite()) {
+                return None;
+            }
+            let (x, y) = square.cells(i as f64, j as f64, 1.0);
+            Some(
+                parent.is_some_and(|p| clears_with(legs, x, y, &mode, p))
+                    || bound(legs, x, y, &mode).is_none_or(|g| !g.holds_zero())
+                    || cleared(legs, square, i, j, &mode),
+            )
+        })
+        .collect();
     let close = VERTEX * scale;
-    let mut crossings: HashMap<usize, Option<Point>> = HashMap::new();
-    let mut segments: Vec<(usize, usize)> = Vec::new();
+    // The cell edges a curve crosses (each once: id, ends, g at the first) and the pairs of
+    // them each crossed cell joins, in the leaves' order.
+    let mut wanted: Vec<(usize, (usize, usize), (usize, usize), f64)> = Vec::new();
+    let mut wanted_ids: std::collections::HashSet<usize> = std::collections::HashSet::new();
+    let mut joined: Vec<(usize, usize)> = Vec::new();
     let mut uncertain = Vec::new();
-    for &(i, j, parent) in &leaves {
+    for (&(i, j, _), verdict) in leaves.iter().zip(&verdicts) {
+        match verdict {
+            Some(true) => continue,
+            Some(false) => {
+                let (x, y) = square.cells(i as f64, j as f64, 1.0);
+                uncertain.push([x.lo, y.lo, x.hi, y.hi]);
+                continue;
+            }
+            None => {}
+        }
         let g = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
         if g.iter().any(|v| v.is_infinite()) {
             continue;
@@ -577,31 +584,10 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         let changes: Vec<usize> = (0..4)
             .filter(|&k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0))
             .collect();
-        if changes.is_empty() {
-            let (x, y) = square.cells(i as f64, j as f64, 1.0);
-            if parent.is_some_and(|p| clears_with(legs, x, y, &mode, p))
-                || bound(legs, x, y, &mode).is_none_or(|g| !g.holds_zero())
-            {
-                continue;
-            }
-            if !cleared(legs, square, i, j, &mode) {
-                let (x, y) = square.cells(i as f64, j as f64, 1.0);
-                uncertain.push([x.lo, y.lo, x.hi, y.hi]);
-            }
-            continue;
-        }
         for &k in &changes {
-            crossings.entry(id(k)).or_insert_with(|| {
-                let (a, b) = (corner[k], corner[(k + 1) % 4]);
-                bisect(
-                    legs,
-                    square.corner(a.0, a.1),
-                    square.corner(b.0, b.1),
-                    g[k],
-                    &mode,
-                    close,
-                )
-            });
+            if wanted_ids.insert(id(k)) {
+                wanted.push((id(k), corner[k], corner[(k + 1) % 4], g[k]));
+            }
         }
         let pairs: Vec<(usize, usize)> = match changes.as_slice() {
             [a, b] => vec![(*a, *b)],
@@ -617,13 +603,27 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             }
             _ => Vec::new(),
         };
-        for (a, b) in pairs {
-            let (ea, eb) = (id(a), id(b));
-            if crossings[&ea].is_some() && crossings[&eb].is_some() {
-                segments.push((ea, eb));
-            }
-        }
+        joined.extend(pairs.into_iter().map(|(a, b)| (id(a), id(b))));
     }
+    // Every crossing bisected, on all cores; a segment kept where both its ends were found.
+    let found: Vec<Option<Point>> = wanted
+        .par_iter()
+        .map(|&(_, a, b, ga)| {
+            bisect(
+                legs,
+                square.corner(a.0, a.1),
+                square.corner(b.0, b.1),
+                ga,
+                &mode,
+                close,
+            )
+        })
+        .collect();
+    let crossings: HashMap<usize, Option<Point>> = wanted.iter().map(|w| w.0).zip(found).collect();
+    let segments: Vec<(usize, usize)> = joined
+        .into_iter()
+        .filter(|(a, b)| crossings[a].is_some() && crossings[b].is_some())
+        .collect();
     let chained = chain(&segments, &crossings);
     let curves = follow_to_edge(legs, &mode, chained, square.cell, close);
     ModeLoci {
@@ -632,6 +632,67 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         unresolved: uncertain.len(),
         uncertain,
         everywhere: false,
+    }
+}
+
+/// A cell of the grid the quadtree leaves, `(i, j)`, with the gradient enclosure of the node
+/// that left it.
+type Leaf = (usize, usize, Option<Gradient>);
+
+/// Nodes of this side or more split their children over the cores.
+const PARALLEL: usize = 64;
+
+/// The cells of node `(i, j, size)` that the quadtree cannot clear, appended to `out` in a
+/// fixed order (so the answer does not depend on the threads). A node is tried first with its
+/// parent's gradient enclosure (valid over the parent's box, so over its own) about its own
+/// centre: an interval value and two products, a fraction of a slope evaluation; only if that
+/// fails is its own bound (and gradient, for its children) computed. The cells of a node of two
+/// are left unbounded: a cell a curve crosses needs no bound (its corners show it), and the
+/// others are bounded with the corners known.
+fn quadtree(
+    legs: &[Leg],
+    square: &Square,
+    mode: &[i8],
+    (i, j, size): (usize, usize, usize),
+    parent: Option<Gradient>,
+    out: &mut Vec<Leaf>,
+) {
+    let (x, y) = square.cells(i as f64, j as f64, size as f64);
+    if parent.is_some_and(|p| clears_with(legs, x, y, mode, p)) {
+        return;
+    }
+    let gradient = match bound_with_gradient(legs, x, y, mode) {
+        None => return,
+        Some((g, _)) if !g.holds_zero() => return,
+        Some((_, gradient)) => gradient.or(parent),
+    };
+    match size {
+        1 => out.push((i, j, gradient)),
+        2 => out.extend([
+            (i, j, gradient),
+            (i + 1, j, gradient),
+            (i, j + 1, gradient),
+            (i + 1, j + 1, gradient),
+        ]),
+        _ => {
+            let h = size / 2;
+            let children = [(i, j, h), (i + h, j, h), (i, j + h, h), (i + h, j + h, h)];
+            if size >= PARALLEL {
+                let parts: Vec<Vec<Leaf>> = children
+                    .par_iter()
+                    .map(|&c| {
+                        let mut part = Vec::new();
+                        quadtree(legs, square, mode, c, gradient, &mut part);
+                        part
+                    })
+                    .collect();
+                out.extend(parts.into_iter().flatten());
+            } else {
+                for c in children {
+                    quadtree(legs, square, mode, c, gradient, out);
+                }
+            }
+        }
     }
 }
 

@@ -327,3 +327,34 @@ fn redundant_and_under_actuated_schemes_are_said_so() {
         })
     ));
 }
+
+#[test]
+fn the_loci_are_the_same_on_one_thread_and_on_all() {
+    // The quadtree's larger nodes and the leaves' bounds run on all cores; the curves must not
+    // depend on it.
+    let hand = report_hand();
+    let phi = 20f64.to_radians();
+    let w = constant_orientation(&hand, phi).expect("a workspace");
+    let scheme = Scheme::uniform(Actuated::Base, 3);
+    let trace = || {
+        trace_loci(
+            &hand,
+            phi,
+            &scheme,
+            w.region.bbox,
+            128,
+            Some(&[vec![1, -1, 1]]),
+        )
+        .expect("three actuators")
+    };
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a pool")
+        .install(trace);
+    let all = trace();
+    let (a, b) = (&one.modes[0], &all.modes[0]);
+    assert_eq!(a.unresolved, b.unresolved);
+    assert_eq!(a.uncertain, b.uncertain);
+    assert_eq!(a.curves, b.curves);
+}
