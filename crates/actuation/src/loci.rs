@@ -552,7 +552,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
     let close = VERTEX * scale;
     // The cell edges a curve crosses (each once: id, ends, g at the first) and the pairs of
     // them each crossed cell joins, in the leaves' order.
-    let mut wanted: Vec<(usize, (usize, usize), (usize, usize), f64)> = Vec::new();
+    let mut wanted: Vec<Crossed> = Vec::new();
     let mut wanted_ids: std::collections::HashSet<usize> = std::collections::HashSet::new();
     let mut joined: Vec<(usize, usize)> = Vec::new();
     let mut uncertain = Vec::new();
@@ -634,6 +634,9 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         everywhere: false,
     }
 }
+
+/// A cell edge a curve crosses: its id, its two corners, and `g` at the first.
+type Crossed = (usize, (usize, usize), (usize, usize), f64);
 
 /// A cell of the grid the quadtree leaves, `(i, j)`, with the gradient enclosure of the node
 /// that left it.
