@@ -254,15 +254,20 @@ pub(crate) struct OptimizeArgs {
     /// Orientations A..B, degrees: for total-area (required) and volume (default: a full turn).
     #[arg(long, value_name = "A..B", value_parser = parse_angle_range, allow_hyphen_values = true)]
     pub(crate) phi_range: Option<(f64, f64)>,
-    /// Side L of the base triangle, or a range A..B: a variable.
+    /// Side L of the base triangle, or a range A..B: a variable (or --hand FILE, any hand whose
+    /// numbers written "A..B" are the variables).
     #[arg(long, value_name = "L|A..B", value_parser = parse_dimension, allow_hyphen_values = true)]
-    pub(crate) base_side: (f64, f64),
+    pub(crate) base_side: Option<(f64, f64)>,
     /// Link lengths l1,l2 of every finger, each a length or a range A..B (a variable).
     #[arg(long, value_name = "L1,L2", value_parser = parse_dimensions, allow_hyphen_values = true)]
-    pub(crate) links: ::std::vec::Vec<(f64, f64)>,
+    pub(crate) links: Option<::std::vec::Vec<(f64, f64)>>,
     /// Circumradius l3 of the grasp triangle (the object's size), or a range A..B: a variable.
     #[arg(long, value_name = "L3|A..B", value_parser = parse_dimension, allow_hyphen_values = true)]
-    pub(crate) grasp_radius: (f64, f64),
+    pub(crate) grasp_radius: Option<(f64, f64)>,
+    /// Instead of the symmetric hand: a hand file whose numbers written as the string "A..B"
+    /// are the variables (links = ["0.4..0.8", 0.4]).
+    #[arg(long, value_name = "FILE")]
+    pub(crate) hand: Option<std::path::PathBuf>,
     /// Fix l1 + l2 to this length: l2 is what l1 leaves of it (the design trades their ratio).
     #[arg(long, value_name = "L", value_parser = parse_length, allow_hyphen_values = true)]
     pub(crate) total_length: Option<f64>,

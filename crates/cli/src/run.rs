@@ -67,6 +67,20 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
                 base_side: args.base_side,
                 links: args.links.clone(),
                 grasp_radius: args.grasp_radius,
+                hand: args
+                    .hand
+                    .as_ref()
+                    .map(|path| {
+                        std::fs::read_to_string(path)
+                            .map(|text| HandFile {
+                                name: path.display().to_string(),
+                                text,
+                            })
+                            .map_err(|e| {
+                                BadInput(format!("cannot read hand file '{}': {e}", path.display()))
+                            })
+                    })
+                    .transpose()?,
                 total_length: args.total_length,
                 actuated: args.actuated.clone(),
                 seed: args.seed,

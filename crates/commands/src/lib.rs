@@ -181,7 +181,7 @@ impl Request {
             "chart" => Request::Chart(ChartRequest::from_query(&query)?),
             "orientation" => Request::Orientation(OrientationRequest::from_query(&query, hand)?),
             "atlas" => Request::Atlas(AtlasRequest::from_query(&query)?),
-            _ => Request::Optimize(OptimizeRequest::from_query(&query)?),
+            _ => Request::Optimize(OptimizeRequest::from_query(&query, hand)?),
         })
     }
 

@@ -7,14 +7,15 @@ use std::time::Instant;
 
 use handsynth_actuation::Actuated;
 use handsynth_design::{
-    AtlasCheck, DesignSpace, Dimension, FREE_GRID, MAP_GRID, Metric, Objective, Run, Settings,
-    VOLUME_STEP_DEG, optimize as maximise,
+    AtlasCheck, DesignSpace, Dimension, FREE_GRID, HandSpace, MAP_GRID, Metric, Objective, Run,
+    Settings, VOLUME_STEP_DEG, optimize as maximise, optimize_hand,
 };
 use handsynth_workspace::degrees_to_radians;
 use serde::Serialize;
 
 use crate::Format;
 use crate::error::{Error, Result, bad_value};
+use crate::hand::HandFile;
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::table::{Table, json, markdown_text, num, tex_comment};
 use crate::values::{
@@ -58,7 +59,7 @@ const OPTIMIZE_OWN: [OptionSpec; 11] = [
     OptionSpec::new(
         "base-side",
         ValueKind::Dimension,
-        "Side L of the base triangle, or a range A..B: a variable.",
+        "Side L of the base triangle, or a range A..B: a variable (or --hand FILE, any hand whose numbers written \"A..B\" are the variables).",
     )
     .with_example("0.5..2"),
     OptionSpec::new(
@@ -106,7 +107,7 @@ pub const OPTIMIZE: CommandSpec = CommandSpec {
     name: "optimize",
     about: "The dimensions of the report's symmetric hand that maximise a metric: every dimension given as a range A..B is a variable; seeded multi-start Nelder–Mead, beside the best cell of an atlas over the same space.",
     groups: &[&OPTIMIZE_OWN],
-    takes_hand: false,
+    takes_hand: true,
     draws: true,
     tabulates: false,
 };
@@ -120,12 +121,15 @@ pub struct OptimizeRequest {
     pub phi: Option<f64>,
     /// Degrees.
     pub phi_range: Option<(f64, f64)>,
-    /// `L`: `(A, B)`, equal when fixed.
-    pub base_side: (f64, f64),
-    /// `l1`, `l2`, each `(A, B)`.
-    pub links: Vec<(f64, f64)>,
-    /// `l3`.
-    pub grasp_radius: (f64, f64),
+    /// `L`: `(A, B)`, equal when fixed (the symmetric hand).
+    pub base_side: Option<(f64, f64)>,
+    /// `l1`, `l2`, each `(A, B)` (the symmetric hand).
+    pub links: Option<Vec<(f64, f64)>>,
+    /// `l3` (the symmetric hand).
+    pub grasp_radius: Option<(f64, f64)>,
+    /// Instead of the symmetric hand: a hand file whose numbers written `"A..B"` are the
+    /// variables.
+    pub hand: Option<HandFile>,
     /// `l1 + l2`, if fixed.
     pub total_length: Option<f64>,
     /// `base` or `elbow`.
@@ -140,14 +144,15 @@ pub struct OptimizeRequest {
 
 impl OptimizeRequest {
     /// The request a query describes.
-    pub fn from_query(query: &Query) -> Result<OptimizeRequest> {
+    pub fn from_query(query: &Query, hand: Option<HandFile>) -> Result<OptimizeRequest> {
         Ok(OptimizeRequest {
             metric: query.value_or("metric", |t| parse_choice(t, &OPTIMIZE_METRICS))?,
             phi: query.value("phi", parse_angle)?,
             phi_range: query.value("phi-range", parse_angle_range)?,
-            base_side: query.required("base-side", parse_dimension)?,
-            links: query.required("links", parse_dimensions)?,
-            grasp_radius: query.required("grasp-radius", parse_dimension)?,
+            base_side: query.value("base-side", parse_dimension)?,
+            links: query.value("links", parse_dimensions)?,
+            grasp_radius: query.value("grasp-radius", parse_dimension)?,
+            hand,
             total_length: query.value("total-length", parse_length)?,
             actuated: query.value("actuated", |t| parse_choice(t, &DRIVEN))?,
             seed: query.value("seed", parse_seed)?,
@@ -177,12 +182,65 @@ impl OptimizeRequest {
     }
 
     /// The space, the objective and the settings, every option checked against the metric.
-    fn parts(&self) -> Result<(DesignSpace, Objective, Settings)> {
+    fn parts(&self) -> Result<(Searched, Objective, Settings)> {
         let metric = self.metric()?;
-        let [l1, l2] = self.links[..] else {
+        let given: Vec<&str> = [
+            ("--base-side", self.base_side.is_some()),
+            ("--links", self.links.is_some()),
+            ("--grasp-radius", self.grasp_radius.is_some()),
+            ("--total-length", self.total_length.is_some()),
+        ]
+        .into_iter()
+        .filter(|(_, g)| *g)
+        .map(|(n, _)| n)
+        .collect();
+        let searched = match (&self.hand, &self.base_side, &self.links, &self.grasp_radius) {
+            (Some(file), ..) => {
+                if !given.is_empty() {
+                    return Err(Error::BadInput(format!(
+                        "{}: the hand file gives the hand (its numbers written \"A..B\" are the variables): give --hand or the symmetric hand's dimensions, not both",
+                        given.join(", ")
+                    )));
+                }
+                Searched::File(
+                    HandSpace::parse(&file.text)
+                        .map_err(|e| Error::BadInput(format!("hand file '{}': {e}", file.name)))?,
+                )
+            }
+            (None, Some(base), Some(links), Some(l3)) => {
+                Searched::Symmetric(self.symmetric(*base, links, *l3)?)
+            }
+            _ => {
+                let missing: Vec<&str> = [
+                    ("--base-side", self.base_side.is_none()),
+                    ("--links", self.links.is_none()),
+                    ("--grasp-radius", self.grasp_radius.is_none()),
+                ]
+                .into_iter()
+                .filter(|(_, m)| *m)
+                .map(|(n, _)| n)
+                .collect();
+                return Err(Error::BadInput(format!(
+                    "missing {}: give the symmetric hand's --base-side, --links and --grasp-radius (ranges A..B are the variables), or --hand FILE",
+                    missing.join(", ")
+                )));
+            }
+        };
+        let (objective, settings) = self.objective_and_settings(metric)?;
+        Ok((searched, objective, settings))
+    }
+
+    /// The symmetric hand's space.
+    fn symmetric(
+        &self,
+        base_side: (f64, f64),
+        links: &[(f64, f64)],
+        grasp_radius: (f64, f64),
+    ) -> Result<DesignSpace> {
+        let [l1, l2] = links[..] else {
             return Err(bad_value(
                 "--links",
-                self.links
+                links
                     .iter()
                     .map(|(a, b)| {
                         if a == b {
@@ -196,6 +254,25 @@ impl OptimizeRequest {
                 "expected two, l1,l2 (each a length or a range A..B)",
             ));
         };
+        let dimension = |(a, b): (f64, f64)| {
+            if a == b {
+                Dimension::Fixed(a)
+            } else {
+                Dimension::Between(a, b)
+            }
+        };
+        let space = DesignSpace {
+            base_side: dimension(base_side),
+            l1: dimension(l1),
+            l2: dimension(l2),
+            grasp_radius: dimension(grasp_radius),
+            total_length: self.total_length,
+        };
+        Ok(space)
+    }
+
+    /// The objective and the settings, every option checked against the metric.
+    fn objective_and_settings(&self, metric: Metric) -> Result<(Objective, Settings)> {
         let uses_phi = matches!(metric, Metric::Area | Metric::SingularityFree | Metric::Gci);
         if let (false, Some(phi)) = (uses_phi, self.phi) {
             return Err(bad_value(
@@ -246,20 +323,6 @@ impl OptimizeRequest {
                 "expected 1 to 10000",
             ));
         }
-        let dimension = |(a, b): (f64, f64)| {
-            if a == b {
-                Dimension::Fixed(a)
-            } else {
-                Dimension::Between(a, b)
-            }
-        };
-        let space = DesignSpace {
-            base_side: dimension(self.base_side),
-            l1: dimension(l1),
-            l2: dimension(l2),
-            grasp_radius: dimension(self.grasp_radius),
-            total_length: self.total_length,
-        };
         let objective = Objective {
             metric,
             phi: degrees_to_radians(self.phi.unwrap_or(0.0)),
@@ -277,17 +340,25 @@ impl OptimizeRequest {
             max_iterations: u64::from(iterations),
             ..Settings::default()
         };
-        Ok((space, objective, settings))
+        Ok((objective, settings))
     }
 
     /// Checks everything a request can be refused for, before any work.
     pub fn validate(&self) -> Result<()> {
-        let (space, _, _) = self.parts()?;
-        space
-            .variables()
-            .map(|_| ())
-            .map_err(|e| Error::BadInput(e.to_string()))
+        match self.parts()?.0 {
+            Searched::Symmetric(space) => space
+                .variables()
+                .map(|_| ())
+                .map_err(|e| Error::BadInput(e.to_string())),
+            Searched::File(_) => Ok(()),
+        }
     }
+}
+
+/// What an optimisation searches: the symmetric hand's dimensions, or a hand file's ranges.
+enum Searched {
+    Symmetric(DesignSpace),
+    File(HandSpace),
 }
 
 /// The best design, with the ratios a designer reads.
@@ -315,8 +386,14 @@ pub struct OptimizeAnswer {
     pub metric: &'static str,
     /// Its value at the best design.
     pub value: f64,
-    /// The best design.
-    pub design: DesignRow,
+    /// The best design of the symmetric hand (`null` for a hand file: see `best` and
+    /// `hand_toml`).
+    pub design: Option<DesignRow>,
+    /// The variables' values at the best design, in order.
+    pub best: Vec<f64>,
+    /// For a hand file: the best hand, as a hand file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hand_toml: Option<String>,
     /// The orientation of the metric, degrees, where it takes one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub phi_deg: Option<f64>,
@@ -326,8 +403,9 @@ pub struct OptimizeAnswer {
     /// The driven joint, for the actuated metrics.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub actuated: Option<&'static str>,
-    /// The variables, by name, and their bounds.
-    pub variables: Vec<&'static str>,
+    /// The variables, by name (`base_side`, `l1`, `l2`, `l3`; for a hand file where each range
+    /// stands, `finger[2].links[1]`, 1-based), and their bounds.
+    pub variables: Vec<String>,
     /// Their bounds, in order.
     pub bounds: Vec<[f64; 2]>,
     /// `l1 + l2`, if fixed.
@@ -354,18 +432,59 @@ pub fn optimize(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<OptimizeAnswer> {
     let started = Instant::now();
-    let (space, objective, settings) = args.parts()?;
-    let found = maximise(
-        &space,
-        &objective,
-        &settings,
-        progress,
-        &AtomicBool::new(false),
-    )
-    .map_err(|e| Error::BadInput(e.to_string()))?;
+    let (searched, objective, settings) = args.parts()?;
+    let never = AtomicBool::new(false);
+    let bad = |e: handsynth_design::DesignError| Error::BadInput(e.to_string());
+    let found = match &searched {
+        Searched::Symmetric(space) => {
+            let o = maximise(space, &objective, &settings, progress, &never).map_err(bad)?;
+            let design = DesignRow {
+                base_side: o.base_side,
+                l1: o.l1,
+                l2: o.l2,
+                l3: o.grasp_radius,
+                l2_over_l1: o.l2 / o.l1,
+                palm_over_object: (o.grasp_radius > 0.0).then(|| o.base_side / o.grasp_radius),
+            };
+            let best = o
+                .runs
+                .iter()
+                .max_by(|a, b| a.value.total_cmp(&b.value))
+                .map(|r| r.best.clone())
+                .unwrap_or_default();
+            Found {
+                variables: o.variables.iter().map(|v| (*v).to_owned()).collect(),
+                bounds: o.bounds,
+                best,
+                value: o.value,
+                evaluations: o.evaluations,
+                runs: o.runs,
+                atlas: o.atlas,
+                design: Some(design),
+                hand_toml: None,
+            }
+        }
+        Searched::File(space) => {
+            let o = optimize_hand(space, &objective, &settings, progress, &never).map_err(bad)?;
+            Found {
+                variables: o.variables,
+                bounds: o.bounds,
+                best: o.best,
+                value: o.value,
+                evaluations: o.evaluations,
+                runs: o.runs,
+                atlas: o.atlas,
+                design: None,
+                hand_toml: Some(o.hand_toml),
+            }
+        }
+    };
     let metric = objective.metric;
     let method = match metric {
-        Metric::Area => "the exact area (the area kernel of three annuli)".to_owned(),
+        Metric::Area if found.design.is_some() => {
+            "the exact area (the area kernel of three annuli)".to_owned()
+        }
+        Metric::Area => "the exact area (the arc engine)".to_owned(),
         Metric::Orientation => "the exact orientation intervals".to_owned(),
         Metric::TotalArea => "the exact total-orientation workspace".to_owned(),
         Metric::Volume => {
@@ -387,15 +506,9 @@ pub fn optimize(
     Ok(OptimizeAnswer {
         metric: metric.name(),
         value: found.value,
-        design: DesignRow {
-            base_side: found.base_side,
-            l1: found.l1,
-            l2: found.l2,
-            l3: found.grasp_radius,
-            l2_over_l1: found.l2 / found.l1,
-            palm_over_object: (found.grasp_radius > 0.0)
-                .then(|| found.base_side / found.grasp_radius),
-        },
+        design: found.design,
+        best: found.best,
+        hand_toml: found.hand_toml,
         phi_deg: takes_phi.then(|| args.phi.unwrap_or(0.0)),
         phi_range_deg: range,
         actuated: args.is_actuated().then_some(match objective.actuated {
@@ -412,6 +525,19 @@ pub fn optimize(
         method,
         seconds: started.elapsed().as_secs_f64(),
     })
+}
+
+/// What either search found, as the answer gives it.
+struct Found {
+    variables: Vec<String>,
+    bounds: Vec<[f64; 2]>,
+    best: Vec<f64>,
+    value: f64,
+    evaluations: usize,
+    runs: Vec<Run>,
+    atlas: AtlasCheck,
+    design: Option<DesignRow>,
+    hand_toml: Option<String>,
 }
 
 /// The metric's name for people.
@@ -491,20 +617,38 @@ impl OptimizeAnswer {
             ));
         }
         out.push('\n');
-        out.push_str(&format!(
-            "Best: {} = {} at L = {}, l1 = {}, l2 = {}, l3 = {}\n",
-            self.metric,
-            num(self.value, 9),
-            num(d.base_side, 6),
-            num(d.l1, 6),
-            num(d.l2, 6),
-            num(d.l3, 6)
-        ));
-        out.push_str(&format!(
-            "      l2/l1 = {}, palm/object L/l3 = {}\n",
-            num(d.l2_over_l1, 4),
-            d.palm_over_object.map_or("—".to_owned(), |r| num(r, 4))
-        ));
+        match d {
+            Some(d) => {
+                out.push_str(&format!(
+                    "Best: {} = {} at L = {}, l1 = {}, l2 = {}, l3 = {}\n",
+                    self.metric,
+                    num(self.value, 9),
+                    num(d.base_side, 6),
+                    num(d.l1, 6),
+                    num(d.l2, 6),
+                    num(d.l3, 6)
+                ));
+                out.push_str(&format!(
+                    "      l2/l1 = {}, palm/object L/l3 = {}\n",
+                    num(d.l2_over_l1, 4),
+                    d.palm_over_object.map_or("—".to_owned(), |r| num(r, 4))
+                ));
+            }
+            None => {
+                let at: Vec<String> = self
+                    .variables
+                    .iter()
+                    .zip(&self.best)
+                    .map(|(v, x)| format!("{v} = {}", num(*x, 6)))
+                    .collect();
+                out.push_str(&format!(
+                    "Best: {} = {} at {}\n",
+                    self.metric,
+                    num(self.value, 9),
+                    at.join(", ")
+                ));
+            }
+        }
         let agree = self
             .runs
             .iter()
@@ -532,6 +676,10 @@ impl OptimizeAnswer {
             at.join(", "),
             num(a.gap, 3)
         ));
+        if let Some(toml) = &self.hand_toml {
+            out.push_str("The best hand, as a hand file:\n");
+            out.push_str(toml);
+        }
         // (The time is in the JSON only: the text of a run repeats.)
         out.push('\n');
         out

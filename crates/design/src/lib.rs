@@ -13,12 +13,17 @@
 //! | which dimensions vary, between which bounds; a point of the space as a hand | [`DesignSpace`], [`Dimension`], [`Variable`] |
 //! | what to maximise, and its value for a hand | [`Metric`], [`Objective`] |
 //! | the seeded multi-start optimisation, its runs and the atlas beside it | [`optimize()`] → [`Optimum`], [`Run`], [`AtlasCheck`], [`Settings`] |
+//! | the same over a hand file whose numbers may be ranges `"A..B"` | [`HandSpace`], [`optimize_hand()`] → [`HandOptimum`] |
 //! | bad input | [`DesignError`] |
 
+mod hand_space;
 mod metric;
 mod optimize;
 mod space;
 
+pub use hand_space::HandSpace;
 pub use metric::{FREE_GRID, MAP_GRID, Metric, Objective, VOLUME_STEP_DEG};
-pub use optimize::{ATLAS_DESIGNS, AtlasCheck, Optimum, Run, Settings, optimize};
+pub use optimize::{
+    ATLAS_DESIGNS, AtlasCheck, HandOptimum, Optimum, Run, Settings, optimize, optimize_hand,
+};
 pub use space::{DesignError, DesignSpace, Dimension, Variable};

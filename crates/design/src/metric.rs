@@ -5,7 +5,8 @@ use std::f64::consts::PI;
 use handsynth_actuation::{Actuated, Scheme, conditioning, singularity_free, trace_loci};
 use handsynth_workspace::kernel::symmetric_area;
 use handsynth_workspace::{
-    Outcome, SymmetricHand, constant_orientation, feasible_orientations, total_orientation,
+    Outcome, PlanarHand, SymmetricHand, constant_orientation, feasible_orientations,
+    total_orientation,
 };
 use serde::Serialize;
 
@@ -114,24 +115,78 @@ impl Objective {
     }
 
     fn actuated_value(&self, hand: &SymmetricHand) -> Option<f64> {
-        let planar = hand.hand().ok()?;
-        let w = constant_orientation(&planar, self.phi).ok()?;
+        self.actuated_planar(&hand.hand().ok()?)
+    }
+
+    /// The metric's value for any planar hand (a hand file); 0 where it has no workspace or the
+    /// metric no value. The exact engine throughout (the symmetric hand's kernel is faster).
+    pub fn value_of(&self, hand: &PlanarHand) -> f64 {
+        let v = self.raw_planar(hand).unwrap_or(0.0);
+        if v.is_finite() { v.max(0.0) } else { 0.0 }
+    }
+
+    fn raw_planar(&self, hand: &PlanarHand) -> Option<f64> {
+        let area = |phi: f64| {
+            constant_orientation(hand, phi).ok().map_or(0.0, |w| {
+                if w.outcome == Outcome::Region {
+                    w.region.area
+                } else {
+                    0.0
+                }
+            })
+        };
+        match self.metric {
+            Metric::Area => Some(area(self.phi)),
+            Metric::Orientation => Some(feasible_orientations(hand).ok()?.total.to_degrees()),
+            Metric::TotalArea => {
+                let (a, b) = self.phi_range?;
+                let total = total_orientation(hand, a, b).ok()?;
+                Some(if total.outcome == Outcome::Region {
+                    total.region.area
+                } else {
+                    0.0
+                })
+            }
+            Metric::Volume => {
+                let (a, b) = self.phi_range.unwrap_or((-PI, PI));
+                Some(simpson(area, a, b))
+            }
+            Metric::SingularityFree | Metric::Gci => self.actuated_planar(hand),
+        }
+    }
+
+    fn actuated_planar(&self, planar: &PlanarHand) -> Option<f64> {
+        let w = constant_orientation(planar, self.phi).ok()?;
         if w.outcome != Outcome::Region {
             return Some(0.0);
         }
         let bbox = w.region.bbox?;
-        // The mode of the pose `workspace` shows for a hand without limits: elbow a throughout.
-        let mode = vec![-1i8; 3];
-        let scheme = Scheme::uniform(self.actuated, 3);
+        let n = planar.fingers.len();
+        // The mode of the pose `workspace` shows: the interference check's, else elbow a
+        // throughout.
+        let mode: Vec<i8> = match w.witness.as_ref().and_then(|w| w.interference.as_ref()) {
+            Some(i) => i
+                .modes
+                .iter()
+                .map(|&m| if m == 0 { -1 } else { 1 })
+                .collect(),
+            None => vec![-1; n],
+        };
+        let scheme = Scheme::uniform(self.actuated, n);
         if self.metric == Metric::Gci {
-            let length = hand.l1 + hand.l2;
-            return conditioning(&planar, self.phi, &scheme, bbox, MAP_GRID, &mode, length)
+            let length = planar
+                .fingers
+                .iter()
+                .map(|f| f.links.iter().sum::<f64>())
+                .sum::<f64>()
+                / n.max(1) as f64;
+            return conditioning(planar, self.phi, &scheme, bbox, MAP_GRID, &mode, length)
                 .ok()
                 .map(|c| c.gci);
         }
         let witness = w.witness?.point;
         let loci = trace_loci(
-            &planar,
+            planar,
             self.phi,
             &scheme,
             Some(bbox),
@@ -140,7 +195,7 @@ impl Objective {
         )
         .ok()?;
         singularity_free(
-            &planar,
+            planar,
             self.phi,
             &scheme,
             &loci.modes[0],

@@ -12,8 +12,9 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::hand_space::HandSpace;
 use crate::metric::Objective;
-use crate::space::{Bounds, DesignError, DesignSpace};
+use crate::space::{DesignError, DesignSpace};
 
 /// How the optimiser runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,7 +116,7 @@ pub struct Optimum {
 /// The cost Nelder–Mead minimises: minus the metric at the clamped point, plus a penalty
 /// growing with the distance outside the box (so that the simplex comes back into it).
 struct Cost<'a> {
-    bounds: &'a Bounds,
+    space: &'a dyn Space,
     objective: &'a Objective,
     history: RefCell<Vec<f64>>,
     progress: &'a (dyn Fn(usize) + Sync),
@@ -130,7 +131,7 @@ impl CostFunction for Cost<'_> {
         if self.stop.load(Ordering::Relaxed) {
             return Err(Error::msg("stopped"));
         }
-        let value = self.objective.value(&self.bounds.hand(x));
+        let value = self.space.value(self.objective, x);
         let outside: f64 = x
             .iter()
             .map(|&t| (t - t.clamp(0.0, 1.0)).powi(2))
@@ -156,39 +157,8 @@ pub fn optimize(
     stop: &AtomicBool,
 ) -> Result<Optimum, DesignError> {
     let bounds = space.bounds()?;
-    if objective.metric == crate::Metric::TotalArea && objective.phi_range.is_none() {
-        return Err(DesignError::Objective(
-            "--metric total-area needs --phi-range A..B".to_owned(),
-        ));
-    }
-    let d = bounds.variables.len();
-    // The atlas first: its best cell is the second start, so that the optimum is never below
-    // it (the first is the space's centre, the rest seeded uniform points).
-    let (mut atlas, atlas_best) =
-        atlas(&bounds, objective, settings.atlas_designs, progress, stop)?;
-    let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
-    let starts: Vec<Vec<f64>> = (0..settings.starts.max(1))
-        .map(|k| match k {
-            0 => vec![0.5; d],
-            1 => atlas_best.clone(),
-            _ => (0..d).map(|_| rng.random::<f64>()).collect(),
-        })
-        .collect();
-    let mut runs: Vec<Run> = starts
-        .par_iter()
-        .map(|start| run(&bounds, objective, start, settings, progress, stop))
-        .collect::<Result<_, _>>()?;
-    for r in &mut runs {
-        polish(&bounds, objective, r);
-    }
-    let best = runs
-        .iter()
-        .enumerate()
-        .max_by(|(i, a), (j, b)| a.value.total_cmp(&b.value).then(j.cmp(i)))
-        .map(|(_, r)| r.clone())
-        .ok_or(DesignError::NoVariable)?;
-    atlas.gap = best.value - atlas.value;
-    let hand = bounds.hand(&to_unit(&bounds, &best.best));
+    let (runs, atlas, best) = search(&bounds, objective, settings, progress, stop)?;
+    let hand = bounds.hand(&to_unit(&bounds.ranges(), &best.best));
     Ok(Optimum {
         variables: bounds.variables.iter().map(|v| v.0.name()).collect(),
         bounds: bounds.variables.iter().map(|v| [v.1, v.2]).collect(),
@@ -203,16 +173,124 @@ pub fn optimize(
     })
 }
 
+/// What an optimisation over a hand file found.
+#[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct HandOptimum {
+    /// The variables: where each range stands in the file (`finger[2].links[1]`, 1-based).
+    pub variables: Vec<String>,
+    /// Their bounds, in order.
+    pub bounds: Vec<[f64; 2]>,
+    /// Their values at the best design.
+    pub best: Vec<f64>,
+    /// The metric there.
+    pub value: f64,
+    /// Evaluations in all, over every start.
+    pub evaluations: usize,
+    /// Each start's run.
+    pub runs: Vec<Run>,
+    /// The atlas over the same space.
+    pub atlas: AtlasCheck,
+    /// The best hand, as a hand file.
+    pub hand_toml: String,
+}
+
+/// [`optimize()`] over the ranges of a hand file ([`HandSpace`]).
+pub fn optimize_hand(
+    space: &HandSpace,
+    objective: &Objective,
+    settings: &Settings,
+    progress: &(dyn Fn(usize) + Sync),
+    stop: &AtomicBool,
+) -> Result<HandOptimum, DesignError> {
+    let (runs, atlas, best) = search(space, objective, settings, progress, stop)?;
+    let unit = to_unit(&space.ranges(), &best.best);
+    Ok(HandOptimum {
+        variables: space.variables().iter().map(|v| v.0.clone()).collect(),
+        bounds: space.variables().iter().map(|v| [v.1, v.2]).collect(),
+        best: best.best.clone(),
+        value: best.value,
+        evaluations: runs.iter().map(|r| r.evaluations).sum(),
+        hand_toml: space.toml(&unit),
+        runs,
+        atlas,
+    })
+}
+
+/// A space the optimiser searches: its variables' ranges, and the metric at a point of the unit
+/// box (each coordinate the fraction of its variable's range, clamped).
+pub(crate) trait Space: Sync {
+    /// Each variable's `(lo, hi)`.
+    fn ranges(&self) -> Vec<(f64, f64)>;
+    /// The metric at `x`.
+    fn value(&self, objective: &Objective, x: &[f64]) -> f64;
+}
+
+/// The atlas, then the starts, polished; the runs, the atlas, the best run.
+fn search(
+    space: &dyn Space,
+    objective: &Objective,
+    settings: &Settings,
+    progress: &(dyn Fn(usize) + Sync),
+    stop: &AtomicBool,
+) -> Result<(Vec<Run>, AtlasCheck, Run), DesignError> {
+    if objective.metric == crate::Metric::TotalArea && objective.phi_range.is_none() {
+        return Err(DesignError::Objective(
+            "--metric total-area needs --phi-range A..B".to_owned(),
+        ));
+    }
+    let d = space.ranges().len();
+    if d == 0 {
+        return Err(DesignError::NoVariable);
+    }
+    // The atlas first: its best cell is the second start, so that the optimum is never below
+    // it (the first is the space's centre, the rest seeded uniform points).
+    let (mut atlas, atlas_best) = atlas(space, objective, settings.atlas_designs, progress, stop)?;
+    let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
+    let starts: Vec<Vec<f64>> = (0..settings.starts.max(1))
+        .map(|k| match k {
+            0 => vec![0.5; d],
+            1 => atlas_best.clone(),
+            _ => (0..d).map(|_| rng.random::<f64>()).collect(),
+        })
+        .collect();
+    let mut runs: Vec<Run> = starts
+        .par_iter()
+        .map(|start| run(space, objective, start, settings, progress, stop))
+        .collect::<Result<_, _>>()?;
+    for r in &mut runs {
+        polish(space, objective, r);
+    }
+    let best = runs
+        .iter()
+        .enumerate()
+        .max_by(|(i, a), (j, b)| a.value.total_cmp(&b.value).then(j.cmp(i)))
+        .map(|(_, r)| r.clone())
+        .ok_or(DesignError::NoVariable)?;
+    atlas.gap = best.value - atlas.value;
+    Ok((runs, atlas, best))
+}
+
+/// The variables' values at `x` (clamped).
+fn values(ranges: &[(f64, f64)], x: &[f64]) -> Vec<f64> {
+    ranges
+        .iter()
+        .zip(x)
+        .map(|(&(lo, hi), &t)| lo + t.clamp(0.0, 1.0) * (hi - lo))
+        .collect()
+}
+
 /// Nelder–Mead creeps towards a bound it should sit on: each variable within [`SNAP`] of a
 /// bound is put on it, where that is no worse.
-fn polish(bounds: &Bounds, objective: &Objective, run: &mut Run) {
-    let mut x = to_unit(bounds, &run.best);
+fn polish(space: &dyn Space, objective: &Objective, run: &mut Run) {
+    let ranges = space.ranges();
+    let mut x = to_unit(&ranges, &run.best);
     for i in 0..x.len() {
         for end in [0.0, 1.0] {
             if (x[i] - end).abs() < SNAP && x[i] != end {
                 let mut y = x.clone();
                 y[i] = end;
-                let v = objective.value(&bounds.hand(&y));
+                let v = space.value(objective, &y);
                 if v >= run.value {
                     run.value = v;
                     x = y;
@@ -220,19 +298,18 @@ fn polish(bounds: &Bounds, objective: &Objective, run: &mut Run) {
             }
         }
     }
-    run.best = bounds.values(&x);
+    run.best = values(&ranges, &x);
 }
 
 /// How near a bound (a fraction of the range) a variable is put on it, if no worse there.
 const SNAP: f64 = 1e-2;
 
 /// The variables' values as fractions of their ranges.
-fn to_unit(bounds: &Bounds, values: &[f64]) -> Vec<f64> {
-    bounds
-        .variables
+fn to_unit(ranges: &[(f64, f64)], values: &[f64]) -> Vec<f64> {
+    ranges
         .iter()
         .zip(values)
-        .map(|(&(_, lo, hi), &v)| (v - lo) / (hi - lo))
+        .map(|(&(lo, hi), &v)| (v - lo) / (hi - lo))
         .collect()
 }
 
@@ -242,7 +319,7 @@ fn stopped() -> DesignError {
 
 /// One start's Nelder–Mead.
 fn run(
-    bounds: &Bounds,
+    space: &dyn Space,
     objective: &Objective,
     start: &[f64],
     settings: &Settings,
@@ -261,7 +338,7 @@ fn run(
         simplex.push(p);
     }
     let cost = Cost {
-        bounds,
+        space,
         objective,
         history: RefCell::new(Vec::new()),
         progress,
@@ -286,15 +363,15 @@ fn run(
         .iter()
         .map(|t| t.clamp(0.0, 1.0))
         .collect();
-    let value = objective.value(&bounds.hand(&x));
+    let value = space.value(objective, &x);
     let history = result
         .problem
         .problem
         .map(|c| c.history.into_inner())
         .unwrap_or_default();
     Ok(Run {
-        start: bounds.values(start),
-        best: bounds.values(&x),
+        start: values(&space.ranges(), start),
+        best: values(&space.ranges(), &x),
         value,
         evaluations: history.len(),
         iterations,
@@ -304,25 +381,26 @@ fn run(
 
 /// The atlas over the unit box: `k` values a variable, `kᵈ ≤ most`, on all cores.
 fn atlas(
-    bounds: &Bounds,
+    space: &dyn Space,
     objective: &Objective,
     most: usize,
     progress: &(dyn Fn(usize) + Sync),
     stop: &AtomicBool,
 ) -> Result<(AtlasCheck, Vec<f64>), DesignError> {
-    let d = bounds.variables.len() as i32;
+    let ranges = space.ranges();
+    let d = ranges.len() as i32;
     let mut k = 2usize;
     while (k + 1).pow(d as u32) <= most && k < 201 {
         k += 1;
     }
     let designs = k.pow(d as u32);
-    let values: Vec<(f64, usize)> = (0..designs)
+    let scored: Vec<(f64, usize)> = (0..designs)
         .into_par_iter()
         .map(|index| {
             if stop.load(Ordering::Relaxed) {
                 return (f64::NEG_INFINITY, index);
             }
-            let v = objective.value(&bounds.hand(&cell(index, k, d as usize)));
+            let v = space.value(objective, &cell(index, k, d as usize));
             progress(1);
             (v, index)
         })
@@ -330,7 +408,7 @@ fn atlas(
     if stop.load(Ordering::Relaxed) {
         return Err(stopped());
     }
-    let (value, index) = values
+    let (value, index) = scored
         .into_iter()
         .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)))
         .unwrap_or((0.0, 0));
@@ -339,7 +417,7 @@ fn atlas(
         AtlasCheck {
             points_per_axis: k,
             designs,
-            best: bounds.values(&best),
+            best: values(&ranges, &best),
             value,
             gap: 0.0,
         },

@@ -209,6 +209,16 @@ impl DesignSpace {
     }
 }
 
+impl crate::optimize::Space for Bounds {
+    fn ranges(&self) -> Vec<(f64, f64)> {
+        self.variables.iter().map(|v| (v.1, v.2)).collect()
+    }
+
+    fn value(&self, objective: &crate::Objective, x: &[f64]) -> f64 {
+        objective.value(&self.hand(x))
+    }
+}
+
 impl Bounds {
     /// The hand at `x`, each coordinate the fraction `0..1` of its variable's range (clamped).
     pub(crate) fn hand(&self, x: &[f64]) -> SymmetricHand {
@@ -226,14 +236,5 @@ impl Bounds {
             h.l2 = t - h.l1;
         }
         h
-    }
-
-    /// The variables' values at `x` (clamped).
-    pub(crate) fn values(&self, x: &[f64]) -> Vec<f64> {
-        self.variables
-            .iter()
-            .zip(x)
-            .map(|(&(_, lo, hi), &t)| lo + t.clamp(0.0, 1.0) * (hi - lo))
-            .collect()
     }
 }

@@ -168,3 +168,84 @@ fn bad_spaces_are_refused() {
     );
     assert!(matches!(total, Err(DesignError::Objective(_))), "{total:?}");
 }
+
+/// The report's hand written out, finger 1's proximal link and finger 3's base height ranges.
+const RANGED_HAND: &str = r#"
+[[finger]]
+base = [0.0, 0.0]
+links = ["0.3..0.9", 0.4]
+contact = [-0.259807621135, -0.15]
+
+[[finger]]
+base = [1.0, 0.0]
+links = [0.6, 0.4]
+contact = [0.259807621135, -0.15]
+
+[[finger]]
+base = [0.5, "0.5..1.2"]
+links = [0.6, 0.4]
+contact = [0.0, 0.3]
+"#;
+
+#[test]
+fn a_hand_file_s_ranges_are_variables_and_its_optimum_beats_a_fine_scan() {
+    use handsynth_design::{HandSpace, optimize_hand};
+    use handsynth_workspace::{PlanarHand, constant_orientation};
+    let space = HandSpace::parse(RANGED_HAND).expect("a space");
+    let names: Vec<String> = space.variables().into_iter().map(|v| v.0).collect();
+    assert_eq!(names, ["finger[1].links[1]", "finger[3].base[2]"]);
+    let objective = objective(Metric::Area);
+    let found =
+        optimize_hand(&space, &objective, &settings(), &|_| {}, &NEVER).expect("an optimum");
+    // The best hand file parses, and has the value found (the exact engine's area).
+    let best = PlanarHand::from_toml(&found.hand_toml).expect("a hand file");
+    let area = constant_orientation(&best, 0.0)
+        .expect("a workspace")
+        .region
+        .area;
+    assert!(
+        (area - found.value).abs() <= 1e-12 * area,
+        "{area} against {}",
+        found.value
+    );
+    // A 41 × 41 scan of the same two numbers, by the test's own substitution.
+    let mut scan = f64::NEG_INFINITY;
+    for i in 0..41 {
+        for j in 0..41 {
+            let (l1, y) = (0.3 + 0.6 * i as f64 / 40.0, 0.5 + 0.7 * j as f64 / 40.0);
+            let text = RANGED_HAND
+                .replace("\"0.3..0.9\"", &format!("{l1:?}"))
+                .replace("\"0.5..1.2\"", &format!("{y:?}"));
+            let hand = PlanarHand::from_toml(&text).expect("a hand");
+            let w = constant_orientation(&hand, 0.0).expect("a workspace");
+            scan = scan.max(w.region.area);
+        }
+    }
+    assert!(
+        found.value >= scan - 1e-9 * scan,
+        "{} against the scan's {scan}",
+        found.value
+    );
+}
+
+#[test]
+fn bad_ranges_in_a_hand_file_are_refused_with_what_is_wrong() {
+    use handsynth_design::HandSpace;
+    let refused = |text: &str, says: &str| {
+        let e = HandSpace::parse(text).expect_err("refused").to_string();
+        assert!(e.contains(says), "{e}");
+    };
+    refused(
+        &RANGED_HAND
+            .replace("\"0.3..0.9\"", "0.6")
+            .replace("\"0.5..1.2\"", "0.866"),
+        "no range",
+    );
+    refused(
+        &RANGED_HAND.replace("0.3..0.9", "0.9..0.3"),
+        "lower bound first",
+    );
+    refused(&RANGED_HAND.replace("0.3..0.9", "0.3..x"), "two numbers");
+    refused(&RANGED_HAND.replace("0.3..0.9", "-0.5..0.9"), "lower ends");
+    refused("[[finger]\nbase = 1", "not TOML");
+}

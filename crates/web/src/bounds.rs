@@ -94,6 +94,13 @@ pub(crate) fn check(request: &Request, limits: &Limits) -> Result<(), String> {
                     r.metric
                 ));
             }
+            if r.hand.is_some() && r.metric != "area" {
+                // A hand file's designs go through the arc engine, not the symmetric kernel.
+                return Err(format!(
+                    "invalid value '{}' for '--metric': with a hand file the web page offers area (the command line every metric)",
+                    r.metric
+                ));
+            }
             at_most("starts", r.starts, OPTIMIZE_STARTS)?;
             at_most("max-iterations", r.max_iterations, OPTIMIZE_ITERATIONS)
         }

@@ -128,3 +128,32 @@ fn bad_requests_are_refused_in_one_line() {
     assert_eq!(three.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&three.stderr).contains("expected two"));
 }
+
+#[test]
+fn a_hand_file_s_ranges_are_the_variables() {
+    let dir = std::env::temp_dir().join(format!("handsynth-optimize-hand-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a folder");
+    let path = dir.join("ranged.toml");
+    std::fs::write(
+        &path,
+        "[[finger]]\nbase = [0.0, 0.0]\nlinks = [\"0.3..0.9\", 0.4]\ncontact = [-0.259807621135, -0.15]\n\n\
+         [[finger]]\nbase = [1.0, 0.0]\nlinks = [0.6, 0.4]\ncontact = [0.259807621135, -0.15]\n\n\
+         [[finger]]\nbase = [0.5, 0.866025403784]\nlinks = [0.6, 0.4]\ncontact = [0.0, 0.3]\n",
+    )
+    .expect("written");
+    let file = path.display().to_string();
+    let a = json(&["optimize", "--hand", &file, "--starts", "2"]);
+    assert_eq!(a["variables"], serde_json::json!(["finger[1].links[1]"]));
+    assert!(a["design"].is_null());
+    let toml = a["hand_toml"].as_str().expect("the best hand");
+    let best = a["best"][0].as_f64().expect("a value");
+    assert!(
+        (0.3..=0.9).contains(&best) && toml.contains(&format!("{best}")),
+        "{a}"
+    );
+    // The hand file and the symmetric hand's dimensions do not mix.
+    let out = handsynth(&["optimize", "--hand", &file, "--base-side", "1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not both"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
