@@ -328,35 +328,7 @@ fn bound_with_gradient(
 /// intervals, plus the gradient's bound over the box times the box's offsets from it),
 /// narrowed by the plain interval bound; `None` where some finger certainly reaches no point.
 pub(crate) fn bound(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval> {
-    let (one, zero) = (Interval::point(1.0), Interval::point(0.0));
-    let sx = Slope {
-        value: x,
-        dx: one,
-        dy: zero,
-    };
-    let sy = Slope {
-        value: y,
-        dx: zero,
-        dy: one,
-    };
-    let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
-    // Moments about the box's centre: the smallest near it.
-    let origin = Point::new(cx, cy);
-    // The plain bound first, a quarter of the work: it clears many boxes alone.
-    let plain = g(legs, x, y, mode, origin)?;
-    if !plain.holds_zero() {
-        return Some(plain);
-    }
-    let slope = g(legs, sx, sy, mode, origin)?;
-    let Some(at_centre) = g(legs, Interval::point(cx), Interval::point(cy), mode, origin) else {
-        return Some(slope.value);
-    };
-    let centred =
-        at_centre + slope.dx * (x - Interval::point(cx)) + slope.dy * (y - Interval::point(cy));
-    Some(Interval {
-        lo: centred.lo.max(slope.value.lo),
-        hi: centred.hi.min(slope.value.hi),
-    })
+    bound_with_gradient(legs, x, y, mode).map(|(g, _)| g)
 }
 
 pub(crate) fn legs(

@@ -90,32 +90,14 @@ impl Objective {
     fn raw(&self, hand: &SymmetricHand) -> Option<f64> {
         hand.validate().ok()?;
         match self.metric {
+            // The symmetric hand's own kernel: exact, a hundred times the engine's speed.
             Metric::Area => Some(symmetric_area(hand, self.phi)),
-            Metric::Orientation => Some(
-                feasible_orientations(&hand.hand().ok()?)
-                    .ok()?
-                    .total
-                    .to_degrees(),
-            ),
-            Metric::TotalArea => {
-                let (a, b) = self.phi_range?;
-                let total = total_orientation(&hand.hand().ok()?, a, b).ok()?;
-                Some(if total.outcome == Outcome::Region {
-                    total.region.area
-                } else {
-                    0.0
-                })
-            }
             Metric::Volume => {
                 let (a, b) = self.phi_range.unwrap_or((-PI, PI));
                 Some(simpson(|phi| symmetric_area(hand, phi), a, b))
             }
-            Metric::SingularityFree | Metric::Gci => self.actuated_value(hand),
+            _ => self.raw_planar(&hand.hand().ok()?),
         }
-    }
-
-    fn actuated_value(&self, hand: &SymmetricHand) -> Option<f64> {
-        self.actuated_planar(&hand.hand().ok()?)
     }
 
     /// The metric's value for any planar hand (a hand file); 0 where it has no workspace or the

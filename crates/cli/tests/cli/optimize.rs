@@ -4,7 +4,7 @@
 
 use crate::common;
 
-use common::{handsynth, json};
+use common::{REPORT_HAND, handsynth, json};
 
 /// The example: the pose-space volume over the palm and the links' split at l1 + l2 =
 /// 1, the object's circumradius 0.3 (over ±30°, a sixth of a full turn's work: the tests run the
@@ -105,15 +105,9 @@ fn bad_requests_are_refused_in_one_line() {
             "{args:?}: {err}"
         );
     }
-    let fixed = handsynth(&[
-        "optimize",
-        "--base-side",
-        "1",
-        "--links",
-        "0.6,0.4",
-        "--grasp-radius",
-        "0.3",
-    ]);
+    let mut fixed = vec!["optimize"];
+    fixed.extend(REPORT_HAND);
+    let fixed = handsynth(&fixed);
     assert_eq!(fixed.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&fixed.stderr).contains("no dimension varies"));
     let three = handsynth(&[
