@@ -21,7 +21,7 @@
 use std::f64::consts::TAU;
 
 use handsynth_workspace::geometry::{Circle, Point};
-use handsynth_workspace::limits::PROBE;
+use handsynth_workspace::limits::{PROBE, probes_beside};
 use handsynth_workspace::{Arc, Membership, PlanarHand, Side, Tolerance, trace};
 use serde::Serialize;
 use thiserror::Error;
@@ -104,7 +104,7 @@ struct ModeMembership<'a> {
 
 impl Membership for ModeMembership<'_> {
     fn contains_beside(&self, point: Point, on: &[usize], side: Side, circles: &[Circle]) -> bool {
-        let [inside, outside] = self.probes(point, on, circles);
+        let [inside, outside] = probes_beside(point, on, circles, self.probe);
         in_mode(
             self.legs,
             match side {
@@ -117,18 +117,6 @@ impl Membership for ModeMembership<'_> {
 
     fn contains(&self, point: Point) -> bool {
         in_mode(self.legs, point, self.mode)
-    }
-}
-
-impl ModeMembership<'_> {
-    fn probes(&self, point: Point, on: &[usize], circles: &[Circle]) -> [Point; 2] {
-        match on.first().map(|&k| circles[k]) {
-            Some(c) if c.radius > 0.0 => {
-                let out = (point - c.center) * (1.0 / c.radius);
-                [point - out * self.probe, point + out * self.probe]
-            }
-            _ => [point; 2],
-        }
     }
 }
 

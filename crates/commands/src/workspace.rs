@@ -131,8 +131,8 @@ pub fn workspace(args: &WorkspaceRequest) -> Result<WorkspaceAnswer> {
     // The conditioning of the mode of the pose shown, for three actuators and a region.
     let length = args
         .characteristic_length
-        .unwrap_or_else(|| mean_finger_length(&chosen.hand));
-    let mode = shown_mode(&w, chosen.hand.fingers.len());
+        .unwrap_or_else(|| chosen.hand.mean_finger_length());
+    let mode = w.shown_mode();
     let conditioning = match (&scheme, w.region.bbox, w.outcome) {
         (Some(s), Some(bbox), Outcome::Region) if s.actuators() == MOBILITY => Some(
             handsynth_actuation::conditioning(&chosen.hand, phi, s, bbox, MAP, &mode, length)
@@ -158,30 +158,6 @@ pub fn workspace(args: &WorkspaceRequest) -> Result<WorkspaceAnswer> {
     a.singularities = actuation.map(|l| l.modes);
     a.conditioning = conditioning;
     Ok(WorkspaceAnswer::Constant(a))
-}
-
-/// The hand's size for the conditioning, by default: its fingers' mean length (the sum of a
-/// finger's links; 1 for the report's hand of `l1 + l2 = 1`).
-fn mean_finger_length(hand: &handsynth_workspace::PlanarHand) -> f64 {
-    let total: f64 = hand
-        .fingers
-        .iter()
-        .map(|f| f.links.iter().sum::<f64>())
-        .sum();
-    total / hand.fingers.len().max(1) as f64
-}
-
-/// The working mode of the pose the picture draws: the interference check's modes with
-/// limits or an object, else every finger's first configuration (elbow a, `θ2 ≤ 0`).
-fn shown_mode(w: &Workspace, fingers: usize) -> Vec<i8> {
-    match w.witness.as_ref().and_then(|w| w.interference.as_ref()) {
-        Some(i) => i
-            .modes
-            .iter()
-            .map(|&m| if m == 0 { -1 } else { 1 })
-            .collect(),
-        None => vec![-1; fingers],
-    }
 }
 
 /// The actuation `--actuated` names for every finger, or the hand file's; both is an error.
@@ -628,10 +604,10 @@ impl ConstantWorkspaceAnswer {
         }
     }
 
-    /// The loci of the working mode of the pose the picture draws ([`shown_mode`]).
+    /// The loci of the working mode of the pose the picture draws ([`Workspace::shown_mode`]).
     fn drawn_loci(&self) -> Option<handsynth_render::SingularLoci> {
         let modes = self.singularities.as_ref()?;
-        let mode = shown_mode(&self.workspace, self.chosen.hand.fingers.len());
+        let mode = self.workspace.shown_mode();
         let found = modes.iter().find(|m| m.mode == mode)?;
         let signs: Vec<&str> = mode
             .iter()

@@ -144,24 +144,11 @@ impl Objective {
         }
         let bbox = w.region.bbox?;
         let n = planar.fingers.len();
-        // The mode of the pose `workspace` shows: the interference check's, else elbow a
-        // throughout.
-        let mode: Vec<i8> = match w.witness.as_ref().and_then(|w| w.interference.as_ref()) {
-            Some(i) => i
-                .modes
-                .iter()
-                .map(|&m| if m == 0 { -1 } else { 1 })
-                .collect(),
-            None => vec![-1; n],
-        };
+        // The mode of the pose `workspace` shows.
+        let mode = w.shown_mode();
         let scheme = Scheme::uniform(self.actuated, n);
         if self.metric == Metric::Gci {
-            let length = planar
-                .fingers
-                .iter()
-                .map(|f| f.links.iter().sum::<f64>())
-                .sum::<f64>()
-                / n.max(1) as f64;
+            let length = planar.mean_finger_length();
             return conditioning(planar, self.phi, &scheme, bbox, MAP_GRID, &mode, length)
                 .ok()
                 .map(|c| c.gci);

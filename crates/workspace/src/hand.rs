@@ -490,6 +490,17 @@ fn limit(field: &str, [lo, hi]: Point2) -> Result<(), HandError> {
 }
 
 impl PlanarHand {
+    /// The fingers' mean length, each the sum of its links (1 for the report's hand of
+    /// `l1 + l2 = 1`): the hand's size where a length must be made commensurate.
+    pub fn mean_finger_length(&self) -> f64 {
+        let total: f64 = self
+            .fingers
+            .iter()
+            .map(|f| f.links.iter().sum::<f64>())
+            .sum();
+        total / self.fingers.len().max(1) as f64
+    }
+
     /// Checks the hand: from two to [`MAX_HAND_FINGERS`] fingers, each with at least one
     /// positive finite link, finite coordinates, and limits (if any) one per joint, each a
     /// finite interval at most a turn wide.

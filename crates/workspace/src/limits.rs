@@ -606,6 +606,19 @@ impl LimitedFinger {
     }
 }
 
+/// The points `by` inside and outside `point`, along the normal of the first of the candidate
+/// circles `on` it lies on (`point` itself twice on a circle of no radius): where a membership
+/// probes the two sides of a piece.
+pub fn probes_beside(point: Point, on: &[usize], circles: &[Circle], by: f64) -> [Point; 2] {
+    match on.first().map(|&k| circles[k]) {
+        Some(c) if c.radius > 0.0 => {
+            let out = (point - c.center) * (1.0 / c.radius);
+            [point - out * by, point + out * by]
+        }
+        _ => [point; 2],
+    }
+}
+
 /// Membership in the workspace of fingers with limits, for the engine.
 pub struct LimitedMembership<'a> {
     /// The fingers at the orientation.
@@ -650,14 +663,7 @@ impl<'a> LimitedMembership<'a> {
     /// The points beside `point` (on the circles `on`), probed along the first one's normal:
     /// inside and outside.
     fn probes(&self, point: Point, on: &[usize], circles: &[Circle]) -> [Point; 2] {
-        match on.first().map(|&k| circles[k]) {
-            Some(c) if c.radius > 0.0 => {
-                let out = (point - c.center) * (1.0 / c.radius);
-                let by = PROBE * self.tol.length;
-                [point - out * by, point + out * by]
-            }
-            _ => [point; 2],
-        }
+        probes_beside(point, on, circles, PROBE * self.tol.length)
     }
 }
 

@@ -146,6 +146,22 @@ pub struct Workspace {
     pub limited: bool,
 }
 
+impl Workspace {
+    /// The working mode of the pose shown, `θ2`'s sign finger by finger (`1` positive): the
+    /// interference check's modes with limits or an object, else every finger's first
+    /// configuration (elbow a, `θ2 ≤ 0`), which is also the answer without a pose.
+    pub fn shown_mode(&self) -> Vec<i8> {
+        match self.witness.as_ref().and_then(|w| w.interference.as_ref()) {
+            Some(i) => i
+                .modes
+                .iter()
+                .map(|&m| if m == 0 { -1 } else { 1 })
+                .collect(),
+            None => vec![-1; self.annuli.len()],
+        }
+    }
+}
+
 /// The outcome and a point of the intersection of `annuli`, if not empty.
 ///
 /// `Region` when a point of the region lies farther than the tolerance from every circle (so
