@@ -4,7 +4,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use handsynth_commands::values::{
-    parse_angle, parse_angle_range, parse_angle_ranges, parse_count, parse_dimension,
+    parse_angle, parse_angle_range, parse_angle_ranges, parse_angles, parse_count, parse_dimension,
     parse_dimensions, parse_length, parse_length_range, parse_lengths, parse_list,
     parse_positive_length, parse_range, parse_seed, parse_trials,
 };
@@ -171,7 +171,7 @@ pub(crate) struct OrientationArgs {
     #[command(flatten)]
     pub(crate) hand: HandArgs,
     /// Also give the workspace area at N orientations spread over (−180°, 180°].
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, value_name = "N", value_parser = handsynth_commands::parse_profile, allow_hyphen_values = true)]
     pub(crate) profile: Option<u32>,
     /// Also draw area against φ, feasible orientations shaded, as SVG into FILE.
     #[arg(long, value_name = "FILE")]
@@ -315,8 +315,8 @@ pub(crate) struct ChartArgs {
     pub(crate) x: ChartAxis,
     /// Orientations φ of the Eq. 20 curves, degrees, comma-separated (reach charts only;
     /// default 0,60,90,120,180).
-    #[arg(long, value_name = "DEGREES", value_delimiter = ',', value_parser = parse_angle, allow_hyphen_values = true)]
-    pub(crate) phis: Option<Vec<f64>>,
+    #[arg(long, value_name = "DEGREES", value_parser = parse_angles, allow_hyphen_values = true)]
+    pub(crate) phis: Option<::std::vec::Vec<f64>>,
     /// Write the chart as SVG into FILE.
     #[arg(long, value_name = "FILE")]
     pub(crate) svg: Option<std::path::PathBuf>,

@@ -81,7 +81,8 @@ pub(crate) fn is_bad_input(err: &anyhow::Error) -> bool {
 
 /// A command's failure in one line, without the `error: ` prefix.
 pub(crate) fn error_line(err: &anyhow::Error) -> String {
-    handsynth_commands::readable(&one_line(&format!("{err:#}")))
+    // (Made readable first: a newline inside a quoted value is escaped, not folded.)
+    one_line(&handsynth_commands::readable(&format!("{err:#}")))
 }
 
 /// Help and version go to stdout with exit code 0 (a closed pipe is not an error); a missing
@@ -107,8 +108,8 @@ fn clap_failure(err: &clap::Error) -> ExitCode {
 
 /// A parse error in one line, without the `error: ` prefix and the usage.
 pub(crate) fn clap_line(err: &clap::Error) -> String {
-    if let Some(line) = choice_line(err) {
-        return line;
+    if let Some(line) = choice_line(err).or_else(|| value_line(err)) {
+        return handsynth_commands::readable(&line);
     }
     let rendered = err.render().to_string();
     let message = rendered
@@ -117,6 +118,9 @@ pub(crate) fn clap_line(err: &clap::Error) -> String {
         .unwrap_or(&rendered)
         .trim_start_matches("error: ");
     let mut line = handsynth_commands::readable(&strip_value_names(&one_line(message)));
+    if err.kind() == clap::error::ErrorKind::MissingRequiredArgument {
+        line = strip_bare_value_names(&line);
+    }
     if err.kind() == clap::error::ErrorKind::InvalidSubcommand {
         let names: Vec<String> = <Cli as clap::CommandFactory>::command()
             .get_subcommands()
@@ -151,6 +155,45 @@ fn choice_line(err: &clap::Error) -> Option<String> {
         "invalid value '{value}' for '{flag}': '{value}' is not known: expected one of {}",
         valid.join(", ")
     ))
+}
+
+/// A value our parser refused, rebuilt from the error's parts (its rendering would fold a
+/// newline in the value onto the line): `invalid value 'VALUE' for 'FLAG': WHY`.
+fn value_line(err: &clap::Error) -> Option<String> {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    if err.kind() != ErrorKind::ValueValidation {
+        return None;
+    }
+    let (Some(ContextValue::String(arg)), Some(ContextValue::String(value)), Some(why)) = (
+        err.get(ContextKind::InvalidArg),
+        err.get(ContextKind::InvalidValue),
+        std::error::Error::source(err),
+    ) else {
+        return None;
+    };
+    let flag = arg.split(" <").next().unwrap_or(arg);
+    Some(format!("invalid value '{value}' for '{flag}': {why}"))
+}
+
+/// `--joints <LIST> <--contact-dof <LIST>|--contact <NAME>>` → `--joints <--contact-dof|--contact>`:
+/// the value names of a list of missing options, unquoted.
+fn strip_bare_value_names(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find(" <") {
+        out.push_str(&rest[..start]);
+        let after = &rest[start + 2..];
+        match after.find('>') {
+            // A value name (`<LIST>`), not a group (`<--a|--b>`).
+            Some(end) if !after.starts_with('-') => rest = &after[end + 1..],
+            _ => {
+                out.push_str(" <");
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
 }
 
 /// `'--mobility <RANGE>'` → `'--mobility'`, so that every message names a flag the same way.

@@ -99,11 +99,12 @@ pub const ATLAS: CommandSpec = CommandSpec {
 
 /// `area` or `orientation`.
 pub fn parse_metric(text: &str) -> Result<AtlasMetric, String> {
-    match text.trim() {
+    match text {
         "area" => Ok(AtlasMetric::Area),
         "orientation" => Ok(AtlasMetric::Orientation),
         other => Err(format!(
-            "'{other}' is not a metric: expected area or orientation"
+            "'{other}' is not known: expected one of {}",
+            METRICS.join(", ")
         )),
     }
 }
@@ -178,6 +179,7 @@ pub struct AtlasRequest {
 impl AtlasRequest {
     /// The request a query describes.
     pub fn from_query(query: &Query) -> Result<AtlasRequest> {
+        query.require(&["grasp-radius", "grid"])?;
         Ok(AtlasRequest {
             base_side: query.value("base-side", parse_length)?,
             grasp_radius: query.required("grasp-radius", parse_length)?,

@@ -13,7 +13,7 @@ use crate::error::{Error, Result, bad_value};
 use crate::hand::symmetric;
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::table::{Table, intervals, json_sorted, num, ranges_csv, tex_comment, wrap_after};
-use crate::values::{parse_angle, parse_length, parse_lengths};
+use crate::values::{parse_angles, parse_length, parse_lengths};
 
 /// The orientations of the Eq. 20 curves when `--phis` is not given, degrees.
 const DEFAULT_PHIS: [f64; 5] = [0.0, 60.0, 90.0, 120.0, 180.0];
@@ -37,7 +37,9 @@ const CHART_OWN: [OptionSpec; 4] = [
         "Link lengths l1,l2 of every finger (on the reach charts: the design marked).",
     )
     .with_example("1.25,0.75"),
-    OptionSpec::new("x", ValueKind::Choice(&AXES), "What the x axis shows.").with_default("phi"),
+    OptionSpec::new("x", ValueKind::Choice(&AXES), "What the x axis shows.")
+        .with_check(|t| ChartAxis::parse(t).map(drop))
+        .with_default("phi"),
     OptionSpec::new(
         "phis",
         ValueKind::Angles,
@@ -70,12 +72,13 @@ pub enum ChartAxis {
 impl ChartAxis {
     /// The axis a word names (`sum` is `reach`, `reach-difference` is `difference`).
     pub fn parse(text: &str) -> Result<ChartAxis, String> {
-        match text.trim() {
+        match text {
             "phi" => Ok(ChartAxis::Phi),
             "reach" | "sum" => Ok(ChartAxis::Reach),
             "difference" | "reach-difference" => Ok(ChartAxis::Difference),
+            // (The aliases unsaid, as the command line's help leaves them.)
             other => Err(format!(
-                "'{other}' is not an axis: expected one of phi, reach, difference"
+                "'{other}' is not known: expected one of phi, reach, difference"
             )),
         }
     }
@@ -106,11 +109,12 @@ pub struct ChartRequest {
 impl ChartRequest {
     /// The request a query describes.
     pub fn from_query(query: &Query) -> Result<ChartRequest> {
+        query.require(&["base-side", "links"])?;
         Ok(ChartRequest {
             base_side: query.required("base-side", parse_length)?,
             links: query.required("links", parse_lengths)?,
             x: query.value_or("x", ChartAxis::parse)?,
-            phis: query.value("phis", |t| t.split(',').map(parse_angle).collect())?,
+            phis: query.value("phis", parse_angles)?,
         })
     }
 }

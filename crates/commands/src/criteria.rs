@@ -52,6 +52,7 @@ pub struct CriteriaRequest {
 impl CriteriaRequest {
     /// The request a query describes.
     pub fn from_query(query: &Query) -> Result<CriteriaRequest> {
+        query.require(&["base-side", "links"])?;
         Ok(CriteriaRequest {
             base_side: query.required("base-side", parse_length)?,
             links: query.required("links", parse_lengths)?,

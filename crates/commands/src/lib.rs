@@ -66,7 +66,7 @@ pub use optimize::{
 };
 pub use options::{CommandSpec, OptionSpec, Query, ValueKind};
 pub use orientation::{
-    MAX_PROFILE, ORIENTATION, OrientationAnswer, OrientationRequest, orientation,
+    MAX_PROFILE, ORIENTATION, OrientationAnswer, OrientationRequest, orientation, parse_profile,
 };
 pub use paper_check::{PAPER_CHECK, PaperCheckAnswer, paper_check};
 pub use synthesize::{

@@ -40,7 +40,8 @@ const MOBILITY_OWN: [OptionSpec; 6] = [
         "trials",
         ValueKind::Count,
         "Random instances the generic check draws, 1 to 1000 [default: 3]; only with --generic.",
-    ),
+    )
+    .with_check(|t| parse_trials(t).map(drop)),
     OptionSpec::new(
         "seed",
         ValueKind::Seed,
@@ -81,11 +82,7 @@ impl MobilityRequest {
     /// The request a query describes.
     pub fn from_query(query: &Query) -> Result<MobilityRequest> {
         query.conflict("contact-dof", "contact")?;
-        if !query.has("contact-dof") && !query.has("contact") {
-            return Err(bad(
-                "the following required arguments were not provided: <--contact-dof|--contact>",
-            ));
-        }
+        query.require(&["joints", "contact-dof|contact"])?;
         Ok(MobilityRequest {
             joints: query.required("joints", parse_list)?,
             contact_dof: query.value("contact-dof", parse_list)?,

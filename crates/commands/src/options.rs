@@ -5,6 +5,11 @@
 //! from here.
 
 use crate::error::{Error, Result, bad, bad_value};
+use crate::values::{
+    parse_angle, parse_angle_range, parse_angle_ranges, parse_angles, parse_choice, parse_count,
+    parse_dimension, parse_dimensions, parse_length, parse_length_range, parse_lengths, parse_list,
+    parse_range, parse_seed,
+};
 
 /// The kind of value an option takes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -43,8 +48,42 @@ pub enum ValueKind {
     Choice(&'static [&'static str]),
 }
 
+impl ValueKind {
+    /// Whether `text` is a value of this kind, by the parser the command line reads it with.
+    pub fn check(self, text: &str) -> Result<(), String> {
+        match self {
+            ValueKind::Flag => parse_flag(text).map(drop),
+            ValueKind::Count => parse_count(text).map(drop),
+            ValueKind::Range => parse_range(text).map(drop),
+            ValueKind::List => parse_list(text).map(drop),
+            ValueKind::Seed => parse_seed(text).map(drop),
+            ValueKind::Length => parse_length(text).map(drop),
+            ValueKind::Lengths => parse_lengths(text).map(drop),
+            ValueKind::LengthRange => parse_length_range(text).map(drop),
+            ValueKind::Dimension => parse_dimension(text).map(drop),
+            ValueKind::Dimensions => parse_dimensions(text).map(drop),
+            ValueKind::Angle => parse_angle(text).map(drop),
+            ValueKind::Angles => parse_angles(text).map(drop),
+            ValueKind::AngleRange => parse_angle_range(text).map(drop),
+            ValueKind::AngleRanges => parse_angle_ranges(text).map(drop),
+            ValueKind::Name => Ok(()),
+            ValueKind::Choice(words) => parse_choice(text, words).map(drop),
+        }
+    }
+}
+
+/// A switch's value on the web and from Python: `true`, `1`, `on` or nothing turn it on;
+/// `false`, `0`, `off` leave it off.
+fn parse_flag(text: &str) -> Result<bool, String> {
+    match text {
+        "false" | "0" | "off" => Ok(false),
+        "" | "true" | "1" | "on" => Ok(true),
+        _ => Err("expected true or false".to_owned()),
+    }
+}
+
 /// One option of a command.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy)]
 pub struct OptionSpec {
     /// The long option without its dashes: `base-side`.
     pub name: &'static str,
@@ -57,7 +96,13 @@ pub struct OptionSpec {
     /// A value for the OpenAPI document's example. The examples of one command, taken together
     /// (with the defaults), make a request it answers (a test holds them to that).
     pub example: Option<&'static str>,
+    /// A check stricter than its kind's (`--trials`: 1 to 1000), as the command line's parser
+    /// makes it.
+    check: Option<Check>,
 }
+
+/// A check of a value's text: why it is refused, if it is.
+type Check = fn(&str) -> Result<(), String>;
 
 impl OptionSpec {
     pub(crate) const fn new(name: &'static str, kind: ValueKind, help: &'static str) -> OptionSpec {
@@ -67,6 +112,24 @@ impl OptionSpec {
             help,
             default: None,
             example: None,
+            check: None,
+        }
+    }
+
+    /// With a check of its own instead of its kind's.
+    pub(crate) const fn with_check(self, check: Check) -> OptionSpec {
+        OptionSpec {
+            check: Some(check),
+            ..self
+        }
+    }
+
+    /// Whether `text` is a value of this option, as the command line's parser checks it while
+    /// reading the option (before any check that takes several options).
+    pub fn check(&self, text: &str) -> Result<(), String> {
+        match self.check {
+            Some(check) => check(text),
+            None => self.kind.check(text),
         }
     }
 
@@ -115,6 +178,12 @@ impl CommandSpec {
 }
 
 /// A query against one command: `name=value` pairs, each naming one of its options at most once.
+///
+/// It is refused in the order the command line's parser (clap) refuses an argument list, so
+/// that the first thing wrong is named alike everywhere: an unknown or repeated option, then
+/// each value in the order given ([`OptionSpec::check`]), then options given together that
+/// conflict ([`Query::conflict`]), then those missing ([`Query::require`]), and only then what
+/// needs several values.
 #[derive(Debug)]
 pub struct Query<'a> {
     command: &'static CommandSpec,
@@ -143,6 +212,13 @@ impl<'a> Query<'a> {
                 )));
             }
         }
+        for (name, text) in pairs {
+            if let Some(option) = command.option(name) {
+                option
+                    .check(text)
+                    .map_err(|why| bad_value(&format!("--{name}"), text, why))?;
+            }
+        }
         Ok(Query { command, pairs })
     }
 
@@ -161,6 +237,11 @@ impl<'a> Query<'a> {
     /// Whether `name` was given.
     pub(crate) fn has(&self, name: &str) -> bool {
         self.raw(name).is_some()
+    }
+
+    /// Where `name` was given among the pairs.
+    fn position(&self, name: &str) -> Option<usize> {
+        self.pairs.iter().position(|(n, _)| n == name)
     }
 
     /// The value of `name` parsed by `parse`, if given; a bad value is refused in the command
@@ -195,7 +276,8 @@ impl<'a> Query<'a> {
         }
     }
 
-    /// The value of `name`, which must be given.
+    /// The value of `name`, which must be given (see [`Query::require`], which names every
+    /// option missing).
     pub(crate) fn required<T>(
         &self,
         name: &str,
@@ -208,26 +290,43 @@ impl<'a> Query<'a> {
         })
     }
 
-    /// A switch: `true`, `1`, `on` or nothing turn it on; `false`, `0`, `off` leave it off.
+    /// A switch ([`parse_flag`]); off when not given.
     pub(crate) fn flag(&self, name: &str) -> Result<bool> {
-        match self.raw(name) {
-            None | Some("false" | "0" | "off") => Ok(false),
-            Some("" | "true" | "1" | "on") => Ok(true),
-            Some(other) => Err(bad_value(
-                &format!("--{name}"),
-                other,
-                "expected true or false",
-            )),
-        }
+        Ok(self.value(name, parse_flag)?.unwrap_or(false))
     }
 
-    /// Refuses `a` and `b` together, in the command line's wording.
+    /// Refuses `a` and `b` together, in the command line's wording: the one given first is
+    /// named first.
     pub(crate) fn conflict(&self, a: &str, b: &str) -> Result<()> {
-        if self.has(a) && self.has(b) {
+        if let (Some(i), Some(j)) = (self.position(a), self.position(b)) {
+            let (first, second) = if i < j { (a, b) } else { (b, a) };
             return Err(bad(format!(
-                "the argument '--{a}' cannot be used with '--{b}'"
+                "the argument '--{first}' cannot be used with '--{second}'"
             )));
         }
         Ok(())
+    }
+
+    /// Refuses a query without each of `needed`, all those missing named at once in the
+    /// command line's wording; an entry `a|b` needs one of `a` and `b`.
+    pub(crate) fn require(&self, needed: &[&str]) -> Result<()> {
+        let missing: Vec<String> = needed
+            .iter()
+            .filter(|entry| !entry.split('|').any(|name| self.has(name)))
+            .map(|entry| {
+                let flags: Vec<String> = entry.split('|').map(|name| format!("--{name}")).collect();
+                match flags.as_slice() {
+                    [one] => one.clone(),
+                    many => format!("<{}>", many.join("|")),
+                }
+            })
+            .collect();
+        if missing.is_empty() {
+            return Ok(());
+        }
+        Err(bad(format!(
+            "the following required arguments were not provided: {}",
+            missing.join(" ")
+        )))
     }
 }

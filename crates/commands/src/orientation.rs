@@ -22,6 +22,7 @@ const ORIENTATION_OWN: [OptionSpec; 1] = [OptionSpec::new(
     ValueKind::Count,
     "Also give the workspace area at N orientations spread over (−180°, 180°].",
 )
+.with_check(|t| parse_profile(t).map(drop))
 .with_example("12")];
 
 /// `orientation`: its options.
@@ -44,7 +45,7 @@ pub struct OrientationRequest {
 }
 
 /// `1..=MAX_PROFILE` samples.
-pub(crate) fn parse_profile(text: &str) -> Result<u32, String> {
+pub fn parse_profile(text: &str) -> Result<u32, String> {
     match parse_count(text)? {
         n if (1..=MAX_PROFILE).contains(&n) => Ok(n),
         n => Err(format!("{n} is not in 1..={MAX_PROFILE}")),

@@ -54,7 +54,8 @@ const SYNTHESIZE_OWN: [OptionSpec; 8] = [
         "trials",
         ValueKind::Count,
         "Random instances --verify draws for each structure, 1 to 1000 [default: 3]; only with --verify.",
-    ),
+    )
+    .with_check(|t| parse_trials(t).map(drop)),
     OptionSpec::new(
         "seed",
         ValueKind::Seed,

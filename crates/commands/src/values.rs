@@ -188,19 +188,23 @@ pub fn parse_angle_range(text: &str) -> Result<(f64, f64), String> {
     Ok((min, max))
 }
 
+/// Comma-separated angles in degrees, each as [`parse_angle`].
+pub fn parse_angles(text: &str) -> Result<Vec<f64>, String> {
+    text.split(',').map(parse_angle).collect()
+}
+
 /// `A..B,C..D,…`: comma-separated ranges of angles in degrees, each as [`parse_angle_range`].
 pub fn parse_angle_ranges(text: &str) -> Result<Vec<(f64, f64)>, String> {
     text.split(',').map(parse_angle_range).collect()
 }
 
-/// One of `words`, as written.
+/// One of `words`, exactly as written (as the command line takes it: ` phi` is not `phi`).
 pub fn parse_choice(text: &str, words: &[&str]) -> Result<String, String> {
-    let t = text.trim();
-    if words.contains(&t) {
-        Ok(t.to_owned())
+    if words.contains(&text) {
+        Ok(text.to_owned())
     } else {
         Err(format!(
-            "'{t}' is not known: expected one of {}",
+            "'{text}' is not known: expected one of {}",
             words.join(", ")
         ))
     }

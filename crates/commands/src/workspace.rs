@@ -50,7 +50,8 @@ const WORKSPACE_OWN: [OptionSpec; 4] = [
         "characteristic-length",
         ValueKind::Length,
         "With an actuation: the length L that makes the object's rotation commensurate with its translation in the Jacobian's conditioning (default: the hand's size, its fingers' mean length).",
-    ),
+    )
+    .with_check(|t| parse_positive_length(t).map(drop)),
 ];
 
 /// `workspace`: its options.

@@ -363,8 +363,9 @@ def _make_command(name: str, about: str, takes_hand: bool, options: List[Tuple[s
     signature = inspect.Signature(params, return_annotation=answer_class)
 
     def function(*args: Any, **kwargs: Any) -> Answer:
-        bound = signature.bind(*args, **kwargs)
-        return call(**bound.arguments)
+        signature.bind(*args, **kwargs)  # (refuses what the signature does not take)
+        # In the order given: the first bad value named is the one the command line names.
+        return call(**kwargs)
 
     function.__name__ = name
     function.__qualname__ = name
