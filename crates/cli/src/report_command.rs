@@ -7,7 +7,7 @@ use clap::ValueEnum;
 
 use handsynth_commands::choose;
 
-use crate::args::{Format, HandArgs, ReportArgs};
+use crate::args::{Format, ReportArgs};
 use crate::bad_value;
 use crate::files::write_atomically;
 use handsynth_report::{self as report, content::DEFAULT_HAND};
@@ -15,25 +15,6 @@ use handsynth_report::{self as report, content::DEFAULT_HAND};
 /// The page's file name in `--out`, per form.
 const HTML_FILE: &str = "index.html";
 const MARKDOWN_FILE: &str = "index.md";
-
-/// The hand options with the report's default hand filled in where a value is missing (a
-/// hand file replaces them all).
-fn with_defaults(args: &HandArgs) -> HandArgs {
-    if args.hand.is_some() {
-        return args.clone();
-    }
-    HandArgs {
-        base_side: Some(args.base_side.unwrap_or(DEFAULT_HAND.base_side)),
-        links: Some(
-            args.links
-                .clone()
-                .unwrap_or_else(|| vec![DEFAULT_HAND.l1, DEFAULT_HAND.l2]),
-        ),
-        grasp_radius: Some(args.grasp_radius.unwrap_or(DEFAULT_HAND.grasp_radius)),
-        real: args.real.clone(),
-        hand: None,
-    }
-}
 
 /// Makes sure `dir` is a folder we can write in, creating it if missing: refused as bad
 /// input, before any work, if not.
@@ -83,7 +64,7 @@ pub(crate) fn run(args: &ReportArgs, format: Format) -> anyhow::Result<String> {
             ));
         }
     };
-    let chosen = choose(&crate::run::hand(&with_defaults(&args.hand))?)?;
+    let chosen = choose(&crate::run::hand(&args.hand)?.or_dimensions(&DEFAULT_HAND))?;
     prepare(&args.out)?;
     let doc = report::content::document(&chosen)?;
     // No sizes or timings in the line: it is shown in the README, which the tests re-run.

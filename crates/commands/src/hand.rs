@@ -4,7 +4,7 @@
 use handsynth_workspace::{HandError, PlanarHand, SymmetricHand, SymmetricLimits};
 
 use crate::error::{Error, Result};
-use crate::options::{OptionSpec, Query, ValueKind};
+use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::values::{
     parse_angle_range, parse_angle_ranges, parse_choice, parse_length, parse_lengths,
 };
@@ -109,6 +109,42 @@ impl HandOptions {
             object: query.value("object", |t| parse_choice(t, &OBJECTS))?,
             file,
         })
+    }
+}
+
+/// The options of a hand alone: those of the command line's `report` (and Python's
+/// `handsynth.report`) that the command layer parses. Not one of [`crate::COMMANDS`]: the report
+/// is a document in a folder, not an answer.
+pub const HAND_ONLY: CommandSpec = CommandSpec {
+    name: "report",
+    about: "The research report reproduced section by section for a hand.",
+    groups: &[&HAND_OPTIONS, &REAL_FINGER_OPTIONS],
+    takes_hand: true,
+    draws: false,
+    tabulates: false,
+};
+
+impl HandOptions {
+    /// The hand `pairs` describe (options of [`HAND_ONLY`]), with `file` if given, checked as a
+    /// command's options are.
+    pub fn from_pairs(pairs: &[(String, String)], file: Option<HandFile>) -> Result<HandOptions> {
+        HandOptions::from_query(&Query::new(&HAND_ONLY, pairs)?, file)
+    }
+
+    /// With the symmetric hand `dimensions` where a dimension is not given (a hand file
+    /// needs none).
+    pub fn or_dimensions(self, dimensions: &SymmetricHand) -> HandOptions {
+        if self.file.is_some() {
+            return self;
+        }
+        HandOptions {
+            base_side: self.base_side.or(Some(dimensions.base_side)),
+            links: self
+                .links
+                .or_else(|| Some(vec![dimensions.l1, dimensions.l2])),
+            grasp_radius: self.grasp_radius.or(Some(dimensions.grasp_radius)),
+            ..self
+        }
     }
 }
 

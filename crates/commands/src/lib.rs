@@ -58,7 +58,7 @@ pub use chart::{CHART, ChartAnswer, ChartAxis, ChartRequest, Curve, Written, cha
 pub use contacts::{CONTACTS, ContactRow, ContactsAnswer, contacts};
 pub use criteria::{CRITERIA, CriteriaAnswer, CriteriaRequest, criteria};
 pub use error::{Error, Result, readable};
-pub use hand::{ChosenHand, HandFile, HandOptions, OBJECTS, choose, symmetric};
+pub use hand::{ChosenHand, HAND_ONLY, HandFile, HandOptions, OBJECTS, choose, symmetric};
 pub use limits::LimitOptions;
 pub use mobility::{MOBILITY, MobilityAnswer, MobilityRequest, mobility};
 pub use optimize::{

@@ -6,6 +6,7 @@
 //!
 //! | Python | here | what |
 //! |---|---|---|
+//! | `handsynth.report(…)`, `handsynth.serve(…)` | [`report`], [`serve`] | the command line's own two: the report's page, the web page |
 //! | `handsynth.<command>(**options)` | [`run`] | keyword arguments → the command layer's request (values checked there, in the command line's words) → the answer's JSON, picture and table |
 //! | the functions' signatures and docs | [`commands`] | every command's options, kinds, help and defaults |
 //! | `Hand.from_toml` | [`check_hand`] | a hand file's text checked as the commands check it |
@@ -18,7 +19,7 @@
 //! list), anything else is a `TypeError`. The text then goes through the same parser as the
 //! web's query string ([`Request::from_query`]), so a bad value gets the command line's message.
 
-use handsynth_commands::{Format, HandFile, Request, ValueKind};
+use handsynth_commands::{CommandSpec, Format, HandFile, HandOptions, Request, ValueKind};
 use handsynth_workspace::kernel::{MAX_FINGERS, intersection_area, symmetric_area};
 use handsynth_workspace::{Annulus, PlanarHand, Point, SymmetricHand, Tolerance};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray3};
@@ -76,21 +77,7 @@ fn run(
     hand: Option<(String, String)>,
 ) -> PyResult<(String, Option<String>, Option<String>)> {
     let spec = handsynth_commands::command(command).map_err(raised)?;
-    let mut pairs = Vec::new();
-    for (key, value) in options.iter() {
-        let key: String = key.extract()?;
-        let name = key.replace('_', "-");
-        let Some(option) = spec.option(&name) else {
-            return Err(PyTypeError::new_err(format!(
-                "{}() got an unexpected keyword argument '{key}'",
-                python_name(command)
-            )));
-        };
-        if value.is_none() {
-            continue;
-        }
-        pairs.push((name, option_text(command, &key, option.kind, &value)?));
-    }
+    let pairs = pairs(spec, options)?;
     let hand = hand.map(|(name, text)| HandFile { name, text });
     let request = Request::from_query(command, &pairs, hand).map_err(raised)?;
     let (json, svg, csv) = py
@@ -104,6 +91,108 @@ fn run(
         })
         .map_err(raised)?;
     Ok((json, svg, csv))
+}
+
+/// The keyword arguments `options` as the command's `(option, text)` pairs, in the order given
+/// (`None` is an option not given).
+fn pairs(spec: &CommandSpec, options: &Bound<'_, PyDict>) -> PyResult<Vec<(String, String)>> {
+    let mut pairs = Vec::new();
+    for (key, value) in options.iter() {
+        let key: String = key.extract()?;
+        let name = key.replace('_', "-");
+        let Some(option) = spec.option(&name) else {
+            return Err(PyTypeError::new_err(format!(
+                "{}() got an unexpected keyword argument '{key}'",
+                python_name(spec.name)
+            )));
+        };
+        if value.is_none() {
+            continue;
+        }
+        pairs.push((name, option_text(spec.name, &key, option.kind, &value)?));
+    }
+    Ok(pairs)
+}
+
+/// The report for the hand `options` (and `hand`, a file's `(name, text)`) describe, the
+/// report's default hand's dimensions where none are given: the page's text (HTML, or Markdown
+/// when `markdown`), the SVG files a Markdown page links to `(name, svg)`, and the sections'
+/// titles. The GIL is released while it is written.
+#[pyfunction]
+#[pyo3(signature = (options, hand=None, markdown=false))]
+#[allow(clippy::type_complexity)]
+fn report(
+    py: Python<'_>,
+    options: &Bound<'_, PyDict>,
+    hand: Option<(String, String)>,
+    markdown: bool,
+) -> PyResult<(String, Vec<(String, String)>, Vec<String>)> {
+    use handsynth_report as report;
+    let pairs = pairs(&handsynth_commands::HAND_ONLY, options)?;
+    let hand = hand.map(|(name, text)| HandFile { name, text });
+    let options = HandOptions::from_pairs(&pairs, hand).map_err(raised)?;
+    py.detach(|| {
+        let chosen =
+            handsynth_commands::choose(&options.or_dimensions(&report::content::DEFAULT_HAND))?;
+        let doc = report::content::document(&chosen)?;
+        let titles = doc.sections.iter().map(|s| s.title.clone()).collect();
+        Ok(if markdown {
+            let (text, files) = report::markdown::render(&doc);
+            (text, files, titles)
+        } else {
+            (report::html::render(&doc), Vec::new(), titles)
+        })
+    })
+    .map_err(raised)
+}
+
+/// Serves the web page on `addr` (`IP:PORT`; port 0 picks a free one) until interrupted
+/// (Ctrl-C: `KeyboardInterrupt`), printing where it listens; the command line's `serve`. The
+/// GIL is released while it serves.
+#[pyfunction]
+fn serve(py: Python<'_>, addr: &str) -> PyResult<()> {
+    let refused = |why: String| {
+        InputError::new_err(handsynth_commands::readable(&format!(
+            "invalid value '{addr}' for '--addr': {why}"
+        )))
+    };
+    let socket: std::net::SocketAddr = addr
+        .parse()
+        .map_err(|e: std::net::AddrParseError| refused(e.to_string()))?;
+    let listener = std::net::TcpListener::bind(socket)
+        .map_err(|e| refused(format!("cannot listen there: {e}")))?;
+    let local = listener
+        .local_addr()
+        .map_err(|e| InternalError::new_err(e.to_string()))?;
+    let print = py.import("builtins")?.getattr("print")?;
+    print.call1((format!(
+        "handsynth: serving on http://{local}/ (Ctrl-C to stop)"
+    ),))?;
+    py.import("sys")?.getattr("stdout")?.call_method0("flush")?;
+    let (stop, stopped) = std::sync::mpsc::channel();
+    let server = std::thread::spawn(move || {
+        handsynth_web::serve_blocking(listener, handsynth_web::Limits::default(), stopped)
+    });
+    loop {
+        // Python's signal handlers run only on its own thread: look every 100 ms.
+        let finished = py.detach(|| {
+            std::thread::sleep(std::time::Duration::from_millis(100));
+            server.is_finished()
+        });
+        if finished {
+            break;
+        }
+        if let Err(interrupted) = py.check_signals() {
+            let _ = stop.send(());
+            let _ = py.detach(|| server.join());
+            return Err(interrupted);
+        }
+    }
+    match server.join() {
+        Ok(Ok(())) => Ok(()),
+        Ok(Err(e)) => Err(InternalError::new_err(format!("serving: {e}"))),
+        Err(_) => Err(InternalError::new_err("the server stopped unexpectedly")),
+    }
 }
 
 /// `paper-check` → `paper_check`.
@@ -387,6 +476,8 @@ fn symmetric_areas<'py>(
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(report, m)?)?;
+    m.add_function(wrap_pyfunction!(serve, m)?)?;
     m.add_function(wrap_pyfunction!(commands, m)?)?;
     m.add_function(wrap_pyfunction!(check_hand, m)?)?;
     m.add_function(wrap_pyfunction!(readable, m)?)?;

@@ -57,6 +57,15 @@ def test_every_command_is_a_function():
     assert tested == set(handsynth.COMMANDS)
 
 
+def test_every_subcommand_of_the_binary_is_a_function(cli):
+    # (report and serve too: tests/test_report_and_serve.py.)
+    section = cli.run("--help").stdout.split("Commands:")[1].split("Options:")[0]
+    names = [l.split()[0] for l in section.splitlines() if l.startswith("  ") and not l.startswith("   ")]
+    assert "report" in names and "serve" in names
+    names.remove("help")
+    assert [n for n in names if not callable(getattr(handsynth, n.replace("-", "_"), None))] == []
+
+
 def test_a_hand_file_answers_as_the_binary(cli, root):
     path = root / "examples" / "limited-hand.toml"
     hand = handsynth.Hand.from_file(path)

@@ -37,8 +37,11 @@ __all__ = [
     "Record",
     "Hand",
     "SymmetricHand",
+    "Report",
     "areas",
     "symmetric_areas",
+    "report",
+    "serve",
 ]
 
 
@@ -386,6 +389,124 @@ for _name, _about, _takes_hand, _draws, _options in _native.commands():
     globals()[_name] = _make_command(_name, _about, _takes_hand, _options)
     COMMANDS.append(_name)
     __all__.append(_name)
+
+
+class Report:
+    """The research report reproduced for a hand (the command line's ``report``).
+
+    ``text`` is the page — one self-contained HTML page (``format="text"``, as on the command
+    line) or Markdown (``format="md"``) — ``files`` the SVG files a Markdown page links to, by
+    name, and ``sections`` the sections' titles. ``write(folder)`` writes it as ``report --out``
+    does; a notebook shows it."""
+
+    __slots__ = ("text", "files", "sections", "format", "path")
+
+    def __init__(self, text: str, files: Dict[str, str], sections: List[str], format: str):
+        self.text = text
+        self.files = files
+        self.sections = sections
+        self.format = format
+        self.path: Optional[str] = None
+
+    def write(self, out: Any) -> str:
+        """Writes the page into the folder ``out`` (created if missing) as ``index.html`` or
+        ``index.md`` with its pictures beside it, each file whole or not at all; returns the
+        page's path."""
+        folder = os.fspath(out)
+        if folder == "":
+            raise InputError("invalid value '' for '--out': expected a folder")
+        if os.path.exists(folder) and not os.path.isdir(folder):
+            raise InputError(_native.readable(f"invalid value '{folder}' for '--out': it exists and is not a folder"))
+        try:
+            os.makedirs(folder, exist_ok=True)
+        except OSError as e:
+            raise InputError(
+                _native.readable(f"invalid value '{folder}' for '--out': cannot create the folder: {e.strerror}")
+            ) from None
+        # The pictures first: the page never links to a file that is not there yet.
+        for name, svg in self.files.items():
+            _write_whole(os.path.join(folder, name), svg)
+        self.path = os.path.join(folder, "index.md" if self.format == "md" else "index.html")
+        _write_whole(self.path, self.text)
+        return self.path
+
+    def _repr_html_(self) -> Optional[str]:
+        return self.text if self.format == "text" else None
+
+    def _repr_markdown_(self) -> Optional[str]:
+        return self.text if self.format == "md" else None
+
+    def __repr__(self) -> str:
+        return f"<handsynth.Report: {len(self.sections)} sections, {self.format}>"
+
+
+def _write_whole(path: str, text: str) -> None:
+    """Writes ``text`` into ``path`` through a file beside it, renamed over it when complete."""
+    partial = f"{path}.{os.getpid()}.tmp"
+    try:
+        with open(partial, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(partial, path)
+    except OSError as e:
+        if os.path.exists(partial):
+            os.remove(partial)
+        raise InputError(_native.readable(f"cannot write '{path}': {e.strerror}")) from None
+
+
+def report(
+    *,
+    hand: Any = None,
+    base_side: Any = None,
+    links: Any = None,
+    grasp_radius: Any = None,
+    joint_limits: Any = None,
+    contact_limits: Any = None,
+    object: Any = None,
+    out: Any = None,
+    format: str = "text",
+) -> Report:
+    """The research report reproduced section by section for a hand — Table 1, Tables 2-4
+    recomputed with every difference explained, the closed form, the hand's workspace, the
+    orientation profile, the design charts and the counterexamples — the command line's
+    ``report``. The hand: ``hand`` (a Hand or a SymmetricHand) or the symmetric hand's options,
+    the report's default hand (L = 1, links 0.6, 0.4, grasp radius 0.5) where a dimension is not
+    given. ``format``: ``"text"`` (an HTML page, the command line's default) or ``"md"``
+    (Markdown with its SVG files beside it). With ``out``, written into that folder
+    (:meth:`Report.write`)."""
+    if not isinstance(format, str):
+        raise TypeError(f"report(): format takes str, not {type(format).__name__}")
+    if format not in ("text", "md"):
+        raise InputError(
+            f"invalid value '{format}' for '--format': the report is a document: expected text "
+            "(the default, an HTML page) or md (Markdown with its SVG files beside it)"
+        )
+    given = dict(base_side=base_side, links=links, grasp_radius=grasp_radius,
+                 joint_limits=joint_limits, contact_limits=contact_limits, object=object)
+    options = {k: _plain(v) for k, v in given.items() if v is not None}
+    file = None
+    if isinstance(hand, SymmetricHand):
+        for key, value in hand.options().items():
+            if key in options:
+                raise TypeError(f"report(): {key} given twice (by hand= and by itself)")
+            options[key] = _plain(value)
+    elif isinstance(hand, Hand):
+        file = (hand.name, hand.toml)
+    elif hand is not None:
+        raise TypeError(f"report(): hand takes a Hand or a SymmetricHand, not {type(hand).__name__}")
+    text, files, sections = _native.report(options, file, format == "md")
+    answer = Report(text, dict(files), list(sections), format)
+    if out is not None:
+        answer.write(out)
+    return answer
+
+
+def serve(addr: str = "127.0.0.1:8080") -> None:
+    """Serves the web page and its JSON API on ``addr`` (``IP:PORT``; port 0 picks a free one)
+    until interrupted (Ctrl-C raises ``KeyboardInterrupt``) — the command line's ``serve``. It
+    prints the address it listens on."""
+    if not isinstance(addr, str):
+        raise TypeError(f"serve(): addr takes str, not {type(addr).__name__}")
+    _native.serve(addr)
 
 
 def areas(annuli: Any) -> np.ndarray:

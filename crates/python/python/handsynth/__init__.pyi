@@ -63,6 +63,35 @@ class Hand:
 
 COMMANDS: List[str]
 
+class Report:
+    text: str
+    files: Dict[str, str]
+    sections: List[str]
+    format: str
+    path: Optional[str]
+    def write(self, out: Union[str, PathLike[str]]) -> str: ...
+    def _repr_html_(self) -> Optional[str]: ...
+    def _repr_markdown_(self) -> Optional[str]: ...
+
+def report(
+    *,
+    hand: Union[Hand, SymmetricHand, None] = None,
+    base_side: Optional[float] = None,
+    links: Optional[Union[float, Sequence[float]]] = None,
+    grasp_radius: Optional[float] = None,
+    joint_limits: Optional[Union[Tuple[float, float], Sequence[Tuple[float, float]]]] = None,
+    contact_limits: Optional[Tuple[float, float]] = None,
+    object: Optional[str] = None,
+    out: Union[str, PathLike[str], None] = None,
+    format: str = "text",
+) -> Report:
+    """The research report reproduced section by section for a hand (the command line's report)."""
+    ...
+
+def serve(addr: str = "127.0.0.1:8080") -> None:
+    """Serves the web page and its JSON API until interrupted (the command line's serve)."""
+    ...
+
 def areas(annuli: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
 def symmetric_areas(
     base_side: npt.ArrayLike, l1: npt.ArrayLike, l2: npt.ArrayLike, l3: npt.ArrayLike, phi_deg: npt.ArrayLike
