@@ -20,6 +20,7 @@
 //! web's query string ([`Request::from_query`]), so a bad value gets the command line's message.
 
 use handsynth_commands::{CommandSpec, Format, HandFile, HandOptions, Request, ValueKind};
+use handsynth_workspace::hand::in_range;
 use handsynth_workspace::kernel::{MAX_FINGERS, intersection_area, symmetric_area};
 use handsynth_workspace::{Annulus, PlanarHand, Point, SymmetricHand, Tolerance};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray3};
@@ -378,16 +379,22 @@ fn areas<'py>(
     // runs without it.
     let owned: Vec<f64> = view.iter().copied().collect();
     let flat: &[f64] = &owned;
-    let bad = flat
-        .par_chunks_exact(4)
-        .position_first(|r| !(r.iter().all(|v| v.is_finite()) && r[2] >= 0.0 && r[3] >= r[2]));
+    // (Beyond the hands' range the squares the geometry takes overflow: an area of 1e400 would
+    // come out 0, silently.)
+    let sound = |r: &[f64]| r.iter().all(|&v| in_range(v)) && r[2] >= 0.0 && r[3] >= r[2];
+    let bad = flat.par_chunks_exact(4).position_first(|r| !sound(r));
     if let Some(i) = bad {
         let r = &flat[4 * i..4 * i + 4];
         let at = format!("annuli[{}, {}]", i / k, i % k);
-        let why = if r.iter().all(|v| v.is_finite()) {
-            format!("radii {}, {}: expected 0 ≤ inner ≤ outer", r[2], r[3])
-        } else {
+        let why = if !r.iter().all(|v| v.is_finite()) {
             format!("({}, {}, {}, {}) is not finite", r[0], r[1], r[2], r[3])
+        } else if !r.iter().all(|&v| in_range(v)) {
+            format!(
+                "({:?}, {:?}, {:?}, {:?}): expected 0 or magnitudes from 1e-100 to 1e100, as a hand's lengths",
+                r[0], r[1], r[2], r[3]
+            )
+        } else {
+            format!("radii {}, {}: expected 0 ≤ inner ≤ outer", r[2], r[3])
         };
         return Err(InputError::new_err(format!(
             "invalid value for '{at}': {why}"

@@ -107,5 +107,10 @@ def test_bad_arrays_are_refused():
         handsynth.areas(bad)
     with pytest.raises(handsynth.InputError, match="design 1: "):
         handsynth.symmetric_areas([1, 1], [0.6, -0.6], 0.4, 0.3, 0)
+    # Beyond a hand's range (1e100) the area would overflow to an answer of 0: refused.
+    huge = np.array([[[0, 0, 0, 1]], [[0, 0, 0, 1e200]]], dtype=float)
+    with pytest.raises(handsynth.InputError, match=r"annuli\[1, 0\]': \(0.0, 0.0, 0.0, 1e200\): expected 0 or magnitudes"):
+        handsynth.areas(huge)
+    assert handsynth.areas(huge[:1] * 1e100)[0] == pytest.approx(np.pi * 1e200)
     with pytest.raises(ValueError):
         handsynth.symmetric_areas([1, 1, 1], [0.6, 0.6], 0.4, 0.3, 0)

@@ -421,10 +421,10 @@ impl SymmetricLimits {
 /// length: the geometry squares them (areas, squared distances), and the squares, with the
 /// tolerance's `1e-9` relative slack, must stay well inside f64's range. (A hand of size 1e300 overflowed
 /// to "empty"; at size 1e-150 the tolerance's area slack, 1e-9·scale², is subnormal.)
-const MAGNITUDE: f64 = 1e100;
+pub const MAGNITUDE: f64 = 1e100;
 
-/// Whether `value`'s magnitude is 0 or within `MAGNITUDE`'s range.
-fn in_range(value: f64) -> bool {
+/// Whether `value`'s magnitude is 0 or within `MAGNITUDE`'s range (from 1/it to it).
+pub fn in_range(value: f64) -> bool {
     value == 0.0 || (1.0 / MAGNITUDE..=MAGNITUDE).contains(&value.abs())
 }
 
