@@ -13,7 +13,7 @@ use nalgebra::{DMatrix, SVD};
 use serde::{Deserialize, Serialize};
 
 use crate::Error;
-use crate::closure::{Layout, closure_matrix};
+use crate::closure::{Layout, RateConstraint, constrained_closure_matrix};
 use crate::instance::Instance;
 use crate::tolerance::{Nearest, Rank, Tolerance};
 
@@ -75,7 +75,18 @@ fn block_rank(a: &DMatrix<f64>, tol: &Tolerance, cols: (usize, usize)) -> Result
 
 /// Analyses `instance` with `tol`.
 pub fn analyse(instance: &Instance, tol: &Tolerance) -> Result<Analysis, Error> {
-    let (a, layout) = closure_matrix(instance);
+    analyse_constrained(instance, &[], tol)
+}
+
+/// Analyses `instance` with its joint rates bound by `constraints` (a real hand's couplings).
+/// A constraint across two fingers joins their blocks: the fingers' own motions are then not
+/// checked to add up to the internal mobility.
+pub fn analyse_constrained(
+    instance: &Instance,
+    constraints: &[RateConstraint],
+    tol: &Tolerance,
+) -> Result<Analysis, Error> {
+    let (a, layout) = constrained_closure_matrix(instance, constraints);
     let (rows, cols) = a.shape();
     // Zero rows to make A square: its SVD then gives all of V, null space included, where a
     // wide A would give only the thin part.
@@ -106,20 +117,29 @@ pub fn analyse(instance: &Instance, tol: &Tolerance) -> Result<Analysis, Error> 
         })
         .collect::<Result<Vec<_>, Error>>()?;
     let grey_finger = fingers.iter().any(|(r, _)| r.grey);
+    // A finger's block holds its own constraints' rows: they bind its rates, not the object.
+    let own = |i: usize| {
+        constraints
+            .iter()
+            .filter(|c| c.within_a_finger() && c.to.0 == i)
+            .count()
+    };
     let fingers: Vec<FingerMobility> = fingers
         .into_iter()
-        .map(|(r, width)| FingerMobility {
+        .enumerate()
+        .map(|(i, (r, width))| FingerMobility {
             self_motion: (width - r.rank) as u32,
-            object_freedoms: r.rank as u32,
+            object_freedoms: r.rank.saturating_sub(own(i)) as u32,
         })
         .collect();
     let internal = total.saturating_sub(object);
-    let blocks_agree = fingers
+    let separable = constraints.iter().all(RateConstraint::within_a_finger);
+    let fingers_add_up = fingers
         .iter()
         .map(|f| f.self_motion as usize)
         .sum::<usize>()
-        == internal
-        && object <= total;
+        == internal;
+    let blocks_agree = (fingers_add_up || !separable) && object <= total;
     Ok(Analysis {
         total: total as u32,
         object: object as u32,

@@ -7,8 +7,8 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::Error;
-use crate::analysis::{FingerMobility, analyse};
-use crate::closure::unknowns;
+use crate::analysis::{FingerMobility, analyse_constrained};
+use crate::closure::{RateConstraint, unknowns};
 use crate::contact::contact_for_dof;
 use crate::instance::{Instance, ModelFinger};
 use crate::tolerance::{Nearest, Tolerance};
@@ -126,6 +126,18 @@ pub fn generic_check_model(
     fingers: &[ModelFinger],
     options: &Options,
 ) -> Result<GenericReport, Error> {
+    generic_check_constrained(space, fingers, &[], options)
+}
+
+/// Checks a structure whose joint rates `constraints` bind (a real hand's rigid couplings):
+/// Grübler's count is then `F` less one a constraint, and each random instance's closure
+/// matrix has one more row a constraint.
+pub fn generic_check_constrained(
+    space: Space,
+    fingers: &[ModelFinger],
+    constraints: &[RateConstraint],
+    options: &Options,
+) -> Result<GenericReport, Error> {
     if fingers.is_empty() {
         return Err(Error::NoFingers);
     }
@@ -136,6 +148,17 @@ pub fn generic_check_model(
         });
     }
     options.tolerance.validate()?;
+    for c in constraints {
+        for (finger, joint) in [c.from, c.to] {
+            if fingers
+                .get(finger)
+                .is_none_or(|f| joint >= f.joints as usize)
+                || !c.ratio.is_finite()
+            {
+                return Err(Error::BadConstraint { finger, joint });
+            }
+        }
+    }
     let lambda = space.lambda() as usize;
     let mut plain = Vec::with_capacity(fingers.len());
     for f in fingers {
@@ -161,7 +184,7 @@ pub fn generic_check_model(
         let mut redraws = 0;
         let analysis = loop {
             let instance = Instance::random(space, fingers, &mut rng)?;
-            let a = analyse(&instance, &options.tolerance)?;
+            let a = analyse_constrained(&instance, constraints, &options.tolerance)?;
             if !a.degenerate {
                 break a;
             }
@@ -184,7 +207,7 @@ pub fn generic_check_model(
     let consistent = trials
         .iter()
         .all(|t| (t.total, t.object, t.internal) == (first.total, first.object, first.internal));
-    let grubler = mobility(space, &plain);
+    let grubler = mobility(space, &plain) - constraints.len() as i64;
     let agrees = consistent
         && i64::from(first.total) == grubler
         && i64::from(first.object) == grubler

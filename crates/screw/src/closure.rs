@@ -32,6 +32,42 @@ pub fn unknowns(lambda: usize, joints_and_freedoms: impl Iterator<Item = usize>)
     joints_and_freedoms.sum::<usize>() + lambda
 }
 
+/// A linear constraint on two joint rates, as a coupling of a real hand makes:
+/// `θ̇_to = ratio · θ̇_from`. Joints are `(finger, joint)`, from 0, palm to tip.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RateConstraint {
+    /// The driving joint.
+    pub from: (usize, usize),
+    /// The driven joint.
+    pub to: (usize, usize),
+    /// `to`'s rate over `from`'s.
+    pub ratio: f64,
+}
+
+impl RateConstraint {
+    /// Whether both its joints are of one finger.
+    pub fn within_a_finger(&self) -> bool {
+        self.from.0 == self.to.0
+    }
+}
+
+/// The closure matrix of `instance` with one more row a constraint (`θ̇_to − ratio·θ̇_from =
+/// 0`, scaled to unit length), and where its unknowns are. The constraints' joints must exist.
+pub fn constrained_closure_matrix(
+    instance: &Instance,
+    constraints: &[RateConstraint],
+) -> (DMatrix<f64>, Layout) {
+    let (base, layout) = closure_matrix(instance);
+    let rows = base.nrows();
+    let mut a = base.resize_vertically(rows + constraints.len(), 0.0);
+    for (k, c) in constraints.iter().enumerate() {
+        let norm = (1.0 + c.ratio * c.ratio).sqrt();
+        a[(rows + k, layout.fingers[c.to.0].0 + c.to.1)] += 1.0 / norm;
+        a[(rows + k, layout.fingers[c.from.0].0 + c.from.1)] -= c.ratio / norm;
+    }
+    (a, layout)
+}
+
 /// The closure matrix of `instance` and where its unknowns are.
 pub fn closure_matrix(instance: &Instance) -> (DMatrix<f64>, Layout) {
     let lambda = instance.space.lambda() as usize;

@@ -8,6 +8,16 @@ pub enum Error {
     /// The hand has no fingers: there is no loop to close.
     #[error("a hand needs at least one finger")]
     NoFingers,
+    /// A rate constraint names a joint the hand does not have, or a ratio that is not finite.
+    #[error(
+        "a coupling of joint {joint} of finger {finger}: the hand has no such joint, or the ratio is not finite"
+    )]
+    BadConstraint {
+        /// The finger, from 0.
+        finger: usize,
+        /// The joint, from 0.
+        joint: usize,
+    },
     /// The number of random instances is outside `1..=max`.
     #[error("{trials} trials: expected 1 to {max}")]
     TrialsOutOfRange {

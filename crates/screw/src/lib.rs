@@ -47,12 +47,12 @@ pub mod instance;
 pub mod tolerance;
 pub mod twist;
 
-pub use analysis::{Analysis, FingerMobility, analyse};
+pub use analysis::{Analysis, FingerMobility, analyse, analyse_constrained};
 pub use check::{
     GenericReport, MAX_DRAWS, MAX_TRIALS, MAX_UNKNOWNS, Options, Trial, generic_check,
-    generic_check_model, model_fingers,
+    generic_check_constrained, generic_check_model, model_fingers,
 };
-pub use closure::{Layout, closure_matrix};
+pub use closure::{Layout, RateConstraint, closure_matrix, constrained_closure_matrix};
 pub use contact::{
     PlanarFrame, SpatialFrame, contact_for_dof, planar_free_twists, spatial_free_twists,
 };

@@ -223,3 +223,40 @@ proptest::proptest! {
         proptest::prop_assert_eq!((r.total, r.object, r.internal), predicted(space, &fingers));
     }
 }
+
+/// A real hand's couplings as rate constraints: each rigid coupling one freedom fewer, within a
+/// finger or across two (the Barrett hand's spread).
+#[test]
+fn rate_constraints_take_one_freedom_each() {
+    use handsynth_screw::{RateConstraint, generic_check_constrained};
+    let point = ContactType::PointFriction;
+    let fingers = [3, 3, 2].map(|joints| ModelFinger {
+        joints,
+        contact: point,
+    });
+    let options = Options::default();
+    let free = generic_check_constrained(Space::Spatial, &fingers, &[], &options).expect("checks");
+    assert_eq!((free.grubler, free.total, free.object), (5, 5, 5));
+    let c = |from, to, ratio| RateConstraint { from, to, ratio };
+    let barrett = [
+        c((0, 0), (1, 0), 1.0),
+        c((0, 1), (0, 2), 4.0 / 3.0),
+        c((1, 1), (1, 2), 4.0 / 3.0),
+        c((2, 0), (2, 1), 4.0 / 3.0),
+    ];
+    let coupled =
+        generic_check_constrained(Space::Spatial, &fingers, &barrett, &options).expect("checks");
+    assert_eq!(
+        (
+            coupled.grubler,
+            coupled.total,
+            coupled.object,
+            coupled.internal
+        ),
+        (1, 1, 1, 0)
+    );
+    assert!(coupled.agrees, "{:?}", coupled.reasons);
+    // A constraint on a joint the hand lacks is refused.
+    let wrong = [c((2, 0), (2, 2), 1.0)];
+    assert!(generic_check_constrained(Space::Spatial, &fingers, &wrong, &options).is_err());
+}
