@@ -43,6 +43,10 @@ pub(crate) enum Format {
 pub(crate) enum Command {
     /// The report's Table 1: the freedoms each contact leaves, in space and in the plane.
     Contacts,
+    /// The catalogue of real hands (Stanford/JPL, Utah/MIT, Barrett, DLR II, Shadow, Allegro,
+    /// LEAP, TriFinger) with their sources, through the report's conditions: mobility with every
+    /// joint and with the couplings, and the report's verdict.
+    Hands,
     /// Grübler's mobility of one hand and every admissibility condition, with its numbers.
     Mobility(MobilityArgs),
     /// Enumerate every admissible hand structure. With no options: the report's Table 4.
@@ -359,17 +363,22 @@ pub(crate) struct LimitArgs {
 }
 
 #[derive(Debug, Args)]
-#[command(group = clap::ArgGroup::new("contact-kind").required(true).args(["contact_dof", "contact"]))]
+#[command(group = clap::ArgGroup::new("contact-kind").required(true).args(["contact_dof", "contact", "model"]))]
 pub(crate) struct MobilityArgs {
     /// Joints of each finger, comma-separated: 3,6,6.
-    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
-    pub(crate) joints: ::std::vec::Vec<u32>,
+    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true, required_unless_present = "model", conflicts_with = "model")]
+    pub(crate) joints: Option<::std::vec::Vec<u32>>,
     /// Contact freedom f: one value for every finger, or one per finger (0,1,3).
     #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
     pub(crate) contact_dof: Option<::std::vec::Vec<u32>>,
     /// Contact type of every finger, by its Table 1 name (see `handsynth contacts`).
     #[arg(long, value_name = "NAME")]
     pub(crate) contact: Option<String>,
+    /// A hand of the catalogue, by name (see `handsynth hands`), instead of --joints and
+    /// --contact: its joints, its contact, and its couplings (in the generic check, as
+    /// constraints on the joint rates).
+    #[arg(long, value_name = "NAME")]
+    pub(crate) model: Option<String>,
     /// Also check the hand with screw theory on random generic geometry: total, object and
     /// internal mobility beside Grübler's count.
     #[arg(long)]

@@ -19,6 +19,7 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
     let format = Format::from(cli.format);
     Ok(match &cli.command {
         Command::Contacts => commands::contacts().render(format)?,
+        Command::Hands => commands::hands()?.render(format)?,
         Command::Mobility(args) => commands::mobility(&mobility(args))?.render(format)?,
         Command::Synthesize(args) => commands::synthesize(&synthesize(args))?.render(format)?,
         Command::PaperCheck => {
@@ -146,9 +147,10 @@ fn limits(args: &LimitArgs) -> LimitOptions {
 
 fn mobility(args: &MobilityArgs) -> MobilityRequest {
     MobilityRequest {
-        joints: args.joints.clone(),
+        joints: args.joints.clone().unwrap_or_default(),
         contact_dof: args.contact_dof.clone(),
         contact: args.contact.clone(),
+        model: args.model.clone(),
         generic: args.generic,
         trials: args.trials,
         seed: args.seed,

@@ -2,8 +2,8 @@
 //! `synthesize --verify` and `paper-check`: running it, and its words and columns.
 
 use handsynth_screw::{
-    Error as ScrewError, GenericReport, ModelFinger, Nearest, Options, Tolerance,
-    generic_check_model, model_fingers,
+    Error as ScrewError, GenericReport, ModelFinger, Nearest, Options, RateConstraint, Tolerance,
+    generic_check_constrained, model_fingers,
 };
 use handsynth_synthesis::{Finger, Space};
 use rayon::prelude::*;
@@ -57,9 +57,10 @@ pub(crate) fn options_if(
 pub(crate) fn check(
     space: Space,
     fingers: &[ModelFinger],
+    constraints: &[RateConstraint],
     options: &Options,
 ) -> Result<GenericReport> {
-    generic_check_model(space, fingers, options).map_err(|e| match e {
+    generic_check_constrained(space, fingers, constraints, options).map_err(|e| match e {
         ScrewError::TooLarge { .. } => {
             let joints: Vec<u32> = fingers.iter().map(|f| f.joints).collect();
             bad_value(
@@ -85,7 +86,7 @@ pub(crate) fn check_all(
         .map(|fingers| {
             cancel.check()?;
             let model = model_fingers(space, fingers)?;
-            check(space, &model, options)
+            check(space, &model, &[], options)
         })
         .collect()
 }

@@ -20,6 +20,7 @@
 //! | command | request → answer | function |
 //! |---|---|---|
 //! | `contacts` (Table 1) | — → [`ContactsAnswer`] | [`contacts()`] |
+//! | `hands` (the catalogue of real hands) | — → [`HandsAnswer`] | [`hands()`] |
 //! | `mobility` | [`MobilityRequest`] → [`MobilityAnswer`] | [`mobility()`] |
 //! | `synthesize` | [`SynthesizeRequest`] → [`SynthesizeAnswer`] | [`synthesize()`] |
 //! | `paper-check` | — → [`PaperCheckAnswer`] | [`paper_check()`] |
@@ -42,6 +43,7 @@ mod criteria;
 mod error;
 mod generic;
 mod hand;
+mod hands;
 mod limits;
 mod mobility;
 mod optimize;
@@ -59,6 +61,7 @@ pub use contacts::{CONTACTS, ContactRow, ContactsAnswer, contacts};
 pub use criteria::{CRITERIA, CriteriaAnswer, CriteriaRequest, criteria};
 pub use error::{Error, Result, readable};
 pub use hand::{ChosenHand, HAND_ONLY, HandFile, HandOptions, OBJECTS, choose, symmetric};
+pub use hands::{CouplingRow, FingerRow, HANDS, HandRow, HandsAnswer, StatusRow, hands};
 pub use limits::LimitOptions;
 pub use mobility::{MOBILITY, MobilityAnswer, MobilityRequest, mobility};
 pub use optimize::{
@@ -104,8 +107,9 @@ pub enum Format {
 
 /// Every command of the layer, in the order the command line lists them. `report` (a folder of
 /// files) and `serve` (the web server) are the command line's own and are not here.
-pub const COMMANDS: [&CommandSpec; 10] = [
+pub const COMMANDS: [&CommandSpec; 11] = [
     &CONTACTS,
+    &HANDS,
     &MOBILITY,
     &SYNTHESIZE,
     &PAPER_CHECK,
@@ -137,6 +141,8 @@ pub fn command(name: &str) -> Result<&'static CommandSpec> {
 pub enum Request {
     /// `contacts`.
     Contacts,
+    /// `hands`.
+    Hands,
     /// `mobility`.
     Mobility(MobilityRequest),
     /// `synthesize`.
@@ -173,6 +179,7 @@ impl Request {
         let query = Query::new(spec, pairs)?;
         Ok(match spec.name {
             "contacts" => Request::Contacts,
+            "hands" => Request::Hands,
             "mobility" => Request::Mobility(MobilityRequest::from_query(&query)?),
             "synthesize" => Request::Synthesize(SynthesizeRequest::from_query(&query)?),
             "paper-check" => Request::PaperCheck,
@@ -201,6 +208,7 @@ impl Request {
     pub fn spec(&self) -> &'static CommandSpec {
         match self {
             Request::Contacts => &CONTACTS,
+            Request::Hands => &HANDS,
             Request::Mobility(_) => &MOBILITY,
             Request::Synthesize(_) => &SYNTHESIZE,
             Request::PaperCheck => &PAPER_CHECK,
@@ -221,6 +229,8 @@ impl Request {
 pub enum Answer {
     /// `contacts`.
     Contacts(ContactsAnswer),
+    /// `hands`.
+    Hands(HandsAnswer),
     /// `mobility`.
     Mobility(MobilityAnswer),
     /// `synthesize`.
@@ -284,6 +294,7 @@ impl AnswerType {
 fn answer_type(spec: &CommandSpec) -> AnswerType {
     match spec.name {
         "contacts" => AnswerType::of::<ContactsAnswer>(),
+        "hands" => AnswerType::of::<HandsAnswer>(),
         "mobility" => AnswerType::of::<MobilityAnswer>(),
         "synthesize" => AnswerType::of::<SynthesizeAnswer>(),
         "paper-check" => AnswerType::of::<PaperCheckAnswer>(),
@@ -358,6 +369,7 @@ pub fn run_cancellable(request: &Request, cancel: &Cancel) -> Result<Answer> {
     cancel.check()?;
     let answer = match request {
         Request::Contacts => Answer::Contacts(contacts()),
+        Request::Hands => Answer::Hands(hands()?),
         Request::Mobility(r) => Answer::Mobility(mobility(r)?),
         Request::Synthesize(r) => {
             Answer::Synthesize(synthesize::synthesize_cancellable(r, cancel)?)
@@ -381,6 +393,7 @@ impl Answer {
     pub fn render(&self, format: Format) -> Result<String> {
         match self {
             Answer::Contacts(a) => a.render(format),
+            Answer::Hands(a) => a.render(format),
             Answer::Mobility(a) => a.render(format),
             Answer::Synthesize(a) => a.render(format),
             Answer::PaperCheck(a) => a.render(format),

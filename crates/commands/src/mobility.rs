@@ -1,19 +1,21 @@
 //! `mobility`: Grübler's mobility of one hand and every admissibility condition.
 
-use handsynth_screw::{GenericReport, ModelFinger, model_fingers};
+use handsynth_catalogue::CatalogueHand;
+use handsynth_screw::{GenericReport, ModelFinger, RateConstraint, model_fingers};
 use handsynth_synthesis::{ContactType, Finger, Space, assess, enumerate};
 use serde::Serialize;
 
 use crate::Format;
 use crate::error::{Result, bad, bad_value};
 use crate::generic;
+use crate::hands::HandRow;
 use crate::limits::{LIMIT_OPTIONS, LimitOptions, contact_dof, limits, space};
 use crate::options::{CommandSpec, OptionSpec, Query, ValueKind};
 use crate::table::{Table, json, list, signed, space_label, tex_comment, tuple, wrap_after};
 use crate::values::{parse_list, parse_seed, parse_trials};
 
 /// The options of `mobility`.
-const MOBILITY_OWN: [OptionSpec; 6] = [
+const MOBILITY_OWN: [OptionSpec; 7] = [
     OptionSpec::new(
         "joints",
         ValueKind::List,
@@ -30,6 +32,11 @@ const MOBILITY_OWN: [OptionSpec; 6] = [
         "contact",
         ValueKind::Name,
         "Contact type of every finger, by its Table 1 name (see `handsynth contacts`).",
+    ),
+    OptionSpec::new(
+        "model",
+        ValueKind::Name,
+        "A hand of the catalogue, by name (see `handsynth hands`), instead of --joints and --contact: its joints, its contact, and its couplings (in the generic check, as constraints on the joint rates).",
     ),
     OptionSpec::new(
         "generic",
@@ -68,6 +75,8 @@ pub struct MobilityRequest {
     pub contact_dof: Option<Vec<u32>>,
     /// Contact type of every finger, by its Table 1 name (instead of `contact_dof`).
     pub contact: Option<String>,
+    /// A catalogued hand, by name, instead of `joints` and `contact`.
+    pub model: Option<String>,
     /// Also check it by screw theory on generic geometry.
     pub generic: bool,
     /// Random instances of the generic check (default 3).
@@ -81,12 +90,18 @@ pub struct MobilityRequest {
 impl MobilityRequest {
     /// The request a query describes.
     pub fn from_query(query: &Query) -> Result<MobilityRequest> {
+        for other in ["joints", "contact-dof", "contact"] {
+            query.conflict(other, "model")?;
+        }
         query.conflict("contact-dof", "contact")?;
-        query.require(&["joints", "contact-dof|contact"])?;
+        if !query.has("model") {
+            query.require(&["joints", "contact-dof|contact|model"])?;
+        }
         Ok(MobilityRequest {
-            joints: query.required("joints", parse_list)?,
+            joints: query.value("joints", parse_list)?.unwrap_or_default(),
             contact_dof: query.value("contact-dof", parse_list)?,
             contact: query.value("contact", |t| Ok(t.to_owned()))?,
+            model: query.value("model", |t| Ok(t.to_owned()))?,
             generic: query.flag("generic")?,
             trials: query.value("trials", parse_trials)?,
             seed: query.value("seed", parse_seed)?,
@@ -112,9 +127,13 @@ pub struct MobilityAnswer {
     pub joints: Vec<u32>,
     /// Contact freedom of each finger.
     pub contact_dof: Vec<u32>,
-    /// The screw-theory check, when asked for.
+    /// The screw-theory check, when asked for (of a catalogued hand: with its rigid couplings
+    /// as constraints on the joint rates).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub generic: Option<GenericReport>,
+    /// The catalogued hand, with `--model`: its facts, sources and counts.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<HandRow>,
     /// λ, ΣN and Σ(λ − f), for the text's formula.
     #[serde(skip)]
     sums: [i64; 3],
@@ -124,6 +143,33 @@ pub struct MobilityAnswer {
 
 /// Grübler's mobility of one hand and every admissibility condition.
 pub fn mobility(args: &MobilityRequest) -> Result<MobilityAnswer> {
+    let Some(name) = &args.model else {
+        return mobility_of(args, None);
+    };
+    let hand = crate::hands::find(name)?;
+    if args.joints.len() + args.contact_dof.iter().len() + args.contact.iter().len() > 0 {
+        return Err(bad(
+            "--model gives the joints and the contact: not with --joints, --contact-dof or --contact",
+        ));
+    }
+    if args.limits.planar {
+        return Err(bad_value(
+            "--model",
+            name,
+            "a catalogued hand is spatial: not with --planar",
+        ));
+    }
+    let request = MobilityRequest {
+        joints: hand.joints(),
+        contact: Some(hand.contact.name().to_owned()),
+        model: None,
+        ..args.clone()
+    };
+    mobility_of(&request, Some(hand))
+}
+
+/// [`mobility`] of a hand given by its joints and contact, with the catalogued hand it is.
+fn mobility_of(args: &MobilityRequest, model: Option<&CatalogueHand>) -> Result<MobilityAnswer> {
     let space = space(args.limits.planar);
     let limits = limits(&args.limits)?;
     let n = args.joints.len();
@@ -175,6 +221,18 @@ pub fn mobility(args: &MobilityRequest) -> Result<MobilityAnswer> {
         .collect();
     let assessment = assess(space, &fingers, &limits);
     let options = generic::options_if(args.generic, "--generic", args.seed, args.trials)?;
+    let constraints: Vec<RateConstraint> = model.map_or_else(Vec::new, |hand| {
+        hand.couplings
+            .iter()
+            .filter_map(|c| {
+                c.ratio.map(|ratio| RateConstraint {
+                    from: (c.from.finger, c.from.joint),
+                    to: (c.to.finger, c.to.joint),
+                    ratio,
+                })
+            })
+            .collect()
+    });
     let generic = if let Some(options) = options {
         let model: Vec<ModelFinger> = match &args.contact {
             Some(name) => {
@@ -187,7 +245,7 @@ pub fn mobility(args: &MobilityRequest) -> Result<MobilityAnswer> {
             }
             None => model_fingers(space, &fingers)?,
         };
-        Some(generic::check(space, &model, &options)?)
+        Some(generic::check(space, &model, &constraints, &options)?)
     } else {
         None
     };
@@ -208,6 +266,7 @@ pub fn mobility(args: &MobilityRequest) -> Result<MobilityAnswer> {
         joints: args.joints.clone(),
         contact_dof: dofs,
         generic,
+        model: model.map(crate::hands::row),
         sums: [lambda, joint_sum, constraint_sum],
         space_kind: space,
     })
@@ -254,7 +313,8 @@ impl MobilityAnswer {
             format!("contact DOF {}", tuple(&self.contact_dof)),
             space_label(space),
         ];
-        let mut summary = wrap_after(&format!("Hand: {n} {noun}, "), &parts, ", ");
+        let mut summary = self.model.as_ref().map_or_else(String::new, model_text);
+        summary.push_str(&wrap_after(&format!("Hand: {n} {noun}, "), &parts, ", "));
         summary.push_str(&format!("Mobility {grubler} (Grübler, Eq. 2)\n"));
         if self.admissible {
             summary.push_str("Verdict: admissible\n");
@@ -276,7 +336,21 @@ impl MobilityAnswer {
             });
         };
         generic_csv_rows(&mut csv, report);
-        let heading = generic_heading(report);
+        let mut heading = generic_heading(report);
+        if let Some(m) = self
+            .model
+            .as_ref()
+            .filter(|m| m.coupled_mobility != m.mobility)
+        {
+            heading.push_str(&generic::wrap_words(
+                "",
+                &format!(
+                    "The {}'s rigid couplings are rows of the closure matrix (constraints on the joint rates): Grübler's count below is F' = {}.",
+                    m.name,
+                    signed(m.coupled_mobility)
+                ),
+            ));
+        }
         let trials = generic::trials_table(report);
         let after = format!(
             "{}Object-twist projection: {}.\n{}",
@@ -310,6 +384,64 @@ impl MobilityAnswer {
             ),
         })
     }
+}
+
+/// What `--model` adds above the hand: the catalogued hand, its couplings and its source.
+fn model_text(m: &HandRow) -> String {
+    let fingers: Vec<String> = m
+        .fingers
+        .iter()
+        .map(|f| format!("{} {}", f.name, f.joints))
+        .collect();
+    let mut out = generic::wrap_words("Model: ", &format!("{} ({})", m.full_name, m.name));
+    out.push_str(&generic::wrap_words(
+        "Fingers (joints): ",
+        &format!(
+            "{}; {} actuators; contact {} ({})",
+            fingers.join(", "),
+            m.actuators,
+            m.contact,
+            m.status.contact
+        ),
+    ));
+    if m.couplings.is_empty() {
+        out.push_str(
+            "Couplings: none
+",
+        );
+    } else {
+        let couplings: Vec<String> = m
+            .couplings
+            .iter()
+            .map(|c| match c.ratio {
+                Some(r) => format!(
+                    "{} {}→{} ×{}",
+                    c.kind,
+                    c.joints[0],
+                    c.joints[1],
+                    crate::table::num(r, 4)
+                ),
+                None => format!("{} {}+{}", c.kind, c.joints[0], c.joints[1]),
+            })
+            .collect();
+        let rigid = m.couplings.iter().filter(|c| c.kind == "rigid").count();
+        out.push_str(&generic::wrap_words(
+            "Couplings: ",
+            &format!(
+                "{}; with them F' = F − {rigid} = {}",
+                couplings.join(", "),
+                signed(m.coupled_mobility)
+            ),
+        ));
+    }
+    out.push_str(&generic::wrap_words(
+        "Source: ",
+        &format!(
+            "{} (every source, and how sure each fact is: --format json)",
+            m.source
+        ),
+    ));
+    out
 }
 
 /// `Generic check (screw theory): 3 random instances, seed 1, contacts point-friction.`
@@ -357,7 +489,7 @@ fn generic_csv_rows(csv: &mut Table, r: &GenericReport) {
 }
 
 /// `Eq. 9 (finger 1)`, `Eq. 6a (fingers 1, 2)`, `Eq. 5a`.
-fn violation_label(check: &handsynth_synthesis::Check) -> String {
+pub(crate) fn violation_label(check: &handsynth_synthesis::Check) -> String {
     use handsynth_synthesis::Condition;
     let eq = check
         .equation

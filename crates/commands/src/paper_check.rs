@@ -68,7 +68,7 @@ fn generic_check(cancel: &crate::Cancel) -> Result<GenericCheck> {
     let all_agree = ranges.iter().all(|r| r.agree == r.structures);
     let model =
         handsynth_screw::model_fingers(Space::Spatial, &[1, 1, 6].map(|n| Finger::new(n, 3)))?;
-    let contrast = generic::check(Space::Spatial, &model, &generic::options(1, 3))?;
+    let contrast = generic::check(Space::Spatial, &model, &[], &generic::options(1, 3))?;
     Ok(GenericCheck {
         seed: options.seed,
         trials: options.trials,

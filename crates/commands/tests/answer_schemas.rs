@@ -210,7 +210,10 @@ fn is_of_type(value: &Value, t: &str) -> bool {
 /// An example request of each command, and of the different shapes of answer.
 const EXAMPLES: &[(&str, &[(&str, &str)])] = &[
     ("contacts", &[]),
+    ("hands", &[]),
     ("mobility", &[("joints", "2,2,2"), ("contact-dof", "3")]),
+    ("mobility", &[("model", "barrett-bh8"), ("generic", "true")]),
+    ("mobility", &[("model", "shadow")]),
     (
         "mobility",
         &[

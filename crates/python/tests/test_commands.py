@@ -12,6 +12,9 @@ REPORT_ARGS = ["--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3"
 # (function, keyword arguments, the same on the command line)
 CASES = [
     ("contacts", {}, []),
+    ("hands", {}, []),
+    ("mobility", dict(model="barrett-bh8", generic=True), ["--model", "barrett-bh8", "--generic"]),
+    ("mobility", dict(model="trifinger"), ["--model", "trifinger"]),
     ("mobility", dict(joints=[1, 1, 6], contact="point-friction"), ["--joints", "1,1,6", "--contact", "point-friction"]),
     ("mobility", dict(joints=[3, 3, 3], contact="point-friction", generic=True, seed=7),
      ["--joints", "3,3,3", "--contact", "point-friction", "--generic", "--seed", "7"]),
@@ -50,7 +53,7 @@ def test_each_function_answers_as_the_binary(cli, tmp_path, name, kwargs, args):
 
 def test_every_command_is_a_function():
     assert handsynth.COMMANDS == [
-        "contacts", "mobility", "synthesize", "paper_check", "workspace",
+        "contacts", "hands", "mobility", "synthesize", "paper_check", "workspace",
         "criteria", "chart", "orientation", "atlas", "optimize",
     ]
     tested = {c[0] for c in CASES}

@@ -133,9 +133,11 @@ pub(crate) fn heavy(request: &Request) -> bool {
                     .as_ref()
                     .is_some_and(|f| f.text.contains("actuated"))
         }
-        Request::Contacts | Request::Mobility(_) | Request::Criteria(_) | Request::Chart(_) => {
-            false
-        }
+        Request::Contacts
+        | Request::Hands
+        | Request::Mobility(_)
+        | Request::Criteria(_)
+        | Request::Chart(_) => false,
     }
 }
 

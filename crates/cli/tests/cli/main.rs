@@ -11,6 +11,7 @@ mod bad_input;
 mod chart;
 mod commands;
 mod formats;
+mod hands;
 mod limits;
 mod optimize;
 mod orientation_command;
