@@ -345,8 +345,7 @@ impl MobilityAnswer {
             heading.push_str(&generic::wrap_words(
                 "",
                 &format!(
-                    "The {}'s rigid couplings are rows of the closure matrix (constraints on the joint rates): Grübler's count below is F' = {}.",
-                    m.name,
+                    "The hand's rigid couplings are rows of the closure matrix (constraints on the joint rates): Grübler's count below is F' = {}.",
                     signed(m.coupled_mobility)
                 ),
             ));
@@ -393,7 +392,7 @@ fn model_text(m: &HandRow) -> String {
         .iter()
         .map(|f| format!("{} {}", f.name, f.joints))
         .collect();
-    let mut out = generic::wrap_words("Model: ", &format!("{} ({})", m.full_name, m.name));
+    let mut out = generic::wrap_words("Model: ", &format!("{} — {}", m.name, m.full_name));
     out.push_str(&generic::wrap_words(
         "Fingers (joints): ",
         &format!(

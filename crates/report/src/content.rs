@@ -85,6 +85,7 @@ pub fn document(chosen: &ChosenHand) -> Result<Document> {
         paper_table(t, between)
     }));
     sections.extend([
+        real_hands_section()?,
         closed_form_section()?,
         workspace_section(chosen)?,
         orientation_section(chosen)?,
@@ -421,6 +422,94 @@ fn paper_table(t: &TableCheck, inconsistencies: &[paper::Inconsistency]) -> Sect
         title: format!("Table {}. {}", t.table, t.title),
         blocks,
     }
+}
+
+/// The catalogue of real hands (`handsynth hands`) through the report's conditions.
+fn real_hands_section() -> Result<Section> {
+    let answer = handsynth_commands::hands()?;
+    let mut table = Table::new(
+        Some(
+            "Real hands, point contacts with friction, in space: F with every joint, F' with \
+             each rigid coupling one freedom fewer",
+        ),
+        &[
+            "hand",
+            "joints",
+            "couplings (rigid, underactuated)",
+            "actuators",
+            "F",
+            "F'",
+            "the report's conditions",
+        ],
+    );
+    let mut verdicts = Vec::with_capacity(answer.hands.len());
+    for h in &answer.hands {
+        let joints: Vec<u32> = h.fingers.iter().map(|f| f.joints).collect();
+        let rigid = h.couplings.iter().filter(|c| c.kind == "rigid").count();
+        table.push(vec![
+            h.full_name.clone(),
+            tuple(&joints),
+            format!("{rigid}, {}", h.couplings.len() - rigid),
+            h.actuators.to_string(),
+            h.mobility.to_string(),
+            h.coupled_mobility.to_string(),
+            if h.admissible { "admitted" } else { "rejected" }.to_owned(),
+        ]);
+        verdicts.push((
+            format!(
+                "{}: {}. Source: {}.",
+                h.full_name,
+                h.verdict,
+                without_addresses(&h.source)
+            ),
+            false,
+        ));
+    }
+    Ok(Section {
+        id: "real-hands",
+        title: "Real hands through the report's conditions".to_owned(),
+        blocks: vec![
+            Block::Para(
+                "Eight hands of the literature and of today's labs (crates/catalogue/hands.toml, \
+                 each fact with its source and how sure it is: confirmed, secondary, \
+                 unconfirmed, inferred or a modelling choice), each counted by Eq. 2 with its \
+                 joints and judged by the report's conditions at its bounds (3 ≤ F ≤ 6, \
+                 3 ≤ n ≤ 6). No source states a design contact model: every fingertip is taken \
+                 as a point contact with friction, the report's own. A rigid coupling (a joint \
+                 driven in a fixed ratio with another, as the DLR hand's distal with its medial \
+                 joint, or the Barrett hand's TorqueSwitch) is a constraint on the joint rates \
+                 and takes one freedom; an underactuated one (the Shadow hand's J1 and J2 on one \
+                 actuator) takes none. handsynth mobility --model NAME --generic checks each \
+                 hand by screw theory with its couplings as rows of the closure matrix."
+                    .to_owned(),
+            ),
+            Block::Table(table),
+            Block::List(verdicts),
+            Block::Para(
+                "The report's synthesis admits the hands built for exactly the object's \
+                 freedoms (the Stanford/JPL hand and TriFinger, (3,3,3): F = 6, a structure of \
+                 Table 4) and the Barrett hand's joints (F = 5, which cannot give the object all \
+                 six freedoms). It rejects the anthropomorphic hands: four or five fingers of \
+                 four or five joints give F from 10 to 13, redundant beyond Eq. 3's six, and \
+                 Davies' condition (Eq. 9) fails for single fingers, which then move on their \
+                 own with the object held. Coupling lowers the DLR hand's count to F' = 7, \
+                 still above six, and leaves the Barrett hand's grasp one freedom (F' = 1): its \
+                 four motors spread and close the fingers, and the object held by three \
+                 fingertips has one way to move."
+                    .to_owned(),
+            ),
+        ],
+    })
+}
+
+/// A source without its web addresses (the page loads and links nothing outside itself; the
+/// addresses are in the catalogue file).
+fn without_addresses(source: &str) -> String {
+    let words: Vec<&str> = source
+        .split(' ')
+        .filter(|w| !w.starts_with("http://") && !w.starts_with("https://"))
+        .collect();
+    words.join(" ").trim_end_matches(':').to_owned()
 }
 
 fn closed_form_section() -> Result<Section> {
@@ -1318,5 +1407,52 @@ fn conclusions(check: &paper::PaperCheck, surveys: &[CriterionSurvey]) -> Sectio
             Block::List(items),
             Block::Para(verdict),
         ],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The real-hands section's closing paragraph states which hands are admitted and the
+    /// counts; it is prose, so the facts it states are held to the catalogue here.
+    #[test]
+    fn the_real_hands_prose_is_the_catalogues() {
+        let answer = handsynth_commands::hands().expect("the catalogue");
+        let admitted: Vec<&str> = answer
+            .hands
+            .iter()
+            .filter(|h| h.admissible)
+            .map(|h| h.name.as_str())
+            .collect();
+        assert_eq!(admitted, ["stanford-jpl", "barrett-bh8", "trifinger"]);
+        let rejected_f: Vec<i64> = answer
+            .hands
+            .iter()
+            .filter(|h| !h.admissible)
+            .map(|h| h.mobility)
+            .collect();
+        assert_eq!(
+            (rejected_f.iter().min(), rejected_f.iter().max()),
+            (Some(&10), Some(&13))
+        );
+        for h in answer.hands.iter().filter(|h| !h.admissible) {
+            assert!(
+                h.violations.iter().any(|v| v.starts_with("Eq. 9 (finger")),
+                "{}",
+                h.name
+            );
+        }
+        let coupled = |name: &str| {
+            let h = answer
+                .hands
+                .iter()
+                .find(|h| h.name == name)
+                .expect("catalogued");
+            (h.mobility, h.coupled_mobility)
+        };
+        assert_eq!((coupled("dlr-ii").1, coupled("barrett-bh8")), (7, (5, 1)));
+        let section = real_hands_section().expect("the section");
+        assert_eq!(section.id, "real-hands");
     }
 }

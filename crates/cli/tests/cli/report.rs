@@ -10,13 +10,14 @@ use common::handsynth;
 use handsynth_synthesis::paper;
 
 /// The headings the page must have, one a section of the research report.
-const SECTIONS: [&str; 14] = [
+const SECTIONS: [&str; 15] = [
     "About this page",
     "Table 1. Contact geometry and degree of freedom",
     "Constraint conditions and the two examples",
     "Table 2. Structures for F = 3, n = 3",
     "Table 3. Structures for F = 6, n = 4",
     "Table 4. Admissible structures of multi-finger hands, 3 ≤ F ≤ 6, 3 ≤ n ≤ 6",
+    "Real hands through the report's conditions",
     "The admissible set in closed form",
     "Workspace of the three-fingered planar hand (Fig. 2)",
     "Orientation workspace",
@@ -114,7 +115,7 @@ fn html_report_is_one_self_contained_page_with_every_section_and_difference() {
     let page_path = out_dir.join("index.html");
     assert!(
         line == format!(
-            "wrote {} (14 sections, 11 pictures inline): open it in a browser\n",
+            "wrote {} (15 sections, 11 pictures inline): open it in a browser\n",
             page_path.display()
         ),
         "{line}"
