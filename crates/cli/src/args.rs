@@ -37,6 +37,10 @@ pub(crate) enum Format {
     Md,
     /// LaTeX `tabular` environments.
     Tex,
+    /// A MuJoCo model (MJCF XML): `export` only.
+    Mjcf,
+    /// A URDF model (the open hand): `export` only.
+    Urdf,
 }
 
 #[derive(Debug, Subcommand)]
@@ -70,6 +74,11 @@ pub(crate) enum Command {
     /// given as a range A..B is a variable (seeded multi-start Nelder-Mead, beside the best
     /// cell of an atlas over the same space).
     Optimize(OptimizeArgs),
+    /// A structure as a model a simulator loads, on the generic geometry of `mobility
+    /// --generic`'s seed: --format mjcf (MuJoCo: the hand holding its object, each contact the
+    /// joints of its freedoms closed by a weld, couplings as joint equalities, the pose as its
+    /// keyframe) or --format urdf (the open hand). Standard output without --out.
+    Export(ExportArgs),
     /// The research report reproduced section by section — Table 1, Tables 2-4 recomputed with
     /// every difference explained, the closed form, the workspace of its symmetric hand, the
     /// orientation profile, the design charts and the counterexamples — as one self-contained
@@ -391,6 +400,33 @@ pub(crate) struct MobilityArgs {
     pub(crate) seed: Option<u64>,
     #[command(flatten)]
     pub(crate) limits: LimitArgs,
+}
+
+#[derive(Debug, Args)]
+#[command(group = clap::ArgGroup::new("export-contact").required(true).args(["contact_dof", "contact", "model"]))]
+pub(crate) struct ExportArgs {
+    /// Joints of each finger, comma-separated: 3,3,3.
+    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true, required_unless_present = "model", conflicts_with = "model")]
+    pub(crate) joints: Option<::std::vec::Vec<u32>>,
+    /// Contact freedom f: one value for every finger, or one per finger.
+    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
+    pub(crate) contact_dof: Option<::std::vec::Vec<u32>>,
+    /// Contact type of every finger, by its Table 1 name (see `handsynth contacts`).
+    #[arg(long, value_name = "NAME")]
+    pub(crate) contact: Option<String>,
+    /// A hand of the catalogue, by name (see `handsynth hands`): its joints, contact and
+    /// couplings.
+    #[arg(long, value_name = "NAME")]
+    pub(crate) model: Option<String>,
+    /// Seed of the generic geometry (the generic check's first instance) [default: 1].
+    #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
+    pub(crate) seed: Option<u64>,
+    /// Planar hand (λ = 3): every axis along z.
+    #[arg(long)]
+    pub(crate) planar: bool,
+    /// Write the model into FILE (whole or not at all) instead of standard output.
+    #[arg(long, value_name = "FILE")]
+    pub(crate) out: Option<std::path::PathBuf>,
 }
 
 #[derive(Debug, Args)]

@@ -8,6 +8,7 @@
 
 mod args;
 mod atlas;
+mod export;
 mod files;
 mod progress;
 mod report_command;

@@ -16,7 +16,12 @@ use crate::{BadInput, args};
 
 /// Runs the command and returns everything it prints.
 pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
-    let format = Format::from(cli.format);
+    match &cli.command {
+        Command::Export(args) => return crate::export::run(args, cli.format),
+        Command::Report(args) => return crate::report_command::run(args, cli.format),
+        _ => {}
+    }
+    let format = answer_format(cli.format)?;
     Ok(match &cli.command {
         Command::Contacts => commands::contacts().render(format)?,
         Command::Hands => commands::hands()?.render(format)?,
@@ -96,21 +101,32 @@ pub(crate) fn run(cli: &Cli) -> anyhow::Result<String> {
             pictures.write(|| answer.svg())?;
             answer.render(format)?
         }
-        Command::Report(args) => crate::report_command::run(args, cli.format)?,
+        Command::Report(_) | Command::Export(_) => unreachable!("run above"),
         Command::Serve(args) => crate::serve::run(args)?,
     })
 }
 
-impl From<args::Format> for Format {
-    fn from(f: args::Format) -> Format {
-        match f {
-            args::Format::Text => Format::Text,
-            args::Format::Json => Format::Json,
-            args::Format::Csv => Format::Csv,
-            args::Format::Md => Format::Md,
-            args::Format::Tex => Format::Tex,
+/// The form of a command's answer; a model's forms are `export`'s alone.
+fn answer_format(f: args::Format) -> anyhow::Result<Format> {
+    Ok(match f {
+        args::Format::Text => Format::Text,
+        args::Format::Json => Format::Json,
+        args::Format::Csv => Format::Csv,
+        args::Format::Md => Format::Md,
+        args::Format::Tex => Format::Tex,
+        args::Format::Mjcf | args::Format::Urdf => {
+            let name = if f == args::Format::Mjcf {
+                "mjcf"
+            } else {
+                "urdf"
+            };
+            return Err(crate::bad_value(
+                "--format",
+                name,
+                "a model is written by export alone: expected text, json, csv, md or tex",
+            ));
         }
-    }
+    })
 }
 
 /// The hand the options describe; a hand file is read here, and named by its path.

@@ -41,6 +41,7 @@ mod chart;
 mod contacts;
 mod criteria;
 mod error;
+pub mod export;
 mod generic;
 mod hand;
 mod hands;

@@ -273,6 +273,11 @@ fn mobility_of(args: &MobilityRequest, model: Option<&CatalogueHand>) -> Result<
 }
 
 impl MobilityAnswer {
+    /// Spatial or planar.
+    pub fn space_kind(&self) -> Space {
+        self.space_kind
+    }
+
     /// The answer in `format`.
     pub fn render(&self, format: Format) -> Result<String> {
         let [lambda, joint_sum, constraint_sum] = self.sums;

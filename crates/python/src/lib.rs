@@ -6,7 +6,7 @@
 //!
 //! | Python | here | what |
 //! |---|---|---|
-//! | `handsynth.report(…)`, `handsynth.serve(…)` | [`report`], [`serve`] | the command line's own two: the report's page, the web page |
+//! | `handsynth.report(…)`, `handsynth.export(…)`, `handsynth.serve(…)` | [`report`], [`export`], [`serve`] | the command line's own three: the report's page, a simulator's model, the web page |
 //! | `handsynth.<command>(**options)` | [`run`] | keyword arguments → the command layer's request (values checked there, in the command line's words) → the answer's JSON, picture and table |
 //! | the functions' signatures and docs | [`commands`] | every command's options, kinds, help and defaults |
 //! | `Hand.from_toml` | [`check_hand`] | a hand file's text checked as the commands check it |
@@ -145,6 +145,23 @@ fn report(
         })
     })
     .map_err(raised)
+}
+
+/// The structure `options` describe (`mobility`'s options: `joints` with `contact` or
+/// `contact_dof`, or `model`; `seed`, `planar`) as a model: MJCF when `mjcf`, else URDF; with
+/// its closed degrees of freedom, Grübler's mobility (less the rigid couplings) and the generic
+/// total on its geometry. The command line's `export`.
+#[pyfunction]
+fn export(options: &Bound<'_, PyDict>, mjcf: bool) -> PyResult<(String, usize, i64, u32)> {
+    let pairs = pairs(&handsynth_commands::MOBILITY, options)?;
+    let Request::Mobility(request) =
+        Request::from_query("mobility", &pairs, None).map_err(raised)?
+    else {
+        return Err(InternalError::new_err("export: not a mobility request"));
+    };
+    let e = handsynth_commands::export::export(&request).map_err(raised)?;
+    let text = if mjcf { e.model.mjcf() } else { e.model.urdf() };
+    Ok((text, e.model.dofs(), e.mobility, e.total))
 }
 
 /// Serves the web page on `addr` (`IP:PORT`; port 0 picks a free one) until interrupted
@@ -484,6 +501,7 @@ fn symmetric_areas<'py>(
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(report, m)?)?;
+    m.add_function(wrap_pyfunction!(export, m)?)?;
     m.add_function(wrap_pyfunction!(serve, m)?)?;
     m.add_function(wrap_pyfunction!(commands, m)?)?;
     m.add_function(wrap_pyfunction!(check_hand, m)?)?;

@@ -97,6 +97,93 @@ pub struct GenericReport {
     pub reasons: Vec<String>,
 }
 
+/// Refuses what the check cannot take; the structure as joints and contact freedoms.
+fn validate(
+    space: Space,
+    fingers: &[ModelFinger],
+    constraints: &[RateConstraint],
+    options: &Options,
+) -> Result<Vec<Finger>, Error> {
+    if fingers.is_empty() {
+        return Err(Error::NoFingers);
+    }
+    if !(1..=MAX_TRIALS).contains(&options.trials) {
+        return Err(Error::TrialsOutOfRange {
+            trials: options.trials,
+            max: MAX_TRIALS,
+        });
+    }
+    options.tolerance.validate()?;
+    for c in constraints {
+        for (finger, joint) in [c.from, c.to] {
+            if fingers
+                .get(finger)
+                .is_none_or(|f| joint >= f.joints as usize)
+                || !c.ratio.is_finite()
+            {
+                return Err(Error::BadConstraint { finger, joint });
+            }
+        }
+    }
+    let lambda = space.lambda() as usize;
+    let mut plain = Vec::with_capacity(fingers.len());
+    for f in fingers {
+        plain.push(Finger::new(f.joints, f.contact.dof(space)?));
+    }
+    let size = unknowns(
+        lambda,
+        plain
+            .iter()
+            .map(|f| f.joints as usize + f.contact_dof as usize),
+    );
+    if size > MAX_UNKNOWNS {
+        return Err(Error::TooLarge {
+            unknowns: size,
+            max: MAX_UNKNOWNS,
+        });
+    }
+
+    Ok(plain)
+}
+
+/// One trial's instance: drawn from `rng` until its ranks are clear-cut (at most
+/// [`MAX_DRAWS`] draws); with its analysis and the draws thrown away.
+fn draw(
+    space: Space,
+    fingers: &[ModelFinger],
+    constraints: &[RateConstraint],
+    options: &Options,
+    rng: &mut ChaCha8Rng,
+) -> Result<(Instance, crate::analysis::Analysis, u32), Error> {
+    let mut redraws = 0;
+    loop {
+        let instance = Instance::random(space, fingers, rng)?;
+        let a = analyse_constrained(&instance, constraints, &options.tolerance)?;
+        if !a.degenerate {
+            return Ok((instance, a, redraws));
+        }
+        redraws += 1;
+        if redraws == MAX_DRAWS {
+            return Err(Error::Degenerate { draws: MAX_DRAWS });
+        }
+    }
+}
+
+/// The instance the generic check of seed `options.seed` analyses first (its trial 1): the
+/// generic geometry a model of the structure is built on (`handsynth export`), with the
+/// analysis that says its mobilities.
+pub fn first_generic_instance(
+    space: Space,
+    fingers: &[ModelFinger],
+    constraints: &[RateConstraint],
+    options: &Options,
+) -> Result<(Instance, crate::analysis::Analysis), Error> {
+    validate(space, fingers, constraints, options)?;
+    let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
+    let (instance, analysis, _) = draw(space, fingers, constraints, options, &mut rng)?;
+    Ok((instance, analysis))
+}
+
 /// The model fingers of a structure given by bare contact freedoms, each contact chosen by
 /// [`contact_for_dof`].
 pub fn model_fingers(space: Space, fingers: &[Finger]) -> Result<Vec<ModelFinger>, Error> {
@@ -138,61 +225,12 @@ pub fn generic_check_constrained(
     constraints: &[RateConstraint],
     options: &Options,
 ) -> Result<GenericReport, Error> {
-    if fingers.is_empty() {
-        return Err(Error::NoFingers);
-    }
-    if !(1..=MAX_TRIALS).contains(&options.trials) {
-        return Err(Error::TrialsOutOfRange {
-            trials: options.trials,
-            max: MAX_TRIALS,
-        });
-    }
-    options.tolerance.validate()?;
-    for c in constraints {
-        for (finger, joint) in [c.from, c.to] {
-            if fingers
-                .get(finger)
-                .is_none_or(|f| joint >= f.joints as usize)
-                || !c.ratio.is_finite()
-            {
-                return Err(Error::BadConstraint { finger, joint });
-            }
-        }
-    }
-    let lambda = space.lambda() as usize;
-    let mut plain = Vec::with_capacity(fingers.len());
-    for f in fingers {
-        plain.push(Finger::new(f.joints, f.contact.dof(space)?));
-    }
-    let size = unknowns(
-        lambda,
-        plain
-            .iter()
-            .map(|f| f.joints as usize + f.contact_dof as usize),
-    );
-    if size > MAX_UNKNOWNS {
-        return Err(Error::TooLarge {
-            unknowns: size,
-            max: MAX_UNKNOWNS,
-        });
-    }
-
+    let plain = validate(space, fingers, constraints, options)?;
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
     let mut trials = Vec::with_capacity(options.trials as usize);
     let mut first_fingers = None;
     for _ in 0..options.trials {
-        let mut redraws = 0;
-        let analysis = loop {
-            let instance = Instance::random(space, fingers, &mut rng)?;
-            let a = analyse_constrained(&instance, constraints, &options.tolerance)?;
-            if !a.degenerate {
-                break a;
-            }
-            redraws += 1;
-            if redraws == MAX_DRAWS {
-                return Err(Error::Degenerate { draws: MAX_DRAWS });
-            }
-        };
+        let (_, analysis, redraws) = draw(space, fingers, constraints, options, &mut rng)?;
         trials.push(Trial {
             total: analysis.total,
             object: analysis.object,

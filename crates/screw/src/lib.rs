@@ -49,8 +49,8 @@ pub mod twist;
 
 pub use analysis::{Analysis, FingerMobility, analyse, analyse_constrained};
 pub use check::{
-    GenericReport, MAX_DRAWS, MAX_TRIALS, MAX_UNKNOWNS, Options, Trial, generic_check,
-    generic_check_constrained, generic_check_model, model_fingers,
+    GenericReport, MAX_DRAWS, MAX_TRIALS, MAX_UNKNOWNS, Options, Trial, first_generic_instance,
+    generic_check, generic_check_constrained, generic_check_model, model_fingers,
 };
 pub use closure::{Layout, RateConstraint, closure_matrix, constrained_closure_matrix};
 pub use contact::{

@@ -41,6 +41,7 @@ __all__ = [
     "areas",
     "symmetric_areas",
     "report",
+    "export",
     "serve",
 ]
 
@@ -498,6 +499,37 @@ def report(
     if out is not None:
         answer.write(out)
     return answer
+
+
+def export(
+    *,
+    joints: Any = None,
+    contact_dof: Any = None,
+    contact: Any = None,
+    model: Any = None,
+    seed: Any = None,
+    planar: Any = None,
+    format: str = "mjcf",
+    out: Any = None,
+) -> str:
+    """A structure as a model a simulator loads — the command line's ``export``: ``joints``
+    with ``contact`` or ``contact_dof``, or a catalogued hand ``model``, on the generic geometry
+    of ``seed`` (as ``mobility(generic=True)``'s first instance). ``format``: ``"mjcf"``
+    (MuJoCo: the hand holding its object, each contact the joints of its freedoms closed by a
+    weld, couplings as joint equalities, the pose its first keyframe) or ``"urdf"`` (the open
+    hand). Returns the model's text; with ``out``, also writes it there (whole or not at all)."""
+    if not isinstance(format, str):
+        raise TypeError(f"export(): format takes str, not {type(format).__name__}")
+    if format not in ("mjcf", "urdf"):
+        raise InputError(
+            _native.readable(f"invalid value '{format}' for '--format': export writes a model: expected mjcf (MuJoCo) or urdf")
+        )
+    given = dict(joints=joints, contact_dof=contact_dof, contact=contact, model=model, seed=seed, planar=planar)
+    options = {k: _plain(v) for k, v in given.items() if v is not None}
+    text, _dofs, _mobility, _total = _native.export(options, format == "mjcf")
+    if out is not None:
+        _write_whole(os.fspath(out), text)
+    return text
 
 
 def serve(addr: str = "127.0.0.1:8080") -> None:

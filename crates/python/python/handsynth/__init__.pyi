@@ -88,6 +88,20 @@ def report(
     """The research report reproduced section by section for a hand (the command line's report)."""
     ...
 
+def export(
+    *,
+    joints: Optional[Union[int, Sequence[int]]] = None,
+    contact_dof: Optional[Union[int, Sequence[int]]] = None,
+    contact: Optional[str] = None,
+    model: Optional[str] = None,
+    seed: Optional[int] = None,
+    planar: Optional[bool] = None,
+    format: str = "mjcf",
+    out: Union[str, PathLike[str], None] = None,
+) -> str:
+    """A structure as a model a simulator loads (the command line's export)."""
+    ...
+
 def serve(addr: str = "127.0.0.1:8080") -> None:
     """Serves the web page and its JSON API until interrupted (the command line's serve)."""
     ...

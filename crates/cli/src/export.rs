@@ -1,0 +1,62 @@
+//! `handsynth export`: a structure as a model a simulator loads ([`handsynth_commands::export`]),
+//! MJCF or URDF, on standard output or into `--out FILE`.
+
+use handsynth_commands::{LimitOptions, MobilityRequest};
+
+use crate::args::{ExportArgs, Format};
+use crate::bad_value;
+use crate::files::{check_writable, write_atomically};
+
+pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
+    let mjcf = match format {
+        Format::Mjcf => true,
+        Format::Urdf => false,
+        other => {
+            use clap::ValueEnum;
+            let name = other
+                .to_possible_value()
+                .map_or_else(String::new, |v| v.get_name().to_owned());
+            return Err(bad_value(
+                "--format",
+                name,
+                "export writes a model: expected mjcf (MuJoCo) or urdf",
+            ));
+        }
+    };
+    if let Some(path) = &args.out {
+        check_writable("--out", path)?;
+    }
+    let request = MobilityRequest {
+        joints: args.joints.clone().unwrap_or_default(),
+        contact_dof: args.contact_dof.clone(),
+        contact: args.contact.clone(),
+        model: args.model.clone(),
+        generic: false,
+        trials: None,
+        seed: args.seed,
+        limits: LimitOptions {
+            planar: args.planar,
+            ..LimitOptions::default()
+        },
+    };
+    let export = handsynth_commands::export::export(&request)?;
+    let text = if mjcf {
+        export.model.mjcf()
+    } else {
+        export.model.urdf()
+    };
+    Ok(match &args.out {
+        None => text,
+        Some(path) => {
+            write_atomically(path, text.as_bytes())?;
+            format!(
+                "wrote {} ({}, {} degrees of freedom closed; mobility {} by Grübler, {} on this geometry)\n",
+                path.display(),
+                if mjcf { "MJCF" } else { "URDF" },
+                export.model.dofs(),
+                export.mobility,
+                export.total
+            )
+        }
+    })
+}

@@ -1,0 +1,153 @@
+"""`handsynth export` checked by the simulators' own libraries: MuJoCo loads every MJCF, the
+welds hold at the exported pose, and the mobility its constraint Jacobian gives there equals the
+structure's (every structure of Table 4, spatial and planar, and the catalogue's hands); yourdfpy
+loads the URDF, and its forward kinematics put the fingertips where MuJoCo's do."""
+
+import json
+
+import mujoco
+import numpy as np
+import pytest
+import yourdfpy
+
+# The residual the welds may leave at the exported pose, and the rank threshold (relative to
+# the largest singular value, as the screw check's).
+RESIDUAL = 1e-9
+RANK = 1e-9
+
+
+def export(cli, tmp_path, form, *args):
+    path = tmp_path / f"model.{form}"
+    done = cli.run("export", "--format", form, "--out", str(path), *args)
+    assert done.returncode == 0, done.stderr
+    return path
+
+
+def closed_mobility(path):
+    """MuJoCo's mobility at the keyframe: degrees of freedom less the rank of the equality
+    constraints' Jacobian; and the largest residual of those constraints."""
+    model = mujoco.MjModel.from_xml_path(str(path))
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    mujoco.mj_forward(model, data)
+    equality = data.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY
+    jacobian = data.efc_J.reshape(data.nefc, model.nv)[equality]
+    residual = float(np.abs(data.efc_pos[equality]).max()) if equality.any() else 0.0
+    singular = np.linalg.svd(jacobian, compute_uv=False) if jacobian.size else np.zeros(0)
+    rank = int((singular > RANK * singular.max()).sum()) if singular.size else 0
+    return model.nv - rank, residual
+
+
+def structures(cli, *args):
+    return cli.json("synthesize", *args)["structures"]
+
+
+@pytest.mark.parametrize("space", [[], ["--planar"]], ids=["spatial", "planar"])
+def test_every_table_4_structure_has_its_mobility_in_mujoco(cli, tmp_path, space):
+    listed = structures(cli, *space)
+    assert len(listed) == (120 if not space else 11)
+    for s in listed:
+        joints = ",".join(map(str, s["joints"]))
+        path = export(cli, tmp_path, "mjcf", "--joints", joints, "--contact-dof", str(s["contact_dof"][0]), *space)
+        mobility, residual = closed_mobility(path)
+        assert residual < RESIDUAL, (s, residual)
+        assert mobility == s["mobility"], s
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--joints", "1,1,6", "--contact", "point-friction"],
+        ["--joints", "2,2,2", "--contact", "soft-finger"],
+        ["--joints", "4,4,4,4", "--contact", "point-friction", "--seed", "3"],
+        ["--joints", "6,6,6", "--contact", "point"],
+        ["--joints", "1,2,3", "--contact", "line", "--seed", "9"],
+        ["--joints", "1,1,1", "--contact", "plane-friction"],
+    ],
+)
+def test_an_inadmissible_structure_has_the_generic_checks_total(cli, tmp_path, args):
+    generic = cli.json("mobility", *args, "--generic")["generic"]
+    mobility, residual = closed_mobility(export(cli, tmp_path, "mjcf", *args))
+    assert residual < RESIDUAL
+    assert mobility == generic["trials"][0]["total"], generic
+
+
+@pytest.mark.parametrize(
+    "name", ["stanford-jpl", "utah-mit", "barrett-bh8", "dlr-ii", "shadow", "allegro", "leap", "trifinger"]
+)
+def test_every_catalogued_hand_with_its_couplings(cli, tmp_path, name):
+    answer = cli.json("mobility", "--model", name, "--generic")
+    mobility, residual = closed_mobility(export(cli, tmp_path, "mjcf", "--model", name))
+    assert residual < RESIDUAL
+    assert mobility == answer["generic"]["trials"][0]["total"]
+    if answer["model"]["coupled_mobility"] <= 6 and answer["admissible"]:
+        assert mobility == answer["model"]["coupled_mobility"]
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--joints", "3,3,3", "--contact", "point-friction"],
+        ["--joints", "2,3,4,5", "--contact-dof", "2", "--seed", "4"],
+        ["--model", "barrett-bh8"],
+        ["--joints", "3,3,3", "--contact", "point-friction", "--planar"],
+    ],
+)
+def test_the_urdf_puts_the_fingertips_where_mujoco_does(cli, tmp_path, args):
+    mjcf = mujoco.MjModel.from_xml_path(str(export(cli, tmp_path, "mjcf", *args)))
+    urdf = yourdfpy.URDF.load(str(export(cli, tmp_path, "urdf", *args)))
+    data = mujoco.MjData(mjcf)
+    rng = np.random.default_rng(7)
+    fingers = sorted({name.split("_")[0] for name in urdf.link_map if name.endswith("_tip")})
+    assert fingers
+    for trial in range(3):
+        # The URDF's actuated joints (mimics follow), the same angles in MuJoCo's chain.
+        angles = {j: (0.0 if trial == 0 else float(rng.uniform(-1, 1))) for j in urdf.actuated_joint_names}
+        urdf.update_cfg(angles)
+        mujoco.mj_resetDataKeyframe(mjcf, data, 0)
+        for joint_name in urdf.joint_names:
+            joint = urdf.joint_map[joint_name]
+            if joint.type == "fixed":
+                continue
+            value = angles.get(joint_name)
+            if value is None:  # a mimic: multiplier times its joint's angle
+                value = joint.mimic.multiplier * angles[joint.mimic.joint]
+            data.qpos[mjcf.jnt_qposadr[mujoco.mj_name2id(mjcf, mujoco.mjtObj.mjOBJ_JOINT, joint_name)]] = value
+        mujoco.mj_kinematics(mjcf, data)
+        for f in fingers:
+            tip = urdf.get_transform(f"{f}_tip", "palm")[:3, 3]
+            body = mujoco.mj_name2id(mjcf, mujoco.mjtObj.mjOBJ_BODY, f"{f}_contact")
+            assert np.allclose(tip, data.xpos[body], atol=1e-9, rtol=0), (args, f, tip, data.xpos[body])
+
+
+def test_a_bad_export_is_refused_in_one_line(cli, tmp_path):
+    assert cli.error("export", "--format", "text", "--joints", "3,3,3", "--contact", "point-friction").startswith(
+        "invalid value 'text' for '--format': export writes a model"
+    )
+    assert cli.error("workspace", "--format", "mjcf", "--phi", "0").startswith(
+        "invalid value 'mjcf' for '--format': a model is written by export alone"
+    )
+    assert "not a catalogued hand" in cli.error("export", "--format", "mjcf", "--model", "nobody")
+    assert not (tmp_path / "never.xml").exists()
+
+
+@pytest.mark.parametrize(
+    "kwargs,args",
+    [
+        (dict(joints=[3, 3, 3], contact="point-friction"), ["--joints", "3,3,3", "--contact", "point-friction"]),
+        (dict(model="dlr-ii", seed=5, format="urdf"), ["--model", "dlr-ii", "--seed", "5", "--format", "urdf"]),
+        (dict(joints=[2, 2, 2], contact_dof=1, planar=True), ["--joints", "2,2,2", "--contact-dof", "1", "--planar"]),
+    ],
+)
+def test_the_python_export_is_the_command_lines(cli, tmp_path, kwargs, args):
+    import handsynth
+
+    if "--format" not in args:
+        args = [*args, "--format", "mjcf"]
+    done = cli.run("export", *args)
+    assert done.returncode == 0, done.stderr
+    assert handsynth.export(**kwargs) == done.stdout
+    assert handsynth.export(**kwargs, out=tmp_path / "m.xml") == (tmp_path / "m.xml").read_text()
+    with pytest.raises(handsynth.InputError) as raised:
+        handsynth.export(joints=[3, 3, 3], contact="glue")
+    assert str(raised.value) == cli.error("export", "--format", "mjcf", "--joints", "3,3,3", "--contact", "glue")
