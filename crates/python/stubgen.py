@@ -106,6 +106,8 @@ def export(
     model: Optional[str] = None,
     seed: Optional[int] = None,
     planar: Optional[bool] = None,
+    hand: Union[Hand, SymmetricHand, None] = None,
+    phi: Optional[float] = None,
     format: str = "mjcf",
     out: Union[str, PathLike[str], None] = None,
 ) -> str:

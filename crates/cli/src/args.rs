@@ -403,10 +403,10 @@ pub(crate) struct MobilityArgs {
 }
 
 #[derive(Debug, Args)]
-#[command(group = clap::ArgGroup::new("export-contact").required(true).args(["contact_dof", "contact", "model"]))]
+#[command(group = clap::ArgGroup::new("export-what").required(true).args(["contact_dof", "contact", "model", "base_side", "hand"]))]
 pub(crate) struct ExportArgs {
     /// Joints of each finger, comma-separated: 3,3,3.
-    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true, required_unless_present = "model", conflicts_with = "model")]
+    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true, required_unless_present_any = ["model", "base_side", "hand"], conflicts_with_all = ["model", "base_side", "hand"])]
     pub(crate) joints: Option<::std::vec::Vec<u32>>,
     /// Contact freedom f: one value for every finger, or one per finger.
     #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
@@ -427,6 +427,13 @@ pub(crate) struct ExportArgs {
     /// Write the model into FILE (whole or not at all) instead of standard output.
     #[arg(long, value_name = "FILE")]
     pub(crate) out: Option<std::path::PathBuf>,
+    /// A planar hand instead of a structure: the report's symmetric hand or --hand FILE,
+    /// holding its object at the witness pose of --phi.
+    #[command(flatten)]
+    pub(crate) hand: HandArgs,
+    /// With a planar hand: the object's orientation φ, degrees.
+    #[arg(long, value_name = "DEGREES", value_parser = parse_angle, allow_hyphen_values = true, default_value = "0")]
+    pub(crate) phi: f64,
 }
 
 #[derive(Debug, Args)]

@@ -39,7 +39,11 @@ pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
             ..LimitOptions::default()
         },
     };
-    let export = handsynth_commands::export::export(&request)?;
+    let export = if args.hand.base_side.is_some() || args.hand.hand.is_some() {
+        handsynth_commands::export::export_hand(&crate::run::hand(&args.hand)?, args.phi)?
+    } else {
+        handsynth_commands::export::export(&request)?
+    };
     let text = if mjcf {
         export.model.mjcf()
     } else {

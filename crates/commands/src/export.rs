@@ -2,13 +2,16 @@
 //! geometry of the screw-theory check of the same seed ([`handsynth_export`]). The command
 //! line's and Python's own (a file, not an answer): not one of [`crate::COMMANDS`].
 
-use handsynth_export::Model;
+use handsynth_export::{Model, PlanarFingerPose};
 use handsynth_screw::{ModelFinger, RateConstraint, contact_for_dof, first_generic_instance};
 use handsynth_synthesis::ContactType;
+use handsynth_workspace::limits::{AngleRange, FingerLimits};
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, bad_value};
 use crate::generic;
+use crate::hand::HandOptions;
 use crate::mobility::{MobilityRequest, mobility};
+use crate::workspace::WorkspaceRequest;
 
 /// A model of the structure `args` describes (as `mobility` reads it: `--joints` with
 /// `--contact` or `--contact-dof`, or `--model`), and its counts.
@@ -19,7 +22,8 @@ pub struct Export {
     /// Grübler's count, less one a rigid coupling: the mobility the closed model has when the
     /// structure is admissible.
     pub mobility: i64,
-    /// The generic check's total mobility on this very instance.
+    /// The generic check's total mobility on this very instance (a planar hand at its pose:
+    /// Grübler's count, which the pose, deep in the workspace, is taken to have).
     pub total: u32,
 }
 
@@ -95,4 +99,89 @@ pub fn export(args: &MobilityRequest) -> Result<Export> {
         mobility: checked.mobility - constraints.len() as i64,
         total: analysis.total,
     })
+}
+
+/// A planar hand (the report's symmetric one or a hand file, with its limits) holding its
+/// object at the witness pose of orientation `phi_deg` (the point deepest in the workspace,
+/// every finger's angles there, each in the first working mode its limits allow).
+pub fn export_hand(hand: &HandOptions, phi_deg: f64) -> Result<Export> {
+    let chosen = crate::choose(hand)?;
+    let answer = crate::workspace(&WorkspaceRequest {
+        hand: hand.clone(),
+        phi: phi_deg,
+        phi_range: None,
+        actuated: None,
+        characteristic_length: None,
+    })?;
+    let crate::WorkspaceAnswer::Constant(answer) = answer else {
+        return Err(Error::internal("export", "a workspace over a range of φ"));
+    };
+    let Some(witness) = answer.witness else {
+        return Err(bad_value(
+            "--phi",
+            phi_deg,
+            "the workspace is empty at this orientation: no pose to export",
+        ));
+    };
+    let phi = phi_deg.to_radians();
+    let [px, py] = [witness.point.x, witness.point.y];
+    let planar = &chosen.hand;
+    let mut fingers = Vec::with_capacity(planar.fingers.len());
+    for (i, (finger, pose)) in planar.fingers.iter().zip(&witness.fingers).enumerate() {
+        let limits = FingerLimits::of(planar, i + 1).map_err(|e| Error::BadInput(e.to_string()))?;
+        let modes = [&pose.elbow_a_deg, &pose.elbow_b_deg];
+        let mode = match pose.within_limits {
+            Some([false, true]) => 1,
+            _ => 0,
+        };
+        let degrees = modes[mode];
+        if degrees.len() != finger.links.len() || finger.links.len() != 2 {
+            return Err(bad_value(
+                "--hand",
+                format!("finger {}", i + 1),
+                "export poses two-link fingers only",
+            ));
+        }
+        let (mut t1, mut t2) = (degrees[0].to_radians(), degrees[1].to_radians());
+        let within = |t: &mut f64, r: Option<AngleRange>| {
+            r.map(|r| {
+                *t = into_range(*t, r.start);
+                (r.start, r.start + r.width)
+            })
+        };
+        let range1 = within(&mut t1, limits.and_then(|l| l.theta1));
+        let range2 = within(&mut t2, limits.and_then(|l| l.theta2));
+        // ψ at the pose: the direction from the tip back to the elbow, less φ; the contact
+        // hinge turns the object against the distal link, so its coordinate is ψ* − ψ.
+        let contact_range = limits.and_then(|l| l.psi).map(|r| {
+            let psi = into_range(t1 + t2 + std::f64::consts::PI - phi, r.start);
+            (psi - (r.start + r.width), psi - r.start)
+        });
+        fingers.push(PlanarFingerPose {
+            base: finger.base,
+            links: finger.links.clone(),
+            angles: vec![t1, t2],
+            ranges: vec![range1, range2],
+            contact_range,
+        });
+    }
+    let name = format!(
+        "handsynth {} at phi = {phi_deg} deg, the witness pose",
+        chosen.label
+    );
+    let model = Model::planar_hand(&name, &fingers, ([px, py], phi));
+    let n = fingers.len() as i64;
+    let joints: i64 = fingers.iter().map(|f| f.links.len() as i64).sum();
+    // Planar Grübler (Eq. 2, λ = 3) with point contacts with friction (f = 1).
+    let mobility = 3 + joints - 2 * n;
+    Ok(Export {
+        model,
+        mobility,
+        total: mobility.max(0) as u32,
+    })
+}
+
+/// `angle` moved by whole turns to the turn starting at `start`.
+fn into_range(angle: f64, start: f64) -> f64 {
+    start + (angle - start).rem_euclid(std::f64::consts::TAU)
 }

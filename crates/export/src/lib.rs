@@ -47,6 +47,10 @@ pub enum Joint {
 pub struct Finger {
     /// Revolute joints, palm to tip.
     pub joints: Vec<Joint>,
+    /// Each joint's range, radians (none: it turns freely).
+    pub ranges: Vec<Option<(f64, f64)>>,
+    /// The contact joint's range, radians (a planar hand's one contact hinge).
+    pub contact_range: Option<(f64, f64)>,
     /// The contact of Table 1.
     pub contact: ContactType,
     /// Where the contact is: its joints' point, the fingertip.
@@ -68,6 +72,40 @@ pub struct Model {
     pub object: Vec3,
     /// Rigid couplings of joint rates (`θ_to = ratio·θ_from`, finger and joint from 0).
     pub couplings: Vec<RateConstraint>,
+    /// The exported pose, when it is not the reference configuration.
+    pub pose: Option<Pose>,
+}
+
+/// A pose other than the reference configuration: every joint's value and the object's place.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pose {
+    /// Per finger: its joints' values, then its contact joints', radians.
+    pub joints: Vec<Vec<f64>>,
+    /// The object's frame: its origin, and its angle about z.
+    pub object: (Vec3, f64),
+    /// Per finger: the object's pose in the contact body's frame at the pose (the weld's
+    /// `relpose`: position, quaternion `w x y z`).
+    pub welds: Vec<[f64; 7]>,
+}
+
+/// A planar finger at a pose, for [`Model::planar_hand`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanarFingerPose {
+    /// The proximal joint, in the hand's plane.
+    pub base: [f64; 2],
+    /// Link lengths, proximal first.
+    pub links: Vec<f64>,
+    /// Joint angles at the pose, radians: the first absolute (from +x), the rest relative.
+    pub angles: Vec<f64>,
+    /// Each joint's range, radians, containing its angle.
+    pub ranges: Vec<Option<(f64, f64)>>,
+    /// The contact hinge's range, radians, as its joint coordinate (0 at the pose).
+    pub contact_range: Option<(f64, f64)>,
+}
+
+/// The unit quaternion `w x y z` of a turn by `angle` about z.
+fn about_z(angle: f64) -> [f64; 4] {
+    [(angle / 2.0).cos(), 0.0, 0.0, (angle / 2.0).sin()]
 }
 
 /// Length of `v`.
@@ -154,6 +192,8 @@ impl Model {
                         free
                     };
                 Finger {
+                    ranges: vec![None; joints.len()],
+                    contact_range: None,
                     joints,
                     contact,
                     contact_point: point,
@@ -174,6 +214,77 @@ impl Model {
             fingers,
             object,
             couplings: couplings.to_vec(),
+            pose: None,
+        }
+    }
+
+    /// A planar hand holding its object at `object` (the point P and the angle φ): each
+    /// finger a chain of hinges about z, stretched along +x at the reference configuration
+    /// (every angle 0, as the joint coordinates θ count), its contact a hinge at the tip (a
+    /// point contact with friction); the pose is the fingers' `angles` with the contact hinges
+    /// at 0, and each weld holds the object where it is there.
+    pub fn planar_hand(name: &str, fingers: &[PlanarFingerPose], object: ([f64; 2], f64)) -> Model {
+        let ([px, py], phi) = object;
+        let mut welds = Vec::with_capacity(fingers.len());
+        let mut values = Vec::with_capacity(fingers.len());
+        let model_fingers = fingers
+            .iter()
+            .map(|f| {
+                let mut joints = Vec::with_capacity(f.links.len());
+                let mut x = f.base[0];
+                for &l in &f.links {
+                    joints.push(Joint::Hinge {
+                        point: [x, f.base[1], 0.0],
+                        axis: [0.0, 0.0, 1.0],
+                    });
+                    x += l;
+                }
+                let tip = [x, f.base[1], 0.0];
+                // The tip at the pose, and the distal link's direction there.
+                let (mut at, mut angle) = (f.base, 0.0);
+                for (&l, &a) in f.links.iter().zip(&f.angles) {
+                    angle += a;
+                    at = [at[0] + l * angle.cos(), at[1] + l * angle.sin()];
+                }
+                let (dx, dy) = (px - at[0], py - at[1]);
+                let (c, s) = (angle.cos(), angle.sin());
+                let q = about_z(phi - angle);
+                welds.push([
+                    c * dx + s * dy,
+                    -s * dx + c * dy,
+                    0.0,
+                    q[0],
+                    q[1],
+                    q[2],
+                    q[3],
+                ]);
+                let mut value = f.angles.clone();
+                value.push(0.0);
+                values.push(value);
+                Finger {
+                    ranges: f.ranges.clone(),
+                    contact_range: f.contact_range,
+                    joints,
+                    contact: ContactType::PointFriction,
+                    contact_point: tip,
+                    contact_joints: vec![Joint::Hinge {
+                        point: tip,
+                        axis: [0.0, 0.0, 1.0],
+                    }],
+                }
+            })
+            .collect();
+        Model {
+            name: name.to_owned(),
+            space: Space::Planar,
+            fingers: model_fingers,
+            object: [px, py, 0.0],
+            couplings: Vec::new(),
+            pose: Some(Pose {
+                joints: values,
+                object: ([px, py, 0.0], phi),
+                welds,
+            }),
         }
     }
 
@@ -204,13 +315,20 @@ impl Model {
     pub fn mjcf(&self) -> String {
         let mut x = String::new();
         let _ = writeln!(x, "<mujoco model=\"{}\">", escape(&self.name));
+        let reference = if self.pose.is_some() {
+            "The reference configuration (every joint at 0) has every finger stretched along +x; \
+             the keyframe 'exported' is the pose the hand holds its object in (the welds hold \
+             there)."
+        } else {
+            "The reference configuration (every joint at 0) is the generic instance of the \
+             screw-theory check, and the keyframe 'exported' is that pose."
+        };
         let _ = writeln!(
             x,
-            "  <!-- Written by handsynth export. The reference configuration (every joint at 0) is the \
-             generic instance of the screw-theory check; the keyframe 'exported' is that pose. The \
-             object is a free body; each contact is the joints of its Table 1 freedoms between the \
-             fingertip and a contact body welded to the object. Mobility at the pose: degrees of \
-             freedom less the rank of the equality constraints' Jacobian. -->"
+            "  <!-- Written by handsynth export. {reference} The object is a free body; each \
+             contact is the joints of its Table 1 freedoms between the fingertip and a contact \
+             body welded to the object. Mobility at the pose: degrees of freedom less the rank \
+             of the equality constraints' Jacobian. -->"
         );
         x.push_str("  <compiler angle=\"radian\" autolimits=\"true\"/>\n");
         x.push_str("  <option gravity=\"0 0 0\" jacobian=\"dense\"/>\n");
@@ -235,6 +353,7 @@ impl Model {
                     joint,
                     &format!("f{}_j{}", i + 1, j + 1),
                     origin,
+                    f.ranges.get(j).copied().flatten(),
                     depth + 1,
                 ));
                 let _ = writeln!(x, "{}<geom type=\"sphere\"/>", pad(depth + 1));
@@ -253,6 +372,7 @@ impl Model {
                     joint,
                     &format!("f{}_c{}", i + 1, k + 1),
                     f.contact_point,
+                    f.contact_range.filter(|_| k == 0),
                     depth + 1,
                 ));
             }
@@ -261,18 +381,28 @@ impl Model {
                 let _ = writeln!(x, "{}</body>", pad(d));
             }
         }
+        let object_angle = self.pose.as_ref().map_or(0.0, |p| p.object.1);
         let _ = writeln!(
             x,
-            "    <body name=\"object\" pos=\"{}\">",
-            triple(self.object)
+            "    <body name=\"object\" pos=\"{}\" quat=\"{}\">",
+            triple(self.object),
+            about_z(object_angle).map(number).join(" ")
         );
         x.push_str("      <freejoint name=\"object\"/>\n");
         x.push_str("      <geom type=\"sphere\" size=\"0.05\"/>\n");
         x.push_str("    </body>\n  </worldbody>\n  <equality>\n");
         for i in 0..self.fingers.len() {
+            // At a pose other than the reference, the weld holds the object where it is there.
+            let relpose = self
+                .pose
+                .as_ref()
+                .and_then(|p| p.welds.get(i))
+                .map_or_else(String::new, |r| {
+                    format!(" relpose=\"{}\"", r.map(number).join(" "))
+                });
             let _ = writeln!(
                 x,
-                "    <weld name=\"contact{}\" body1=\"f{}_contact\" body2=\"object\"/>",
+                "    <weld name=\"contact{}\" body1=\"f{}_contact\" body2=\"object\"{relpose}/>",
                 i + 1,
                 i + 1
             );
@@ -290,16 +420,19 @@ impl Model {
         }
         x.push_str("  </equality>\n  <keyframe>\n");
         let mut qpos: Vec<String> = Vec::new();
-        for f in &self.fingers {
-            for j in f.joints.iter().chain(&f.contact_joints) {
+        for (i, f) in self.fingers.iter().enumerate() {
+            let values = self.pose.as_ref().and_then(|p| p.joints.get(i));
+            for (k, j) in f.joints.iter().chain(&f.contact_joints).enumerate() {
                 match j {
                     Joint::Ball { .. } => qpos.extend(["1", "0", "0", "0"].map(str::to_owned)),
-                    _ => qpos.push("0".to_owned()),
+                    _ => qpos.push(number(
+                        values.and_then(|v| v.get(k)).copied().unwrap_or(0.0),
+                    )),
                 }
             }
         }
         qpos.push(triple(self.object));
-        qpos.push("1 0 0 0".to_owned());
+        qpos.push(about_z(object_angle).map(number).join(" "));
         let _ = writeln!(
             x,
             "    <key name=\"exported\" qpos=\"{}\"/>",
@@ -317,24 +450,57 @@ impl Model {
         let _ = writeln!(x, "<robot name=\"{}\">", escape(&self.name));
         x.push_str(
             "  <!-- Written by handsynth export. URDF holds no closed loop: the object and the \
-             contacts are left out. At every joint 0 each fingertip link is at its contact. -->\n",
+             contacts are left out. -->\n",
         );
-        for (i, f) in self.fingers.iter().enumerate() {
-            let _ = writeln!(
-                x,
-                "  <!-- finger {}: contact {} (f = {}) at {} with the object (frame at {}) -->",
-                i + 1,
-                f.contact.name(),
-                f.contact_joints
+        match &self.pose {
+            None => {
+                x.push_str("  <!-- At every joint 0 each fingertip link is at its contact. -->\n")
+            }
+            Some(pose) => {
+                let angles: Vec<String> = self
+                    .fingers
                     .iter()
-                    .map(|j| if matches!(j, Joint::Ball { .. }) {
+                    .zip(&pose.joints)
+                    .enumerate()
+                    .flat_map(|(i, (f, values))| {
+                        (0..f.joints.len())
+                            .map(move |j| format!("f{}_j{} = {}", i + 1, j + 1, number(values[j])))
+                    })
+                    .collect();
+                let _ = writeln!(
+                    x,
+                    "  <!-- The exported pose (each fingertip link at its contact there): {} -->",
+                    angles.join(", ")
+                );
+            }
+        }
+        for (i, f) in self.fingers.iter().enumerate() {
+            let freedoms: usize = f
+                .contact_joints
+                .iter()
+                .map(|j| {
+                    if matches!(j, Joint::Ball { .. }) {
                         3
                     } else {
                         1
-                    })
-                    .sum::<usize>(),
-                triple(f.contact_point),
-                triple(self.object)
+                    }
+                })
+                .sum();
+            // (A posed hand's contacts are where its fingertips are at the pose.)
+            let place = if self.pose.is_none() {
+                format!(
+                    " at {} (the object's frame at {})",
+                    triple(f.contact_point),
+                    triple(self.object)
+                )
+            } else {
+                String::new()
+            };
+            let _ = writeln!(
+                x,
+                "  <!-- finger {}: contact {} (f = {freedoms}){place} with the object -->",
+                i + 1,
+                f.contact.name()
             );
         }
         x.push_str("  <link name=\"palm\"/>\n");
@@ -360,10 +526,21 @@ impl Model {
                         )
                     })
                     .unwrap_or_default();
+                let (kind, limit) = match f.ranges.get(j).copied().flatten() {
+                    Some((lo, hi)) => (
+                        "revolute",
+                        format!(
+                            "<limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>",
+                            number(lo),
+                            number(hi)
+                        ),
+                    ),
+                    None => ("continuous", String::new()),
+                };
                 let _ = writeln!(x, "  <link name=\"{link}\"/>");
                 let _ = writeln!(
                     x,
-                    "  <joint name=\"{name}\" type=\"continuous\"><parent link=\"{parent}\"/><child link=\"{link}\"/><origin xyz=\"{}\"/><axis xyz=\"{}\"/>{mimic}</joint>",
+                    "  <joint name=\"{name}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"{link}\"/><origin xyz=\"{}\"/><axis xyz=\"{}\"/>{limit}{mimic}</joint>",
                     triple(sub(point, at)),
                     triple(axis)
                 );
@@ -393,10 +570,19 @@ fn joint_point(joint: &Joint, parent: Vec3) -> Vec3 {
 }
 
 /// A joint of a body whose origin is `origin` (every frame is the world's, moved).
-fn mjcf_joint(joint: &Joint, name: &str, origin: Vec3, depth: usize) -> String {
+fn mjcf_joint(
+    joint: &Joint,
+    name: &str,
+    origin: Vec3,
+    range: Option<(f64, f64)>,
+    depth: usize,
+) -> String {
+    let range = range.map_or_else(String::new, |(lo, hi)| {
+        format!(" range=\"{} {}\"", number(lo), number(hi))
+    });
     match *joint {
         Joint::Hinge { point, axis } => format!(
-            "{}<joint name=\"{name}\" type=\"hinge\" pos=\"{}\" axis=\"{}\"/>\n",
+            "{}<joint name=\"{name}\" type=\"hinge\" pos=\"{}\" axis=\"{}\"{range}/>\n",
             pad(depth),
             triple(sub(point, origin)),
             triple(axis)

@@ -164,6 +164,24 @@ fn export(options: &Bound<'_, PyDict>, mjcf: bool) -> PyResult<(String, usize, i
     Ok((text, e.model.dofs(), e.mobility, e.total))
 }
 
+/// A planar hand (the hand options `options`, or a hand file `(name, text)`) holding its
+/// object at the witness pose of `phi` degrees, as a model: MJCF when `mjcf`, else URDF. The
+/// command line's `export` with a hand.
+#[pyfunction]
+#[pyo3(signature = (options, hand, phi, mjcf))]
+fn export_hand(
+    options: &Bound<'_, PyDict>,
+    hand: Option<(String, String)>,
+    phi: f64,
+    mjcf: bool,
+) -> PyResult<String> {
+    let pairs = pairs(&handsynth_commands::HAND_ONLY, options)?;
+    let hand = hand.map(|(name, text)| HandFile { name, text });
+    let options = HandOptions::from_pairs(&pairs, hand).map_err(raised)?;
+    let e = handsynth_commands::export::export_hand(&options, phi).map_err(raised)?;
+    Ok(if mjcf { e.model.mjcf() } else { e.model.urdf() })
+}
+
 /// Serves the web page on `addr` (`IP:PORT`; port 0 picks a free one) until interrupted
 /// (Ctrl-C: `KeyboardInterrupt`), printing where it listens; the command line's `serve`. The
 /// GIL is released while it serves.
@@ -502,6 +520,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(report, m)?)?;
     m.add_function(wrap_pyfunction!(export, m)?)?;
+    m.add_function(wrap_pyfunction!(export_hand, m)?)?;
     m.add_function(wrap_pyfunction!(serve, m)?)?;
     m.add_function(wrap_pyfunction!(commands, m)?)?;
     m.add_function(wrap_pyfunction!(check_hand, m)?)?;

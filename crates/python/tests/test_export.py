@@ -142,6 +142,10 @@ def test_a_bad_export_is_refused_in_one_line(cli, tmp_path):
 def test_the_python_export_is_the_command_lines(cli, tmp_path, kwargs, args):
     import handsynth
 
+    hand = handsynth.SymmetricHand(1, (0.6, 0.4), 0.3)
+    posed = cli.run("export", "--format", "urdf", "--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3", "--phi", "20")
+    assert handsynth.export(hand=hand, phi=20, format="urdf") == posed.stdout
+
     if "--format" not in args:
         args = [*args, "--format", "mjcf"]
     done = cli.run("export", *args)
@@ -151,3 +155,41 @@ def test_the_python_export_is_the_command_lines(cli, tmp_path, kwargs, args):
     with pytest.raises(handsynth.InputError) as raised:
         handsynth.export(joints=[3, 3, 3], contact="glue")
     assert str(raised.value) == cli.error("export", "--format", "mjcf", "--joints", "3,3,3", "--contact", "glue")
+
+
+HANDS = [
+    ["--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3", "--phi", "20"],
+    ["--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3", "--phi", "20", "--joint-limits", "-30..150,-150..0"],
+    ["--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.5", "--phi", "-10", "--contact-limits", "90..270"],
+    ["--hand", "examples/real-hand.toml", "--phi", "0"],
+]
+
+
+@pytest.mark.parametrize("args", HANDS, ids=["report", "joint-limits", "contact-limits", "real-hand"])
+def test_a_planar_hand_holds_its_object_at_the_witness_pose(cli, root, tmp_path, args):
+    args = [a if not a.startswith("examples/") else str(root / a) for a in args]
+    path = export(cli, tmp_path, "mjcf", *args)
+    mobility, residual = closed_mobility(path)
+    assert residual < RESIDUAL
+    assert mobility == 3  # planar Grübler: 3 + 6 − 3·2, deep inside the workspace
+    model = mujoco.MjModel.from_xml_path(str(path))
+    keyframe = model.key_qpos[0]
+    for j in range(model.njnt):
+        if model.jnt_limited[j]:
+            lo, hi = model.jnt_range[j]
+            assert lo - 1e-12 <= keyframe[model.jnt_qposadr[j]] <= hi + 1e-12, mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j)
+    # The URDF's forward kinematics at the pose put every fingertip at our contact point.
+    urdf = yourdfpy.URDF.load(str(export(cli, tmp_path, "urdf", *args)))
+    angles = {
+        name: float(keyframe[model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)]])
+        for name in urdf.actuated_joint_names
+    }
+    urdf.update_cfg(angles)
+    workspace = [a for a in args]
+    witness = cli.json("workspace", *workspace)["witness"]
+    for pose in witness["fingers"]:
+        tip = urdf.get_transform(f"f{pose['finger']}_tip", "palm")[:3, 3]
+        assert np.allclose(tip[:2], pose["tip"], atol=1e-9, rtol=0) and abs(tip[2]) < 1e-12, (pose, tip)
+    for j in urdf.robot.joints:
+        if j.type == "revolute":
+            assert j.limit.lower <= angles[j.name] <= j.limit.upper

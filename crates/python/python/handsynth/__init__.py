@@ -509,6 +509,8 @@ def export(
     model: Any = None,
     seed: Any = None,
     planar: Any = None,
+    hand: Any = None,
+    phi: Any = None,
     format: str = "mjcf",
     out: Any = None,
 ) -> str:
@@ -517,7 +519,9 @@ def export(
     of ``seed`` (as ``mobility(generic=True)``'s first instance). ``format``: ``"mjcf"``
     (MuJoCo: the hand holding its object, each contact the joints of its freedoms closed by a
     weld, couplings as joint equalities, the pose its first keyframe) or ``"urdf"`` (the open
-    hand). Returns the model's text; with ``out``, also writes it there (whole or not at all)."""
+    hand). Or a planar hand, ``hand`` (a Hand or a SymmetricHand), holding its object at the
+    witness pose of orientation ``phi`` (degrees, default 0). Returns the model's text; with
+    ``out``, also writes it there (whole or not at all)."""
     if not isinstance(format, str):
         raise TypeError(f"export(): format takes str, not {type(format).__name__}")
     if format not in ("mjcf", "urdf"):
@@ -526,7 +530,19 @@ def export(
         )
     given = dict(joints=joints, contact_dof=contact_dof, contact=contact, model=model, seed=seed, planar=planar)
     options = {k: _plain(v) for k, v in given.items() if v is not None}
-    text, _dofs, _mobility, _total = _native.export(options, format == "mjcf")
+    if hand is not None:
+        if options:
+            raise TypeError(f"export(): hand takes no {', '.join(options)}: a hand is posed, a structure drawn")
+        if isinstance(phi, bool) or not isinstance(phi, (int, float, type(None))):
+            raise TypeError(f"export(): phi takes float, not {type(phi).__name__}")
+        if isinstance(hand, SymmetricHand):
+            text = _native.export_hand({k: _plain(v) for k, v in hand.options().items()}, None, float(phi or 0), format == "mjcf")
+        elif isinstance(hand, Hand):
+            text = _native.export_hand({}, (hand.name, hand.toml), float(phi or 0), format == "mjcf")
+        else:
+            raise TypeError(f"export(): hand takes a Hand or a SymmetricHand, not {type(hand).__name__}")
+    else:
+        text, _dofs, _mobility, _total = _native.export(options, format == "mjcf")
     if out is not None:
         _write_whole(os.fspath(out), text)
     return text
