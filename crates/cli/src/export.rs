@@ -53,13 +53,15 @@ pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
         None => text,
         Some(path) => {
             write_atomically(path, text.as_bytes())?;
+            let measured = export
+                .total
+                .map_or_else(String::new, |t| format!(", {t} on this geometry"));
             format!(
-                "wrote {} ({}, {} degrees of freedom closed; mobility {} by Grübler, {} on this geometry)\n",
+                "wrote {} ({}, {} degrees of freedom closed; mobility {} by Grübler{measured})\n",
                 path.display(),
                 if mjcf { "MJCF" } else { "URDF" },
                 export.model.dofs(),
-                export.mobility,
-                export.total
+                export.mobility
             )
         }
     })

@@ -22,9 +22,9 @@ pub struct Export {
     /// Grübler's count, less one a rigid coupling: the mobility the closed model has when the
     /// structure is admissible.
     pub mobility: i64,
-    /// The generic check's total mobility on this very instance (a planar hand at its pose:
-    /// Grübler's count, which the pose, deep in the workspace, is taken to have).
-    pub total: u32,
+    /// The generic check's total mobility on this very instance (none for a planar hand at
+    /// its pose: the simulator's check, `tests/test_export.py`, measures it there).
+    pub total: Option<u32>,
 }
 
 /// The model of `args`' structure on the generic instance of `args.seed` (default 1).
@@ -97,7 +97,7 @@ pub fn export(args: &MobilityRequest) -> Result<Export> {
     Ok(Export {
         model: Model::generic(&name, &instance, &contacts, &constraints),
         mobility: checked.mobility - constraints.len() as i64,
-        total: analysis.total,
+        total: Some(analysis.total),
     })
 }
 
@@ -177,7 +177,7 @@ pub fn export_hand(hand: &HandOptions, phi_deg: f64) -> Result<Export> {
     Ok(Export {
         model,
         mobility,
-        total: mobility.max(0) as u32,
+        total: None,
     })
 }
 

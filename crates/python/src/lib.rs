@@ -152,7 +152,7 @@ fn report(
 /// its closed degrees of freedom, Grübler's mobility (less the rigid couplings) and the generic
 /// total on its geometry. The command line's `export`.
 #[pyfunction]
-fn export(options: &Bound<'_, PyDict>, mjcf: bool) -> PyResult<(String, usize, i64, u32)> {
+fn export(options: &Bound<'_, PyDict>, mjcf: bool) -> PyResult<(String, usize, i64, Option<u32>)> {
     let pairs = pairs(&handsynth_commands::MOBILITY, options)?;
     let Request::Mobility(request) =
         Request::from_query("mobility", &pairs, None).map_err(raised)?

@@ -23,8 +23,9 @@ def blocks(readme: str):
 def test_the_readmes_python_examples_print_what_it_shows(root, tmp_path, monkeypatch):
     pytest.importorskip("pandas")
     pytest.importorskip("matplotlib")
+    pytest.importorskip("mujoco")
     pairs = blocks((root / "README.md").read_text())
-    assert len(pairs) == 2
+    assert len(pairs) == 3
     monkeypatch.chdir(tmp_path)
     namespace = {}
     for code, shown in pairs:

@@ -75,7 +75,8 @@ fn remove_written(args: &[String]) {
         }
         match flag {
             "--out" => {
-                let _ = std::fs::remove_dir_all(path);
+                // (A folder for `report`, a file for `export`.)
+                let _ = std::fs::remove_dir_all(path).or_else(|_| std::fs::remove_file(path));
             }
             "--csv" | "--svg" | "--png" => {
                 let _ = std::fs::remove_file(path);
