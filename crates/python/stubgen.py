@@ -108,6 +108,7 @@ def export(
     planar: Optional[bool] = None,
     hand: Union[Hand, SymmetricHand, None] = None,
     phi: Optional[float] = None,
+    geometry: Union[str, PathLike[str], None] = None,
     format: str = "mjcf",
     out: Union[str, PathLike[str], None] = None,
 ) -> str:

@@ -403,11 +403,15 @@ pub(crate) struct MobilityArgs {
 }
 
 #[derive(Debug, Args)]
-#[command(group = clap::ArgGroup::new("export-what").required(true).args(["contact_dof", "contact", "model", "base_side", "hand"]))]
+#[command(group = clap::ArgGroup::new("export-what").required(true).args(["contact_dof", "contact", "model", "base_side", "hand", "geometry"]))]
 pub(crate) struct ExportArgs {
     /// Joints of each finger, comma-separated: 3,3,3.
-    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true, required_unless_present_any = ["model", "base_side", "hand"], conflicts_with_all = ["model", "base_side", "hand"])]
+    #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true, required_unless_present_any = ["model", "base_side", "hand", "geometry"], conflicts_with_all = ["model", "base_side", "hand", "geometry"])]
     pub(crate) joints: Option<::std::vec::Vec<u32>>,
+    /// A structure on given geometry instead: every joint's axis and every contact's frame, from
+    /// a TOML file (ARCHITECTURE.md, "Models for simulators").
+    #[arg(long, value_name = "FILE")]
+    pub(crate) geometry: Option<std::path::PathBuf>,
     /// Contact freedom f: one value for every finger, or one per finger.
     #[arg(long, value_name = "LIST", value_parser = parse_list, allow_hyphen_values = true)]
     pub(crate) contact_dof: Option<::std::vec::Vec<u32>>,

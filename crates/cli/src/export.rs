@@ -39,7 +39,15 @@ pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
             ..LimitOptions::default()
         },
     };
-    let export = if args.hand.base_side.is_some() || args.hand.hand.is_some() {
+    let export = if let Some(path) = &args.geometry {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            crate::BadInput(format!(
+                "cannot read geometry file '{}': {e}",
+                path.display()
+            ))
+        })?;
+        handsynth_commands::export::export_geometry(&path.display().to_string(), &text)?
+    } else if args.hand.base_side.is_some() || args.hand.hand.is_some() {
         handsynth_commands::export::export_hand(&crate::run::hand(&args.hand)?, args.phi)?
     } else {
         handsynth_commands::export::export(&request)?

@@ -185,3 +185,28 @@ pub fn export_hand(hand: &HandOptions, phi_deg: f64) -> Result<Export> {
 fn into_range(angle: f64, start: f64) -> f64 {
     start + (angle - start).rem_euclid(std::f64::consts::TAU)
 }
+
+/// A structure on given geometry (the TOML of [`handsynth_export::geometry`], named `name` in
+/// messages): Grübler's count of its joints and contacts, and the analysis of this very
+/// instance (special positions included: that is what given geometry is for).
+pub fn export_geometry(name: &str, text: &str) -> Result<Export> {
+    let (instance, contacts) = handsynth_export::geometry::read(text)
+        .map_err(|why| Error::BadInput(format!("geometry file '{name}': {why}")))?;
+    let space = instance.space;
+    let fingers: Vec<handsynth_synthesis::Finger> = instance
+        .fingers
+        .iter()
+        .zip(&contacts)
+        .map(|(f, c)| {
+            handsynth_synthesis::Finger::new(f.joints.len() as u32, c.dof(space).unwrap_or(0))
+        })
+        .collect();
+    let analysis = handsynth_screw::analyse(&instance, &handsynth_screw::Tolerance::default())
+        .map_err(|e| Error::internal("the analysis of the given geometry", e))?;
+    let label = format!("handsynth geometry from {name}, {}", space.name());
+    Ok(Export {
+        model: Model::generic(&label, &instance, &contacts, &[]),
+        mobility: handsynth_synthesis::mobility(space, &fingers),
+        total: Some(analysis.total),
+    })
+}

@@ -5,6 +5,7 @@
 //! |---|---|
 //! | [`Model::generic`] | a structure (fingers of revolute joints, a Table 1 contact each, couplings) on the generic instance of a seed |
 //! | [`Model::mjcf`] | the closed hand: fingers as chains of joints, the object a free body, each contact the joints of its freedoms, closed by a weld; couplings as joint equalities; the pose as the first keyframe |
+//! | [`geometry::read`] | given geometry: joint axes and contact frames from a TOML file, as an instance |
 //! | [`Model::urdf`] | the open hand (URDF holds no closed loop): the fingers, the contacts listed in a comment |
 //!
 //! The model's reference configuration (every joint at 0) is the instance: each body's frame is
@@ -13,6 +14,8 @@
 //! (ARCHITECTURE.md, "Models for simulators").
 
 use std::fmt::Write;
+
+pub mod geometry;
 
 use handsynth_screw::{Instance, RateConstraint, Twist};
 use handsynth_synthesis::{ContactType, Space};

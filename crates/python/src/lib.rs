@@ -182,6 +182,14 @@ fn export_hand(
     Ok(if mjcf { e.model.mjcf() } else { e.model.urdf() })
 }
 
+/// A structure on given geometry (the TOML text of `handsynth export --geometry`, named `name`
+/// in messages) as a model: MJCF when `mjcf`, else URDF.
+#[pyfunction]
+fn export_geometry(name: &str, text: &str, mjcf: bool) -> PyResult<String> {
+    let e = handsynth_commands::export::export_geometry(name, text).map_err(raised)?;
+    Ok(if mjcf { e.model.mjcf() } else { e.model.urdf() })
+}
+
 /// Serves the web page on `addr` (`IP:PORT`; port 0 picks a free one) until interrupted
 /// (Ctrl-C: `KeyboardInterrupt`), printing where it listens; the command line's `serve`. The
 /// GIL is released while it serves.
@@ -521,6 +529,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(report, m)?)?;
     m.add_function(wrap_pyfunction!(export, m)?)?;
     m.add_function(wrap_pyfunction!(export_hand, m)?)?;
+    m.add_function(wrap_pyfunction!(export_geometry, m)?)?;
     m.add_function(wrap_pyfunction!(serve, m)?)?;
     m.add_function(wrap_pyfunction!(commands, m)?)?;
     m.add_function(wrap_pyfunction!(check_hand, m)?)?;

@@ -193,3 +193,41 @@ def test_a_planar_hand_holds_its_object_at_the_witness_pose(cli, root, tmp_path,
     for j in urdf.robot.joints:
         if j.type == "revolute":
             assert j.limit.lower <= angles[j.name] <= j.limit.upper
+
+
+def test_given_geometry_keeps_its_special_mobility(cli, root, tmp_path):
+    # Every axis vertical, the contacts on one line: 7 where Grübler counts 6.
+    path = tmp_path / "given.xml"
+    done = cli.run("export", "--format", "mjcf", "--geometry", str(root / "examples/parallel-fingers.toml"), "--out", str(path))
+    assert done.returncode == 0, done.stderr
+    assert "mobility 6 by Grübler, 7 on this geometry" in done.stdout
+    import handsynth
+
+    assert handsynth.export(geometry=root / "examples/parallel-fingers.toml") == path.read_text()
+    mobility, residual = closed_mobility(path)
+    assert residual < RESIDUAL and mobility == 7
+    # Random given geometry, spatial and planar: MuJoCo's count is the analysis'.
+    rng = np.random.default_rng(11)
+    for space, contact, joints in [("spatial", "soft-finger", [2, 3, 1]), ("planar", "point-friction", [2, 2, 2, 1])]:
+        dim = 3 if space == "spatial" else 2
+        lines = [f'space = "{space}"']
+        for n in joints:
+            lines.append("[[finger]]")
+            lines.append(f'contact = "{contact}"')
+            parts = []
+            for _ in range(n):
+                point = ", ".join(f"{v:.6f}" for v in rng.uniform(-1, 1, dim))
+                axis = f", axis = [{', '.join(f'{v:.6f}' for v in rng.normal(size=3))}]" if dim == 3 else ""
+                parts.append(f"{{ point = [{point}]{axis} }}")
+            lines.append(f"joints = [{', '.join(parts)}]")
+            lines.append(f"contact_point = [{', '.join(f'{v:.6f}' for v in rng.uniform(-1, 1, dim))}]")
+        toml_path = tmp_path / f"{space}.toml"
+        toml_path.write_text("\n".join(lines) + "\n")
+        done = cli.run("export", "--format", "mjcf", "--geometry", str(toml_path), "--out", str(path))
+        assert done.returncode == 0, done.stderr
+        said = int(done.stdout.split(", ")[-1].split()[0])
+        mobility, residual = closed_mobility(path)
+        assert residual < RESIDUAL and mobility == said, (space, done.stdout)
+    (tmp_path / "bad.toml").write_text('[[finger]]\ncontact = "glue"\njoints = [{ point = [0, 0, 0], axis = [0, 0, 1] }]\ncontact_point = [0, 0, 0]\n')
+    message = cli.error("export", "--format", "mjcf", "--geometry", str(tmp_path / "bad.toml"))
+    assert message.startswith("geometry file '") and "': finger 1: contact: unknown contact 'glue'" in message, message

@@ -511,6 +511,7 @@ def export(
     planar: Any = None,
     hand: Any = None,
     phi: Any = None,
+    geometry: Any = None,
     format: str = "mjcf",
     out: Any = None,
 ) -> str:
@@ -521,7 +522,8 @@ def export(
     weld, couplings as joint equalities, the pose its first keyframe) or ``"urdf"`` (the open
     hand). Or a planar hand, ``hand`` (a Hand or a SymmetricHand), holding its object at the
     witness pose of orientation ``phi`` (degrees, default 0). Returns the model's text; with
-    ``out``, also writes it there (whole or not at all)."""
+    ``out``, also writes it there (whole or not at all). Or ``geometry``: given joint axes and
+    contact frames, a path to the TOML ``export --geometry`` reads (ARCHITECTURE.md)."""
     if not isinstance(format, str):
         raise TypeError(f"export(): format takes str, not {type(format).__name__}")
     if format not in ("mjcf", "urdf"):
@@ -530,7 +532,19 @@ def export(
         )
     given = dict(joints=joints, contact_dof=contact_dof, contact=contact, model=model, seed=seed, planar=planar)
     options = {k: _plain(v) for k, v in given.items() if v is not None}
-    if hand is not None:
+    if geometry is not None:
+        if options or hand is not None:
+            raise TypeError("export(): geometry takes no other description of the hand")
+        if not isinstance(geometry, (str, os.PathLike)):
+            raise TypeError(f"export(): geometry takes a path, not {type(geometry).__name__}")
+        path = os.fspath(geometry)
+        try:
+            with open(path, encoding="utf-8") as f:
+                text_in = f.read()
+        except OSError as e:
+            raise InputError(_native.readable(f"cannot read geometry file '{path}': {e.strerror}")) from None
+        text = _native.export_geometry(path, text_in, format == "mjcf")
+    elif hand is not None:
         if options:
             raise TypeError(f"export(): hand takes no {', '.join(options)}: a hand is posed, a structure drawn")
         if isinstance(phi, bool) or not isinstance(phi, (int, float, type(None))):
