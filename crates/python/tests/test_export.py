@@ -52,6 +52,7 @@ def test_every_table_4_structure_has_its_mobility_in_mujoco(cli, tmp_path, space
         mobility, residual = closed_mobility(path)
         assert residual < RESIDUAL, (s, residual)
         assert mobility == s["mobility"], s
+        assert_urdf_agrees(cli, tmp_path, "--joints", joints, "--contact-dof", str(s["contact_dof"][0]), *space, trials=2)
 
 
 @pytest.mark.parametrize(
@@ -80,28 +81,21 @@ def test_every_catalogued_hand_with_its_couplings(cli, tmp_path, name):
     mobility, residual = closed_mobility(export(cli, tmp_path, "mjcf", "--model", name))
     assert residual < RESIDUAL
     assert mobility == answer["generic"]["trials"][0]["total"]
+    assert_urdf_agrees(cli, tmp_path, "--model", name)
     if answer["model"]["coupled_mobility"] <= 6 and answer["admissible"]:
         assert mobility == answer["model"]["coupled_mobility"]
 
 
-@pytest.mark.parametrize(
-    "args",
-    [
-        ["--joints", "3,3,3", "--contact", "point-friction"],
-        ["--joints", "2,3,4,5", "--contact-dof", "2", "--seed", "4"],
-        ["--model", "barrett-bh8"],
-        ["--joints", "3,3,3", "--contact", "point-friction", "--planar"],
-    ],
-)
-def test_the_urdf_puts_the_fingertips_where_mujoco_does(cli, tmp_path, args):
+def assert_urdf_agrees(cli, tmp_path, *args, trials=3):
+    """The URDF's fingertips where MuJoCo's contact bodies are, at the pose and at random
+    angles of the same joints (mimics following their joints)."""
     mjcf = mujoco.MjModel.from_xml_path(str(export(cli, tmp_path, "mjcf", *args)))
     urdf = yourdfpy.URDF.load(str(export(cli, tmp_path, "urdf", *args)))
     data = mujoco.MjData(mjcf)
     rng = np.random.default_rng(7)
     fingers = sorted({name.split("_")[0] for name in urdf.link_map if name.endswith("_tip")})
     assert fingers
-    for trial in range(3):
-        # The URDF's actuated joints (mimics follow), the same angles in MuJoCo's chain.
+    for trial in range(trials):
         angles = {j: (0.0 if trial == 0 else float(rng.uniform(-1, 1))) for j in urdf.actuated_joint_names}
         urdf.update_cfg(angles)
         mujoco.mj_resetDataKeyframe(mjcf, data, 0)
@@ -118,6 +112,19 @@ def test_the_urdf_puts_the_fingertips_where_mujoco_does(cli, tmp_path, args):
             tip = urdf.get_transform(f"{f}_tip", "palm")[:3, 3]
             body = mujoco.mj_name2id(mjcf, mujoco.mjtObj.mjOBJ_BODY, f"{f}_contact")
             assert np.allclose(tip, data.xpos[body], atol=1e-9, rtol=0), (args, f, tip, data.xpos[body])
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--joints", "3,3,3", "--contact", "point-friction"],
+        ["--joints", "2,3,4,5", "--contact-dof", "2", "--seed", "4"],
+        ["--model", "barrett-bh8"],
+        ["--joints", "3,3,3", "--contact", "point-friction", "--planar"],
+    ],
+)
+def test_the_urdf_puts_the_fingertips_where_mujoco_does(cli, tmp_path, args):
+    assert_urdf_agrees(cli, tmp_path, *args)
 
 
 def test_a_bad_export_is_refused_in_one_line(cli, tmp_path):
