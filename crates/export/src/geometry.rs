@@ -162,9 +162,11 @@ pub fn read(text: &str) -> Result<(Instance, Vec<ContactType>), String> {
                 (joints, free)
             }
         };
+        let contact_point = [c[0], c[1], if dim == 3 { c[2] } else { 0.0 }];
         fingers.push(FingerInstance {
             joints,
             contact: free,
+            contact_point,
         });
         contacts.push(contact);
     }

@@ -169,16 +169,8 @@ impl Model {
             .map(|(f, &contact)| {
                 let joints: Vec<Joint> = f.joints.iter().map(|t| joint_of(space, t)).collect();
                 let free: Vec<Joint> = f.contact.iter().map(|t| joint_of(space, t)).collect();
-                // The contact's rotations all pass through its point; a contact of slides only
-                // (or none) sits at the last joint's point, where any point would do.
-                let point = free
-                    .iter()
-                    .chain(joints.iter().rev())
-                    .find_map(|j| match *j {
-                        Joint::Hinge { point, .. } | Joint::Ball { point } => Some(point),
-                        Joint::Slide { .. } => None,
-                    })
-                    .unwrap_or([0.0; 3]);
+                // The contact's point, through which its rotations pass.
+                let point = f.contact_point;
                 let contact_joints =
                     if contact == ContactType::PointFriction && space == Space::Spatial {
                         vec![Joint::Ball { point }]

@@ -213,28 +213,43 @@ def test_given_geometry_keeps_its_special_mobility(cli, root, tmp_path):
     assert handsynth.export(geometry=root / "examples/parallel-fingers.toml") == path.read_text()
     mobility, residual = closed_mobility(path)
     assert residual < RESIDUAL and mobility == 7
-    # Random given geometry, spatial and planar: MuJoCo's count is the analysis'.
+    # Random given geometry, spatial and planar, every contact of Table 1: MuJoCo's count is
+    # the analysis', and the URDF's fingertips (every joint at 0) are the file's contact points.
     rng = np.random.default_rng(11)
-    for space, contact, joints in [("spatial", "soft-finger", [2, 3, 1]), ("planar", "point-friction", [2, 2, 2, 1])]:
+    spatial = ["point-friction", "point", "line", "line-friction", "plane", "plane-friction", "soft-finger"]
+    cases = [("spatial", c, [2, 3, 1]) for c in spatial]
+    cases += [("planar", c, [2, 2, 2, 1]) for c in ["point-friction", "point", "line", "line-friction"]]
+    for space, contact, joints in cases:
         dim = 3 if space == "spatial" else 2
+        numbers = lambda values: ", ".join(f"{v:.6f}" for v in values)
         lines = [f'space = "{space}"']
+        points = []
         for n in joints:
-            lines.append("[[finger]]")
-            lines.append(f'contact = "{contact}"')
+            lines += ["[[finger]]", f'contact = "{contact}"']
             parts = []
             for _ in range(n):
-                point = ", ".join(f"{v:.6f}" for v in rng.uniform(-1, 1, dim))
-                axis = f", axis = [{', '.join(f'{v:.6f}' for v in rng.normal(size=3))}]" if dim == 3 else ""
-                parts.append(f"{{ point = [{point}]{axis} }}")
+                axis = f", axis = [{numbers(rng.normal(size=3))}]" if dim == 3 else ""
+                parts.append(f"{{ point = [{numbers(rng.uniform(-1, 1, dim))}]{axis} }}")
             lines.append(f"joints = [{', '.join(parts)}]")
-            lines.append(f"contact_point = [{', '.join(f'{v:.6f}' for v in rng.uniform(-1, 1, dim))}]")
-        toml_path = tmp_path / f"{space}.toml"
+            point = np.round(rng.uniform(-1, 1, dim), 6)
+            points.append(np.append(point, 0.0) if dim == 2 else point)
+            lines.append(f"contact_point = [{numbers(point)}]")
+            if dim == 3:
+                lines.append(f"contact_normal = [{numbers(rng.normal(size=3))}]")
+        toml_path = tmp_path / f"{space}-{contact}.toml"
         toml_path.write_text("\n".join(lines) + "\n")
         done = cli.run("export", "--format", "mjcf", "--geometry", str(toml_path), "--out", str(path))
         assert done.returncode == 0, done.stderr
         said = int(done.stdout.split(", ")[-1].split()[0])
         mobility, residual = closed_mobility(path)
-        assert residual < RESIDUAL and mobility == said, (space, done.stdout)
+        assert residual < RESIDUAL and mobility == said, (space, contact, done.stdout)
+        urdf_path = tmp_path / "given.urdf"
+        assert cli.run("export", "--format", "urdf", "--geometry", str(toml_path), "--out", str(urdf_path)).returncode == 0
+        urdf = yourdfpy.URDF.load(str(urdf_path))
+        for i, point in enumerate(points):
+            tip = urdf.get_transform(f"f{i + 1}_tip", "palm")[:3, 3]
+            assert np.allclose(tip, point, atol=1e-9, rtol=0), (space, contact, i, tip, point)
+        assert_urdf_agrees(cli, tmp_path, "--geometry", str(toml_path), trials=2)
     (tmp_path / "bad.toml").write_text('[[finger]]\ncontact = "glue"\njoints = [{ point = [0, 0, 0], axis = [0, 0, 1] }]\ncontact_point = [0, 0, 0]\n')
     message = cli.error("export", "--format", "mjcf", "--geometry", str(tmp_path / "bad.toml"))
     assert message.startswith("geometry file '") and "': finger 1: contact: unknown contact 'glue'" in message, message

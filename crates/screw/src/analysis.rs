@@ -182,6 +182,7 @@ mod tests {
         FingerInstance {
             joints: vec![planar_revolute(joint)],
             contact: vec![planar_revolute(contact)],
+            contact_point: [contact[0], contact[1], 0.0],
         }
     }
 
@@ -232,10 +233,12 @@ mod tests {
                         planar_revolute([1.7, 0.9]),
                     ],
                     contact: vec![planar_revolute([2.0, 2.0])],
+                    contact_point: [2.0, 2.0, 0.0],
                 },
                 FingerInstance {
                     joints: Vec::new(),
                     contact: Vec::new(),
+                    contact_point: [0.0; 3],
                 },
             ],
         };

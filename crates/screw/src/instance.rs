@@ -32,6 +32,10 @@ pub struct FingerInstance {
     pub joints: Vec<Twist>,
     /// The contact's free twists (relative motion of the object on the fingertip).
     pub contact: Vec<Twist>,
+    /// Where the contact is (in the plane, `z = 0`): its rotations pass through it, and a
+    /// model of the instance puts the fingertip there.
+    #[serde(default)]
+    pub contact_point: [f64; 3],
 }
 
 /// A hand–object system at one instant: every finger's twists, in one frame.
@@ -57,9 +61,11 @@ impl Instance {
                     let joints = (0..f.joints)
                         .map(|_| spatial_revolute(point3(rng), direction3(rng)))
                         .collect();
+                    let frame = frame3(rng);
                     Ok(FingerInstance {
                         joints,
-                        contact: spatial_free_twists(f.contact, &frame3(rng)),
+                        contact: spatial_free_twists(f.contact, &frame),
+                        contact_point: frame.point,
                     })
                 }
                 Space::Planar => {
@@ -74,6 +80,7 @@ impl Instance {
                     Ok(FingerInstance {
                         joints,
                         contact: planar_free_twists(f.contact, &frame)?,
+                        contact_point: [frame.point[0], frame.point[1], 0.0],
                     })
                 }
             })
