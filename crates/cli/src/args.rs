@@ -423,10 +423,10 @@ pub(crate) struct ExportArgs {
     #[arg(long, value_name = "NAME")]
     pub(crate) model: Option<String>,
     /// Seed of the generic geometry (the generic check's first instance) [default: 1].
-    #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true)]
+    #[arg(long, value_name = "S", value_parser = parse_seed, allow_hyphen_values = true, conflicts_with_all = ["base_side", "hand", "geometry"])]
     pub(crate) seed: Option<u64>,
     /// Planar hand (λ = 3): every axis along z.
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["base_side", "hand", "geometry", "model"])]
     pub(crate) planar: bool,
     /// Write the model into FILE (whole or not at all) instead of standard output.
     #[arg(long, value_name = "FILE")]
@@ -435,9 +435,9 @@ pub(crate) struct ExportArgs {
     /// holding its object at the witness pose of --phi.
     #[command(flatten)]
     pub(crate) hand: HandArgs,
-    /// With a planar hand: the object's orientation φ, degrees.
-    #[arg(long, value_name = "DEGREES", value_parser = parse_angle, allow_hyphen_values = true, default_value = "0")]
-    pub(crate) phi: f64,
+    /// With a planar hand: the object's orientation φ, degrees [default: 0].
+    #[arg(long, value_name = "DEGREES", value_parser = parse_angle, allow_hyphen_values = true, conflicts_with_all = ["joints", "model", "geometry", "contact", "contact_dof"])]
+    pub(crate) phi: Option<f64>,
 }
 
 #[derive(Debug, Args)]

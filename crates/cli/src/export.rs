@@ -11,6 +11,13 @@ pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
     let mjcf = match format {
         Format::Mjcf => true,
         Format::Urdf => false,
+        Format::Text => {
+            // (Also the default: the user may have given no --format at all.)
+            return Err(crate::BadInput(
+                "export writes a model: add --format mjcf (MuJoCo) or --format urdf".to_owned(),
+            )
+            .into());
+        }
         other => {
             use clap::ValueEnum;
             let name = other
@@ -48,7 +55,10 @@ pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
         })?;
         handsynth_commands::export::export_geometry(&path.display().to_string(), &text)?
     } else if args.hand.base_side.is_some() || args.hand.hand.is_some() {
-        handsynth_commands::export::export_hand(&crate::run::hand(&args.hand)?, args.phi)?
+        handsynth_commands::export::export_hand(
+            &crate::run::hand(&args.hand)?,
+            args.phi.unwrap_or(0.0),
+        )?
     } else {
         handsynth_commands::export::export(&request)?
     };
@@ -64,11 +74,26 @@ pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
             let measured = export
                 .total
                 .map_or_else(String::new, |t| format!(", {t} on this geometry"));
+            let count = if export.couplings > 0 {
+                format!(
+                    "Grübler's {} less {} couplings",
+                    export.mobility + export.couplings as i64,
+                    export.couplings
+                )
+            } else {
+                "Grübler".to_owned()
+            };
+            let what = if mjcf {
+                format!("MJCF, {} degrees of freedom closed", export.model.dofs())
+            } else {
+                format!(
+                    "URDF, {} finger joints (the open hand)",
+                    export.model.finger_joints()
+                )
+            };
             format!(
-                "wrote {} ({}, {} degrees of freedom closed; mobility {} by Grübler{measured})\n",
+                "wrote {} ({what}; mobility {} by {count}{measured})\n",
                 path.display(),
-                if mjcf { "MJCF" } else { "URDF" },
-                export.model.dofs(),
                 export.mobility
             )
         }

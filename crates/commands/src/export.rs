@@ -22,6 +22,8 @@ pub struct Export {
     /// Grübler's count, less one a rigid coupling: the mobility the closed model has when the
     /// structure is admissible.
     pub mobility: i64,
+    /// The rigid couplings subtracted.
+    pub couplings: usize,
     /// The generic check's total mobility on this very instance (none for a planar hand at
     /// its pose: the simulator's check, `tests/test_export.py`, measures it there).
     pub total: Option<u32>,
@@ -97,6 +99,7 @@ pub fn export(args: &MobilityRequest) -> Result<Export> {
     Ok(Export {
         model: Model::generic(&name, &instance, &contacts, &constraints),
         mobility: checked.mobility - constraints.len() as i64,
+        couplings: constraints.len(),
         total: Some(analysis.total),
     })
 }
@@ -123,7 +126,7 @@ pub fn export_hand(hand: &HandOptions, phi_deg: f64) -> Result<Export> {
             "the workspace is empty at this orientation: no pose to export",
         ));
     };
-    let phi = phi_deg.to_radians();
+    let phi = handsynth_workspace::degrees_to_radians(phi_deg);
     let [px, py] = [witness.point.x, witness.point.y];
     let planar = &chosen.hand;
     let mut fingers = Vec::with_capacity(planar.fingers.len());
@@ -177,6 +180,7 @@ pub fn export_hand(hand: &HandOptions, phi_deg: f64) -> Result<Export> {
     Ok(Export {
         model,
         mobility,
+        couplings: 0,
         total: None,
     })
 }
@@ -204,9 +208,12 @@ pub fn export_geometry(name: &str, text: &str) -> Result<Export> {
     let analysis = handsynth_screw::analyse(&instance, &handsynth_screw::Tolerance::default())
         .map_err(|e| Error::internal("the analysis of the given geometry", e))?;
     let label = format!("handsynth geometry from {name}, {}", space.name());
+    let mut model = Model::generic(&label, &instance, &contacts, &[]);
+    model.geometry = format!("the geometry given in {name}");
     Ok(Export {
-        model: Model::generic(&label, &instance, &contacts, &[]),
+        model,
         mobility: handsynth_synthesis::mobility(space, &fingers),
+        couplings: 0,
         total: Some(analysis.total),
     })
 }

@@ -90,6 +90,8 @@ pub struct HandRow {
     pub mobility: i64,
     /// The same with each rigid coupling one freedom fewer.
     pub coupled_mobility: i64,
+    /// Whether the coupled count lies in the report's range of F (Eq. 3, 3 to 6).
+    pub coupled_in_range: bool,
     /// Whether the report's conditions admit its structure (the default bounds: F and n from 3
     /// to 6).
     pub admissible: bool,
@@ -186,13 +188,18 @@ pub(crate) fn row(hand: &CatalogueHand) -> HandRow {
         open_freedoms: i64::from(total_joints) - rigid,
         mobility,
         coupled_mobility,
+        coupled_in_range: Limits::default().mobility.contains(coupled_mobility),
         admissible: assessment.admissible(),
-        verdict: verdict(
-            mobility,
-            coupled_mobility,
-            rigid,
-            assessment.admissible(),
-            &violations,
+        verdict: format!(
+            "{}; {}",
+            verdict(
+                mobility,
+                coupled_mobility,
+                rigid,
+                assessment.admissible(),
+                &violations,
+            ),
+            actuation(i64::from(total_joints) - rigid, hand)
         ),
         violations,
     }
@@ -236,6 +243,29 @@ fn verdict(f: i64, coupled: i64, rigid: i64, admissible: bool, violations: &[Str
     out
 }
 
+/// The open hand's freedoms against its actuators, in words.
+fn actuation(open: i64, hand: &CatalogueHand) -> String {
+    let a = i64::from(hand.actuators);
+    let under = hand
+        .couplings
+        .iter()
+        .filter(|c| c.kind == CouplingKind::Underactuated)
+        .count();
+    let how = match a.cmp(&open) {
+        std::cmp::Ordering::Equal => "one a freedom".to_owned(),
+        std::cmp::Ordering::Less if under > 0 => format!(
+            "{} fewer, through its {under} underactuated coupling{}",
+            open - a,
+            if under == 1 { "" } else { "s" }
+        ),
+        std::cmp::Ordering::Less => format!("{} fewer", open - a),
+        std::cmp::Ordering::Greater => {
+            format!("{} more (tendons that pull but cannot push)", a - open)
+        }
+    };
+    format!("the open hand has {open} freedoms for {a} actuators, {how}")
+}
+
 /// `Eq. 3, Eq. 9 (×5), Eq. 6a (×2)`: the failed conditions, each equation once, in order.
 fn by_equation(violations: &[String]) -> String {
     let mut counts: Vec<(&str, usize)> = Vec::new();
@@ -270,6 +300,7 @@ impl HandsAnswer {
             "F",
             "F'",
             "report",
+            "F' in 3..6",
         ]);
         for h in &self.hands {
             let joints: Vec<u32> = h.fingers.iter().map(|f| f.joints).collect();
@@ -286,6 +317,7 @@ impl HandsAnswer {
                 signed(h.mobility),
                 signed(h.coupled_mobility),
                 if h.admissible { "admitted" } else { "rejected" }.to_owned(),
+                if h.coupled_in_range { "yes" } else { "no" }.to_owned(),
             ]);
         }
         table
@@ -300,7 +332,8 @@ impl HandsAnswer {
         }
         let legend = "Real hands through the report's conditions, in space (λ = 6), every contact a \
                       point with friction (a modelling choice: no source states one). F: Grübler's \
-                      mobility with every joint; F': with each rigid coupling one freedom fewer. \
+                      mobility with every joint, and the report's verdict on it; F': with each \
+                      rigid coupling one freedom fewer, and whether it lies in Eq. 3's range. \
                       Sources and how sure each fact is: --format json, or crates/catalogue/hands.toml.";
         Ok(match format {
             Format::Json => json(self)?,

@@ -77,6 +77,8 @@ pub struct Model {
     pub couplings: Vec<RateConstraint>,
     /// The exported pose, when it is not the reference configuration.
     pub pose: Option<Pose>,
+    /// What the reference configuration is, in words (for the model's comment).
+    pub geometry: String,
 }
 
 /// A pose other than the reference configuration: every joint's value and the object's place.
@@ -210,6 +212,7 @@ impl Model {
             object,
             couplings: couplings.to_vec(),
             pose: None,
+            geometry: "the generic instance of the screw-theory check".to_owned(),
         }
     }
 
@@ -275,12 +278,18 @@ impl Model {
             fingers: model_fingers,
             object: [px, py, 0.0],
             couplings: Vec::new(),
+            geometry: "every finger stretched along +x".to_owned(),
             pose: Some(Pose {
                 joints: values,
                 object: ([px, py, 0.0], phi),
                 welds,
             }),
         }
+    }
+
+    /// The fingers' own joints (the open hand's, without the contacts and the object).
+    pub fn finger_joints(&self) -> usize {
+        self.fingers.iter().map(|f| f.joints.len()).sum()
     }
 
     /// The degrees of freedom of the closed model's joints: every joint's, the contacts', and
@@ -314,9 +323,13 @@ impl Model {
             "The reference configuration (every joint at 0) has every finger stretched along +x; \
              the keyframe 'exported' is the pose the hand holds its object in (the welds hold \
              there)."
+                .to_owned()
         } else {
-            "The reference configuration (every joint at 0) is the generic instance of the \
-             screw-theory check, and the keyframe 'exported' is that pose."
+            format!(
+                "The reference configuration (every joint at 0) is {}, and the keyframe \
+                 'exported' is that pose.",
+                self.geometry
+            )
         };
         let _ = writeln!(
             x,

@@ -22,7 +22,9 @@
 use handsynth_commands::{CommandSpec, Format, HandFile, HandOptions, Request, ValueKind};
 use handsynth_workspace::hand::in_range;
 use handsynth_workspace::kernel::{MAX_FINGERS, intersection_area, symmetric_area};
-use handsynth_workspace::{Annulus, PlanarHand, Point, SymmetricHand, Tolerance};
+use handsynth_workspace::{
+    Annulus, PlanarHand, Point, SymmetricHand, Tolerance, degrees_to_radians,
+};
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray3};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -172,10 +174,22 @@ fn export(options: &Bound<'_, PyDict>, mjcf: bool) -> PyResult<(String, usize, i
 fn export_hand(
     options: &Bound<'_, PyDict>,
     hand: Option<(String, String)>,
-    phi: f64,
+    phi: Option<Bound<'_, PyAny>>,
     mjcf: bool,
 ) -> PyResult<String> {
     let pairs = pairs(&handsynth_commands::HAND_ONLY, options)?;
+    // φ as the command line reads `--phi`: its text, by the same parser.
+    let phi = match phi {
+        None => 0.0,
+        Some(value) => {
+            let text = option_text("export", "phi", ValueKind::Angle, &value)?;
+            handsynth_commands::values::parse_angle(&text).map_err(|why| {
+                InputError::new_err(handsynth_commands::readable(&format!(
+                    "invalid value '{text}' for '--phi': {why}"
+                )))
+            })?
+        }
+    };
     let hand = hand.map(|(name, text)| HandFile { name, text });
     let options = HandOptions::from_pairs(&pairs, hand).map_err(raised)?;
     let e = handsynth_commands::export::export_hand(&options, phi).map_err(raised)?;
@@ -516,7 +530,7 @@ fn symmetric_areas<'py>(
     let out: Vec<f64> = py.detach(|| {
         (0..n)
             .into_par_iter()
-            .map(|i| symmetric_area(&hand(i), phi[i].to_radians()))
+            .map(|i| symmetric_area(&hand(i), degrees_to_radians(phi[i])))
             .collect()
     });
     Ok(out.into_pyarray(py))

@@ -113,6 +113,14 @@ def test_atlas_gives_its_grid_as_an_array():
     assert (atlas.x[i], atlas.y[j]) == pytest.approx((best.l1, best.l2))
 
 
+def test_a_python_range_is_an_integer_range():
+    # range(3, 5) is 3..4, as the command line's --mobility 3..4; a list option takes its items.
+    assert handsynth.synthesize(mobility=range(3, 5), fingers=3).to_dict() == handsynth.synthesize(mobility=(3, 4), fingers=3).to_dict()
+    assert handsynth.mobility(joints=range(1, 4), contact="point-friction").joints == [1, 2, 3]
+    with pytest.raises(TypeError):
+        handsynth.synthesize(mobility=range(3, 7, 2), fingers=3)
+
+
 def test_orientation_profile_as_arrays():
     answer = handsynth.orientation(profile=9, **REPORT)
     assert answer.profile_phi_deg.shape == (9,)

@@ -128,9 +128,18 @@ def test_the_urdf_puts_the_fingertips_where_mujoco_does(cli, tmp_path, args):
 
 
 def test_a_bad_export_is_refused_in_one_line(cli, tmp_path):
-    assert cli.error("export", "--format", "text", "--joints", "3,3,3", "--contact", "point-friction").startswith(
-        "invalid value 'text' for '--format': export writes a model"
+    assert cli.error("export", "--joints", "3,3,3", "--contact", "point-friction") == (
+        "export writes a model: add --format mjcf (MuJoCo) or --format urdf"
     )
+    assert cli.error("export", "--format", "json", "--joints", "3,3,3", "--contact", "point-friction").startswith(
+        "invalid value 'json' for '--format': export writes a model"
+    )
+    for args, says in [
+        (["--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3", "--seed", "3"], "cannot be used with '--seed'"),
+        (["--joints", "3,3,3", "--contact", "point-friction", "--phi", "3"], "cannot be used with '--phi'"),
+        (["--geometry", "x.toml", "--planar"], "cannot be used with '--planar'"),
+    ]:
+        assert says in cli.error("export", "--format", "mjcf", *args)
     assert cli.error("workspace", "--format", "mjcf", "--phi", "0").startswith(
         "invalid value 'mjcf' for '--format': a model is written by export alone"
     )
@@ -152,6 +161,13 @@ def test_the_python_export_is_the_command_lines(cli, tmp_path, kwargs, args):
     hand = handsynth.SymmetricHand(1, (0.6, 0.4), 0.3)
     posed = cli.run("export", "--format", "urdf", "--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3", "--phi", "20")
     assert handsynth.export(hand=hand, phi=20, format="urdf") == posed.stdout
+    limited = ["--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3", "--joint-limits", "-30..150,-150..0", "--phi", "20"]
+    assert handsynth.export(base_side=1, links=(0.6, 0.4), grasp_radius=0.3, joint_limits=[(-30, 150), (-150, 0)], phi=np.int64(20)) == cli.run(
+        "export", "--format", "mjcf", *limited).stdout
+    for phi in [float("nan"), 1e400]:
+        with pytest.raises(handsynth.InputError) as raised:
+            handsynth.export(hand=hand, phi=phi)
+        assert str(raised.value) == cli.error("export", "--format", "mjcf", "--base-side", "1", "--links", "0.6,0.4", "--grasp-radius", "0.3", "--phi", repr(phi))
 
     if "--format" not in args:
         args = [*args, "--format", "mjcf"]

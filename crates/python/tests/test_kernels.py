@@ -79,7 +79,9 @@ def test_the_kernels_do_not_depend_on_the_thread_count():
         "rng = np.random.default_rng(5);"
         "d = [rng.uniform(0.5, 2, 5000), rng.uniform(0.1, 1, 5000), rng.uniform(0.1, 1, 5000),"
         " rng.uniform(0.05, 0.5, 5000), rng.uniform(-180, 180, 5000)];"
-        "print(json.dumps(handsynth.symmetric_areas(*d).tolist()))"
+        "a = np.stack([rng.uniform(-1, 1, (5000, 3)), rng.uniform(-1, 1, (5000, 3)),"
+        " rng.uniform(0, 0.3, (5000, 3)), rng.uniform(0.3, 2, (5000, 3))], axis=-1);"
+        "print(json.dumps([handsynth.symmetric_areas(*d).tolist(), handsynth.areas(a).tolist()]))"
     )
     runs = []
     for threads in ("1", "2"):
@@ -87,6 +89,14 @@ def test_the_kernels_do_not_depend_on_the_thread_count():
         done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
         runs.append(json.loads(done.stdout))
     assert runs[0] == runs[1]
+
+
+def test_symmetric_areas_reduce_phi_exactly_as_workspace_does():
+    # Beyond a turn, φ is reduced modulo 360° exactly (1e15 + 20 is 300° modulo 360).
+    for phi in [380.0, 3600020.0, 1e15 + 20, -1e300]:
+        area = handsynth.symmetric_areas(1.0, 0.6, 0.4, 0.3, phi)
+        exact = handsynth.workspace(base_side=1.0, links=(0.6, 0.4), grasp_radius=0.3, phi=phi).area
+        assert area == pytest.approx(exact, rel=1e-12, abs=1e-15), phi
 
 
 def test_symmetric_areas_broadcast():
@@ -112,5 +122,5 @@ def test_bad_arrays_are_refused():
     with pytest.raises(handsynth.InputError, match=r"annuli\[1, 0\]': \(0.0, 0.0, 0.0, 1e200\): expected 0 or magnitudes"):
         handsynth.areas(huge)
     assert handsynth.areas(huge[:1] * 1e100)[0] == pytest.approx(np.pi * 1e200)
-    with pytest.raises(ValueError):
+    with pytest.raises(handsynth.InputError, match="do not broadcast together"):
         handsynth.symmetric_areas([1, 1, 1], [0.6, 0.6], 0.4, 0.3, 0)

@@ -336,6 +336,15 @@ def _make_command(name: str, about: str, takes_hand: bool, options: List[Tuple[s
     command = name.replace("_", "-")
 
     names = {o[0] for o in options}
+    ranges = {o[0] for o in options if o[1] == "int | tuple[int, int]"}
+
+    def _range_option(function: str, key: str, value: Any) -> Any:
+        """A Python ``range`` for an integer range option: ``range(3, 7)`` is ``3..6``."""
+        if key in ranges and isinstance(value, range):
+            if value.step != 1 or len(value) == 0:
+                raise TypeError(f"{function}(): {key} takes a non-empty range of step 1, not {value!r}")
+            return (value.start, value.stop - 1)
+        return value
 
     def call(**kwargs: Any) -> Answer:
         hand = kwargs.pop("hand", None)
@@ -353,7 +362,7 @@ def _make_command(name: str, about: str, takes_hand: bool, options: List[Tuple[s
         elif hand is not None:
             takes = "a Hand or a SymmetricHand" if takes_hand else "a SymmetricHand"
             raise TypeError(f"{name}(): hand takes {takes}, not {type(hand).__name__}")
-        kwargs = {key: _plain(value) for key, value in kwargs.items()}
+        kwargs = {key: _plain(_range_option(name, key, value)) for key, value in kwargs.items()}
         data, svg, table = _native.run(command, kwargs, file)
         import json
 
@@ -510,6 +519,12 @@ def export(
     seed: Any = None,
     planar: Any = None,
     hand: Any = None,
+    base_side: Any = None,
+    links: Any = None,
+    grasp_radius: Any = None,
+    joint_limits: Any = None,
+    contact_limits: Any = None,
+    object: Any = None,
     phi: Any = None,
     geometry: Any = None,
     format: str = "mjcf",
@@ -521,7 +536,9 @@ def export(
     (MuJoCo: the hand holding its object, each contact the joints of its freedoms closed by a
     weld, couplings as joint equalities, the pose its first keyframe) or ``"urdf"`` (the open
     hand). Or a planar hand, ``hand`` (a Hand or a SymmetricHand), holding its object at the
-    witness pose of orientation ``phi`` (degrees, default 0). Returns the model's text; with
+    witness pose of orientation ``phi`` (degrees, default 0), or the symmetric hand's options
+    (``base_side``, ``links``, ``grasp_radius``, ``joint_limits``, ``contact_limits``, ``object``)
+    as the command line takes them. Returns the model's text; with
     ``out``, also writes it there (whole or not at all). Or ``geometry``: given joint axes and
     contact frames, a path to the TOML ``export --geometry`` reads (ARCHITECTURE.md)."""
     if not isinstance(format, str):
@@ -532,29 +549,42 @@ def export(
         )
     given = dict(joints=joints, contact_dof=contact_dof, contact=contact, model=model, seed=seed, planar=planar)
     options = {k: _plain(v) for k, v in given.items() if v is not None}
+    shape = dict(base_side=base_side, links=links, grasp_radius=grasp_radius,
+                 joint_limits=joint_limits, contact_limits=contact_limits, object=object)
+    hand_options = {k: _plain(v) for k, v in shape.items() if v is not None}
+    posed = hand is not None or bool(hand_options)
+    if (posed or geometry is not None) and options:
+        raise TypeError(f"export(): {', '.join(options)} describe a structure: not with a hand or a geometry")
+    if phi is not None and not posed:
+        raise TypeError("export(): phi poses a planar hand: give hand= or the hand's options")
     if geometry is not None:
-        if options or hand is not None:
-            raise TypeError("export(): geometry takes no other description of the hand")
+        if posed:
+            raise TypeError("export(): geometry takes no hand")
         if not isinstance(geometry, (str, os.PathLike)):
             raise TypeError(f"export(): geometry takes a path, not {type(geometry).__name__}")
         path = os.fspath(geometry)
         try:
-            with open(path, encoding="utf-8") as f:
-                text_in = f.read()
+            with open(path, "rb") as f:
+                raw = f.read()
         except OSError as e:
-            raise InputError(_native.readable(f"cannot read geometry file '{path}': {e.strerror}")) from None
+            raise InputError(_native.readable(f"cannot read geometry file '{path}': {e.strerror} (os error {e.errno})")) from None
+        try:
+            text_in = raw.decode("utf-8")
+        except UnicodeDecodeError:
+            raise InputError(_native.readable(f"cannot read geometry file '{path}': stream did not contain valid UTF-8")) from None
         text = _native.export_geometry(path, text_in, format == "mjcf")
-    elif hand is not None:
-        if options:
-            raise TypeError(f"export(): hand takes no {', '.join(options)}: a hand is posed, a structure drawn")
-        if isinstance(phi, bool) or not isinstance(phi, (int, float, type(None))):
-            raise TypeError(f"export(): phi takes float, not {type(phi).__name__}")
+    elif posed:
+        file = None
         if isinstance(hand, SymmetricHand):
-            text = _native.export_hand({k: _plain(v) for k, v in hand.options().items()}, None, float(phi or 0), format == "mjcf")
+            for key, value in hand.options().items():
+                if key in hand_options:
+                    raise TypeError(f"export(): {key} given twice (by hand= and by itself)")
+                hand_options[key] = _plain(value)
         elif isinstance(hand, Hand):
-            text = _native.export_hand({}, (hand.name, hand.toml), float(phi or 0), format == "mjcf")
-        else:
+            file = (hand.name, hand.toml)
+        elif hand is not None:
             raise TypeError(f"export(): hand takes a Hand or a SymmetricHand, not {type(hand).__name__}")
+        text = _native.export_hand(hand_options, file, _plain(phi), format == "mjcf")
     else:
         text, _dofs, _mobility, _total = _native.export(options, format == "mjcf")
     if out is not None:
@@ -592,7 +622,12 @@ def symmetric_areas(base_side: Any, l1: Any, l2: Any, l3: Any, phi_deg: Any) -> 
     that broadcast together; the result has their broadcast shape. On all cores, the GIL
     released; each design is checked as ``workspace`` checks it."""
     given = {"base_side": base_side, "l1": l1, "l2": l2, "l3": l3, "phi_deg": phi_deg}
-    arrays = np.broadcast_arrays(*(_real_array("symmetric_areas", k, v) for k, v in given.items()))
+    real = [_real_array("symmetric_areas", k, v) for k, v in given.items()]
+    try:
+        arrays = np.broadcast_arrays(*real)
+    except ValueError:
+        shapes = ", ".join(f"{k} {a.shape}" for k, a in zip(given, real))
+        raise InputError(f"symmetric_areas: the arrays do not broadcast together: {shapes}") from None
     shape = arrays[0].shape
     flat = [np.ascontiguousarray(a.reshape(-1), dtype=np.float64) for a in arrays]
     try:
