@@ -143,8 +143,14 @@ def typing(kind: str) -> str:
             parts.append(kind[start:i])
             start = i + 3
     parts.append(kind[start:])
+    # A sequence may also be a NumPy array (of numbers) or a range; an integer range a range.
+    extra = []
+    if any(p.startswith("Sequence[") for p in parts):
+        extra += ["npt.NDArray[Any]", "range"]
+    elif kind == "int | tuple[int, int]":
+        extra += ["range"]
     parts = [typing(p[9:-1]).join(["Sequence[", "]"]) if p.startswith("Sequence[") else p for p in parts]
-    parts = [p.replace("tuple[", "Tuple[") for p in parts]
+    parts = [p.replace("tuple[", "Tuple[") for p in parts] + extra
     return parts[0] if len(parts) == 1 else f"Union[{', '.join(parts)}]"
 
 

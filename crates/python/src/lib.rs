@@ -283,7 +283,13 @@ fn commands() -> Vec<(
                         (
                             o.name.replace('-', "_"),
                             takes(o.kind).to_owned(),
-                            o.help.to_owned(),
+                            match o.kind {
+                                // (The words a choice takes, which the help does not always list.)
+                                ValueKind::Choice(words) => {
+                                    format!("{} One of: {}.", o.help, words.join(", "))
+                                }
+                                _ => o.help.to_owned(),
+                            },
                             o.default.map(str::to_owned),
                         )
                     })

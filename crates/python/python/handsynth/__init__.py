@@ -376,7 +376,10 @@ def _make_command(name: str, about: str, takes_hand: bool, options: List[Tuple[s
     signature = inspect.Signature(params, return_annotation=answer_class)
 
     def function(*args: Any, **kwargs: Any) -> Answer:
-        signature.bind(*args, **kwargs)  # (refuses what the signature does not take)
+        try:
+            signature.bind(*args, **kwargs)  # (refuses what the signature does not take)
+        except TypeError as e:
+            raise TypeError(f"{name}(): {e}") from None
         # In the order given: the first bad value named is the one the command line names.
         return call(**kwargs)
 
