@@ -63,17 +63,7 @@ pub fn export(args: &MobilityRequest) -> Result<Export> {
         .map(|(&joints, &contact)| ModelFinger { joints, contact })
         .collect();
     let constraints: Vec<RateConstraint> = match &args.model {
-        Some(name) => crate::hands::find(name)?
-            .couplings
-            .iter()
-            .filter_map(|c| {
-                c.ratio.map(|ratio| RateConstraint {
-                    from: (c.from.finger, c.from.joint),
-                    to: (c.to.finger, c.to.joint),
-                    ratio,
-                })
-            })
-            .collect(),
+        Some(name) => crate::hands::rate_constraints(crate::hands::find(name)?),
         None => Vec::new(),
     };
     let seed = args.seed.unwrap_or(1);

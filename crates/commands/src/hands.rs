@@ -2,6 +2,7 @@
 //! conditions; and the summary of one of them that `mobility --model NAME` adds to its answer.
 
 use handsynth_catalogue::{CatalogueHand, Certainty, CouplingKind};
+use handsynth_screw::RateConstraint;
 use handsynth_synthesis::{Limits, Space, assess};
 use serde::Serialize;
 
@@ -130,6 +131,21 @@ pub(crate) fn find(name: &str) -> Result<&'static CatalogueHand> {
         ),
         other => Error::internal("the catalogue", other),
     })
+}
+
+/// A catalogued hand's rigid couplings as constraints on its joint rates (the screw check's
+/// and the MJCF's); underactuated couplings constrain no rate.
+pub(crate) fn rate_constraints(hand: &CatalogueHand) -> Vec<RateConstraint> {
+    hand.couplings
+        .iter()
+        .filter_map(|c| {
+            c.ratio.map(|ratio| RateConstraint {
+                from: (c.from.finger, c.from.joint),
+                to: (c.to.finger, c.to.joint),
+                ratio,
+            })
+        })
+        .collect()
 }
 
 fn word(c: Certainty) -> &'static str {

@@ -221,18 +221,8 @@ fn mobility_of(args: &MobilityRequest, model: Option<&CatalogueHand>) -> Result<
         .collect();
     let assessment = assess(space, &fingers, &limits);
     let options = generic::options_if(args.generic, "--generic", args.seed, args.trials)?;
-    let constraints: Vec<RateConstraint> = model.map_or_else(Vec::new, |hand| {
-        hand.couplings
-            .iter()
-            .filter_map(|c| {
-                c.ratio.map(|ratio| RateConstraint {
-                    from: (c.from.finger, c.from.joint),
-                    to: (c.to.finger, c.to.joint),
-                    ratio,
-                })
-            })
-            .collect()
-    });
+    let constraints: Vec<RateConstraint> =
+        model.map_or_else(Vec::new, crate::hands::rate_constraints);
     let generic = if let Some(options) = options {
         let model: Vec<ModelFinger> = match &args.contact {
             Some(name) => {

@@ -204,7 +204,12 @@ fn bad_input_is_an_error_not_a_panic() {
 }
 
 proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
+    // A fixed seed: a run is reproducible (a random one found the two-ball exception below).
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 64,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5343_5245_5753),
+        ..Default::default()
+    })]
 
     /// Any structure of up to five fingers, any seed: generic geometry gives the prediction.
     #[test]
@@ -218,9 +223,33 @@ proptest::proptest! {
             .iter()
             .map(|&(n, f)| Finger::new(n, f % (space.max_contact_dof() + 1)))
             .collect();
+        // Two fingers that are each a ball joint (no joint, a point contact with friction: every
+        // rotation about its contact and nothing else) leave the object the rotation about the
+        // line through the two contacts, on any geometry: a structural exception the counting
+        // of `predicted` cannot see (`two_balls_leave_the_line_through_them`).
+        let balls = fingers.iter().filter(|f| f.joints == 0 && f.contact_dof == 3).count();
+        proptest::prop_assume!(space == Space::Planar || balls < 2);
         let options = Options { seed, trials: 1, ..Options::default() };
         let r = generic_check(space, &fingers, &options).expect("runs");
         proptest::prop_assert_eq!((r.total, r.object, r.internal), predicted(space, &fingers));
+    }
+}
+
+/// The exception the property leaves out: two ball-joint fingers hold the object but for the
+/// rotation about the line through their contacts, where Grübler counts 6 − 3 − 3 = 0.
+#[test]
+fn two_balls_leave_the_line_through_them() {
+    for seed in 0..5 {
+        let options = Options {
+            seed,
+            trials: 1,
+            ..Options::default()
+        };
+        let r = generic_check(Space::Spatial, &[Finger::new(0, 3); 2], &options).expect("runs");
+        assert_eq!((r.grubler, r.total, r.object, r.internal), (0, 1, 1, 0));
+        // A third ball off that line takes it away.
+        let r = generic_check(Space::Spatial, &[Finger::new(0, 3); 3], &options).expect("runs");
+        assert_eq!((r.total, r.object), (0, 0));
     }
 }
 

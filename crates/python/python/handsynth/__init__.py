@@ -466,6 +466,21 @@ def _write_whole(path: str, text: str) -> None:
         raise InputError(_native.readable(f"cannot write '{path}': {e.strerror}")) from None
 
 
+def _hand_and_options(function: str, hand: Any, options: Dict[str, Any]) -> Tuple[Dict[str, Any], Any]:
+    """The hand options with a SymmetricHand's merged in, and a Hand's file ``(name, text)``."""
+    if isinstance(hand, SymmetricHand):
+        for key, value in hand.options().items():
+            if key in options:
+                raise TypeError(f"{function}(): {key} given twice (by hand= and by itself)")
+            options[key] = _plain(value)
+        return options, None
+    if isinstance(hand, Hand):
+        return options, (hand.name, hand.toml)
+    if hand is not None:
+        raise TypeError(f"{function}(): hand takes a Hand or a SymmetricHand, not {type(hand).__name__}")
+    return options, None
+
+
 def report(
     *,
     hand: Any = None,
@@ -495,17 +510,7 @@ def report(
         )
     given = dict(base_side=base_side, links=links, grasp_radius=grasp_radius,
                  joint_limits=joint_limits, contact_limits=contact_limits, object=object)
-    options = {k: _plain(v) for k, v in given.items() if v is not None}
-    file = None
-    if isinstance(hand, SymmetricHand):
-        for key, value in hand.options().items():
-            if key in options:
-                raise TypeError(f"report(): {key} given twice (by hand= and by itself)")
-            options[key] = _plain(value)
-    elif isinstance(hand, Hand):
-        file = (hand.name, hand.toml)
-    elif hand is not None:
-        raise TypeError(f"report(): hand takes a Hand or a SymmetricHand, not {type(hand).__name__}")
+    options, file = _hand_and_options("report", hand, {k: _plain(v) for k, v in given.items() if v is not None})
     text, files, sections = _native.report(options, file, format == "md")
     answer = Report(text, dict(files), list(sections), format)
     if out is not None:
@@ -577,16 +582,7 @@ def export(
             raise InputError(_native.readable(f"cannot read geometry file '{path}': stream did not contain valid UTF-8")) from None
         text = _native.export_geometry(path, text_in, format == "mjcf")
     elif posed:
-        file = None
-        if isinstance(hand, SymmetricHand):
-            for key, value in hand.options().items():
-                if key in hand_options:
-                    raise TypeError(f"export(): {key} given twice (by hand= and by itself)")
-                hand_options[key] = _plain(value)
-        elif isinstance(hand, Hand):
-            file = (hand.name, hand.toml)
-        elif hand is not None:
-            raise TypeError(f"export(): hand takes a Hand or a SymmetricHand, not {type(hand).__name__}")
+        hand_options, file = _hand_and_options("export", hand, hand_options)
         text = _native.export_hand(hand_options, file, _plain(phi), format == "mjcf")
     else:
         text, _dofs, _mobility, _total = _native.export(options, format == "mjcf")
