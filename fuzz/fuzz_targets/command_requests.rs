@@ -175,7 +175,7 @@ fn affordable(request: &Request) -> bool {
             && (l.mobility.max() <= mobility || l.mobility.max() > 10_000)
     };
     match request {
-        Request::Contacts => true,
+        Request::Contacts | Request::Hands => true,
         // No input: the same work every time, and seconds of it.
         Request::PaperCheck => false,
         Request::Mobility(r) => {
