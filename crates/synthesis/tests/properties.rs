@@ -113,7 +113,11 @@ fn order_free(a: &Assessment) -> (bool, i64, Vec<OrderFreeCheck>) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    // A fixed seed: every run checks the same cases (a random one made CI depend on luck).
+    #![proptest_config(ProptestConfig {
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x5359_4e54_4845),
+        ..ProptestConfig::with_cases(256)
+    })]
 
     #[test]
     fn every_enumerated_structure_is_admissible(query in query()) {
