@@ -43,6 +43,14 @@ pub(crate) enum Format {
     Urdf,
 }
 
+impl Format {
+    /// Its name on the command line (`mjcf`), for the messages that refuse it.
+    pub(crate) fn name(self) -> String {
+        self.to_possible_value()
+            .map_or_else(String::new, |v| v.get_name().to_owned())
+    }
+}
+
 #[derive(Debug, Subcommand)]
 pub(crate) enum Command {
     /// The report's Table 1: the freedoms each contact leaves, in space and in the plane.

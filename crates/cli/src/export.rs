@@ -19,13 +19,9 @@ pub(crate) fn run(args: &ExportArgs, format: Format) -> anyhow::Result<String> {
             .into());
         }
         other => {
-            use clap::ValueEnum;
-            let name = other
-                .to_possible_value()
-                .map_or_else(String::new, |v| v.get_name().to_owned());
             return Err(bad_value(
                 "--format",
-                name,
+                other.name(),
                 "export writes a model: expected mjcf (MuJoCo) or urdf",
             ));
         }

@@ -3,8 +3,6 @@
 
 use std::path::Path;
 
-use clap::ValueEnum;
-
 use handsynth_commands::choose;
 
 use crate::args::{Format, ReportArgs};
@@ -53,12 +51,9 @@ pub(crate) fn run(args: &ReportArgs, format: Format) -> anyhow::Result<String> {
         Format::Text => false,
         Format::Md => true,
         other => {
-            let name = other
-                .to_possible_value()
-                .map_or_else(String::new, |v| v.get_name().to_owned());
             return Err(bad_value(
                 "--format",
-                name,
+                other.name(),
                 "the report is a document: expected text (the default, an HTML page) or md \
                  (Markdown with its SVG files beside it)",
             ));

@@ -115,14 +115,9 @@ fn answer_format(f: args::Format) -> anyhow::Result<Format> {
         args::Format::Md => Format::Md,
         args::Format::Tex => Format::Tex,
         args::Format::Mjcf | args::Format::Urdf => {
-            let name = if f == args::Format::Mjcf {
-                "mjcf"
-            } else {
-                "urdf"
-            };
             return Err(crate::bad_value(
                 "--format",
-                name,
+                f.name(),
                 "a model is written by export alone: expected text, json, csv, md or tex",
             ));
         }

@@ -504,10 +504,10 @@ def report(
     if not isinstance(format, str):
         raise TypeError(f"report(): format takes str, not {type(format).__name__}")
     if format not in ("text", "md"):
-        raise InputError(
+        raise InputError(_native.readable(
             f"invalid value '{format}' for '--format': the report is a document: expected text "
             "(the default, an HTML page) or md (Markdown with its SVG files beside it)"
-        )
+        ))
     given = dict(base_side=base_side, links=links, grasp_radius=grasp_radius,
                  joint_limits=joint_limits, contact_limits=contact_limits, object=object)
     options, file = _hand_and_options("report", hand, {k: _plain(v) for k, v in given.items() if v is not None})
