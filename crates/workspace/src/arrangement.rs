@@ -30,6 +30,14 @@
 //! 4. the midpoint of each piece is classified against the snapped circles;
 //! 5. the collector takes each boundary arc.
 //!
+//! A region that knows where on its circles its boundary can lie ([`Membership::bounds_on_arcs`]:
+//! fingers with limits, whose reach is bounded by arcs of their circles, the images of the
+//! edges of the joints' domain) skips two things, in the engine and the kernels alike: the
+//! splits of a circle where it meets another circle off that circle's arcs
+//! ([`splits_at`](Membership::splits_at)), and the pieces off the circle's own arcs
+//! ([`may_bound`](Membership::may_bound)); its pieces are classified at the midpoint of their
+//! ends' directions ([`Piece::bisector`]), the point `may_bound` is asked at.
+//!
 //! # Where the fast paths are safe
 //!
 //! - A distance is compared with a radius through `x² + y²` against `(r ± m)²`, with a margin
@@ -434,6 +442,8 @@ fn may_meet(a: &Circle, b: &Circle, tol: &Tolerance) -> bool {
 /// The working arrays of one call, for `m` circles with at most `s` splits each.
 pub(crate) struct Parts<'a> {
     group: &'a mut [usize],
+    /// Whether each circle coincides with no other.
+    alone: &'a mut [bool],
     snapped: &'a mut [Circle],
     bands: &'a mut [Band],
     fate: &'a mut [Option<u64>],
@@ -457,6 +467,7 @@ pub(crate) trait Storage {
 /// Fixed arrays for at most `C` circles of at most `S` splits each: nothing on the heap.
 pub(crate) struct Stack<const C: usize, const S: usize> {
     group: [usize; C],
+    alone: [bool; C],
     snapped: [Circle; C],
     bands: [Band; C],
     fate: [Option<u64>; C],
@@ -475,6 +486,7 @@ impl<const C: usize, const S: usize> Stack<C, S> {
     pub(crate) fn new() -> Self {
         Stack {
             group: [0; C],
+            alone: [true; C],
             snapped: [Circle::new(Point::default(), 0.0); C],
             bands: [Band::UNDECIDED; C],
             fate: [None; C],
@@ -494,6 +506,7 @@ impl<const C: usize, const S: usize> Storage for Stack<C, S> {
     fn parts(&mut self, m: usize, s: usize) -> Option<Parts<'_>> {
         (m <= C && s <= S).then(|| Parts {
             group: &mut self.group[..m],
+            alone: &mut self.alone[..m],
             snapped: &mut self.snapped[..m],
             bands: &mut self.bands[..m],
             fate: &mut self.fate[..m],
@@ -513,6 +526,7 @@ impl<const C: usize, const S: usize> Storage for Stack<C, S> {
 #[derive(Default)]
 pub(crate) struct Heap {
     group: Vec<usize>,
+    alone: Vec<bool>,
     snapped: Vec<Circle>,
     bands: Vec<Band>,
     fate: Vec<Option<u64>>,
@@ -529,6 +543,7 @@ pub(crate) struct Heap {
 impl Storage for Heap {
     fn parts(&mut self, m: usize, s: usize) -> Option<Parts<'_>> {
         self.group.resize(m, 0);
+        self.alone.resize(m, true);
         self.snapped.resize(m, Circle::new(Point::default(), 0.0));
         self.bands.resize(m, Band::UNDECIDED);
         self.fate.resize(m, None);
@@ -542,6 +557,7 @@ impl Storage for Heap {
         self.angles.resize(s, 0.0);
         Some(Parts {
             group: &mut self.group,
+            alone: &mut self.alone,
             snapped: &mut self.snapped,
             bands: &mut self.bands,
             fate: &mut self.fate,
@@ -615,8 +631,10 @@ fn arrange_in<C: Collector>(
 ) {
     let m = circles.len();
     let fast = !C::EVERY_PIECE;
+    let on_arcs = membership.bounds_on_arcs();
     let Parts {
         group,
+        alone,
         snapped,
         bands,
         fate,
@@ -639,10 +657,13 @@ fn arrange_in<C: Collector>(
         *g = i;
     }
     let mut grouped = false;
+    alone.fill(true);
     for i in (0..m).filter(|&i| live(i)) {
         for j in (0..i).filter(|&j| live(j)) {
             if coincident(&circles[i], &circles[j], tol) {
                 grouped = true;
+                alone[i] = false;
+                alone[j] = false;
                 let (from, to) = (group[i].max(group[j]), group[i].min(group[j]));
                 for g in group.iter_mut() {
                     if *g == from {
@@ -753,7 +774,13 @@ fn arrange_in<C: Collector>(
             for (k, other) in [(i, j), (j, i)] {
                 if wanted(k) {
                     for &p in &points[..n] {
-                        push(k, p, other, count);
+                        // (Only where neither is one of a group: then each stands for itself.)
+                        if !on_arcs
+                            || !(alone[k] && alone[other])
+                            || membership.splits_at(k, other, p)
+                        {
+                            push(k, p, other, count);
+                        }
                     }
                     weakest[k] = weakest[k].min(weight);
                 }
@@ -807,9 +834,15 @@ fn arrange_in<C: Collector>(
                     whole: n == 1,
                 },
             };
+            // A region bounded on arcs is classified, by the engine and the kernels alike, at
+            // the midpoint from the ends' directions, the point its `may_bound` is asked at.
+            let bisected =
+                on_arcs.then(|| circle.center + piece.bisector(inv_radius[i]) * circle.radius);
             let exact = || {
-                let (a, b) = piece.angles();
-                let mid = circle.point_at(0.5 * (a + b));
+                let mid = bisected.unwrap_or_else(|| {
+                    let (a, b) = piece.angles();
+                    circle.point_at(0.5 * (a + b))
+                });
                 (mid, membership.sides(mid, on, snapped))
             };
             let near = || {
@@ -824,6 +857,10 @@ fn arrange_in<C: Collector>(
             } else if let Some(bits) = inside.as_mut() {
                 // Past a crossing with circle `source`, into or out of its disk.
                 *bits ^= 1 << piece.a.source;
+            }
+            // A piece the region says cannot bound it is skipped, unclassified.
+            if bisected.is_some_and(|mid| !membership.may_bound(i, on, mid)) {
+                continue;
             }
             let sides = if let Some(bits) = inside {
                 let sides = membership.counted_sides(bits, i, checks, snapped);

@@ -59,6 +59,11 @@ pub const PROBE: f64 = 2.0;
 /// measured, one file from 1.5 s to 153 s.)
 pub const DEPTH: f64 = 1e-6;
 
+/// The angle (its sine), beyond the rounding of a crossing's joint angles, within which a
+/// crossing near the arc of another finger's circle that can bound that finger's reach still
+/// splits ([`LimitedMembership`]'s `splits_at`).
+const SPLIT_SLACK: f64 = 1e-12;
+
 /// An interval of angles, radians: from `start` counter-clockwise through `width`
 /// (`0 ≤ width < 2π`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -162,6 +167,25 @@ impl Sector {
             after_start >= 0.0
                 && before_end >= 0.0
                 && (after_start > 0.0 || before_end > 0.0 || v.dot(self.from) > 0.0)
+        }
+    }
+
+    /// Whether the direction of `v` (not zero) lies in the range widened by an angle whose
+    /// sine is `slack` at either end (a little more for a range within `2·slack` of a half
+    /// turn): where a point's joint angle, computed with rounding, may still be the limit's.
+    fn holds_near(&self, v: Point, slack: f64) -> bool {
+        let s = slack * v.norm();
+        let after_start = cross(self.from, v) >= -s;
+        let before_end = cross(v, self.to) >= -s;
+        // Within `2·slack` of a half turn the union of the two half-planes is the widened
+        // range, give or take the width's shortfall.
+        let near_half = cross(self.from, self.to) < 2.0 * slack && self.from.dot(self.to) < 0.0;
+        if self.wide || near_half {
+            after_start || before_end
+        } else {
+            // Both half-planes, on the range's side: their intersection also holds the
+            // widened opposite of a range of nearly no width.
+            after_start && before_end && v.dot(self.from + self.to) >= 0.0
         }
     }
 }
@@ -568,10 +592,22 @@ impl LimitedFinger {
     /// lengths, keeps the angles other than joint `fixed` (0: `θ1`, 1: `θ2`, 2: `ψ`) within
     /// their limits.
     fn keeps(&self, proximal: Point, elbow: Point, fixed: usize) -> bool {
+        self.keeps_by(proximal, elbow, fixed, Sector::holds)
+    }
+
+    /// [`keeps`](Self::keeps) with each limit's test `holds`.
+    fn keeps_by(
+        &self,
+        proximal: Point,
+        elbow: Point,
+        fixed: usize,
+        holds: impl Fn(&Sector, Point) -> bool,
+    ) -> bool {
         let [theta1, theta2, psi] = &self.sectors;
-        (fixed == 0 || theta1.is_none_or(|s| s.holds(proximal)))
-            && (fixed == 1 || theta2.is_none_or(|s| s.holds(elbow)))
-            && (fixed == 2 || psi.is_none_or(|s| s.holds(over(-times(proximal, elbow), self.turn))))
+        (fixed == 0 || theta1.is_none_or(|s| holds(&s, proximal)))
+            && (fixed == 1 || theta2.is_none_or(|s| holds(&s, elbow)))
+            && (fixed == 2
+                || psi.is_none_or(|s| holds(&s, over(-times(proximal, elbow), self.turn))))
     }
 
     /// Whether `p`, a point of this finger's candidate circle `kind`, lies on the arc of it
@@ -581,11 +617,30 @@ impl LimitedFinger {
     /// `θ2` and `ψ`; a contact limit: `θ1` and `θ2`). Off that arc the finger's reach is the
     /// same on both sides of the circle, near it.
     fn bounds_along(&self, kind: LimitCircle, p: Point) -> bool {
+        self.bounds_along_by(kind, p, Sector::holds)
+    }
+
+    /// [`bounds_along`](Self::bounds_along) with every limit widened by an angle of sine
+    /// `slack`: `false` only where `p` is that far off the arc.
+    fn bounds_near(&self, kind: LimitCircle, p: Point, slack: f64) -> bool {
+        self.bounds_along_by(kind, p, |s, v| s.holds_near(v, slack))
+    }
+
+    /// [`bounds_along`](Self::bounds_along) with each limit's test `holds`.
+    fn bounds_along_by(
+        &self,
+        kind: LimitCircle,
+        p: Point,
+        holds: impl Fn(&Sector, Point) -> bool + Copy,
+    ) -> bool {
         let w = p + self.offset - self.base;
         let (a, b) = (self.l1, self.l2);
         let [theta1, theta2, psi] = &self.sectors;
         let end = |s: &Option<Sector>, start: bool| s.map(|s| if start { s.from } else { s.to });
-        let elbow_at = |elbow: Point| self.keeps(over(w, Point::new(a, 0.0) + elbow * b), elbow, 1);
+        let keeps = |proximal: Point, elbow: Point, fixed: usize| {
+            self.keeps_by(proximal, elbow, fixed, holds)
+        };
+        let elbow_at = |elbow: Point| keeps(over(w, Point::new(a, 0.0) + elbow * b), elbow, 1);
         match kind {
             LimitCircle::Stretched => elbow_at(Point::new(1.0, 0.0)),
             LimitCircle::Folded => elbow_at(Point::new(-1.0, 0.0)),
@@ -593,16 +648,15 @@ impl LimitedFinger {
                 end(theta2, kind == LimitCircle::ElbowAtStart).is_some_and(elbow_at)
             }
             LimitCircle::ProximalAtStart | LimitCircle::ProximalAtEnd => {
-                end(theta1, kind == LimitCircle::ProximalAtStart).is_some_and(|proximal| {
-                    self.keeps(proximal, over(w - proximal * a, proximal), 0)
-                })
+                end(theta1, kind == LimitCircle::ProximalAtStart)
+                    .is_some_and(|proximal| keeps(proximal, over(w - proximal * a, proximal), 0))
             }
             LimitCircle::ContactAtStart | LimitCircle::ContactAtEnd => {
                 end(psi, kind == LimitCircle::ContactAtStart).is_some_and(|contact| {
                     // The distal link from the contact along `u(ψ + φ)`: `u(θ1 + θ2)` is minus it.
                     let distal = times(contact, self.turn);
                     let proximal = w + distal * b;
-                    self.keeps(proximal, over(-distal, proximal), 2)
+                    keeps(proximal, over(-distal, proximal), 2)
                 })
             }
         }
@@ -690,11 +744,41 @@ impl Membership for LimitedMembership<'_> {
             .all(|f| f.reaches(point, Some(&self.tol)))
     }
 
-    /// The kernel's fast paths, for every midpoint within `e` of `point` (and so every probe
+    /// A finger's reach is bounded by its candidate circles only along the arcs that are
+    /// images of its joints' domain's edges ([`LimitedFinger::bounds_along`]). Their ends are
+    /// corners of the domain, where the circle meets (or touches) another of the finger's
+    /// circles, so the engine splits there and each piece lies on an arc or off it. Circles
+    /// that coincide are classified piece by piece, as before.
+    fn may_bound(&self, i: usize, on: &[usize], point: Point) -> bool {
+        if on.len() != 1 {
+            return true;
+        }
+        let (finger, kind) = limit_circle_ref(i);
+        self.fingers[finger - 1].bounds_along(kind, point)
+    }
+
+    /// A crossing with another finger's circle splits only near the arc of it that can bound
+    /// that finger's reach: elsewhere the finger reaches the same on both sides of it. Near
+    /// means within [`PROBE`] times the angle that moves the tip by the tolerance, plus the
+    /// rounding of a crossing (so a crossing at a corner of that finger's domain, where
+    /// rounding may put it on neither of two arcs, always splits); a crossing with the
+    /// finger's own circles always does (their ends are the arcs' ends).
+    fn splits_at(&self, i: usize, source: usize, p: Point) -> bool {
+        if i / CIRCLES == source / CIRCLES {
+            return true;
+        }
+        let (finger, kind) = limit_circle_ref(source);
+        let f = &self.fingers[finger - 1];
+        f.bounds_near(kind, p, PROBE * f.angle_slack(&self.tol) + SPLIT_SLACK)
+    }
+
+    fn bounds_on_arcs(&self) -> bool {
+        true
+    }
+
+    /// The kernel's fast path, for every midpoint within `e` of `point` (and so every probe
     /// within about `2e` of the engine's): a piece whose probes on both sides lie out of some
-    /// finger's reach is no boundary; nor is a piece off the arcs of its circles that can bound
-    /// their fingers' reaches ([`LimitedFinger::bounds_along`]) with no other circle as near
-    /// as the probes. Otherwise the engine's midpoint decides.
+    /// finger's reach is no boundary. Otherwise the engine's midpoint decides.
     fn sides_near(
         &self,
         point: Point,
@@ -709,29 +793,9 @@ impl Membership for LimitedMembership<'_> {
         let out = (point - c.center) * (1.0 / c.radius);
         let by = PROBE * self.tol.length;
         let margin = 4.0 * e;
-        if self.certainly_out_of_reach(point - out * by, margin)
-            && self.certainly_out_of_reach(point + out * by, margin)
-        {
-            return Some((false, false));
-        }
-        // A piece off the arcs of its circles that bound their fingers' reaches, with no other
-        // circle as near as the probes (so no finger's reach changes between them), bounds
-        // nothing: the engine's probes find the same on both sides.
-        let reach = (by + e) * (1.0 + 1e-9) + margin;
-        let off = on.iter().all(|&k| {
-            let (finger, kind) = limit_circle_ref(k);
-            !self.fingers[finger - 1].bounds_along(kind, point)
-        });
-        let alone = || {
-            circles.iter().enumerate().all(|(k, c)| {
-                let d2 = (point - c.center).dot(point - c.center);
-                c.radius <= 0.0
-                    || d2 > (c.radius + reach) * (c.radius + reach)
-                    || (c.radius > reach && d2 < (c.radius - reach) * (c.radius - reach))
-                    || on.contains(&k)
-            })
-        };
-        (off && c.radius > 10.0 * reach && alone()).then_some((false, false))
+        (self.certainly_out_of_reach(point - out * by, margin)
+            && self.certainly_out_of_reach(point + out * by, margin))
+        .then_some((false, false))
     }
 
     /// The kernel's fast path: a circle every point of which, probes included, lies outside
@@ -758,10 +822,18 @@ impl LimitedMembership<'_> {
     /// Whether `probe` lies outside some finger's reach by more than `margin`: then inverse
     /// kinematics rejects it, and every point within `margin` of it.
     fn certainly_out_of_reach(&self, probe: Point, margin: f64) -> bool {
+        // By squared distances, with the margin's share of the distance bounded by the sum of
+        // the two points' coordinates: no square root.
         self.fingers.iter().any(|f| {
-            let d = probe.distance(f.reach_centre());
-            let m = margin + 1e-12 * (d + f.l1 + f.l2);
-            rings_apart(d, (0.0, 0.0), f.reach_ring(), m)
+            let c = f.reach_centre();
+            let v = probe - c;
+            let d2 = v.dot(v);
+            let far = probe.x.abs() + probe.y.abs() + c.x.abs() + c.y.abs();
+            let m = margin + 1e-12 * (far + f.l1 + f.l2);
+            let (inner, outer) = f.reach_ring();
+            let beyond = outer + m;
+            let within = inner - m;
+            d2 > beyond * beyond || (within > 0.0 && d2 < within * within)
         })
     }
 
@@ -1033,6 +1105,52 @@ mod tests {
         let sector = Sector::of(&point);
         assert!(sector.holds(sector.from));
         assert!(!sector.holds(-sector.from));
+    }
+
+    /// `holds_near` holds what `holds` does, and what lies within its slack of the range (by
+    /// a little more for ranges of nearly a half turn), and nothing farther.
+    #[test]
+    fn sectors_widened_hold_the_directions_near_their_ranges() {
+        let mut rng = ChaCha8Rng::seed_from_u64(15);
+        let mut near = 0;
+        for _ in 0..20_000 {
+            let Some(range) = random_range(&mut rng) else {
+                continue;
+            };
+            let slack: f64 = [1e-12, 1e-6, 1e-3][rng.random_range(0..3)];
+            let theta = if rng.random_bool(0.5) {
+                // Close to an end, inside or outside.
+                range.ends()[rng.random_range(0..2)] + rng.random_range(-3.0..3.0) * slack
+            } else {
+                rng.random_range(-10.0..10.0)
+            };
+            let v = Point::unit(theta) * rng.random_range(1e-3..1e3);
+            let sector = Sector::of(&range);
+            let widened = sector.holds_near(v, slack);
+            if sector.holds(v) || range.contains(theta, 0.0) {
+                assert!(widened, "{range:?} at {theta}, slack {slack}");
+            }
+            // How far outside the range, radians.
+            let t = normalize_angle(theta - range.start);
+            let off = if t <= range.width {
+                0.0
+            } else {
+                (t - range.width).min(TAU - t)
+            };
+            let shortfall = if (range.width - PI).abs() < 2.5 * slack {
+                2.5 * slack
+            } else {
+                0.0
+            };
+            if off > 1.01 * slack.asin() + shortfall + 1e-12 {
+                assert!(!widened, "{range:?} at {theta}, {off} off, slack {slack}");
+            }
+            near += usize::from(widened && off > 0.0);
+        }
+        assert!(
+            near > 1_000,
+            "only {near} directions just outside a range were held"
+        );
     }
 
     /// `reaches` without a tolerance (directions) against the angles of `solutions` and

@@ -78,6 +78,32 @@ pub trait Membership {
         None
     }
 
+    /// Whether the region's boundary can run along candidate circle `i` (which stands for the
+    /// circles `on`) at `point`, a point of it between two splits: `false` where the region
+    /// knows the circle bounds nothing (for fingers with limits, off the arcs of it that are
+    /// images of the edges of the joints' domain). The answer must be the same at every point
+    /// of a piece but its ends, for any piece between two splits; a piece it refuses is skipped
+    /// by the engine and the kernels alike, unclassified. The default: everywhere.
+    fn may_bound(&self, _i: usize, _on: &[usize], _point: Point) -> bool {
+        true
+    }
+
+    /// Whether candidate circle `i` must be split at `p`, where it meets candidate `source`
+    /// (neither coinciding with another): `false` only where the region knows that `source`
+    /// bounds nothing within a margin of `p`, so that which side of `i` the region lies on
+    /// cannot change there. Asked, like [`may_bound`](Self::may_bound), by the engine and the
+    /// kernels alike. The default: always.
+    fn splits_at(&self, _i: usize, _source: usize, _p: Point) -> bool {
+        true
+    }
+
+    /// Whether [`may_bound`](Self::may_bound) or [`splits_at`](Self::splits_at) ever says no:
+    /// if not (the default), neither is asked, and pieces are classified at the engine's
+    /// midpoint of their end angles; if so, at the midpoint of their ends' directions.
+    fn bounds_on_arcs(&self) -> bool {
+        false
+    }
+
     /// A fast path of the area kernels: whether this region's pieces may be classified by
     /// counting crossings along a circle (see
     /// [`crossing_weight`](crate::arrangement::crossing_weight)), given its candidate
