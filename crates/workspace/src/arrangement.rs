@@ -775,8 +775,7 @@ fn arrange_in<C: Collector>(
                 if wanted(k) {
                     for &p in &points[..n] {
                         // (Only where neither is one of a group: then each stands for itself.)
-                        if !on_arcs
-                            || !(alone[k] && alone[other])
+                        if !(on_arcs && alone[k] && alone[other])
                             || membership.splits_at(k, other, p)
                         {
                             push(k, p, other, count);
