@@ -123,23 +123,6 @@ pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -
     while let Some((a, t)) = stack.pop() {
         spent += 1;
         if spent > BUDGET {
-            if std::env::var("DBG").is_ok() {
-                // margins of the other fingers to their circles, over the cell
-                let mut m = vec![];
-                for (j, leg) in legs.iter().enumerate() {
-                    if j == k {
-                        continue;
-                    }
-                    let g = &leg.finger;
-                    let c =
-                        Point::new(0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi)) + g.offset - g.base;
-                    let r = c.norm();
-                    m.push(((g.l1 + g.l2 - r).min(r - (g.l1 - g.l2).abs())) / (x.hi - x.lo));
-                }
-                eprintln!(
-                    "REFUSED k={k} outer={outer_circle} margins_in_cells={m:?} signs={signs:?} theta2={theta2:?}"
-                );
-            }
             return false;
         }
         match bound_in_joints(legs, k, a, t, mode, (x, y)) {

@@ -50,8 +50,9 @@ pub const VERTEX: f64 = 1e-10;
 /// Levels of sub-cells (each a quarter of its parent) in which a cell that its bound and
 /// monotonicity could not clear, and whose corners agree, is examined again (ARCHITECTURE.md,
 /// "Actuation and singularities": with monotonicity, about 750 cells a mode of the report's hand
-/// became 1 to 4).
-pub const REFINE: usize = 3;
+/// became 1 to 4 at three levels, and with five, none to 2 a mode of all those left; each level
+/// costs only where the one before failed).
+pub const REFINE: usize = 5;
 
 /// A working mode: `θ2`'s sign for each finger, `1` where positive, `−1` where negative.
 pub type Mode = Vec<i8>;
@@ -526,87 +527,210 @@ fn crossing_is_simple(
         || (across_y && edge(0, 1, y.lo, x, dx, false) && edge(3, 2, y.hi, x, dx, false))
 }
 
+/// Levels of sub-cells (a cell cut into `2^LATTICE` a side at the finest) in which a crossed
+/// cell not certified whole is certified piece by piece ([`simple_in_sub_cells`]). A curve's
+/// cell is certified where the gradient's enclosure over it excludes zero in one direction; its
+/// width, about proportional to the cell, keeps that from holding near a place where the
+/// curve's direction turns within the cell, and a smaller cell holds it again.
+pub(crate) const LATTICE: usize = 5;
+
 /// Whether the zero set in crossed cell `(i, j)` (corners `corner`) is one curve between the
-/// two sign changes on its boundary, shown on its four quarters: each quarter with corners of
-/// one sign holds no zero (its bound, or monotonicity), each with two sign changes holds one
-/// curve ([`crossing_is_simple`], with its own tighter gradient), so every quarter side holds
-/// exactly the zeros its ends show. The quarters' curves join at the zeros on the inner sides
-/// into paths and closed curves. With two zeros on the cell's boundary there is one path, and
-/// no closed curve exactly when the curves number one more than the inner zeros (a path of `n`
-/// zeros has `n − 1` curves; a closed curve as many as its zeros).
-fn simple_in_quarters(
+/// two sign changes on its boundary, shown on sub-cells: the cell is cut into quarters, and
+/// each quarter not certified is cut again, down to [`LATTICE`] levels. A sub-cell whose
+/// corners agree is certified to hold no zero (its bound, or monotonicity); one whose corners
+/// change sign twice, to hold one curve between those changes ([`crossing_is_simple`], with
+/// its own gradient); so every side of a certified sub-cell holds exactly the zeros its ends
+/// show, on the finest lattice too. The zero set is then a graph: its vertices the sign changes
+/// on the finest lattice's segments along the sub-cells' sides (two sub-cells that share a
+/// side see the same values there), each sub-cell's curve an edge. The cell's boundary
+/// changing sign twice, two vertices have one edge and the rest two: the graph is one path and
+/// any number of closed curves, and it is the one curve drawn exactly when it is connected.
+fn simple_in_sub_cells(
     legs: &[Leg],
     square: &Square,
     (i, j): (usize, usize),
     mode: &[i8],
     corner: [f64; 4],
 ) -> bool {
+    let n = 1usize << LATTICE;
+    let step = 1.0 / n as f64;
     let (fi, fj) = (i as f64, j as f64);
-    let at = |a: f64, b: f64| {
-        let p = square.corner(0, 0) + Point::new(a, b) * square.cell;
-        value(legs, p, mode).filter(|v| *v != 0.0 && v.is_finite())
-    };
-    // The 3 × 3 lattice of the quarters' corners, row by row from the bottom.
-    let mut v = [[0.0; 3]; 3];
-    for (r, row) in v.iter_mut().enumerate() {
-        for (c, value) in row.iter_mut().enumerate() {
-            *value = match (r, c) {
-                (0, 0) => corner[0],
-                (0, 2) => corner[1],
-                (2, 2) => corner[2],
-                (2, 0) => corner[3],
-                _ => match at(fi + 0.5 * c as f64, fj + 0.5 * r as f64) {
-                    Some(x) => x,
-                    None => return false,
-                },
-            };
-        }
-    }
+    let mut lattice = Lattice::new(legs, square, (i, j), mode, corner);
     let differ = |a: f64, b: f64| (a > 0.0) != (b > 0.0);
-    // Two sign changes on the eight half-edges of the cell's boundary (a side whose corners
-    // agree could change twice, at its middle).
-    let ring = [
-        v[0][0], v[0][1], v[0][2], v[1][2], v[2][2], v[2][1], v[2][0], v[1][0],
-    ];
-    if (0..8)
-        .filter(|&k| differ(ring[k], ring[(k + 1) % 8]))
-        .count()
-        != 2
-    {
-        return false;
+    let segments = 2 * lattice.side * lattice.side;
+    let mut parent: Vec<usize> = (0..segments).collect();
+    let mut degree = vec![0u8; segments];
+    fn root(parent: &mut [usize], mut k: usize) -> usize {
+        while parent[k] != k {
+            parent[k] = parent[parent[k]];
+            k = parent[k];
+        }
+        k
     }
-    // Sign changes on the four inner edges (the quarters' shared sides).
-    let inner = [
-        differ(v[0][1], v[1][1]),
-        differ(v[1][0], v[1][1]),
-        differ(v[1][1], v[1][2]),
-        differ(v[1][1], v[2][1]),
-    ]
-    .iter()
-    .filter(|&&d| d)
-    .count();
-    let mut curves = 0;
-    for (r, c) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
-        let g = [v[r][c], v[r][c + 1], v[r + 1][c + 1], v[r + 1][c]];
-        let (x, y) = square.cells(fi + 0.5 * c as f64, fj + 0.5 * r as f64, 0.5);
-        let changes = (0..4).filter(|&k| differ(g[k], g[(k + 1) % 4])).count();
-        let gradient = || {
-            bound_with_gradient(legs, x, y, mode, Start::Plain).map(|(b, d)| (b.holds_zero(), d))
+    let mut vertices = Vec::new();
+    let quarters = |r: usize, c: usize, half: usize| {
+        [(r, c), (r, c + half), (r + half, c), (r + half, c + half)].map(|(r, c)| (r, c, half))
+    };
+    let mut todo: Vec<(usize, usize, usize)> = quarters(0, 0, n / 2).to_vec();
+    while let Some((r, c, size)) = todo.pop() {
+        let mut g = [0.0; 4];
+        for (k, (pr, pc)) in [(r, c), (r, c + size), (r + size, c + size), (r + size, c)]
+            .into_iter()
+            .enumerate()
+        {
+            let Some(v) = lattice.at(pr, pc) else {
+                return false;
+            };
+            g[k] = v;
+        }
+        let corner_changes = (0..4).filter(|&k| differ(g[k], g[(k + 1) % 4])).count();
+        let (x, y) = square.cells(
+            fi + c as f64 * step,
+            fj + r as f64 * step,
+            size as f64 * step,
+        );
+        let certified = match corner_changes {
+            0 => match bound_with_gradient(legs, x, y, mode, Start::Plain) {
+                None => true,
+                Some((b, _)) if !b.holds_zero() => true,
+                Some((_, Some(d))) => monotone_clears(legs, x, y, mode, d),
+                _ => false,
+            },
+            2 => gradient_over(legs, x, y, mode)
+                .is_some_and(|d| crossing_is_simple(legs, x, y, mode, d, g)),
+            _ => false,
         };
-        match changes {
-            0 => match gradient() {
-                None | Some((false, _)) => {}
-                Some((true, Some(d))) if monotone_clears(legs, x, y, mode, d) => {}
-                _ => return false,
-            },
-            2 => match gradient_over(legs, x, y, mode) {
-                Some(d) if crossing_is_simple(legs, x, y, mode, d, g) => curves += 1,
-                _ => return false,
-            },
-            _ => return false,
+        if !certified {
+            if size == 1 {
+                return false;
+            }
+            todo.extend(quarters(r, c, size / 2));
+            continue;
+        }
+        if corner_changes == 2 {
+            // Its one curve: an edge between the two sign changes round it.
+            let Some([a, b]) = lattice
+                .crossings(r, c, size)
+                .and_then(|ends| <[usize; 2]>::try_from(ends).ok())
+            else {
+                return false;
+            };
+            let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+            parent[ra] = rb;
+            for k in [a, b] {
+                degree[k] += 1;
+                if degree[k] == 1 {
+                    vertices.push(k);
+                }
+            }
         }
     }
-    curves == inner + 1
+    // One path: connected, with two ends (the zeros on the cell's boundary; a zero inside
+    // is met by the curves of both sub-cells beside it).
+    let ends = vertices.iter().filter(|&&k| degree[k] == 1).count();
+    let first = vertices.first().map(|&k| root(&mut parent, k));
+    ends == 2
+        && vertices
+            .iter()
+            .all(|&k| Some(root(&mut parent, k)) == first)
+}
+
+/// The finest lattice of [`simple_in_sub_cells`] over one cell: `g`'s values, computed when
+/// first asked (NaN until then), row `r` from the bottom, column `c` from the left.
+struct Lattice<'a> {
+    legs: &'a [Leg],
+    square: &'a Square,
+    mode: &'a [i8],
+    /// The cell's bottom left corner, in cells.
+    cell: (f64, f64),
+    /// Lattice points a side: `2^LATTICE + 1`.
+    side: usize,
+    values: Vec<f64>,
+}
+
+impl<'a> Lattice<'a> {
+    /// The lattice over cell `(i, j)`, its corners' values `corner` as given.
+    fn new(
+        legs: &'a [Leg],
+        square: &'a Square,
+        (i, j): (usize, usize),
+        mode: &'a [i8],
+        corner: [f64; 4],
+    ) -> Self {
+        let n = 1usize << LATTICE;
+        let side = n + 1;
+        let mut values = vec![f64::NAN; side * side];
+        for (k, (r, c)) in [(0, 0), (0, n), (n, n), (n, 0)].into_iter().enumerate() {
+            values[r * side + c] = corner[k];
+        }
+        Lattice {
+            legs,
+            square,
+            mode,
+            cell: (i as f64, j as f64),
+            side,
+            values,
+        }
+    }
+
+    /// `g` at lattice point `(r, c)`; `None` where it is zero or not defined (a sign the
+    /// certificate cannot use).
+    fn at(&mut self, r: usize, c: usize) -> Option<f64> {
+        let step = 1.0 / (self.side - 1) as f64;
+        let v = &mut self.values[r * self.side + c];
+        if v.is_nan() {
+            let p = self.square.corner(0, 0)
+                + Point::new(self.cell.0 + c as f64 * step, self.cell.1 + r as f64 * step)
+                    * self.square.cell;
+            *v = value(self.legs, p, self.mode).filter(|v| *v != 0.0 && v.is_finite())?;
+        }
+        Some(*v)
+    }
+
+    /// The segments of the finest lattice round the sub-cell at `(r, c)` of side `size`
+    /// (lattice steps) across which `g` changes sign, as ids (the horizontal segment from
+    /// lattice point `(r, c)` is `2·(r·side + c)`, the vertical one that plus one), for a
+    /// sub-cell whose every side holds one zero where its ends differ and none where they
+    /// agree: each side whose ends differ is bisected along the lattice to its one segment.
+    fn crossings(&mut self, r: usize, c: usize, size: usize) -> Option<Vec<usize>> {
+        let side = self.side;
+        // Each side as its first lattice point, its step and whether it is horizontal.
+        type Side = ((usize, usize), (isize, isize), bool);
+        let sides: [Side; 4] = [
+            ((r, c), (0, 1), true),
+            ((r, c + size), (1, 0), false),
+            ((r + size, c), (0, 1), true),
+            ((r, c), (1, 0), false),
+        ];
+        let mut out = Vec::with_capacity(2);
+        for ((r0, c0), (dr, dc), horizontal) in sides {
+            let point = |k: usize| {
+                (
+                    (r0 as isize + dr * k as isize) as usize,
+                    (c0 as isize + dc * k as isize) as usize,
+                )
+            };
+            let (a, b) = (point(0), point(size));
+            let (ga, gb) = (self.at(a.0, a.1)? > 0.0, self.at(b.0, b.1)? > 0.0);
+            if ga == gb {
+                continue;
+            }
+            // The one sign change lies between lattice steps `lo` and `hi`.
+            let (mut lo, mut hi) = (0, size);
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                let m = point(mid);
+                if (self.at(m.0, m.1)? > 0.0) == ga {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let (pr, pc) = point(lo);
+            out.push(2 * (pr * side + pc) + usize::from(!horizontal));
+        }
+        Some(out)
+    }
 }
 
 /// A bound of `g` over the box `x × y`: the centred form (the value at the centre, in
@@ -824,7 +948,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
                 let own = || gradient_over(legs, x, y, &mode);
                 let simple = parent.is_some_and(|p| crossing_is_simple(legs, x, y, &mode, p, g))
                     || own().is_some_and(|p| crossing_is_simple(legs, x, y, &mode, p, g))
-                    || simple_in_quarters(legs, square, (i, j), &mode, g);
+                    || simple_in_sub_cells(legs, square, (i, j), &mode, g);
                 return if simple {
                     Verdict::Crossed
                 } else {
@@ -1281,7 +1405,7 @@ pub(crate) mod tests {
                         .is_some_and(|d| crossing_is_simple(&legs, x, y, &mode, d, g));
                     if whole {
                         simple += 1;
-                    } else if simple_in_quarters(&legs, &square, (i, j), &mode, g) {
+                    } else if simple_in_sub_cells(&legs, &square, (i, j), &mode, g) {
                         quarters += 1;
                     } else {
                         continue;
@@ -1303,9 +1427,10 @@ pub(crate) mod tests {
                 }
             }
         }
+        // (Both ways certify many; every crossed cell here is certified one way or the other.)
         assert!(
-            simple > 50 && quarters > 20 && crossed > simple + quarters,
-            "{simple} simple, {quarters} in quarters, of {crossed}"
+            simple > 50 && quarters > 20 && crossed >= simple + quarters,
+            "{simple} simple, {quarters} in sub-cells, of {crossed}"
         );
     }
 
