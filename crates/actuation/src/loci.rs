@@ -95,6 +95,15 @@ pub struct ModeLoci {
     /// Those cells, as [`ModeLoci::uncertain`].
     #[serde(skip)]
     pub edge_cells: Vec<[f64; 4]>,
+    /// Cells across the edge that a traced curve passes through: drawn, as a crossed cell is,
+    /// but not certified to hold that curve alone (a second branch within them could be
+    /// missed), and not counted in [`edge`](Self::edge).
+    pub edge_traced: usize,
+    /// How far a branch of the locus that is drawn nowhere could extend: the greatest extent
+    /// (its box's diagonal) of a group of counted cells (`unresolved`, `edge`, `edge_traced`)
+    /// joined by sides or corners, in the hand's lengths; 0 if there are none. Such a branch
+    /// avoids every cleared cell and every certified traced one, so it lies within one group.
+    pub missed_extent: f64,
     /// `g` vanishes wherever the mode's workspace was sampled, to within rounding: the
     /// mechanism is singular everywhere at this orientation (an architecture singularity, such
     /// as the symmetric hand's three elbow-driven lines, all through one point at `φ = 0`), and
@@ -809,6 +818,8 @@ pub fn trace_loci(
                 uncertain: Vec::new(),
                 edge: 0,
                 edge_cells: Vec::new(),
+                edge_traced: 0,
+                missed_extent: 0.0,
                 everywhere: false,
             })
             .collect(),
@@ -891,6 +902,8 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             uncertain: Vec::new(),
             edge: 0,
             edge_cells: Vec::new(),
+            edge_traced: 0,
+            missed_extent: 0.0,
             everywhere: true,
         };
     }
@@ -983,6 +996,8 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
     let mut wanted_ids: std::collections::HashSet<usize> = std::collections::HashSet::new();
     let mut joined: Vec<(usize, usize)> = Vec::new();
     let mut uncertain = Vec::new();
+    // Every counted cell's indices, for the extent a missed branch could have.
+    let mut counted: Vec<(usize, usize)> = Vec::new();
     let mut edge = Vec::new();
     for (&(i, j, _), verdict) in leaves.iter().zip(&verdicts) {
         let (x, y) = square.cells(i as f64, j as f64, 1.0);
@@ -990,6 +1005,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             Verdict::Clear => continue,
             Verdict::Uncertain => {
                 uncertain.push([x.lo, y.lo, x.hi, y.hi]);
+                counted.push((i, j));
                 continue;
             }
             Verdict::Edge => {
@@ -997,7 +1013,10 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
                 continue;
             }
             Verdict::Crossed => {}
-            Verdict::CrossedUncertain => uncertain.push([x.lo, y.lo, x.hi, y.hi]),
+            Verdict::CrossedUncertain => {
+                uncertain.push([x.lo, y.lo, x.hi, y.hi]);
+                counted.push((i, j));
+            }
         }
         let g = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
         let corner = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
@@ -1065,12 +1084,24 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         .flatten()
         .filter_map(|&p| square.cell_of(p))
         .collect();
-    let edge: Vec<[f64; 4]> = edge
+    let edge_traced = edge.iter().filter(|c| traced.contains(c)).count();
+    counted.extend(edge.iter().filter(|c| traced.contains(c)));
+    let edge: Vec<(usize, usize)> = edge
         .into_par_iter()
         .filter(|c| !traced.contains(c))
-        .map(|(i, j)| square.cells(i as f64, j as f64, 1.0))
-        .filter(|&(x, y)| !edge_clears(legs, x, y, &mode))
-        .map(|(x, y)| [x.lo, y.lo, x.hi, y.hi])
+        .filter(|&(i, j)| {
+            let (x, y) = square.cells(i as f64, j as f64, 1.0);
+            !edge_clears(legs, x, y, &mode)
+        })
+        .collect();
+    counted.extend(&edge);
+    let missed_extent = widest_group(&counted) * square.cell;
+    let edge: Vec<[f64; 4]> = edge
+        .into_iter()
+        .map(|(i, j)| {
+            let (x, y) = square.cells(i as f64, j as f64, 1.0);
+            [x.lo, y.lo, x.hi, y.hi]
+        })
         .collect();
     ModeLoci {
         mode,
@@ -1079,8 +1110,46 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         uncertain,
         edge: edge.len(),
         edge_cells: edge,
+        edge_traced,
+        missed_extent,
         everywhere: false,
     }
+}
+
+/// The greatest extent, in cells (the diagonal of its box), of a group of `cells` joined by
+/// sides or corners; 0 if there are none. A branch of the zero set that is drawn nowhere avoids
+/// every cleared cell and every certified traced one, so it lies wholly within one such group
+/// of the counted cells.
+fn widest_group(cells: &[(usize, usize)]) -> f64 {
+    let index: HashMap<(usize, usize), usize> =
+        cells.iter().enumerate().map(|(k, &c)| (c, k)).collect();
+    let mut parent: Vec<usize> = (0..cells.len()).collect();
+    fn root(parent: &mut [usize], mut k: usize) -> usize {
+        while parent[k] != k {
+            parent[k] = parent[parent[k]];
+            k = parent[k];
+        }
+        k
+    }
+    for (k, &(i, j)) in cells.iter().enumerate() {
+        for (di, dj) in [(1, 0), (0, 1), (1, 1), (1, usize::MAX)] {
+            let next = (i.wrapping_add(di), j.wrapping_add(dj));
+            if let Some(&n) = index.get(&next) {
+                let (a, b) = (root(&mut parent, k), root(&mut parent, n));
+                parent[a] = b;
+            }
+        }
+    }
+    // Each group's box: least and greatest `i` and `j`.
+    let mut boxes: HashMap<usize, [usize; 4]> = HashMap::new();
+    for (k, &(i, j)) in cells.iter().enumerate() {
+        let b = boxes.entry(root(&mut parent, k)).or_insert([i, i, j, j]);
+        *b = [b[0].min(i), b[1].max(i), b[2].min(j), b[3].max(j)];
+    }
+    boxes
+        .values()
+        .map(|b| ((b[1] - b[0] + 1) as f64).hypot((b[3] - b[2] + 1) as f64))
+        .fold(0.0, f64::max)
 }
 
 /// What a leaf of the quadtree holds.
@@ -1432,6 +1501,20 @@ pub(crate) mod tests {
             simple > 50 && quarters > 20 && crossed >= simple + quarters,
             "{simple} simple, {quarters} in sub-cells, of {crossed}"
         );
+    }
+
+    /// Groups join by sides and by corners, either diagonal; a group's extent is its box's
+    /// diagonal, in cells.
+    #[test]
+    fn the_widest_group_of_cells_is_measured_by_its_box() {
+        assert_eq!(widest_group(&[]), 0.0);
+        assert_eq!(widest_group(&[(3, 4)]), 2f64.sqrt());
+        // (0, 1) and (1, 0) touch at a corner; (5, 5) is alone.
+        let cells = [(0, 1), (1, 0), (2, 0), (5, 5)];
+        assert_eq!(widest_group(&cells), 3f64.hypot(2.0));
+        // A row of four beside a cell two rows up: apart.
+        let cells = [(0, 0), (1, 0), (2, 0), (3, 0), (0, 2)];
+        assert_eq!(widest_group(&cells), 4f64.hypot(1.0));
     }
 
     #[test]

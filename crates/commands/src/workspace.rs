@@ -239,7 +239,8 @@ pub struct ActuationRow {
     /// are dependent (generically no curves, none traced).
     pub redundant: bool,
     /// The side of the grid cells the loci were traced on: every zero of the determinant lies
-    /// in a traced cell or in one counted `unresolved` or `edge`.
+    /// in a traced cell certified to hold only the curve drawn, in one counted `unresolved` or
+    /// `edge`, or in one across the edge a curve is drawn through (`edge_traced`).
     pub resolution: f64,
     /// How close to the true curve each vertex lies, as a fraction of the hand's size.
     pub vertex_tolerance: f64,
@@ -791,13 +792,15 @@ fn actuation_lines(act: &ActuationRow, loci: &[ModeLoci]) -> String {
             .map(|w| w[0].distance(w[1]))
             .sum();
         out.push_str(&format!(
-            "  ({}): {} curve(s), {} vertices, length {}; {} cell(s) unresolved, {} at the edge\n",
+            "  ({}): {} curve(s), {} vertices, length {}; {} cell(s) unresolved, {} at the edge, {} drawn across it; a branch not drawn spans at most {}\n",
             mode.join(","),
             m.curves.len(),
             vertices,
             num(length, 4),
             m.unresolved,
-            m.edge
+            m.edge,
+            m.edge_traced,
+            num(m.missed_extent, 4)
         ));
     }
     out
