@@ -369,11 +369,13 @@ pub fn singularity_free(
         .filter(|b| in_part(Point::new(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]))))
         .map(|b| uncleared_area(&legs, mode, *b, UNCERTAIN_LEVELS))
         .sum::<f64>();
-    // And the cells across the workspace's edge with a corner in the part (their sub-cells out
-    // of reach clear; those across the edge count whole).
+    // And the cells across the workspace's edge with a corner in the part, those a traced curve
+    // passes through (not certified to hold only it) too: their sub-cells out of reach clear,
+    // those across the edge count whole.
     error += loci
         .edge_cells
         .iter()
+        .chain(&loci.edge_traced_cells)
         .filter(|b| {
             [(b[0], b[1]), (b[2], b[1]), (b[2], b[3]), (b[0], b[3])]
                 .iter()

@@ -26,7 +26,10 @@
 //! examined again in [`REFINE`] levels of sub-cells, and counted `unresolved` if a sub-cell
 //! still cannot be cleared. A cell with a corner outside the mode's workspace is not drawn
 //! (the curves are followed to the edge, `follow.rs`); one its bound cannot clear is counted
-//! `edge`. So every zero of `g` in the region lies in a traced cell or in a counted one.
+//! `edge`, and one a followed curve passes through, drawn but not certified to hold that curve
+//! alone, `edge_traced`. So every zero of `g` in the region lies in a traced cell certified to
+//! hold only the curve drawn, or in a counted one; a branch drawn nowhere lies within one group
+//! of counted cells ([`ModeLoci::missed_extent`]).
 
 use handsynth_workspace::limits::{LimitedFinger, limited_fingers};
 use handsynth_workspace::{PlanarHand, Point};
@@ -99,6 +102,9 @@ pub struct ModeLoci {
     /// but not certified to hold that curve alone (a second branch within them could be
     /// missed), and not counted in [`edge`](Self::edge).
     pub edge_traced: usize,
+    /// Those cells, as [`ModeLoci::uncertain`].
+    #[serde(skip)]
+    pub edge_traced_cells: Vec<[f64; 4]>,
     /// How far a branch of the locus that is drawn nowhere could extend: the greatest extent
     /// (its box's diagonal) of a group of counted cells (`unresolved`, `edge`, `edge_traced`)
     /// joined by sides or corners, in the hand's lengths; 0 if there are none. Such a branch
@@ -819,6 +825,7 @@ pub fn trace_loci(
                 edge: 0,
                 edge_cells: Vec::new(),
                 edge_traced: 0,
+                edge_traced_cells: Vec::new(),
                 missed_extent: 0.0,
                 everywhere: false,
             })
@@ -903,6 +910,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             edge: 0,
             edge_cells: Vec::new(),
             edge_traced: 0,
+            edge_traced_cells: Vec::new(),
             missed_extent: 0.0,
             everywhere: true,
         };
@@ -1084,7 +1092,15 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         .flatten()
         .filter_map(|&p| square.cell_of(p))
         .collect();
-    let edge_traced = edge.iter().filter(|c| traced.contains(c)).count();
+    let box_of = |(i, j): (usize, usize)| {
+        let (x, y) = square.cells(i as f64, j as f64, 1.0);
+        [x.lo, y.lo, x.hi, y.hi]
+    };
+    let edge_traced_cells: Vec<[f64; 4]> = edge
+        .iter()
+        .filter(|c| traced.contains(c))
+        .map(|&c| box_of(c))
+        .collect();
     counted.extend(edge.iter().filter(|c| traced.contains(c)));
     let edge: Vec<(usize, usize)> = edge
         .into_par_iter()
@@ -1096,13 +1112,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         .collect();
     counted.extend(&edge);
     let missed_extent = widest_group(&counted) * square.cell;
-    let edge: Vec<[f64; 4]> = edge
-        .into_iter()
-        .map(|(i, j)| {
-            let (x, y) = square.cells(i as f64, j as f64, 1.0);
-            [x.lo, y.lo, x.hi, y.hi]
-        })
-        .collect();
+    let edge: Vec<[f64; 4]> = edge.into_iter().map(box_of).collect();
     ModeLoci {
         mode,
         curves,
@@ -1110,7 +1120,8 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         uncertain,
         edge: edge.len(),
         edge_cells: edge,
-        edge_traced,
+        edge_traced: edge_traced_cells.len(),
+        edge_traced_cells,
         missed_extent,
         everywhere: false,
     }

@@ -795,6 +795,7 @@ fn arrange_in<C: Collector>(
         && (1e-60..1e60).contains(&size)
         && tol.length > 10.0 * e
         && !grouped
+        && !on_arcs
         && membership.counts(circles);
     for i in 0..m {
         let Some(checks) = fate[i] else {
@@ -845,7 +846,9 @@ fn arrange_in<C: Collector>(
                 (mid, membership.sides(mid, on, snapped))
             };
             let near = || {
-                let mid = circle.center + piece.bisector(inv_radius[i]) * circle.radius;
+                let mid = bisected.unwrap_or_else(|| {
+                    circle.center + piece.bisector(inv_radius[i]) * circle.radius
+                });
                 membership
                     .sides_near(mid, on, checks, snapped, bands)
                     .unwrap_or_else(|| exact().1)
@@ -858,7 +861,13 @@ fn arrange_in<C: Collector>(
                 *bits ^= 1 << piece.a.source;
             }
             // A piece the region says cannot bound it is skipped, unclassified.
-            if bisected.is_some_and(|mid| !membership.may_bound(i, on, mid)) {
+            if let Some(mid) = bisected
+                && !membership.may_bound(i, on, mid)
+            {
+                // (The engine still sees the piece's midpoint: a point of the candidates.)
+                if !fast {
+                    collector.sample(mid);
+                }
                 continue;
             }
             let sides = if let Some(bits) = inside {

@@ -59,10 +59,12 @@ pub const PROBE: f64 = 2.0;
 /// measured, one file from 1.5 s to 153 s.)
 pub const DEPTH: f64 = 1e-6;
 
-/// The angle (its sine), beyond the rounding of a crossing's joint angles, within which a
-/// crossing near the arc of another finger's circle that can bound that finger's reach still
-/// splits ([`LimitedMembership`]'s `splits_at`).
-const SPLIT_SLACK: f64 = 1e-12;
+/// How far along another finger's circle, as a fraction of the hand's size, beyond [`PROBE`]
+/// tolerances, a crossing off the arc of it that can bound that finger's reach still splits
+/// ([`LimitedMembership`]'s `splits_at`): ten times the error of a crossing computed near a
+/// tangency (the tolerance policy's 1e-8 relative), so that a crossing at a corner of that
+/// finger's domain, where rounding may put it on neither of two arcs, always splits.
+const SPLIT_SLACK: f64 = 1e-7;
 
 /// An interval of angles, radians: from `start` counter-clockwise through `width`
 /// (`0 ≤ width < 2π`).
@@ -458,6 +460,26 @@ impl LimitedFinger {
         (inner, outer)
     }
 
+    /// The radius of candidate circle `kind` (0 where it does not apply), without
+    /// trigonometry: the elbow limits' by their directions.
+    fn radius_of(&self, kind: LimitCircle) -> f64 {
+        let (a, b) = (self.l1, self.l2);
+        let elbow = |s: Option<Sector>, start: bool| {
+            s.map_or(0.0, |s| {
+                let c = if start { s.from.x } else { s.to.x };
+                (a * a + b * b + 2.0 * a * b * c).max(0.0).sqrt()
+            })
+        };
+        match kind {
+            LimitCircle::Stretched => a + b,
+            LimitCircle::Folded => (a - b).abs(),
+            LimitCircle::ElbowAtStart => elbow(self.sectors[1], true),
+            LimitCircle::ElbowAtEnd => elbow(self.sectors[1], false),
+            LimitCircle::ProximalAtStart | LimitCircle::ProximalAtEnd => b,
+            LimitCircle::ContactAtStart | LimitCircle::ContactAtEnd => a,
+        }
+    }
+
     /// The tip's distance from the base at elbow angle `theta2`.
     fn reach_at(&self, theta2: f64) -> f64 {
         let (a, b) = (self.l1, self.l2);
@@ -759,17 +781,18 @@ impl Membership for LimitedMembership<'_> {
 
     /// A crossing with another finger's circle splits only near the arc of it that can bound
     /// that finger's reach: elsewhere the finger reaches the same on both sides of it. Near
-    /// means within [`PROBE`] times the angle that moves the tip by the tolerance, plus the
-    /// rounding of a crossing (so a crossing at a corner of that finger's domain, where
-    /// rounding may put it on neither of two arcs, always splits); a crossing with the
-    /// finger's own circles always does (their ends are the arcs' ends).
+    /// means within [`PROBE`] tolerances plus [`SPLIT_SLACK`] of the hand's size along that
+    /// circle (the joint angles `bounds_along` tests turn one for one with the angle along
+    /// it, so the slack is that length over its radius); a crossing with the finger's own
+    /// circles always splits (their ends are the arcs' ends).
     fn splits_at(&self, i: usize, source: usize, p: Point) -> bool {
         if i / CIRCLES == source / CIRCLES {
             return true;
         }
         let (finger, kind) = limit_circle_ref(source);
         let f = &self.fingers[finger - 1];
-        f.bounds_near(kind, p, PROBE * f.angle_slack(&self.tol) + SPLIT_SLACK)
+        let along = PROBE * self.tol.length + SPLIT_SLACK * self.tol.scale;
+        f.bounds_near(kind, p, along / f.radius_of(kind))
     }
 
     fn bounds_on_arcs(&self) -> bool {
