@@ -575,13 +575,6 @@ fn simple_in_sub_cells(
     let segments = 2 * lattice.side * lattice.side;
     let mut parent: Vec<usize> = (0..segments).collect();
     let mut degree = vec![0u8; segments];
-    fn root(parent: &mut [usize], mut k: usize) -> usize {
-        while parent[k] != k {
-            parent[k] = parent[parent[k]];
-            k = parent[k];
-        }
-        k
-    }
     let mut vertices = Vec::new();
     let quarters = |r: usize, c: usize, half: usize| {
         [(r, c), (r, c + half), (r + half, c), (r + half, c + half)].map(|(r, c)| (r, c, half))
@@ -1127,6 +1120,15 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
     }
 }
 
+/// The representative of `k`'s set in the union-find forest `parent` (halving the path).
+fn root(parent: &mut [usize], mut k: usize) -> usize {
+    while parent[k] != k {
+        parent[k] = parent[parent[k]];
+        k = parent[k];
+    }
+    k
+}
+
 /// The greatest extent, in cells (the diagonal of its box), of a group of `cells` joined by
 /// sides or corners; 0 if there are none. A branch of the zero set that is drawn nowhere avoids
 /// every cleared cell and every certified traced one, so it lies wholly within one such group
@@ -1135,13 +1137,6 @@ fn widest_group(cells: &[(usize, usize)]) -> f64 {
     let index: HashMap<(usize, usize), usize> =
         cells.iter().enumerate().map(|(k, &c)| (c, k)).collect();
     let mut parent: Vec<usize> = (0..cells.len()).collect();
-    fn root(parent: &mut [usize], mut k: usize) -> usize {
-        while parent[k] != k {
-            parent[k] = parent[parent[k]];
-            k = parent[k];
-        }
-        k
-    }
     for (k, &(i, j)) in cells.iter().enumerate() {
         for (di, dj) in [(1, 0), (0, 1), (1, 1), (1, usize::MAX)] {
             let next = (i.wrapping_add(di), j.wrapping_add(dj));
