@@ -1089,15 +1089,11 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         let (x, y) = square.cells(i as f64, j as f64, 1.0);
         [x.lo, y.lo, x.hi, y.hi]
     };
-    let edge_traced_cells: Vec<[f64; 4]> = edge
-        .iter()
-        .filter(|c| traced.contains(c))
-        .map(|&c| box_of(c))
-        .collect();
-    counted.extend(edge.iter().filter(|c| traced.contains(c)));
+    let (drawn_across, edge): (Vec<_>, Vec<_>) = edge.into_iter().partition(|c| traced.contains(c));
+    counted.extend(&drawn_across);
+    let edge_traced_cells: Vec<[f64; 4]> = drawn_across.into_iter().map(box_of).collect();
     let edge: Vec<(usize, usize)> = edge
         .into_par_iter()
-        .filter(|c| !traced.contains(c))
         .filter(|&(i, j)| {
             let (x, y) = square.cells(i as f64, j as f64, 1.0);
             !edge_clears(legs, x, y, &mode)
