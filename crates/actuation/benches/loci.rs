@@ -33,6 +33,12 @@ fn bench_loci(c: &mut Criterion) {
                 b.iter(|| trace_loci(black_box(&hand), phi, &scheme, bbox, grid, Some(&mode)))
             });
         }
+        // The mode of every elbow negative: the slowest of the eight for base actuation (the
+        // most curve and edge, 2026-12-24).
+        let slowest = [vec![-1, -1, -1]];
+        group.bench_function(format!("{actuated:?}/grid_{GRID}_mode_---"), |b| {
+            b.iter(|| trace_loci(black_box(&hand), phi, &scheme, bbox, GRID, Some(&slowest)))
+        });
         let region = bbox.expect("a region");
         // The singularity-free part about the pose, the loci given (the default grid).
         let witness = constant_orientation(&hand, phi)

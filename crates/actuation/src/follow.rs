@@ -11,15 +11,14 @@
 
 use handsynth_workspace::Point;
 
-use crate::interval::{Interval, Slope};
+use crate::interval::Dual;
 use crate::loci::{Leg, g, in_mode};
 
 /// `g` and its gradient at `p` (moments about `p`), `None` out of the mode's workspace.
 pub(crate) fn value_and_gradient(legs: &[Leg], p: Point, mode: &[i8]) -> Option<(f64, Point)> {
-    let (sx, sy) = Slope::variables(Interval::point(p.x), Interval::point(p.y));
-    let d = g(legs, sx, sy, mode, p)?;
-    let mid = |i: Interval| 0.5 * (i.lo + i.hi);
-    Some((mid(d.value), Point::new(mid(d.dx), mid(d.dy))))
+    let (x, y) = Dual::variables(p.x, p.y);
+    let d = g(legs, x, y, mode, p)?;
+    Some((d.value, Point::new(d.dx, d.dy)))
 }
 
 /// `p` moved onto `g = 0` by Newton's method, to within `close`; `None` if it leaves the mode's

@@ -132,6 +132,56 @@ impl Interval {
     }
 }
 
+impl Interval {
+    /// The least and the greatest of the four products of the ends, each rounded to nearest
+    /// and not widened (for [`Interval::sum_of_products`]); `None` if an end is infinite.
+    #[inline]
+    fn product_ends(self, o: Interval) -> Option<(f64, f64)> {
+        if !(self.finite() && o.finite()) {
+            return None;
+        }
+        let (a, b, c, d) = (
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        );
+        // (Finite operands make no NaN, so plain comparisons do for `min` and `max`.)
+        let lo = |x: f64, y: f64| if x < y { x } else { y };
+        let hi = |x: f64, y: f64| if x > y { x } else { y };
+        Some((lo(lo(a, b), lo(c, d)), hi(hi(a, b), hi(c, d))))
+    }
+
+    /// `Σ aᵢ·bᵢ` with one widening instead of `2N − 1` (the product rule's sums and the
+    /// determinant's, most of the loci's arithmetic). Each end of a product is within
+    /// `|p|·2⁻⁵³` of the exact one (and `t ↦ t − |t|·2⁻⁵³` is increasing, so the least computed
+    /// end bounds the least exact one so widened); the `N − 1` additions round within
+    /// `2⁻⁵³` of a partial sum no larger than `Σ|p|` (to first order) each. Moving the sum by
+    /// `N·2⁻⁵²·Σ|p| + 2⁻¹⁰²²` covers those `N·2⁻⁵³·Σ|p|` and the rounding of the move itself
+    /// (half an ulp of a result no larger than about `Σ|p|`), as in [`Interval::new`].
+    #[inline]
+    pub(crate) fn dot<const N: usize>(terms: [(Interval, Interval); N]) -> Interval {
+        let widen = N as f64 * f64::EPSILON;
+        let (mut lo, mut hi, mut lo_abs, mut hi_abs) = (0.0, 0.0, 0.0, 0.0);
+        for (a, b) in terms {
+            let Some((p_lo, p_hi)) = a.product_ends(b) else {
+                return Interval::ALL;
+            };
+            lo += p_lo;
+            hi += p_hi;
+            lo_abs += p_lo.abs();
+            hi_abs += p_hi.abs();
+        }
+        if !(lo_abs.is_finite() && hi_abs.is_finite()) {
+            return Interval::ALL;
+        }
+        Interval {
+            lo: lo - (lo_abs * widen + f64::MIN_POSITIVE),
+            hi: hi + (hi_abs * widen + f64::MIN_POSITIVE),
+        }
+    }
+}
+
 impl Add for Interval {
     type Output = Interval;
     #[inline]
@@ -207,6 +257,16 @@ pub(crate) trait Num:
     fn scale(self, k: f64) -> Self;
     /// `x + c` for a constant `c` (derivatives unchanged, so not widened by rounding).
     fn shift(self, c: f64) -> Self;
+    /// `Σ aᵢ·bᵢ`, left to right (so at a point, the bits of the written-out sum), for
+    /// intervals rounded once ([`Interval::dot`]).
+    #[inline]
+    fn dot<const N: usize>(terms: [(Self, Self); N]) -> Self {
+        let mut sum = Self::constant(0.0);
+        for (k, (a, b)) in terms.into_iter().enumerate() {
+            sum = if k == 0 { a * b } else { sum + a * b };
+        }
+        sum
+    }
 }
 
 impl Num for f64 {
@@ -236,6 +296,10 @@ impl Num for f64 {
 impl Num for Interval {
     fn constant(c: f64) -> Interval {
         Interval::point(c)
+    }
+    #[inline]
+    fn dot<const N: usize>(terms: [(Interval, Interval); N]) -> Interval {
+        Interval::dot(terms)
     }
     fn sqrt(self) -> Interval {
         Interval::sqrt(self)
@@ -267,6 +331,124 @@ impl Num for Interval {
             self
         } else {
             Interval::new(self.lo + c, self.hi + c)
+        }
+    }
+}
+
+/// A value with its partial derivatives in `x` and `y` at a point, in plain floating point:
+/// forward differentiation for following a curve (Newton's steps and tangents need the
+/// gradient, not an enclosure of it). Its value has the bits of `g` computed in `f64`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Dual {
+    pub(crate) value: f64,
+    pub(crate) dx: f64,
+    pub(crate) dy: f64,
+}
+
+impl Dual {
+    /// The coordinates `x` and `y` themselves at `(x, y)`.
+    pub(crate) fn variables(x: f64, y: f64) -> (Dual, Dual) {
+        (
+            Dual {
+                value: x,
+                dx: 1.0,
+                dy: 0.0,
+            },
+            Dual {
+                value: y,
+                dx: 0.0,
+                dy: 1.0,
+            },
+        )
+    }
+
+    /// The value's derivative `d` carried through the chain rule.
+    fn chain(self, value: f64, d: f64) -> Dual {
+        Dual {
+            value,
+            dx: self.dx * d,
+            dy: self.dy * d,
+        }
+    }
+}
+
+impl Add for Dual {
+    type Output = Dual;
+    fn add(self, o: Dual) -> Dual {
+        Dual {
+            value: self.value + o.value,
+            dx: self.dx + o.dx,
+            dy: self.dy + o.dy,
+        }
+    }
+}
+
+impl Sub for Dual {
+    type Output = Dual;
+    fn sub(self, o: Dual) -> Dual {
+        Dual {
+            value: self.value - o.value,
+            dx: self.dx - o.dx,
+            dy: self.dy - o.dy,
+        }
+    }
+}
+
+impl Neg for Dual {
+    type Output = Dual;
+    fn neg(self) -> Dual {
+        Dual {
+            value: -self.value,
+            dx: -self.dx,
+            dy: -self.dy,
+        }
+    }
+}
+
+impl Mul for Dual {
+    type Output = Dual;
+    fn mul(self, o: Dual) -> Dual {
+        Dual {
+            value: self.value * o.value,
+            dx: self.value * o.dx + o.value * self.dx,
+            dy: self.value * o.dy + o.value * self.dy,
+        }
+    }
+}
+
+impl Num for Dual {
+    fn constant(c: f64) -> Dual {
+        Dual {
+            value: c,
+            dx: 0.0,
+            dy: 0.0,
+        }
+    }
+    fn sqrt(self) -> Dual {
+        let s = Num::sqrt(self.value);
+        self.chain(s, 0.5 / s)
+    }
+    fn recip(self) -> Dual {
+        let r = 1.0 / self.value;
+        self.chain(r, -r * r)
+    }
+    fn square(self) -> Dual {
+        self.chain(self.value * self.value, 2.0 * self.value)
+    }
+    fn outside(&self, lo: f64, hi: f64) -> bool {
+        self.value.outside(lo, hi)
+    }
+    fn scale(self, k: f64) -> Dual {
+        Dual {
+            value: k * self.value,
+            dx: k * self.dx,
+            dy: k * self.dy,
+        }
+    }
+    fn shift(self, c: f64) -> Dual {
+        Dual {
+            value: self.value + c,
+            ..self
         }
     }
 }
@@ -388,13 +570,44 @@ impl Mul for Slope {
     fn mul(self, o: Slope) -> Slope {
         Slope {
             value: self.value * o.value,
-            dx: self.value * o.dx + o.value * self.dx,
-            dy: self.value * o.dy + o.value * self.dy,
+            dx: Interval::dot([(self.value, o.dx), (o.value, self.dx)]),
+            dy: Interval::dot([(self.value, o.dy), (o.value, self.dy)]),
         }
     }
 }
 
 impl Num for Slope {
+    /// The value rounded once, and each derivative `Σ aᵢ·b′ᵢ + a′ᵢ·bᵢ` once too.
+    #[inline]
+    fn dot<const N: usize>(terms: [(Slope, Slope); N]) -> Slope {
+        let value = Interval::dot(terms.map(|(a, b)| (a.value, b.value)));
+        let (mut dx, mut dy) = (Interval::point(0.0), Interval::point(0.0));
+        // (`N` of 2 or 3 in the loci: the derivatives' `2N` products in two fused sums.)
+        match N {
+            2 => {
+                let [(a, b), (c, d)] = [terms[0], terms[1]];
+                dx = Interval::dot([
+                    (a.value, b.dx),
+                    (a.dx, b.value),
+                    (c.value, d.dx),
+                    (c.dx, d.value),
+                ]);
+                dy = Interval::dot([
+                    (a.value, b.dy),
+                    (a.dy, b.value),
+                    (c.value, d.dy),
+                    (c.dy, d.value),
+                ]);
+            }
+            _ => {
+                for (a, b) in terms {
+                    dx = dx + Interval::dot([(a.value, b.dx), (a.dx, b.value)]);
+                    dy = dy + Interval::dot([(a.value, b.dy), (a.dy, b.value)]);
+                }
+            }
+        }
+        Slope { value, dx, dy }
+    }
     fn constant(c: f64) -> Slope {
         let zero = Interval::point(0.0);
         Slope {
@@ -455,6 +668,23 @@ mod tests {
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
+    /// `Σ aᵢ·bᵢ` as a double-double `(hi, lo)`, exact to about 2⁻¹⁰⁶ relative: each product
+    /// split by a fused multiply-add, each sum by Knuth's two-sum.
+    fn two_sum_of_products(terms: &[(f64, f64)]) -> (f64, f64) {
+        let (mut hi, mut lo) = (0.0f64, 0.0f64);
+        for &(a, b) in terms {
+            let p = a * b;
+            let e = a.mul_add(b, -p);
+            let s = hi + p;
+            let bb = s - hi;
+            let err = (hi - (s - bb)) + (p - bb);
+            hi = s;
+            lo += err + e;
+        }
+        let s = hi + lo;
+        (s, lo - (s - hi))
+    }
+
     /// Every operation holds the values it takes at random points of its operands.
     #[test]
     fn operations_hold_every_value_they_take() {
@@ -464,7 +694,7 @@ mod tests {
                 let (a, b) = (rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
                 Interval::new(f64::min(a, b), f64::max(a, b))
             };
-            let (x, y) = (interval(), interval());
+            let (x, y, z, w) = (interval(), interval(), interval(), interval());
             let t = rng.random_range(0.0..=1.0);
             let s = rng.random_range(0.0..=1.0);
             let (a, b) = (x.lo + t * (x.hi - x.lo), y.lo + s * (y.hi - y.lo));
@@ -472,6 +702,26 @@ mod tests {
             assert!(holds(x + y, a + b));
             assert!(holds(x - y, a - b));
             assert!(holds(x * y, a * b));
+            let (c, d) = (z.lo + s * (z.hi - z.lo), w.lo + t * (w.hi - w.lo));
+            let fused = Interval::dot([(x, y), (z, w)]);
+            assert!(holds(fused, a * b + c * d), "{x:?}·{y:?} + {z:?}·{w:?}");
+            // No wider than the unfused form, but for a rounding or two.
+            let unfused = x * y + z * w;
+            let slack = 8.0 * f64::EPSILON * (unfused.lo.abs() + unfused.hi.abs());
+            assert!(fused.lo >= unfused.lo - slack && fused.hi <= unfused.hi + slack);
+            let four = Interval::dot([(x, y), (z, w), (-x, w), (y, -z)]);
+            assert!(holds(four, a * b + c * d - a * d - b * c));
+            // At points, where only the roundings count: against the sum in exact
+            // (double-double) arithmetic, the products' and the sum's errors included.
+            let p = |v: f64| Interval::point(v);
+            let at = Interval::dot([(p(a), p(b)), (p(-c), p(d)), (p(b), p(d))]);
+            let exact = two_sum_of_products(&[(a, b), (-c, d), (b, d)]);
+            let (e, below) = exact;
+            assert!(
+                (at.lo < e || (at.lo == e && below >= 0.0))
+                    && (e < at.hi || (e == at.hi && below <= 0.0)),
+                "{at:?} misses {exact:?}"
+            );
             assert!(holds(x.square(), a * a));
             assert!(holds(x.sqrt(), a.max(0.0).sqrt()));
             if !x.holds_zero() {

@@ -196,8 +196,8 @@ impl Leg {
         };
         let h = h2.sqrt().scale(-f64::from(mode));
         Some(P2 {
-            x: (w.x * k - w.y * h).shift(f.base.x),
-            y: (w.y * k + w.x * h).shift(f.base.y),
+            x: T::dot([(w.x, k), (-w.y, h)]).shift(f.base.x),
+            y: T::dot([(w.y, k), (w.x, h)]).shift(f.base.y),
         })
     }
 }
@@ -231,7 +231,7 @@ pub(crate) fn rows_with<T: Num>(
     // The wrench of a force along `f` through `q`: `(f_x, f_y, (q − origin) × f)`.
     let line = |q: P2<T>, f: P2<T>| {
         let r = q.less(origin);
-        [f.x, f.y, r.x * f.y - r.y * f.x]
+        [f.x, f.y, T::dot([(r.x, f.y), (-r.y, f.x)])]
     };
     let zero = T::constant(0.0);
     let one = T::constant(1.0);
@@ -293,8 +293,12 @@ pub(crate) fn g_with<T: Num>(
 
 /// The determinant of three rows.
 fn determinant<T: Num>([a, b, c]: [[T; 3]; 3]) -> T {
-    a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-        + a[2] * (b[0] * c[1] - b[1] * c[0])
+    let minor = |p: T, q: T, r: T, s: T| T::dot([(p, q), (-r, s)]);
+    T::dot([
+        (a[0], minor(b[1], c[2], b[2], c[1])),
+        (-a[1], minor(b[0], c[2], b[2], c[0])),
+        (a[2], minor(b[0], c[1], b[1], c[0])),
+    ])
 }
 
 /// The wrenches finger by finger (`(f_x, f_y, Q × f)`, a row a driven joint) with the object at
