@@ -1,5 +1,6 @@
-//! Cells across a mode's workspace's edge, cleared in the joints' coordinates of the finger
-//! whose reach circle crosses them (ARCHITECTURE.md, "Actuation and singularities").
+//! Cells across a mode's workspace's edge, cleared — or shown to hold one curve — in the joints'
+//! coordinates of the finger whose reach circle crosses them (ARCHITECTURE.md, "Actuation and
+//! singularities").
 //!
 //! Where a finger is stretched or folded the elbow, as a function of the object's position
 //! `P`, goes as `√d` at distance `d` from the reach circle: interval bounds over a cell across
@@ -12,9 +13,15 @@
 //! bounded by intervals and halved until each piece excludes zero; the other fingers, whose
 //! reach the cell does not cross, keep their inverse kinematics. Joint limits are ignored: a
 //! box holding more poses only bounds a larger set.
+//!
+//! A cell not cleared so is certified on a lattice of sub-boxes of that box (`certify.rs`, as
+//! the crossed cells are in the position): its zero set there is none, or one curve between two
+//! zeros on the box's boundary ([`edge_zeros`]). The cell's zeros are then part of that curve,
+//! and where a drawn curve has a vertex in the cell or in the box, that curve is the drawn one.
 
 use handsynth_workspace::Point;
 
+use crate::certify::{Field, Gradient, zeros_on_lattice};
 use crate::interval::{Interval, Num, Slope, Trig};
 use crate::loci::{Leg, P2, bound, g_with, in_mode, value};
 
@@ -22,10 +29,29 @@ use crate::loci::{Leg, P2, bound, g_with, in_mode, value};
 /// actuation: 64 leaves 3 to 25 cells a mode, the loci 18 ms; 256 leaves 3 to 23, 21 ms).
 const BUDGET: usize = 64;
 
-/// Whether `g` certainly has no zero at the points of the cell `x × y` in the mode's workspace,
-/// the cell crossing exactly one finger's reach circle (its outer or inner one). `false` where
-/// that cannot be shown (other crossings, a cell round a base, the budget spent).
-pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> bool {
+/// How a cell across a mode's workspace's edge meets the fingers' reach circles.
+enum Across {
+    /// Some finger reaches no point of it: no zero of `g` there.
+    Unreached,
+    /// No reach circle crosses it (a joint limit's edge does): `g` is smooth over it.
+    Smooth,
+    /// Exactly one finger's reach circle crosses it: finger `k`, and a box of its joints'
+    /// coordinates `(α, θ2)` holding every pose of it with the tip in the cell (in the mode's
+    /// sign of `θ2`), and the greatest distance of the cell from its base.
+    Joints {
+        k: usize,
+        alpha: Interval,
+        theta2: Interval,
+        rho_hi: f64,
+    },
+    /// Two circles cross it, or one both its circles, or it holds a finger's base (or the
+    /// finger folds onto its base there): not handled.
+    Refused,
+}
+
+/// How the cell `x × y` meets the fingers' reach circles, and the box of joints' coordinates
+/// of the finger whose circle crosses it.
+fn across(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Across {
     let mut crossing = None;
     for (k, leg) in legs.iter().enumerate() {
         let f = &leg.finger;
@@ -48,28 +74,25 @@ pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -
         );
         let (inner, outer) = ((f.l1 - f.l2).abs(), f.l1 + f.l2);
         if rho_lo > outer || rho_hi < inner {
-            // The finger reaches no point of the cell.
-            return true;
+            return Across::Unreached;
         }
         let across_outer = rho_hi >= outer;
         let across_inner = rho_lo <= inner;
         if across_outer || across_inner {
             if crossing.is_some() || (across_outer && across_inner) || rho_lo <= 0.0 {
-                return false;
+                return Across::Refused;
             }
             crossing = Some((k, wx, wy, rho_lo, rho_hi, across_outer));
         }
     }
     let Some((k, wx, wy, rho_lo, rho_hi, outer_circle)) = crossing else {
-        // No reach circle crosses the cell (a joint limit's edge does): `g` is smooth over it,
-        // and the centred form may clear it.
-        return bound(legs, x, y, mode).is_none_or(|g| !g.holds_zero());
+        return Across::Smooth;
     };
     let f = &legs[k].finger;
     let (l1, l2) = (f.l1, f.l2);
     if l1 == l2 && !outer_circle {
         // Folded onto its base: ρ vanishes there.
-        return false;
+        return Across::Refused;
     }
     // `α` over the box: its corners' directions about the box's centre's (the box does not hold
     // the base, so the extremes are at corners and span less than a half turn).
@@ -107,12 +130,37 @@ pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -
             std::f64::consts::PI,
         )
     };
-    let s = f64::from(mode[k]);
-    let theta2 = if s > 0.0 {
+    let theta2 = if mode[k] > 0 {
         Interval { lo, hi }
     } else {
         Interval { lo: -hi, hi: -lo }
     };
+    Across::Joints {
+        k,
+        alpha,
+        theta2,
+        rho_hi,
+    }
+}
+
+/// Whether `g` certainly has no zero at the points of the cell `x × y` in the mode's workspace,
+/// the cell crossing exactly one finger's reach circle (its outer or inner one). `false` where
+/// that cannot be shown (other crossings, a cell round a base, the budget spent).
+pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> bool {
+    let (k, alpha, theta2, rho_hi) = match across(legs, x, y, mode) {
+        Across::Unreached => return true,
+        // `g` is smooth over the cell, and the centred form may clear it.
+        Across::Smooth => return bound(legs, x, y, mode).is_none_or(|g| !g.holds_zero()),
+        Across::Refused => return false,
+        Across::Joints {
+            k,
+            alpha,
+            theta2,
+            rho_hi,
+        } => (k, alpha, theta2, rho_hi),
+    };
+    let f = &legs[k].finger;
+    let (l1, l2) = (f.l1, f.l2);
     // Halve the box, the longer side first (in length: `ρ·dα` against `l2·dθ2`), until every
     // piece is clear. A piece not cleared is sampled at its middle: `g` of both signs in the cell's part of the
     // workspace is a zero there (the locus itself, not traced through the cell), and no
@@ -154,6 +202,158 @@ pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -
         }
     }
     true
+}
+
+/// What the joints' coordinates show of a cell across the edge ([`edge_zeros`]).
+pub(crate) enum EdgeZeros {
+    /// No zero of `g` at its points in the mode's workspace.
+    Clear,
+    /// Its zeros all lie on one curve: over the box `alpha × theta2` of finger `k`'s joints'
+    /// coordinates (a superset of the cell's poses) the zero set is one curve between two
+    /// zeros on the box's boundary.
+    OneCurve {
+        k: usize,
+        alpha: Interval,
+        theta2: Interval,
+        /// A box of the object's positions holding those poses'.
+        hull: (Interval, Interval),
+    },
+    /// Not shown: two reach circles cross the cell, or a sub-box is not certified.
+    Unknown,
+}
+
+impl EdgeZeros {
+    /// Whether finger `k`'s pose with the object at `p`, in the mode, lies in the box of joints'
+    /// coordinates: a vertex of a drawn curve there (a point of `g = 0` to within rounding) lies
+    /// on the box's one curve, which is then the drawn one, followed through the box to its
+    /// two ends (its boundary, or the edge), and all the cell holds.
+    pub(crate) fn holds_pose(&self, legs: &[Leg], mode: &[i8], p: Point) -> bool {
+        let EdgeZeros::OneCurve {
+            k,
+            alpha,
+            theta2,
+            hull: (hx, hy),
+        } = *self
+        else {
+            return false;
+        };
+        if !(hx.lo..=hx.hi).contains(&p.x) || !(hy.lo..=hy.hi).contains(&p.y) {
+            return false;
+        }
+        let f = &legs[k].finger;
+        let w = p + f.offset - f.base;
+        let (l1, l2) = (f.l1, f.l2);
+        let cos2 = (w.dot(w) - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+        if !(-1.0..=1.0).contains(&cos2) {
+            return false;
+        }
+        let t2 = f64::from(mode[k]) * cos2.acos();
+        // `α` near the box's middle, a turn either way.
+        let mid = 0.5 * (alpha.lo + alpha.hi);
+        let a = w.y.atan2(w.x);
+        let a = a + std::f64::consts::TAU * ((mid - a) / std::f64::consts::TAU).round();
+        (alpha.lo..=alpha.hi).contains(&a) && (theta2.lo..=theta2.hi).contains(&t2)
+    }
+}
+
+/// The zeros of `g` at the points of the cell `x × y` in the mode's workspace, the cell
+/// crossing exactly one finger's reach circle, seen in that finger's joints' coordinates: over
+/// the box of them holding every pose with the tip in the cell ([`Across::Joints`]), the zero
+/// set shown on a lattice of sub-boxes ([`zeros_on_lattice`]) to be empty or one curve between
+/// two zeros on the box's boundary. The box's poses are a superset of the cell's, so the
+/// cell's zeros are then none, or a part of that one curve.
+pub(crate) fn edge_zeros(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> EdgeZeros {
+    let (k, alpha, theta2) = match across(legs, x, y, mode) {
+        Across::Joints {
+            k, alpha, theta2, ..
+        } => (k, alpha, theta2),
+        Across::Unreached => return EdgeZeros::Clear,
+        Across::Smooth | Across::Refused => return EdgeZeros::Unknown,
+    };
+    let field = InJoints { legs, k, mode };
+    match zeros_on_lattice(
+        &field,
+        [alpha.lo, alpha.hi],
+        [theta2.lo, theta2.hi],
+        [f64::NAN; 4],
+    ) {
+        Some(z) if z.empty => EdgeZeros::Clear,
+        Some(z) if z.ends == 2 && z.connected => {
+            let f = &legs[k].finger;
+            let (l1, l2) = (f.l1, f.l2);
+            let rho = theta2
+                .cos()
+                .scale(2.0 * l1 * l2)
+                .shift(l1 * l1 + l2 * l2)
+                .sqrt();
+            let hull = (
+                (rho * alpha.cos()).shift(f.base.x - f.offset.x),
+                (rho * alpha.sin()).shift(f.base.y - f.offset.y),
+            );
+            EdgeZeros::OneCurve {
+                k,
+                alpha,
+                theta2,
+                hull,
+            }
+        }
+        _ => EdgeZeros::Unknown,
+    }
+}
+
+/// `g` over finger `k`'s joints' coordinates `(α, θ2)`, the other fingers by inverse
+/// kinematics, for the certificates of `certify.rs` (the poses need not put the tip in any
+/// particular cell).
+struct InJoints<'a> {
+    legs: &'a [Leg],
+    k: usize,
+    mode: &'a [i8],
+}
+
+impl Field for InJoints<'_> {
+    fn at_point(&self, u: f64, v: f64) -> Option<Interval> {
+        let all = (Interval::ALL, Interval::ALL);
+        g_in_joints(
+            self.legs,
+            self.k,
+            Interval::point(u),
+            Interval::point(v),
+            self.mode,
+            all,
+        )
+    }
+    fn value(&self, u: f64, v: f64) -> Option<f64> {
+        let all = (Interval::ALL, Interval::ALL);
+        g_in_joints(self.legs, self.k, u, v, self.mode, all)
+    }
+    fn bound(&self, u: Interval, v: Interval) -> Option<(Interval, Option<Gradient>)> {
+        let all = (Interval::ALL, Interval::ALL);
+        let plain = g_in_joints(self.legs, self.k, u, v, self.mode, all)?;
+        if !plain.holds_zero() {
+            return Some((plain, None));
+        }
+        let (su, sv) = Slope::variables(u, v);
+        let slope = g_in_joints(self.legs, self.k, su, sv, self.mode, all)?;
+        let gradient = Some((slope.dx, slope.dy));
+        let (um, vm) = (0.5 * (u.lo + u.hi), 0.5 * (v.lo + v.hi));
+        let Some(at_middle) = self.at_point(um, vm) else {
+            return Some((plain, gradient));
+        };
+        let centred =
+            at_middle + slope.dx * (u - Interval::point(um)) + slope.dy * (v - Interval::point(vm));
+        Some((
+            Interval {
+                lo: centred.lo.max(plain.lo),
+                hi: centred.hi.min(plain.hi),
+            },
+            gradient,
+        ))
+    }
+    fn gradient(&self, u: Interval, v: Interval) -> Option<Gradient> {
+        let all = (Interval::ALL, Interval::ALL);
+        let (su, sv) = Slope::variables(u, v);
+        g_in_joints(self.legs, self.k, su, sv, self.mode, all).map(|d| (d.dx, d.dy))
+    }
 }
 
 /// A bound of `g` over the poses of finger `k` with `α ∈ alpha`, `θ2 ∈ theta2`: the plain
@@ -233,6 +433,125 @@ mod tests {
     use crate::loci::tests::report_hand_base_actuated;
     use crate::loci::{Square, modes};
 
+    /// The cells of `square` across the mode's edge (some corners in its workspace, some not):
+    /// `(i, j)` and their boxes.
+    fn across_the_edge(
+        legs: &[Leg],
+        square: &Square,
+        mode: &[i8],
+    ) -> Vec<(usize, usize, Interval, Interval)> {
+        let grid = square.grid();
+        let mut out = Vec::new();
+        for i in 0..grid {
+            for j in 0..grid {
+                let corners = [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)]
+                    .map(|(a, b)| in_mode(legs, square.corner(a, b), mode));
+                if corners.iter().any(|&c| c) && !corners.iter().all(|&c| c) {
+                    let (x, y) = square.cells(i as f64, j as f64, 1.0);
+                    out.push((i, j, x, y));
+                }
+            }
+        }
+        out
+    }
+
+    /// The sign classes of samples (`None`: not defined) joined by sides, counted by flooding.
+    fn sign_components(samples: &[Vec<Option<bool>>]) -> usize {
+        let n = samples.len();
+        let mut seen = vec![vec![false; n]; n];
+        let mut count = 0;
+        for a in 0..n {
+            for b in 0..n {
+                if seen[a][b] {
+                    continue;
+                }
+                count += 1;
+                let class = samples[a][b];
+                let mut stack = vec![(a, b)];
+                seen[a][b] = true;
+                while let Some((p, q)) = stack.pop() {
+                    let next = [
+                        (p + 1, q),
+                        (p.wrapping_sub(1), q),
+                        (p, q + 1),
+                        (p, q.wrapping_sub(1)),
+                    ];
+                    for (r, s) in next {
+                        if r < n && s < n && !seen[r][s] && samples[r][s] == class {
+                            seen[r][s] = true;
+                            stack.push((r, s));
+                        }
+                    }
+                }
+            }
+        }
+        count
+    }
+
+    /// Where a cell across the edge is certified to hold one curve (or none) in the joints'
+    /// coordinates, a fine sampling of its box of joints' coordinates sees `g` of one sign, or
+    /// of two signs each in one piece with two sign changes round the box: no second branch, no
+    /// closed curve. Cells the certificate refuses are not checked.
+    #[test]
+    fn a_cell_certified_in_the_joints_coordinates_holds_one_curve_there() {
+        let (legs, bbox) = report_hand_base_actuated();
+        let grid = 128;
+        let square = Square::over(bbox, grid);
+        let (mut certified, mut curves) = (0, 0);
+        for mode in [vec![1, 1, 1], vec![-1, -1, -1], vec![1, -1, 1]] {
+            for (i, j, x, y) in across_the_edge(&legs, &square, &mode) {
+                let Across::Joints {
+                    k, alpha, theta2, ..
+                } = across(&legs, x, y, &mode)
+                else {
+                    continue;
+                };
+                if matches!(edge_zeros(&legs, x, y, &mode), EdgeZeros::Unknown) {
+                    continue;
+                }
+                let field = InJoints {
+                    legs: &legs,
+                    k,
+                    mode: &mode,
+                };
+                let n = 97;
+                let at = |a: usize, b: usize| {
+                    let u = alpha.lo + (alpha.hi - alpha.lo) * a as f64 / (n - 1) as f64;
+                    let v = theta2.lo + (theta2.hi - theta2.lo) * b as f64 / (n - 1) as f64;
+                    field.value(u, v).filter(|g| *g != 0.0).map(|g| g > 0.0)
+                };
+                let samples: Vec<Vec<Option<bool>>> =
+                    (0..n).map(|a| (0..n).map(|b| at(a, b)).collect()).collect();
+                if samples.iter().flatten().any(Option::is_none) {
+                    continue;
+                }
+                certified += 1;
+                // Round the boundary: bottom, right, top, left.
+                let ring: Vec<bool> = (0..n - 1)
+                    .map(|a| (a, 0))
+                    .chain((0..n - 1).map(|b| (n - 1, b)))
+                    .chain((1..n).rev().map(|a| (a, n - 1)))
+                    .chain((1..n).rev().map(|b| (0, b)))
+                    .map(|(a, b)| samples[a][b].expect("defined"))
+                    .collect();
+                let changes = (0..ring.len())
+                    .filter(|&t| ring[t] != ring[(t + 1) % ring.len()])
+                    .count();
+                let components = sign_components(&samples);
+                assert!(
+                    (changes == 0 && components == 1) || (changes == 2 && components == 2),
+                    "cell ({i}, {j}) of {mode:?}: {changes} sign changes round its box \
+                     of joints' coordinates, {components} pieces of one sign"
+                );
+                curves += usize::from(changes == 2);
+            }
+        }
+        assert!(
+            certified > 100 && curves > 10,
+            "{certified} certified, {curves} with a curve"
+        );
+    }
+
     #[test]
     fn a_cell_cleared_in_the_joints_coordinates_holds_no_sign_change_in_the_workspace() {
         let (legs, bbox) = report_hand_base_actuated();
@@ -241,42 +560,33 @@ mod tests {
         let (mut cleared, mut refused) = (0, 0);
         for mode in [vec![1, 1, 1], vec![-1, -1, -1], vec![1, -1, 1]] {
             assert!(modes(3).contains(&mode));
-            for i in 0..grid {
-                for j in 0..grid {
-                    let corners = [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)]
-                        .map(|(a, b)| in_mode(&legs, square.corner(a, b), &mode));
-                    // Only the cells across the mode's edge.
-                    if corners.iter().all(|&c| c) || !corners.iter().any(|&c| c) {
-                        continue;
-                    }
-                    let (x, y) = square.cells(i as f64, j as f64, 1.0);
-                    if !edge_clears(&legs, x, y, &mode) {
-                        refused += 1;
-                        continue;
-                    }
-                    cleared += 1;
-                    let (mut pos, mut neg) = (false, false);
-                    for a in 0..=24 {
-                        for b in 0..=24 {
-                            let p = Point::new(
-                                x.lo + (x.hi - x.lo) * f64::from(a) / 24.0,
-                                y.lo + (y.hi - y.lo) * f64::from(b) / 24.0,
-                            );
-                            if !in_mode(&legs, p, &mode) {
-                                continue;
-                            }
-                            match value(&legs, p, &mode) {
-                                Some(v) if v > 0.0 => pos = true,
-                                Some(v) if v < 0.0 => neg = true,
-                                _ => {}
-                            }
+            for (i, j, x, y) in across_the_edge(&legs, &square, &mode) {
+                if !edge_clears(&legs, x, y, &mode) {
+                    refused += 1;
+                    continue;
+                }
+                cleared += 1;
+                let (mut pos, mut neg) = (false, false);
+                for a in 0..=24 {
+                    for b in 0..=24 {
+                        let p = Point::new(
+                            x.lo + (x.hi - x.lo) * f64::from(a) / 24.0,
+                            y.lo + (y.hi - y.lo) * f64::from(b) / 24.0,
+                        );
+                        if !in_mode(&legs, p, &mode) {
+                            continue;
+                        }
+                        match value(&legs, p, &mode) {
+                            Some(v) if v > 0.0 => pos = true,
+                            Some(v) if v < 0.0 => neg = true,
+                            _ => {}
                         }
                     }
-                    assert!(
-                        !(pos && neg),
-                        "cell ({i}, {j}) of {mode:?} cleared, yet g changes sign"
-                    );
                 }
+                assert!(
+                    !(pos && neg),
+                    "cell ({i}, {j}) of {mode:?} cleared, yet g changes sign"
+                );
             }
         }
         assert!(cleared > 100, "{cleared} cleared, {refused} not");

@@ -371,7 +371,8 @@ pub fn singularity_free(
         .sum::<f64>();
     // And the cells across the workspace's edge with a corner in the part, those a traced curve
     // passes through (not certified to hold only it) too: their sub-cells out of reach clear,
-    // those across the edge count whole.
+    // those across the edge count whole. (A certified one holds only the drawn curve, whose
+    // chords are bounded above.)
     error += loci
         .edge_cells
         .iter()

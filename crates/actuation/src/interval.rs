@@ -464,6 +464,18 @@ pub(crate) trait Trig: Num {
     fn hull(&self) -> Interval;
 }
 
+impl Trig for f64 {
+    fn sin(self) -> f64 {
+        f64::sin(self)
+    }
+    fn cos(self) -> f64 {
+        f64::cos(self)
+    }
+    fn hull(&self) -> Interval {
+        Interval::point(*self)
+    }
+}
+
 impl Trig for Interval {
     fn sin(self) -> Interval {
         Interval::sin(self)

@@ -25,9 +25,10 @@
 //! through one edge: it is cleared by its bound or by monotonicity (`monotone_clears`), else
 //! examined again in [`REFINE`] levels of sub-cells, and counted `unresolved` if a sub-cell
 //! still cannot be cleared. A cell with a corner outside the mode's workspace is not drawn
-//! (the curves are followed to the edge, `follow.rs`); one its bound cannot clear is counted
-//! `edge`, and one a followed curve passes through, drawn but not certified to hold that curve
-//! alone, `edge_traced`. So every zero of `g` in the region lies in a traced cell certified to
+//! (the curves are followed to the edge, `follow.rs`); it is cleared, or shown to hold only a
+//! drawn curve, in the joints' coordinates of the finger whose reach crosses it (`edge.rs`);
+//! one not is counted `edge`, or `edge_traced` where a followed curve passes through it (drawn
+//! but not certified to hold that curve alone). So every zero of `g` in the region lies in a traced cell certified to
 //! hold only the curve drawn, or in a counted one; a branch drawn nowhere lies within one group
 //! of counted cells ([`ModeLoci::missed_extent`]).
 
@@ -37,7 +38,10 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
 
-use crate::edge::edge_clears;
+use crate::certify::{
+    Field, Gradient, crossing_is_simple, monotone_clears, root, zeros_on_lattice,
+};
+use crate::edge::{EdgeZeros, edge_clears, edge_zeros};
 use crate::follow::follow_to_edge;
 use crate::interval::{Interval, Num, Slope};
 use crate::scheme::{Actuated, ActuationError, Scheme};
@@ -99,8 +103,8 @@ pub struct ModeLoci {
     #[serde(skip)]
     pub edge_cells: Vec<[f64; 4]>,
     /// Cells across the edge that a traced curve passes through: drawn, as a crossed cell is,
-    /// but not certified to hold that curve alone (a second branch within them could be
-    /// missed), and not counted in [`edge`](Self::edge).
+    /// but not certified in the joints' coordinates to hold that curve alone (a second branch
+    /// within them could be missed), and not counted in [`edge`](Self::edge).
     pub edge_traced: usize,
     /// Those cells, as [`ModeLoci::uncertain`].
     #[serde(skip)]
@@ -337,9 +341,6 @@ pub(crate) fn value(legs: &[Leg], p: Point, mode: &[i8]) -> Option<f64> {
     g(legs, p.x, p.y, mode, Point::new(0.0, 0.0))
 }
 
-/// An enclosure of `g`'s gradient over a box: `(∂g/∂x, ∂g/∂y)`, moments about the box's centre.
-type Gradient = (Interval, Interval);
-
 /// `g` at the centre of the box `x × y`, in intervals, moments about it.
 fn centre_value(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval> {
     let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
@@ -424,146 +425,37 @@ fn gradient_over(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<
     slope_over(legs, x, y, mode).map(|d| (d.dx, d.dy))
 }
 
-/// Levels of halving in which an edge of a cell is bounded by [`monotone_clears`].
-const EDGE_LEVELS: usize = 3;
-
-/// Whether `g`, whose corners on the cell `x × y` agree in sign, certainly has no zero in it by
-/// monotonicity: where the enclosure of `∂g/∂x` over the cell (`gradient`, valid over a box
-/// holding it) excludes zero, `g` is strictly monotone along every horizontal segment of the
-/// cell, so if it has no zero on the left and right edges — each connected, so then of the
-/// corners' sign throughout — it lies between two values of that sign on every segment, and
-/// has none inside. Each edge is bounded in one dimension (the value at its middle plus
-/// `∂g/∂y` times the half-edge), halved up to [`EDGE_LEVELS`] times; likewise with the axes
-/// swapped. A cell whose both enclosures exclude zero is clear at once: along each edge `g`
-/// is monotone between corners of one sign.
-fn monotone_clears(
-    legs: &[Leg],
-    x: Interval,
-    y: Interval,
-    mode: &[i8],
-    gradient: Gradient,
-) -> bool {
-    let (dx, dy) = gradient;
-    let (across_x, across_y) = (!dx.holds_zero(), !dy.holds_zero());
-    if across_x && across_y {
-        return true;
-    }
-    (across_x
-        && edge_clear(legs, mode, x.lo, y, dy, true)
-        && edge_clear(legs, mode, x.hi, y, dy, true))
-        || (across_y
-            && edge_clear(legs, mode, y.lo, x, dx, false)
-            && edge_clear(legs, mode, y.hi, x, dx, false))
+/// `g` over the object's position, in one mode, for the certificates of `certify.rs`.
+pub(crate) struct Plane<'a> {
+    pub(crate) legs: &'a [Leg],
+    pub(crate) mode: &'a [i8],
 }
 
-/// Whether `g` has no zero on the segment at `fixed` (`x` if `vertical`, else `y`) over `along`,
-/// `slope` an enclosure of its derivative along it: the value at the middle plus the slope
-/// times the half-length, halved up to [`EDGE_LEVELS`] times.
-fn edge_clear(
-    legs: &[Leg],
-    mode: &[i8],
-    fixed: f64,
-    along: Interval,
-    slope: Interval,
-    vertical: bool,
-) -> bool {
-    let mut stack = vec![(along.lo, along.hi, 0)];
-    while let Some((lo, hi, level)) = stack.pop() {
-        let c = 0.5 * (lo + hi);
-        let (px, py) = if vertical { (fixed, c) } else { (c, fixed) };
-        let Some(v) = g(
-            legs,
-            Interval::point(px),
-            Interval::point(py),
-            mode,
-            Point::new(px, py),
-        ) else {
-            return false;
-        };
-        let bound = v + slope * (Interval::new(lo, hi) - Interval::point(c));
-        if bound.holds_zero() {
-            if level == EDGE_LEVELS {
-                return false;
-            }
-            stack.extend([(lo, c, level + 1), (c, hi, level + 1)]);
-        }
+impl Field for Plane<'_> {
+    fn at_point(&self, u: f64, v: f64) -> Option<Interval> {
+        g(
+            self.legs,
+            Interval::point(u),
+            Interval::point(v),
+            self.mode,
+            Point::new(u, v),
+        )
     }
-    true
-}
-
-/// Whether `g` is strictly monotone along the segment at `fixed` over `along` (so has at most
-/// one zero there): its derivative's enclosure over the segment excludes zero.
-fn edge_monotone(legs: &[Leg], mode: &[i8], fixed: f64, along: Interval, vertical: bool) -> bool {
-    let fixed = Interval::point(fixed);
-    let (x, y) = if vertical {
-        (fixed, along)
-    } else {
-        (along, fixed)
-    };
-    gradient_over(legs, x, y, mode).is_some_and(|(dx, dy)| {
-        let along = if vertical { dy } else { dx };
-        !along.holds_zero()
-    })
-}
-
-/// Whether the zero set of `g` in a cell whose corners `corner` (bottom left, bottom right, top
-/// right, top left) change sign twice is one curve from the one sign change on its boundary to
-/// the other, as marching squares draws it. Both enclosures of `gradient` excluding zero: `g`
-/// is monotone along every line of the cell, so its zeros are one monotone curve. One of them,
-/// say `∂g/∂x`: each horizontal line meets the zero set at most once (no closed curve, a graph
-/// `x = h(y)`), the horizontal edges have at most one zero each (their corners tell), and each
-/// vertical edge must hold no zero where its corners agree and exactly one where they differ
-/// (monotone along it): then the graph's one stretch of `y` joins the two sign changes.
-fn crossing_is_simple(
-    legs: &[Leg],
-    x: Interval,
-    y: Interval,
-    mode: &[i8],
-    (dx, dy): Gradient,
-    corner: [f64; 4],
-) -> bool {
-    let (across_x, across_y) = (!dx.holds_zero(), !dy.holds_zero());
-    if across_x && across_y {
-        return true;
+    fn value(&self, u: f64, v: f64) -> Option<f64> {
+        value(self.legs, Point::new(u, v), self.mode)
     }
-    let changes = (0..4)
-        .filter(|&k| (corner[k] > 0.0) != (corner[(k + 1) % 4] > 0.0))
-        .count();
-    if changes != 2 {
-        return false;
+    fn bound(&self, u: Interval, v: Interval) -> Option<(Interval, Option<Gradient>)> {
+        bound_with_gradient(self.legs, u, v, self.mode, Start::Plain)
     }
-    let differ = |a: usize, b: usize| (corner[a] > 0.0) != (corner[b] > 0.0);
-    // An edge between corners `a` and `b` at `fixed` over `along`.
-    let edge =
-        |a: usize, b: usize, fixed: f64, along: Interval, slope: Interval, vertical: bool| {
-            if differ(a, b) {
-                edge_monotone(legs, mode, fixed, along, vertical)
-            } else {
-                edge_clear(legs, mode, fixed, along, slope, vertical)
-            }
-        };
-    (across_x && edge(0, 3, x.lo, y, dy, true) && edge(1, 2, x.hi, y, dy, true))
-        || (across_y && edge(0, 1, y.lo, x, dx, false) && edge(3, 2, y.hi, x, dx, false))
+    fn gradient(&self, u: Interval, v: Interval) -> Option<Gradient> {
+        gradient_over(self.legs, u, v, self.mode)
+    }
 }
-
-/// Levels of sub-cells (a cell cut into `2^LATTICE` a side at the finest) in which a crossed
-/// cell not certified whole is certified piece by piece ([`simple_in_sub_cells`]). A curve's
-/// cell is certified where the gradient's enclosure over it excludes zero in one direction; its
-/// width, about proportional to the cell, keeps that from holding near a place where the
-/// curve's direction turns within the cell, and a smaller cell holds it again.
-pub(crate) const LATTICE: usize = 5;
 
 /// Whether the zero set in crossed cell `(i, j)` (corners `corner`) is one curve between the
-/// two sign changes on its boundary, shown on sub-cells: the cell is cut into quarters, and
-/// each quarter not certified is cut again, down to [`LATTICE`] levels. A sub-cell whose
-/// corners agree is certified to hold no zero (its bound, or monotonicity); one whose corners
-/// change sign twice, to hold one curve between those changes ([`crossing_is_simple`], with
-/// its own gradient); so every side of a certified sub-cell holds exactly the zeros its ends
-/// show, on the finest lattice too. The zero set is then a graph: its vertices the sign changes
-/// on the finest lattice's segments along the sub-cells' sides (two sub-cells that share a
-/// side see the same values there), each sub-cell's curve an edge. The cell's boundary
-/// changing sign twice, two vertices have one edge and the rest two: the graph is one path and
-/// any number of closed curves, and it is the one curve drawn exactly when it is connected.
+/// two sign changes on its boundary, shown on sub-cells ([`zeros_on_lattice`]): the cell's
+/// boundary changing sign twice, the graph is one path and any number of closed curves, and
+/// it is the one curve drawn exactly when it is connected.
 fn simple_in_sub_cells(
     legs: &[Leg],
     square: &Square,
@@ -571,178 +463,9 @@ fn simple_in_sub_cells(
     mode: &[i8],
     corner: [f64; 4],
 ) -> bool {
-    let n = 1usize << LATTICE;
-    let step = 1.0 / n as f64;
-    let (fi, fj) = (i as f64, j as f64);
-    let mut lattice = Lattice::new(legs, square, (i, j), mode, corner);
-    let differ = |a: f64, b: f64| (a > 0.0) != (b > 0.0);
-    let segments = 2 * lattice.side * lattice.side;
-    let mut parent: Vec<usize> = (0..segments).collect();
-    let mut degree = vec![0u8; segments];
-    let mut vertices = Vec::new();
-    let quarters = |r: usize, c: usize, half: usize| {
-        [(r, c), (r, c + half), (r + half, c), (r + half, c + half)].map(|(r, c)| (r, c, half))
-    };
-    let mut todo: Vec<(usize, usize, usize)> = quarters(0, 0, n / 2).to_vec();
-    while let Some((r, c, size)) = todo.pop() {
-        let mut g = [0.0; 4];
-        for (k, (pr, pc)) in [(r, c), (r, c + size), (r + size, c + size), (r + size, c)]
-            .into_iter()
-            .enumerate()
-        {
-            let Some(v) = lattice.at(pr, pc) else {
-                return false;
-            };
-            g[k] = v;
-        }
-        let corner_changes = (0..4).filter(|&k| differ(g[k], g[(k + 1) % 4])).count();
-        let (x, y) = square.cells(
-            fi + c as f64 * step,
-            fj + r as f64 * step,
-            size as f64 * step,
-        );
-        let certified = match corner_changes {
-            0 => match bound_with_gradient(legs, x, y, mode, Start::Plain) {
-                None => true,
-                Some((b, _)) if !b.holds_zero() => true,
-                Some((_, Some(d))) => monotone_clears(legs, x, y, mode, d),
-                _ => false,
-            },
-            2 => gradient_over(legs, x, y, mode)
-                .is_some_and(|d| crossing_is_simple(legs, x, y, mode, d, g)),
-            _ => false,
-        };
-        if !certified {
-            if size == 1 {
-                return false;
-            }
-            todo.extend(quarters(r, c, size / 2));
-            continue;
-        }
-        if corner_changes == 2 {
-            // Its one curve: an edge between the two sign changes round it.
-            let Some([a, b]) = lattice
-                .crossings(r, c, size)
-                .and_then(|ends| <[usize; 2]>::try_from(ends).ok())
-            else {
-                return false;
-            };
-            let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
-            parent[ra] = rb;
-            for k in [a, b] {
-                degree[k] += 1;
-                if degree[k] == 1 {
-                    vertices.push(k);
-                }
-            }
-        }
-    }
-    // One path: connected, with two ends (the zeros on the cell's boundary; a zero inside
-    // is met by the curves of both sub-cells beside it).
-    let ends = vertices.iter().filter(|&&k| degree[k] == 1).count();
-    let first = vertices.first().map(|&k| root(&mut parent, k));
-    ends == 2
-        && vertices
-            .iter()
-            .all(|&k| Some(root(&mut parent, k)) == first)
-}
-
-/// The finest lattice of [`simple_in_sub_cells`] over one cell: `g`'s values, computed when
-/// first asked (NaN until then), row `r` from the bottom, column `c` from the left.
-struct Lattice<'a> {
-    legs: &'a [Leg],
-    square: &'a Square,
-    mode: &'a [i8],
-    /// The cell's bottom left corner, in cells.
-    cell: (f64, f64),
-    /// Lattice points a side: `2^LATTICE + 1`.
-    side: usize,
-    values: Vec<f64>,
-}
-
-impl<'a> Lattice<'a> {
-    /// The lattice over cell `(i, j)`, its corners' values `corner` as given.
-    fn new(
-        legs: &'a [Leg],
-        square: &'a Square,
-        (i, j): (usize, usize),
-        mode: &'a [i8],
-        corner: [f64; 4],
-    ) -> Self {
-        let n = 1usize << LATTICE;
-        let side = n + 1;
-        let mut values = vec![f64::NAN; side * side];
-        for (k, (r, c)) in [(0, 0), (0, n), (n, n), (n, 0)].into_iter().enumerate() {
-            values[r * side + c] = corner[k];
-        }
-        Lattice {
-            legs,
-            square,
-            mode,
-            cell: (i as f64, j as f64),
-            side,
-            values,
-        }
-    }
-
-    /// `g` at lattice point `(r, c)`; `None` where it is zero or not defined (a sign the
-    /// certificate cannot use).
-    fn at(&mut self, r: usize, c: usize) -> Option<f64> {
-        let step = 1.0 / (self.side - 1) as f64;
-        let v = &mut self.values[r * self.side + c];
-        if v.is_nan() {
-            let p = self.square.corner(0, 0)
-                + Point::new(self.cell.0 + c as f64 * step, self.cell.1 + r as f64 * step)
-                    * self.square.cell;
-            *v = value(self.legs, p, self.mode).filter(|v| *v != 0.0 && v.is_finite())?;
-        }
-        Some(*v)
-    }
-
-    /// The segments of the finest lattice round the sub-cell at `(r, c)` of side `size`
-    /// (lattice steps) across which `g` changes sign, as ids (the horizontal segment from
-    /// lattice point `(r, c)` is `2·(r·side + c)`, the vertical one that plus one), for a
-    /// sub-cell whose every side holds one zero where its ends differ and none where they
-    /// agree: each side whose ends differ is bisected along the lattice to its one segment.
-    fn crossings(&mut self, r: usize, c: usize, size: usize) -> Option<Vec<usize>> {
-        let side = self.side;
-        // Each side as its first lattice point, its step and whether it is horizontal.
-        type Side = ((usize, usize), (isize, isize), bool);
-        let sides: [Side; 4] = [
-            ((r, c), (0, 1), true),
-            ((r, c + size), (1, 0), false),
-            ((r + size, c), (0, 1), true),
-            ((r, c), (1, 0), false),
-        ];
-        let mut out = Vec::with_capacity(2);
-        for ((r0, c0), (dr, dc), horizontal) in sides {
-            let point = |k: usize| {
-                (
-                    (r0 as isize + dr * k as isize) as usize,
-                    (c0 as isize + dc * k as isize) as usize,
-                )
-            };
-            let (a, b) = (point(0), point(size));
-            let (ga, gb) = (self.at(a.0, a.1)? > 0.0, self.at(b.0, b.1)? > 0.0);
-            if ga == gb {
-                continue;
-            }
-            // The one sign change lies between lattice steps `lo` and `hi`.
-            let (mut lo, mut hi) = (0, size);
-            while hi - lo > 1 {
-                let mid = (lo + hi) / 2;
-                let m = point(mid);
-                if (self.at(m.0, m.1)? > 0.0) == ga {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            let (pr, pc) = point(lo);
-            out.push(2 * (pr * side + pc) + usize::from(!horizontal));
-        }
-        Some(out)
-    }
+    let (lo, hi) = (square.corner(i, j), square.corner(i + 1, j + 1));
+    zeros_on_lattice(&Plane { legs, mode }, [lo.x, hi.x], [lo.y, hi.y], corner)
+        .is_some_and(|z| z.ends == 2 && z.connected)
 }
 
 /// A bound of `g` over the box `x × y`: the centred form (the value at the centre, in
@@ -847,6 +570,12 @@ pub(crate) struct Square {
 }
 
 impl Square {
+    /// Cells a side.
+    #[cfg(test)]
+    pub(crate) fn grid(&self) -> usize {
+        self.grid
+    }
+
     pub(crate) fn over([x0, y0, x1, y1]: [f64; 4], grid: usize) -> Square {
         // A little larger than the box, so that its edges are inside cells, not on their sides.
         let side = (x1 - x0).max(y1 - y0) * (1.0 + 4.0 / grid as f64);
@@ -964,8 +693,11 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
                 // Drawn; counted unresolved too unless its zero set is shown to be the one curve
                 // drawn (the enclosing node's gradient first, then the cell's own).
                 let own = || gradient_over(legs, x, y, &mode);
-                let simple = parent.is_some_and(|p| crossing_is_simple(legs, x, y, &mode, p, g))
-                    || own().is_some_and(|p| crossing_is_simple(legs, x, y, &mode, p, g))
+                let simple = parent
+                    .is_some_and(|p| crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g))
+                    || own().is_some_and(|p| {
+                        crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g)
+                    })
                     || simple_in_sub_cells(legs, square, (i, j), &mode, g);
                 return if simple {
                     Verdict::Crossed
@@ -975,7 +707,8 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             }
             let at_centre = centre_value(legs, x, y, &mode);
             if parent.is_some_and(|p| {
-                clears_with(x, y, p, at_centre) || monotone_clears(legs, x, y, &mode, p)
+                clears_with(x, y, p, at_centre)
+                    || monotone_clears(&Plane { legs, mode: &mode }, x, y, p)
             }) {
                 return Verdict::Clear;
             }
@@ -983,7 +716,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
                 None => true,
                 Some((g, _)) if !g.holds_zero() => true,
                 Some((_, own)) => {
-                    own.is_some_and(|p| monotone_clears(legs, x, y, &mode, p))
+                    own.is_some_and(|p| monotone_clears(&Plane { legs, mode: &mode }, x, y, p))
                         || cleared(legs, square, (i, j), &mode, g[0] > 0.0, own.or(parent))
                 }
             };
@@ -1093,16 +826,30 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         let (x, y) = square.cells(i as f64, j as f64, 1.0);
         [x.lo, y.lo, x.hi, y.hi]
     };
-    let (drawn_across, edge): (Vec<_>, Vec<_>) = edge.into_iter().partition(|c| traced.contains(c));
-    counted.extend(&drawn_across);
-    let edge_traced_cells: Vec<[f64; 4]> = drawn_across.into_iter().map(box_of).collect();
-    let edge: Vec<(usize, usize)> = edge
+    // Each is seen in the joints' coordinates of the finger whose reach crosses it (`edge.rs`):
+    // clear, or every zero in it on one curve. A cell of one curve holds only a drawn curve
+    // where a vertex of one lies in it or in its box of joints' coordinates; the others are
+    // counted, as `edge_traced` where a curve is drawn through them, as `edge` where not.
+    let vertices: Vec<Point> = curves.iter().flatten().copied().collect();
+    let (drawn_across, edge): (Vec<_>, Vec<_>) = edge
         .into_par_iter()
         .filter(|&(i, j)| {
             let (x, y) = square.cells(i as f64, j as f64, 1.0);
-            !edge_clears(legs, x, y, &mode)
+            let drawn = traced.contains(&(i, j));
+            if !drawn && edge_clears(legs, x, y, &mode) {
+                return false;
+            }
+            match edge_zeros(legs, x, y, &mode) {
+                EdgeZeros::Clear => false,
+                EdgeZeros::Unknown => true,
+                one @ EdgeZeros::OneCurve { .. } => {
+                    !drawn && !vertices.iter().any(|&p| one.holds_pose(legs, &mode, p))
+                }
+            }
         })
-        .collect();
+        .partition(|c| traced.contains(c));
+    counted.extend(&drawn_across);
+    let edge_traced_cells: Vec<[f64; 4]> = drawn_across.into_iter().map(box_of).collect();
     counted.extend(&edge);
     let missed_extent = widest_group(&counted) * square.cell;
     let edge: Vec<[f64; 4]> = edge.into_iter().map(box_of).collect();
@@ -1118,15 +865,6 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         missed_extent,
         everywhere: false,
     }
-}
-
-/// The representative of `k`'s set in the union-find forest `parent` (halving the path).
-fn root(parent: &mut [usize], mut k: usize) -> usize {
-    while parent[k] != k {
-        parent[k] = parent[parent[k]];
-        k = parent[k];
-    }
-    k
 }
 
 /// The greatest extent, in cells (the diagonal of its box), of a group of `cells` joined by
@@ -1322,7 +1060,7 @@ fn cleared(
             Some((g, _)) if !g.holds_zero() => continue,
             Some((_, gradient)) => gradient,
         };
-        if gradient.is_some_and(|d| monotone_clears(legs, bx, by, mode, d)) {
+        if gradient.is_some_and(|d| monotone_clears(&Plane { legs, mode }, bx, by, d)) {
             continue;
         }
         if level == REFINE {
@@ -1477,7 +1215,18 @@ pub(crate) mod tests {
                     let g = [g[0], g[1], g[2], g[3]];
                     let whole = bound_with_gradient(&legs, x, y, &mode, Start::Gradient(None))
                         .and_then(|(_, d)| d)
-                        .is_some_and(|d| crossing_is_simple(&legs, x, y, &mode, d, g));
+                        .is_some_and(|d| {
+                            crossing_is_simple(
+                                &Plane {
+                                    legs: &legs,
+                                    mode: &mode,
+                                },
+                                x,
+                                y,
+                                d,
+                                g,
+                            )
+                        });
                     if whole {
                         simple += 1;
                     } else if simple_in_sub_cells(&legs, &square, (i, j), &mode, g) {
@@ -1549,7 +1298,15 @@ pub(crate) mod tests {
                     else {
                         continue;
                     };
-                    if monotone_clears(&legs, x, y, &mode, gradient) {
+                    if monotone_clears(
+                        &Plane {
+                            legs: &legs,
+                            mode: &mode,
+                        },
+                        x,
+                        y,
+                        gradient,
+                    ) {
                         cleared += 1;
                         assert!(
                             !changes_sign(&legs, x, y, &mode),
