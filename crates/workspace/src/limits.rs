@@ -156,6 +156,24 @@ impl Sector {
         }
     }
 
+    /// The range turned by the direction `by` (a unit vector): `[s + β, e + β]`.
+    fn rotated(&self, by: Point) -> Sector {
+        Sector {
+            from: times(self.from, by),
+            to: times(self.to, by),
+            wide: self.wide,
+        }
+    }
+
+    /// The range reflected about the direction `k` (a unit vector): `[κ − e, κ − s]`.
+    fn reflected(&self, k: Point) -> Sector {
+        Sector {
+            from: over(k, self.to),
+            to: over(k, self.from),
+            wide: self.wide,
+        }
+    }
+
     /// Whether the direction of `v` (not zero) lies in the range: counter-clockwise of its
     /// start and clockwise of its end, both within a half turn (or either, for a range wider
     /// than one).
@@ -175,8 +193,13 @@ impl Sector {
     /// Whether the direction of `v` (not zero) lies in the range widened by an angle whose
     /// sine is `slack` at either end (a little more for a range within `2·slack` of a half
     /// turn): where a point's joint angle, computed with rounding, may still be the limit's.
+    #[cfg(test)]
     fn holds_near(&self, v: Point, slack: f64) -> bool {
-        let s = slack * v.norm();
+        self.holds_near_scaled(v, slack, slack * v.norm())
+    }
+
+    /// [`holds_near`](Self::holds_near) with `s`, `slack` times the length of `v`, given.
+    fn holds_near_scaled(&self, v: Point, slack: f64, s: f64) -> bool {
         let after_start = cross(self.from, v) >= -s;
         let before_end = cross(v, self.to) >= -s;
         // Within `2·slack` of a half turn the union of the two half-planes is the widened
@@ -386,6 +409,41 @@ pub struct LimitedFinger {
     sectors: [Option<Sector>; 3],
     /// `u(φ)`: a direction in the hand's frame is `ψ`'s, in the object's, taken from it.
     turn: Point,
+    /// Where each candidate circle can bound the reach ([`bounds_along`](Self::bounds_along)),
+    /// in [`LimitCircle::ALL`] order.
+    bounding: [Bounding; CIRCLES],
+    /// `ψ`'s limit as the distal link's direction `u(θ1 + θ2)`: `ψ = θ1 + θ2 + π − φ`.
+    distal: Option<Sector>,
+}
+
+/// The arc of a candidate circle that can bound a finger's reach, as the directions from the
+/// circle's centre `P` may take there: along each circle the joints it does not fix turn one
+/// for one with that direction (or against it), so each of their limits is a [`Sector`] of it,
+/// and the arc is where both hold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Bounding {
+    /// The circle's centre, where `P` lies (the tip's centre less the offset).
+    centre: Point,
+    /// The circle's radius.
+    radius: f64,
+    /// The limits of the two joints the circle does not fix, as directions from `centre`
+    /// (`None`: no limit).
+    sectors: [Option<Sector>; 2],
+}
+
+impl Bounding {
+    /// No circle (or no such limit): bounds everywhere.
+    const NONE: Bounding = Bounding {
+        centre: Point { x: 0.0, y: 0.0 },
+        radius: 0.0,
+        sectors: [None, None],
+    };
+
+    /// Whether the direction from the centre to `p` lies in both sectors, each tested by `holds`.
+    fn holds(&self, p: Point, holds: impl Fn(&Sector, Point) -> bool) -> bool {
+        let v = p - self.centre;
+        self.sectors.iter().all(|s| s.is_none_or(|s| holds(&s, v)))
+    }
 }
 
 impl LimitedFinger {
@@ -427,6 +485,12 @@ impl LimitedFinger {
         limits: FingerLimits,
     ) -> LimitedFinger {
         let sector = |r: Option<AngleRange>| r.as_ref().map(Sector::of);
+        let sectors = [
+            sector(limits.theta1),
+            sector(limits.theta2),
+            sector(limits.psi),
+        ];
+        let turn = Point::unit(phi);
         LimitedFinger {
             base,
             l1,
@@ -434,13 +498,84 @@ impl LimitedFinger {
             offset,
             phi,
             limits,
-            sectors: [
-                sector(limits.theta1),
-                sector(limits.theta2),
-                sector(limits.psi),
-            ],
-            turn: Point::unit(phi),
+            sectors,
+            turn,
+            bounding: Self::bounding(base, [l1, l2], offset, turn, sectors),
+            distal: sectors[2].map(|s| s.rotated(-turn)),
         }
+    }
+
+    /// Each candidate circle's [`Bounding`], from the angles along it (`v` the direction from
+    /// its centre, `a`, `b` the links):
+    /// - stretched, about `E`: `θ1 = arg v`, `ψ = θ1 + π − φ`;
+    /// - folded, about `E`: `θ1 = arg v` (`+ π` where `a < b`), `ψ = θ1 − φ`;
+    /// - the elbow at `c`, about `E`: `θ1 = arg v − β`, `β = arg(a + b·u(c))`,
+    ///   `ψ = θ1 + c + π − φ`;
+    /// - the proximal joint at `c`, about the elbow `E + a·u(c)`: `θ2 = arg v − c`,
+    ///   `ψ = arg v + π − φ`;
+    /// - the contact at `c`, about `E − b·u(c + φ)`: `θ1 = arg v`, `θ2 = c + φ + π − arg v`.
+    fn bounding(
+        base: Point,
+        [a, b]: [f64; 2],
+        offset: Point,
+        turn: Point,
+        [theta1, theta2, psi]: [Option<Sector>; 3],
+    ) -> [Bounding; CIRCLES] {
+        let rotated = |s: Option<Sector>, by: Point| s.map(|s| s.rotated(by));
+        let at = |centre: Point, radius: f64, sectors: [Option<Sector>; 2]| Bounding {
+            centre: centre - offset,
+            radius,
+            sectors,
+        };
+        let against = -turn;
+        let folded = if a < b {
+            Point::new(-1.0, 0.0)
+        } else {
+            Point::new(1.0, 0.0)
+        };
+        let elbow = |c: Point| {
+            let beta = Point::new(a, 0.0) + c * b;
+            let radius = beta.norm();
+            let beta = beta * (1.0 / radius);
+            at(
+                base,
+                radius,
+                [
+                    rotated(theta1, beta),
+                    rotated(psi, times(times(beta, against), Point::new(c.x, -c.y))),
+                ],
+            )
+        };
+        let proximal =
+            |c: Point| at(base + c * a, b, [rotated(theta2, c), rotated(psi, against)]);
+        let contact = |c: Point| {
+            let distal = times(c, turn);
+            at(
+                base - distal * b,
+                a,
+                [theta1, theta2.map(|s| s.reflected(-distal))],
+            )
+        };
+        let ends = |s: Option<Sector>, f: &dyn Fn(Point) -> Bounding| {
+            s.map_or([Bounding::NONE; 2], |s| [f(s.from), f(s.to)])
+        };
+        let [e0, e1] = ends(theta2, &elbow);
+        let [p0, p1] = ends(theta1, &proximal);
+        let [c0, c1] = ends(psi, &contact);
+        [
+            at(base, a + b, [theta1, rotated(psi, against)]),
+            at(
+                base,
+                (a - b).abs(),
+                [rotated(theta1, folded), rotated(psi, times(turn, folded))],
+            ),
+            e0,
+            e1,
+            p0,
+            p1,
+            c0,
+            c1,
+        ]
     }
 
     /// The reach of the tip from the base, `(l1 + l2, |l1 − l2|)`: outer and inner radius.
@@ -458,26 +593,6 @@ impl LimitedFinger {
     fn reach_ring(&self) -> (f64, f64) {
         let (outer, inner) = self.reach();
         (inner, outer)
-    }
-
-    /// The radius of candidate circle `kind` (0 where it does not apply), without
-    /// trigonometry: the elbow limits' by their directions.
-    fn radius_of(&self, kind: LimitCircle) -> f64 {
-        let (a, b) = (self.l1, self.l2);
-        let elbow = |s: Option<Sector>, start: bool| {
-            s.map_or(0.0, |s| {
-                let c = if start { s.from.x } else { s.to.x };
-                (a * a + b * b + 2.0 * a * b * c).max(0.0).sqrt()
-            })
-        };
-        match kind {
-            LimitCircle::Stretched => a + b,
-            LimitCircle::Folded => (a - b).abs(),
-            LimitCircle::ElbowAtStart => elbow(self.sectors[1], true),
-            LimitCircle::ElbowAtEnd => elbow(self.sectors[1], false),
-            LimitCircle::ProximalAtStart | LimitCircle::ProximalAtEnd => b,
-            LimitCircle::ContactAtStart | LimitCircle::ContactAtEnd => a,
-        }
     }
 
     /// The tip's distance from the base at elbow angle `theta2`.
@@ -601,35 +716,17 @@ impl LimitedFinger {
     }
 
     /// Whether the pose with the tip at `w` from the base and the elbow's direction `elbow`
-    /// (`u(θ2)`) keeps every angle within its limit.
+    /// (`u(θ2)`) keeps every angle within its limit: `θ2` on `elbow`, `θ1` on the proximal
+    /// link's direction `w·conj(l1 + l2·u(θ2))`, and `ψ` on the distal link's, their product
+    /// (`ψ`'s sector turned to the distal link's direction, [`Bounding`]'s `against`).
     fn admits(&self, w: Point, elbow: Point) -> bool {
-        if self.sectors[1].is_some_and(|s| !s.holds(elbow)) {
+        let [theta1, theta2, _] = &self.sectors;
+        if theta2.is_some_and(|s| !s.holds(elbow)) {
             return false;
         }
         let proximal = over(w, Point::new(self.l1, 0.0) + elbow * self.l2);
-        self.keeps(proximal, elbow, 1)
-    }
-
-    /// Whether the pose of directions `proximal` (`u(θ1)`) and `elbow` (`u(θ2)`), of any
-    /// lengths, keeps the angles other than joint `fixed` (0: `θ1`, 1: `θ2`, 2: `ψ`) within
-    /// their limits.
-    fn keeps(&self, proximal: Point, elbow: Point, fixed: usize) -> bool {
-        self.keeps_by(proximal, elbow, fixed, Sector::holds)
-    }
-
-    /// [`keeps`](Self::keeps) with each limit's test `holds`.
-    fn keeps_by(
-        &self,
-        proximal: Point,
-        elbow: Point,
-        fixed: usize,
-        holds: impl Fn(&Sector, Point) -> bool,
-    ) -> bool {
-        let [theta1, theta2, psi] = &self.sectors;
-        (fixed == 0 || theta1.is_none_or(|s| holds(&s, proximal)))
-            && (fixed == 1 || theta2.is_none_or(|s| holds(&s, elbow)))
-            && (fixed == 2
-                || psi.is_none_or(|s| holds(&s, over(-times(proximal, elbow), self.turn))))
+        theta1.is_none_or(|s| s.holds(proximal))
+            && self.distal.is_none_or(|s| s.holds(times(proximal, elbow)))
     }
 
     /// Whether `p`, a point of this finger's candidate circle `kind`, lies on the arc of it
@@ -642,46 +739,27 @@ impl LimitedFinger {
         self.bounds_along_by(kind, p, Sector::holds)
     }
 
-    /// [`bounds_along`](Self::bounds_along) with every limit widened by an angle of sine
-    /// `slack`: `false` only where `p` is that far off the arc.
-    fn bounds_near(&self, kind: LimitCircle, p: Point, slack: f64) -> bool {
-        self.bounds_along_by(kind, p, |s, v| s.holds_near(v, slack))
+    /// [`bounds_along`](Self::bounds_along) with every limit widened by the angle that turns
+    /// the circle's points by `along`: `false` only where `p` is that far off the arc.
+    fn bounds_near(&self, kind: LimitCircle, p: Point, along: f64) -> bool {
+        let b = &self.bounding[kind as usize];
+        let v = p - b.centre;
+        let slack = along / b.radius;
+        let scaled = slack * v.norm();
+        b.sectors
+            .iter()
+            .all(|s| s.is_none_or(|s| s.holds_near_scaled(v, slack, scaled)))
     }
 
-    /// [`bounds_along`](Self::bounds_along) with each limit's test `holds`.
+    /// [`bounds_along`](Self::bounds_along) with each limit's test `holds`: the direction from
+    /// the circle's centre in its [`Bounding`]'s sectors.
     fn bounds_along_by(
         &self,
         kind: LimitCircle,
         p: Point,
         holds: impl Fn(&Sector, Point) -> bool + Copy,
     ) -> bool {
-        let w = p + self.offset - self.base;
-        let (a, b) = (self.l1, self.l2);
-        let [theta1, theta2, psi] = &self.sectors;
-        let end = |s: &Option<Sector>, start: bool| s.map(|s| if start { s.from } else { s.to });
-        let keeps = |proximal: Point, elbow: Point, fixed: usize| {
-            self.keeps_by(proximal, elbow, fixed, holds)
-        };
-        let elbow_at = |elbow: Point| keeps(over(w, Point::new(a, 0.0) + elbow * b), elbow, 1);
-        match kind {
-            LimitCircle::Stretched => elbow_at(Point::new(1.0, 0.0)),
-            LimitCircle::Folded => elbow_at(Point::new(-1.0, 0.0)),
-            LimitCircle::ElbowAtStart | LimitCircle::ElbowAtEnd => {
-                end(theta2, kind == LimitCircle::ElbowAtStart).is_some_and(elbow_at)
-            }
-            LimitCircle::ProximalAtStart | LimitCircle::ProximalAtEnd => {
-                end(theta1, kind == LimitCircle::ProximalAtStart)
-                    .is_some_and(|proximal| keeps(proximal, over(w - proximal * a, proximal), 0))
-            }
-            LimitCircle::ContactAtStart | LimitCircle::ContactAtEnd => {
-                end(psi, kind == LimitCircle::ContactAtStart).is_some_and(|contact| {
-                    // The distal link from the contact along `u(ψ + φ)`: `u(θ1 + θ2)` is minus it.
-                    let distal = times(contact, self.turn);
-                    let proximal = w + distal * b;
-                    keeps(proximal, over(-distal, proximal), 2)
-                })
-            }
-        }
+        self.bounding[kind as usize].holds(p, holds)
     }
 }
 
@@ -792,7 +870,7 @@ impl Membership for LimitedMembership<'_> {
         let (finger, kind) = limit_circle_ref(source);
         let f = &self.fingers[finger - 1];
         let along = PROBE * self.tol.length + SPLIT_SLACK * self.tol.scale;
-        f.bounds_near(kind, p, along / f.radius_of(kind))
+        f.bounds_near(kind, p, along)
     }
 
     fn bounds_on_arcs(&self) -> bool {
