@@ -377,6 +377,8 @@ mod tests {
         Arc,
         /// `u + v + 2`: no zero.
         Clear,
+        /// `(u − 0.51)(v − 0.49)`: two curves crossing.
+        Saddle,
         /// `(u − 0.2)·((u − 0.65)² + (v − 0.5)² − 0.04)`: one curve across and a closed one.
         LineAndLoop,
     }
@@ -389,6 +391,7 @@ mod tests {
                 Shape::Circle => (u.shift(-0.5).square() + v.shift(-0.5).square()).shift(-0.04),
                 Shape::Arc => (u.shift(-0.5).square() + v.shift(0.2).square()).shift(-0.25),
                 Shape::Clear => (u + v).shift(2.0),
+                Shape::Saddle => u.shift(-0.51) * v.shift(-0.49),
                 Shape::LineAndLoop => {
                     u.shift(-0.2) * (u.shift(-0.65).square() + v.shift(-0.5).square()).shift(-0.04)
                 }
@@ -429,6 +432,8 @@ mod tests {
         assert_eq!((circle.ends, circle.empty), (0, false));
         let both = zeros(Shape::LineAndLoop).expect("certified");
         assert_eq!((both.ends, both.connected), (2, false));
+        // A saddle on no lattice line: no sub-box round it can be certified.
+        assert_eq!(zeros(Shape::Saddle), None);
         let clear = zeros(Shape::Clear).expect("certified");
         assert!(clear.empty);
     }

@@ -26,7 +26,8 @@ use crate::interval::{Interval, Num, Slope, Trig};
 use crate::loci::{Leg, P2, bound, g_with, in_mode, value};
 
 /// Pieces of the joints' box bounded before a cell is given up (the report's hand at 20°, base
-/// actuation: 64 leaves 3 to 25 cells a mode, the loci 18 ms; 256 leaves 3 to 23, 21 ms).
+/// actuation, 2026-12-18: 64 left 3 to 25 cells a mode, the loci 18 ms; 256 left 3 to 23,
+/// 21 ms; the lattice of `edge_zeros` takes the cells left since).
 const BUDGET: usize = 64;
 
 /// How a cell across a mode's workspace's edge meets the fingers' reach circles.
@@ -224,10 +225,15 @@ pub(crate) enum EdgeZeros {
 
 impl EdgeZeros {
     /// Whether finger `k`'s pose with the object at `p`, in the mode, lies in the box of joints'
-    /// coordinates: a vertex of a drawn curve there (a point of `g = 0` to within rounding) lies
-    /// on the box's one curve, which is then the drawn one, followed through the box to its
-    /// two ends (its boundary, or the edge), and all the cell holds.
-    pub(crate) fn holds_pose(&self, legs: &[Leg], mode: &[i8], p: Point) -> bool {
+    /// coordinates by more than the pose of a point within `close` of `p` can differ from it:
+    /// then a vertex of a drawn curve there (within `close` of a zero of `g`) has that zero on
+    /// the box's one curve, so every zero in the cell is joined, inside the box, to a drawn
+    /// vertex — no branch drawn nowhere is in it. (Between, the drawn curve follows that curve
+    /// unless the follower stopped short: `follow.rs`.) Within `close` the direction `α` moves by
+    /// `close/|w|`, and `cos θ2` by `(2|w|·close + close²)/(2·l1·l2)`, `θ2` by at most
+    /// `√(2Δcos)`; the box is shrunk by twice those on every side but the physical one
+    /// (`θ2 = 0` or `±π`, which the mode's poses cannot cross).
+    pub(crate) fn holds_pose(&self, legs: &[Leg], mode: &[i8], p: Point, close: f64) -> bool {
         let EdgeZeros::OneCurve {
             k,
             alpha,
@@ -252,7 +258,22 @@ impl EdgeZeros {
         let mid = 0.5 * (alpha.lo + alpha.hi);
         let a = w.y.atan2(w.x);
         let a = a + std::f64::consts::TAU * ((mid - a) / std::f64::consts::TAU).round();
-        (alpha.lo..=alpha.hi).contains(&a) && (theta2.lo..=theta2.hi).contains(&t2)
+        let d = w.norm();
+        let by_alpha = 2.0 * close / d + 1e-12;
+        let by_cos = (2.0 * d * close + close * close) / (2.0 * l1 * l2);
+        let by_theta2 = 2.0 * (2.0 * by_cos).sqrt() + 1e-12;
+        let physical = |t: f64| t == 0.0 || t.abs() == std::f64::consts::PI;
+        let lo = if physical(theta2.lo) {
+            theta2.lo
+        } else {
+            theta2.lo + by_theta2
+        };
+        let hi = if physical(theta2.hi) {
+            theta2.hi
+        } else {
+            theta2.hi - by_theta2
+        };
+        (alpha.lo + by_alpha..=alpha.hi - by_alpha).contains(&a) && (lo..=hi).contains(&t2)
     }
 }
 
@@ -261,7 +282,9 @@ impl EdgeZeros {
 /// the box of them holding every pose with the tip in the cell ([`Across::Joints`]), the zero
 /// set shown on a lattice of sub-boxes ([`zeros_on_lattice`]) to be empty or one curve between
 /// two zeros on the box's boundary. The box's poses are a superset of the cell's, so the
-/// cell's zeros are then none, or a part of that one curve.
+/// cell's zeros are then none, or a part of that one curve (its part in the mode's workspace
+/// is connected only where no finger has limits: the box ignores them, so `OneCurve` is given
+/// only then).
 pub(crate) fn edge_zeros(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> EdgeZeros {
     let (k, alpha, theta2) = match across(legs, x, y, mode) {
         Across::Joints {
@@ -278,7 +301,9 @@ pub(crate) fn edge_zeros(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) ->
         [f64::NAN; 4],
     ) {
         Some(z) if z.empty => EdgeZeros::Clear,
-        Some(z) if z.ends == 2 && z.connected => {
+        // With limits, a curve connected in the box could leave the workspace through a limit
+        // and come back in: only the clear box is certain then.
+        Some(z) if z.ends == 2 && z.connected && !legs.iter().any(Leg::limited) => {
             let f = &legs[k].finger;
             let (l1, l2) = (f.l1, f.l2);
             let rho = theta2
@@ -506,9 +531,11 @@ mod tests {
                 else {
                     continue;
                 };
-                if matches!(edge_zeros(&legs, x, y, &mode), EdgeZeros::Unknown) {
+                let zeros = edge_zeros(&legs, x, y, &mode);
+                if matches!(zeros, EdgeZeros::Unknown) {
                     continue;
                 }
+                let one_curve = matches!(zeros, EdgeZeros::OneCurve { .. });
                 let field = InJoints {
                     legs: &legs,
                     k,
@@ -538,10 +565,14 @@ mod tests {
                     .filter(|&t| ring[t] != ring[(t + 1) % ring.len()])
                     .count();
                 let components = sign_components(&samples);
-                assert!(
-                    (changes == 0 && components == 1) || (changes == 2 && components == 2),
-                    "cell ({i}, {j}) of {mode:?}: {changes} sign changes round its box \
-                     of joints' coordinates, {components} pieces of one sign"
+                // Clear: one sign throughout; one curve: two pieces, two changes round.
+                let want = if one_curve { (2, 2) } else { (0, 1) };
+                assert_eq!(
+                    (changes, components),
+                    want,
+                    "cell ({i}, {j}) of {mode:?} ({}): sign changes round its box of joints' \
+                     coordinates, and pieces of one sign",
+                    if one_curve { "one curve" } else { "clear" }
                 );
                 curves += usize::from(changes == 2);
             }
@@ -550,6 +581,50 @@ mod tests {
             certified > 100 && curves > 10,
             "{certified} certified, {curves} with a curve"
         );
+    }
+
+    /// A pose lies in a box of joints' coordinates only well inside it (by the margins a vertex's
+    /// error allows), on every side but the physical one, and with `α` taken a turn either way.
+    #[test]
+    fn a_pose_lies_in_a_box_of_joints_coordinates_well_inside_it() {
+        let (legs, _) = report_hand_base_actuated();
+        let f = legs[0].finger;
+        let (l1, l2) = (f.l1, f.l2);
+        let rho = |t2: f64| (l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * t2.cos()).sqrt();
+        // The object's position putting finger 1's tip at direction `a`, elbow `t2`.
+        let at = |a: f64, t2: f64| f.base + Point::new(a.cos(), a.sin()) * rho(t2) - f.offset;
+        let pi = std::f64::consts::PI;
+        let close = 1e-10;
+        for s in [1i8, -1] {
+            let mode = [s, 1, 1];
+            // Across `α = ±π`, and up to the stretched finger (`θ2 = 0`, physical).
+            let theta2 = if s > 0 {
+                Interval { lo: 0.0, hi: 0.3 }
+            } else {
+                Interval { lo: -0.3, hi: 0.0 }
+            };
+            let one = EdgeZeros::OneCurve {
+                k: 0,
+                alpha: Interval {
+                    lo: pi - 0.01,
+                    hi: pi + 0.01,
+                },
+                theta2,
+                hull: (Interval::ALL, Interval::ALL),
+            };
+            let sf = f64::from(s);
+            let holds = |a: f64, t2: f64| one.holds_pose(&legs, &mode, at(a, t2), close);
+            assert!(holds(pi, 0.15 * sf));
+            assert!(holds(-pi + 0.005, 0.15 * sf), "a turn on");
+            assert!(holds(pi, 0.0), "on the physical side");
+            assert!(!holds(pi + 0.02, 0.15 * sf), "beyond α's end");
+            assert!(
+                !holds(pi + 0.01 - 1e-11, 0.15 * sf),
+                "within the margin of α's end"
+            );
+            assert!(!holds(pi, 0.3 * sf - 1e-9), "within the margin of θ2's end");
+            assert!(holds(pi, 0.29 * sf));
+        }
     }
 
     #[test]

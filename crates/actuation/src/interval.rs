@@ -134,7 +134,7 @@ impl Interval {
 
 impl Interval {
     /// The least and the greatest of the four products of the ends, each rounded to nearest
-    /// and not widened (for [`Interval::sum_of_products`]); `None` if an end is infinite.
+    /// and not widened (for [`Interval::dot`]); `None` if an end is infinite.
     #[inline]
     fn product_ends(self, o: Interval) -> Option<(f64, f64)> {
         if !(self.finite() && o.finite()) {

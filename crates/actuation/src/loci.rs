@@ -95,9 +95,11 @@ pub struct ModeLoci {
     #[serde(skip)]
     pub uncertain: Vec<[f64; 4]>,
     /// Cells across the mode's workspace's edge (a corner outside it) in which a zero of `g`
-    /// could not be ruled out: the traced curves are followed into them (`follow.rs`), but a
-    /// branch lying wholly within them could be missed. (Interval bounds cannot clear them: at
-    /// a stretched or folded finger the elbow's `√h²` has an unbounded derivative.)
+    /// could not be ruled out, nor shown to lie on a drawn curve (in the crossing finger's
+    /// joints' coordinates, `edge.rs`): the traced curves are followed into them
+    /// (`follow.rs`), but a branch lying wholly within them could be missed. (Interval bounds in
+    /// the position cannot clear them: at a stretched or folded finger the elbow's `√h²` has an
+    /// unbounded derivative.)
     pub edge: usize,
     /// Those cells, as [`ModeLoci::uncertain`].
     #[serde(skip)]
@@ -172,6 +174,12 @@ impl<T: Num> P2<T> {
 }
 
 impl Leg {
+    /// Whether the finger has a joint or contact limit.
+    pub(crate) fn limited(&self) -> bool {
+        let l = &self.finger.limits;
+        l.theta1.is_some() || l.theta2.is_some() || l.psi.is_some()
+    }
+
     /// The elbow for the tip at `b` in `mode` (`1`: `θ2 > 0`); `None` if the tip certainly
     /// cannot reach `b`.
     pub(crate) fn elbow<T: Num>(&self, b: P2<T>, mode: i8) -> Option<P2<T>> {
@@ -827,24 +835,24 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         [x.lo, y.lo, x.hi, y.hi]
     };
     // Each is seen in the joints' coordinates of the finger whose reach crosses it (`edge.rs`):
-    // clear, or every zero in it on one curve. A cell of one curve holds only a drawn curve
-    // where a vertex of one lies in it or in its box of joints' coordinates; the others are
-    // counted, as `edge_traced` where a curve is drawn through them, as `edge` where not.
+    // clear, or every zero in it on one curve. A cell of one curve holds no branch drawn
+    // nowhere where a drawn vertex's pose lies well inside its box of joints' coordinates; the
+    // others are counted, as `edge_traced` where a curve is drawn through them, as `edge`
+    // where not.
     let vertices: Vec<Point> = curves.iter().flatten().copied().collect();
     let (drawn_across, edge): (Vec<_>, Vec<_>) = edge
         .into_par_iter()
         .filter(|&(i, j)| {
             let (x, y) = square.cells(i as f64, j as f64, 1.0);
-            let drawn = traced.contains(&(i, j));
-            if !drawn && edge_clears(legs, x, y, &mode) {
+            if !traced.contains(&(i, j)) && edge_clears(legs, x, y, &mode) {
                 return false;
             }
             match edge_zeros(legs, x, y, &mode) {
                 EdgeZeros::Clear => false,
                 EdgeZeros::Unknown => true,
-                one @ EdgeZeros::OneCurve { .. } => {
-                    !drawn && !vertices.iter().any(|&p| one.holds_pose(legs, &mode, p))
-                }
+                one @ EdgeZeros::OneCurve { .. } => !vertices
+                    .iter()
+                    .any(|&p| one.holds_pose(legs, &mode, p, close)),
             }
         })
         .partition(|c| traced.contains(c));

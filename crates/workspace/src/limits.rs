@@ -546,8 +546,7 @@ impl LimitedFinger {
                 ],
             )
         };
-        let proximal =
-            |c: Point| at(base + c * a, b, [rotated(theta2, c), rotated(psi, against)]);
+        let proximal = |c: Point| at(base + c * a, b, [rotated(theta2, c), rotated(psi, against)]);
         let contact = |c: Point| {
             let distal = times(c, turn);
             at(
