@@ -16,8 +16,6 @@ pub(crate) type Gradient = (Interval, Interval);
 pub(crate) trait Field {
     /// An enclosure of the value at `(u, v)`.
     fn at_point(&self, u: f64, v: f64) -> Option<Interval>;
-    /// The value at `(u, v)` in floating point (its sign is a lattice point's).
-    fn value(&self, u: f64, v: f64) -> Option<f64>;
     /// A bound over the box `u × v`, with the gradient's enclosure it used (`None` where a
     /// bound without it sufficed).
     fn bound(&self, u: Interval, v: Interval) -> Option<(Interval, Option<Gradient>)>;
@@ -258,6 +256,8 @@ struct Lattice<'a, F: Field> {
     /// Lattice points a side: `2^LATTICE + 1`.
     side: usize,
     values: Vec<f64>,
+    /// Whether each point's sign has been made certain (by [`Lattice::at`]).
+    checked: Vec<bool>,
 }
 
 impl<'a, F: Field> Lattice<'a, F> {
@@ -274,6 +274,7 @@ impl<'a, F: Field> Lattice<'a, F> {
             u,
             v,
             side,
+            checked: vec![false; values.len()],
             values,
         }
     }
@@ -302,15 +303,29 @@ impl<'a, F: Field> Lattice<'a, F> {
         )
     }
 
-    /// The value at lattice point `(r, c)`; `None` where it is zero or not defined (a sign the
-    /// certificate cannot use).
+    /// The value at lattice point `(r, c)`, of a certain sign: the enclosure there
+    /// ([`Field::at_point`]) excludes zero, and the value is its middle (a corner's value given,
+    /// where the enclosure agrees in sign); `None` where the sign is not certain or the value not
+    /// defined (a sign the certificate cannot use).
     fn at(&mut self, r: usize, c: usize) -> Option<f64> {
         let k = r * self.side + c;
-        if self.values[k].is_nan() {
+        if !self.checked[k] {
+            self.checked[k] = true;
             let (u, v) = (self.coordinate(self.u, c), self.coordinate(self.v, r));
-            self.values[k] = self.field.value(u, v).unwrap_or(f64::INFINITY);
+            let given = self.values[k];
+            self.values[k] = match self.field.at_point(u, v) {
+                Some(i) if i.lo > 0.0 || i.hi < 0.0 => {
+                    let middle = 0.5 * (i.lo + i.hi);
+                    if given.is_nan() || (given > 0.0) == (middle > 0.0) {
+                        middle
+                    } else {
+                        f64::INFINITY
+                    }
+                }
+                _ => f64::INFINITY,
+            };
         }
-        Some(self.values[k]).filter(|v| *v != 0.0 && v.is_finite())
+        Some(self.values[k]).filter(|v| v.is_finite())
     }
 
     /// The segments of the finest lattice round the sub-box at `(r, c)` of side `size`
@@ -402,9 +417,6 @@ mod tests {
     impl Field for Shape {
         fn at_point(&self, u: f64, v: f64) -> Option<Interval> {
             Some(self.of(Interval::point(u), Interval::point(v)))
-        }
-        fn value(&self, u: f64, v: f64) -> Option<f64> {
-            Some(self.of(u, v))
         }
         fn bound(&self, u: Interval, v: Interval) -> Option<(Interval, Option<Gradient>)> {
             let plain = self.of(u, v);

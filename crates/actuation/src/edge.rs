@@ -21,6 +21,7 @@
 
 use handsynth_workspace::Point;
 
+use crate::ball::Ball;
 use crate::certify::{Field, Gradient, zeros_on_lattice};
 use crate::interval::{Interval, Num, Slope, Trig};
 use crate::loci::{Leg, P2, bound, g_with, in_mode, value};
@@ -337,19 +338,7 @@ struct InJoints<'a> {
 
 impl Field for InJoints<'_> {
     fn at_point(&self, u: f64, v: f64) -> Option<Interval> {
-        let all = (Interval::ALL, Interval::ALL);
-        g_in_joints(
-            self.legs,
-            self.k,
-            Interval::point(u),
-            Interval::point(v),
-            self.mode,
-            all,
-        )
-    }
-    fn value(&self, u: f64, v: f64) -> Option<f64> {
-        let all = (Interval::ALL, Interval::ALL);
-        g_in_joints(self.legs, self.k, u, v, self.mode, all)
+        joints_point_value(self.legs, self.k, u, v, self.mode)
     }
     fn bound(&self, u: Interval, v: Interval) -> Option<(Interval, Option<Gradient>)> {
         let all = (Interval::ALL, Interval::ALL);
@@ -401,14 +390,7 @@ fn bound_in_joints(
     let (sa, st) = Slope::variables(alpha, theta2);
     let slope = g_in_joints(legs, k, sa, st, mode, cell)?;
     let (am, tm) = (0.5 * (alpha.lo + alpha.hi), 0.5 * (theta2.lo + theta2.hi));
-    let Some(at_middle) = g_in_joints(
-        legs,
-        k,
-        Interval::point(am),
-        Interval::point(tm),
-        mode,
-        (Interval::ALL, Interval::ALL),
-    ) else {
+    let Some(at_middle) = joints_point_value(legs, k, am, tm, mode) else {
         return Some(plain);
     };
     let centred = at_middle
@@ -418,6 +400,27 @@ fn bound_in_joints(
         lo: centred.lo.max(plain.lo),
         hi: centred.hi.min(plain.hi),
     })
+}
+
+/// An enclosure of `g` at the pose `α`, `θ2` of finger `k` (in [`Ball`]s, as
+/// [`point_value`](crate::loci::point_value)), wherever the object then is.
+fn joints_point_value(
+    legs: &[Leg],
+    k: usize,
+    alpha: f64,
+    theta2: f64,
+    mode: &[i8],
+) -> Option<Interval> {
+    let all = (Interval::ALL, Interval::ALL);
+    g_in_joints(
+        legs,
+        k,
+        Ball::constant(alpha),
+        Ball::constant(theta2),
+        mode,
+        all,
+    )
+    .map(Ball::hull)
 }
 
 /// `g` with finger `k`'s pose given by `α` and `θ2`, in numbers of kind `T`; `None` as for
@@ -536,16 +539,13 @@ mod tests {
                     continue;
                 }
                 let one_curve = matches!(zeros, EdgeZeros::OneCurve { .. });
-                let field = InJoints {
-                    legs: &legs,
-                    k,
-                    mode: &mode,
-                };
                 let n = 97;
                 let at = |a: usize, b: usize| {
                     let u = alpha.lo + (alpha.hi - alpha.lo) * a as f64 / (n - 1) as f64;
                     let v = theta2.lo + (theta2.hi - theta2.lo) * b as f64 / (n - 1) as f64;
-                    field.value(u, v).filter(|g| *g != 0.0).map(|g| g > 0.0)
+                    g_in_joints(&legs, k, u, v, &mode, (Interval::ALL, Interval::ALL))
+                        .filter(|g: &f64| *g != 0.0)
+                        .map(|g| g > 0.0)
                 };
                 let samples: Vec<Vec<Option<bool>>> =
                     (0..n).map(|a| (0..n).map(|b| at(a, b)).collect()).collect();

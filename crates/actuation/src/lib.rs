@@ -21,6 +21,7 @@
 //! | the singularity-free workspace about a pose: its area (Green's theorem), error bound and outline | [`singularity_free`] → [`SingularityFree`] |
 //! | bad input | [`ActuationError`], [`FreeError`] |
 
+mod ball;
 mod certify;
 mod dexterity;
 mod edge;

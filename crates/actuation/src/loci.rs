@@ -38,6 +38,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
 
+use crate::ball::Ball;
 use crate::certify::{
     Field, Gradient, crossing_is_simple, monotone_clears, root, zeros_on_lattice,
 };
@@ -352,13 +353,41 @@ pub(crate) fn value(legs: &[Leg], p: Point, mode: &[i8]) -> Option<f64> {
 /// `g` at the centre of the box `x × y`, in intervals, moments about it.
 fn centre_value(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Interval> {
     let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
+    point_value(legs, cx, cy, mode)
+}
+
+/// Whether `g` at `p` is certainly of the sign `positive` (its enclosure there excludes zero).
+fn sign_is(legs: &[Leg], p: Point, mode: &[i8], positive: bool) -> bool {
+    point_value(legs, p.x, p.y, mode)
+        .is_some_and(|v| if positive { v.lo > 0.0 } else { v.hi < 0.0 })
+}
+
+/// Whether the signs of `g` at the corners of cell `(i, j)`, `corner` (taken in floating point,
+/// as marching squares takes them), are certain.
+fn corners_certain(
+    legs: &[Leg],
+    square: &Square,
+    (i, j): (usize, usize),
+    mode: &[i8],
+    corner: [f64; 4],
+) -> bool {
+    [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+        .iter()
+        .zip(corner)
+        .all(|(&(a, b), v)| sign_is(legs, square.corner(a, b), mode, v > 0.0))
+}
+
+/// An enclosure of `g` at `(x, y)`, moments about it: in [`Ball`]s (a point's rounding bounded
+/// for a third of intervals' work).
+pub(crate) fn point_value(legs: &[Leg], x: f64, y: f64, mode: &[i8]) -> Option<Interval> {
     g(
         legs,
-        Interval::point(cx),
-        Interval::point(cy),
+        Ball::constant(x),
+        Ball::constant(y),
         mode,
-        Point::new(cx, cy),
+        Point::new(x, y),
     )
+    .map(Ball::hull)
 }
 
 /// Whether `g` certainly has no zero in `x × y`, from `gradient`, an enclosure of its gradient
@@ -441,16 +470,7 @@ pub(crate) struct Plane<'a> {
 
 impl Field for Plane<'_> {
     fn at_point(&self, u: f64, v: f64) -> Option<Interval> {
-        g(
-            self.legs,
-            Interval::point(u),
-            Interval::point(v),
-            self.mode,
-            Point::new(u, v),
-        )
-    }
-    fn value(&self, u: f64, v: f64) -> Option<f64> {
-        value(self.legs, Point::new(u, v), self.mode)
+        point_value(self.legs, u, v, self.mode)
     }
     fn bound(&self, u: Interval, v: Interval) -> Option<(Interval, Option<Gradient>)> {
         bound_with_gradient(self.legs, u, v, self.mode, Start::Plain)
@@ -700,12 +720,14 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             if (0..4).any(|k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0)) {
                 // Drawn; counted unresolved too unless its zero set is shown to be the one curve
                 // drawn (the enclosing node's gradient first, then the cell's own).
+                // (The corners' signs, taken in floating point, made certain where a
+                // certificate uses them.)
                 let own = || gradient_over(legs, x, y, &mode);
-                let simple = parent
-                    .is_some_and(|p| crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g))
-                    || own().is_some_and(|p| {
-                        crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g)
-                    })
+                let simple = ((parent.is_some_and(|p| {
+                    crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g)
+                }) || own().is_some_and(|p| {
+                    crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g)
+                })) && corners_certain(legs, square, (i, j), &mode, g))
                     || simple_in_sub_cells(legs, square, (i, j), &mode, g);
                 return if simple {
                     Verdict::Crossed
@@ -714,17 +736,19 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
                 };
             }
             let at_centre = centre_value(legs, x, y, &mode);
-            if parent.is_some_and(|p| {
-                clears_with(x, y, p, at_centre)
-                    || monotone_clears(&Plane { legs, mode: &mode }, x, y, p)
-            }) {
+            // Monotonicity needs the corners' one sign certain.
+            let monotone = |p: Gradient| {
+                monotone_clears(&Plane { legs, mode: &mode }, x, y, p)
+                    && corners_certain(legs, square, (i, j), &mode, g)
+            };
+            if parent.is_some_and(|p| clears_with(x, y, p, at_centre) || monotone(p)) {
                 return Verdict::Clear;
             }
             let clear = match bound_with_gradient(legs, x, y, &mode, Start::Gradient(at_centre)) {
                 None => true,
                 Some((g, _)) if !g.holds_zero() => true,
                 Some((_, own)) => {
-                    own.is_some_and(|p| monotone_clears(&Plane { legs, mode: &mode }, x, y, p))
+                    own.is_some_and(monotone)
                         || cleared(legs, square, (i, j), &mode, g[0] > 0.0, own.or(parent))
                 }
             };
@@ -1048,10 +1072,12 @@ fn cleared(
         (x, y + 0.5, 0.5, 1, own),
         (x + 0.5, y + 0.5, 0.5, 1, own),
     ];
+    let at = |x: f64, y: f64| square.corner(0, 0) + Point::new(x, y) * square.cell;
     let of_sign = |x: f64, y: f64| {
-        let p = square.corner(0, 0) + Point::new(x, y) * square.cell;
-        value(legs, p, mode).is_some_and(|v| v != 0.0 && (v > 0.0) == positive)
+        value(legs, at(x, y), mode).is_some_and(|v| v != 0.0 && (v > 0.0) == positive)
     };
+    // Monotonicity needs the sub-cell's corners' one sign certain.
+    let certain = |x: f64, y: f64| sign_is(legs, at(x, y), mode, positive);
     while let Some((x, y, size, level, parent)) = stack.pop() {
         let corners = [(x, y), (x + size, y), (x, y + size), (x + size, y + size)];
         if !corners.iter().all(|&(a, b)| of_sign(a, b)) {
@@ -1068,7 +1094,9 @@ fn cleared(
             Some((g, _)) if !g.holds_zero() => continue,
             Some((_, gradient)) => gradient,
         };
-        if gradient.is_some_and(|d| monotone_clears(&Plane { legs, mode }, bx, by, d)) {
+        if gradient.is_some_and(|d| monotone_clears(&Plane { legs, mode }, bx, by, d))
+            && corners.iter().all(|&(a, b)| certain(a, b))
+        {
             continue;
         }
         if level == REFINE {
