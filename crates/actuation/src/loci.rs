@@ -645,12 +645,9 @@ impl Square {
 /// Whether the object at `p` is in `mode`'s workspace: every finger reaches it in its mode,
 /// within its limits.
 pub(crate) fn in_mode(legs: &[Leg], p: Point, mode: &[i8]) -> bool {
-    legs.iter().zip(mode).all(|(leg, &s)| {
-        leg.finger.solutions(p, 0.0).is_some_and(|[b, a]| {
-            let pose = if s > 0 { b } else { a };
-            leg.finger.allows(pose, 0.0)
-        })
-    })
+    legs.iter()
+        .zip(mode)
+        .all(|(leg, &s)| leg.finger.reaches_in_mode(p, s))
 }
 
 /// The loci of one mode over `square`.

@@ -703,6 +703,18 @@ impl LimitedFinger {
     /// `ψ`'s along `−u(θ1)·u(θ2)·conj(u(φ))`, each tested by [`Sector::holds`]. One square root
     /// and no trigonometry; the same decisions as the angles', but for rounding.
     fn reaches_exactly(&self, p: Point) -> bool {
+        self.reaches_with(p, &[1.0, -1.0])
+    }
+
+    /// Whether the tip reaches `P + R(φ)p` within the limits in working mode `sign` (`θ2 ≥ 0`
+    /// where positive, `θ2 ≤ 0` where negative), exactly: [`reaches`](Self::reaches)' test by
+    /// directions for that elbow alone.
+    pub fn reaches_in_mode(&self, p: Point, sign: i8) -> bool {
+        self.reaches_with(p, &[f64::from(sign.signum())])
+    }
+
+    /// Whether some elbow of `signs` (`±1`: the sign of `sin θ2`) reaches `p` within the limits.
+    fn reaches_with(&self, p: Point, signs: &[f64]) -> bool {
         let w = p + self.offset - self.base;
         let d2 = w.dot(w);
         let (a, b) = (self.l1, self.l2);
@@ -711,7 +723,9 @@ impl LimitedFinger {
         }
         let cos2 = ((d2 - a * a - b * b) / (2.0 * a * b)).clamp(-1.0, 1.0);
         let sin2 = (1.0 - cos2 * cos2).max(0.0).sqrt();
-        self.admits(w, Point::new(cos2, sin2)) || self.admits(w, Point::new(cos2, -sin2))
+        signs
+            .iter()
+            .any(|&s| self.admits(w, Point::new(cos2, s * sin2)))
     }
 
     /// Whether the pose with the tip at `w` from the base and the elbow's direction `elbow`
@@ -1282,6 +1296,16 @@ mod tests {
                 None => false,
             };
             assert_eq!(f.reaches(p, None), want, "{f:?} at {p:?}");
+            // And each working mode alone: elbow b (`θ2 ≥ 0`) first in `solutions`.
+            let poses = f.solutions(p, 0.0);
+            for (k, sign) in [1i8, -1].into_iter().enumerate() {
+                let in_mode = poses.is_some_and(|q| f.allows(q[k], 0.0));
+                assert_eq!(
+                    f.reaches_in_mode(p, sign),
+                    in_mode,
+                    "{f:?} at {p:?}, mode {sign}"
+                );
+            }
             checked += 1;
             reached += usize::from(want);
         }
