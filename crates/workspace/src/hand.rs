@@ -428,7 +428,25 @@ pub fn in_range(value: f64) -> bool {
     value == 0.0 || (1.0 / MAGNITUDE..=MAGNITUDE).contains(&value.abs())
 }
 
-fn positive(field: &str, value: f64) -> Result<f64, HandError> {
+/// A field's name in an error: a literal, or made only when the value is bad (a hand is
+/// checked once a design in sweeps: its names are formatted only for the message).
+trait FieldName {
+    fn name(self) -> String;
+}
+
+impl FieldName for &str {
+    fn name(self) -> String {
+        self.to_owned()
+    }
+}
+
+impl<F: FnOnce() -> String> FieldName for F {
+    fn name(self) -> String {
+        self()
+    }
+}
+
+fn positive(field: impl FieldName, value: f64) -> Result<f64, HandError> {
     let expected = if !(value.is_finite() && value > 0.0) {
         "a positive finite length"
     } else if !in_range(value) {
@@ -437,7 +455,7 @@ fn positive(field: &str, value: f64) -> Result<f64, HandError> {
         return Ok(value);
     };
     Err(HandError::BadLength {
-        field: field.to_owned(),
+        field: field.name(),
         value,
         expected,
     })
@@ -452,25 +470,25 @@ fn non_negative(field: &str, value: f64) -> Result<f64, HandError> {
         return Ok(value);
     };
     Err(HandError::BadLength {
-        field: field.to_owned(),
+        field: field.name(),
         value,
         expected,
     })
 }
 
-fn finite(field: &str, value: f64) -> Result<f64, HandError> {
+fn finite(field: impl FieldName, value: f64) -> Result<f64, HandError> {
     if value.is_finite() && value.abs() <= MAGNITUDE {
         Ok(value)
     } else {
         Err(HandError::BadCoordinate {
-            field: field.to_owned(),
+            field: field.name(),
             value,
         })
     }
 }
 
 /// A limit `[lo, hi]`, degrees: finite, `lo ≤ hi`, at most a turn wide.
-fn limit(field: &str, [lo, hi]: Point2) -> Result<(), HandError> {
+fn limit(field: impl FieldName, [lo, hi]: Point2) -> Result<(), HandError> {
     let expected =
         if !(lo.is_finite() && hi.is_finite() && lo.abs() <= MAGNITUDE && hi.abs() <= MAGNITUDE) {
             "finite angles in degrees, of magnitude at most 1e100"
@@ -482,7 +500,7 @@ fn limit(field: &str, [lo, hi]: Point2) -> Result<(), HandError> {
             return Ok(());
         };
     Err(HandError::BadLimit {
-        field: field.to_owned(),
+        field: field.name(),
         lo,
         hi,
         expected,
@@ -521,13 +539,13 @@ impl PlanarHand {
                 return Err(HandError::NoLinks { finger: n });
             }
             for (k, &l) in f.links.iter().enumerate() {
-                positive(&format!("finger {n} links[{k}]"), l)?;
+                positive(|| format!("finger {n} links[{k}]"), l)?;
             }
             for (k, &v) in f.base.iter().enumerate() {
-                finite(&format!("finger {n} base[{k}]"), v)?;
+                finite(|| format!("finger {n} base[{k}]"), v)?;
             }
             for (k, &v) in f.contact.iter().enumerate() {
-                finite(&format!("finger {n} contact[{k}]"), v)?;
+                finite(|| format!("finger {n} contact[{k}]"), v)?;
             }
             if let Some(limits) = &f.joint_limits_deg {
                 if limits.len() != f.links.len() {
@@ -538,11 +556,11 @@ impl PlanarHand {
                     });
                 }
                 for (k, &l) in limits.iter().enumerate() {
-                    limit(&format!("finger {n} joint_limits_deg[{k}]"), l)?;
+                    limit(|| format!("finger {n} joint_limits_deg[{k}]"), l)?;
                 }
             }
             if let Some(l) = f.contact_limits_deg {
-                limit(&format!("finger {n} contact_limits_deg"), l)?;
+                limit(|| format!("finger {n} contact_limits_deg"), l)?;
             }
             if let Some(driven) = &f.actuated {
                 if let Some(k) = (1..driven.len()).find(|&k| driven[..k].contains(&driven[k])) {
