@@ -453,6 +453,8 @@ pub(crate) struct Parts<'a> {
     splits: &'a mut [Split],
     count: &'a mut [usize],
     on: &'a mut [usize],
+    /// For at most 64 circles, each one's partners in named tangencies, as bits.
+    partners: &'a mut [u64],
     at: &'a mut [u16],
     packed: &'a mut [u64],
     angles: &'a mut [f64],
@@ -476,6 +478,7 @@ pub(crate) struct Stack<const C: usize, const S: usize> {
     splits: [[Split; S]; C],
     count: [usize; C],
     on: [usize; C],
+    partners: [u64; C],
     at: [u16; S],
     packed: [u64; S],
     angles: [f64; S],
@@ -495,6 +498,7 @@ impl<const C: usize, const S: usize> Stack<C, S> {
             splits: [[Split::NONE; S]; C],
             count: [0; C],
             on: [0; C],
+            partners: [0; C],
             at: [0; S],
             packed: [0; S],
             angles: [0.0; S],
@@ -515,6 +519,7 @@ impl<const C: usize, const S: usize> Storage for Stack<C, S> {
             splits: &mut self.splits.as_flattened_mut()[..m * S],
             count: &mut self.count[..m],
             on: &mut self.on[..m],
+            partners: &mut self.partners[..m],
             at: &mut self.at[..],
             packed: &mut self.packed[..],
             angles: &mut self.angles[..],
@@ -535,6 +540,7 @@ pub(crate) struct Heap {
     splits: Vec<Split>,
     count: Vec<usize>,
     on: Vec<usize>,
+    partners: Vec<u64>,
     at: Vec<u16>,
     packed: Vec<u64>,
     angles: Vec<f64>,
@@ -552,6 +558,7 @@ impl Storage for Heap {
         self.splits.resize(m * s, Split::NONE);
         self.count.resize(m, 0);
         self.on.resize(m, 0);
+        self.partners.resize(m, 0);
         self.at.resize(s, 0);
         self.packed.resize(s, 0);
         self.angles.resize(s, 0.0);
@@ -566,6 +573,7 @@ impl Storage for Heap {
             splits: &mut self.splits,
             count: &mut self.count,
             on: &mut self.on,
+            partners: &mut self.partners,
             at: &mut self.at,
             packed: &mut self.packed,
             angles: &mut self.angles,
@@ -643,6 +651,7 @@ fn arrange_in<C: Collector>(
         splits,
         count,
         on,
+        partners,
         at,
         packed,
         angles,
@@ -739,7 +748,14 @@ fn arrange_in<C: Collector>(
             .then(|| (group[t.first], group[t.second], t.point))
             .filter(|&(a, b, _)| a != b)
     };
+    // Which pairs of groups are named, as bits (for at most 64 circles; else found by a scan).
+    let bits = m <= 64;
+    partners.fill(0);
     for (a, b, p) in tangencies.iter().filter_map(touching) {
+        if bits {
+            partners[a] |= 1 << b;
+            partners[b] |= 1 << a;
+        }
         collector.vertex(p);
         for (k, other) in [(a, b), (b, a)] {
             if wanted(k) {
@@ -751,10 +767,14 @@ fn arrange_in<C: Collector>(
     for i in (0..m).filter(|&i| leader(i)) {
         for j in (0..i).filter(|&j| leader(j)) {
             let named = || {
-                tangencies
-                    .iter()
-                    .filter_map(touching)
-                    .any(|(a, b, _)| (a, b) == (i, j) || (a, b) == (j, i))
+                if bits {
+                    partners[i] >> j & 1 == 1
+                } else {
+                    tangencies
+                        .iter()
+                        .filter_map(touching)
+                        .any(|(a, b, _)| (a, b) == (i, j) || (a, b) == (j, i))
+                }
             };
             if !(wanted(i) || wanted(j)) || !may_meet(&circles[i], &circles[j], tol) || named() {
                 continue;

@@ -30,8 +30,8 @@ use crate::arrangement::{
 };
 use crate::geometry::{Circle, Point};
 use crate::hand::{Annulus, SymmetricHand};
-use crate::limits::{LimitedFinger, LimitedMembership};
-use crate::region::{Membership, Side};
+use crate::limits::{LimitedFinger, LimitedMembership, limited_tangencies};
+use crate::region::{Membership, Side, Tangency};
 use crate::tolerance::Tolerance;
 #[cfg(test)]
 use crate::workspace::classify;
@@ -86,6 +86,7 @@ fn area_of(
 #[derive(Default)]
 pub struct AreaKernel {
     circles: Vec<Circle>,
+    tangencies: Vec<Tangency>,
     heap: Heap,
 }
 
@@ -112,11 +113,13 @@ impl AreaKernel {
         self.circles.clear();
         self.circles
             .extend(fingers.iter().flat_map(LimitedFinger::circles));
+        self.tangencies.clear();
+        limited_tangencies(fingers, &mut self.tangencies);
         let origin = self.circles.first().map_or(Point::default(), |c| c.center);
         let mut sum = AreaSum::new(origin, tol);
         arrange(
             &self.circles,
-            &[],
+            &self.tangencies,
             &membership,
             tol,
             &mut self.heap,

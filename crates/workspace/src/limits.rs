@@ -40,7 +40,7 @@ use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
 use crate::hand::{HandError, PlanarHand};
 use crate::interference::settle;
-use crate::region::{Membership, Side, deepest_point, trace};
+use crate::region::{Membership, Side, Tangency, deepest_point, trace_with};
 use crate::tolerance::Tolerance;
 use crate::workspace::{
     CircleKind, CircleRef, Outcome, RuledOut, Witness, Workspace, classify_traced, witness_at,
@@ -638,6 +638,47 @@ impl LimitedFinger {
         ]
     }
 
+    /// The pairs of its candidate circles that touch by construction, and where: a proximal or
+    /// contact limit's circle touches the stretched one (`θ2 = 0`) and the folded one
+    /// (`θ2 = π`) at the corner of the joints' domain where that edge meets them. The proximal
+    /// one at `c` is `l2` about `E + l1·u(c)`, `l1` from the centre of the others (`E`): it
+    /// touches them at `E + (l1 ± l2)·u(c)`. The contact one at `c` is `l1` about
+    /// `E − l2·u(c + φ)`, `l2` from `E`: at `E ∓ (l1 ± l2)·u(c + φ)`, that is
+    /// `E − (l1 + l2)·u(c + φ)` and `E + (l1 − l2)·u(c + φ)`. Computed, such circles meet at two
+    /// points a root of rounding apart or not at all; named, the engine splits both at the
+    /// corner (see [`Tangency`]).
+    pub fn tangencies(&self, mut each: impl FnMut(LimitCircle, LimitCircle, Point)) {
+        let circles = self.circles();
+        let live = |kind: LimitCircle| circles[kind as usize].radius > 0.0;
+        let (a, b) = (self.l1, self.l2);
+        let at = |direction: Point, r: f64| self.base + direction * r - self.offset;
+        let [theta1, _, psi] = self.sectors;
+        let mut touch = |p: LimitCircle, q: LimitCircle, point: Point| {
+            if live(p) && live(q) {
+                each(p, q, point);
+            }
+        };
+        if let Some(s) = theta1 {
+            for (c, kind) in [
+                (s.from, LimitCircle::ProximalAtStart),
+                (s.to, LimitCircle::ProximalAtEnd),
+            ] {
+                touch(kind, LimitCircle::Stretched, at(c, a + b));
+                touch(kind, LimitCircle::Folded, at(c, a - b));
+            }
+        }
+        if let Some(s) = psi {
+            for (c, kind) in [
+                (s.from, LimitCircle::ContactAtStart),
+                (s.to, LimitCircle::ContactAtEnd),
+            ] {
+                let distal = times(c, self.turn);
+                touch(kind, LimitCircle::Stretched, at(distal, -(a + b)));
+                touch(kind, LimitCircle::Folded, at(distal, a - b));
+            }
+        }
+    }
+
     /// The two inverse-kinematics solutions `(θ1, θ2)` that put the tip at `P + R(φ)p`
     /// (`θ2 ≥ 0` first — elbow b; the witness's poses, from [`inverse`](crate::inverse), put
     /// elbow a, `θ2 ≤ 0`, first), or `None` if it is out of reach by more than `reach_slack`.
@@ -987,6 +1028,20 @@ pub fn limited_circles(fingers: &[LimitedFinger]) -> Vec<Circle> {
     fingers.iter().flat_map(LimitedFinger::circles).collect()
 }
 
+/// Every finger's pairs of candidate circles that touch by construction, appended to `out`
+/// (indices as [`limited_circles`]'): [`LimitedFinger::tangencies`].
+pub fn limited_tangencies(fingers: &[LimitedFinger], out: &mut Vec<Tangency>) {
+    for (k, f) in fingers.iter().enumerate() {
+        f.tangencies(|a, b, point| {
+            out.push(Tangency {
+                first: k * CIRCLES + a as usize,
+                second: k * CIRCLES + b as usize,
+                point,
+            })
+        });
+    }
+}
+
 /// [`constant_orientation`](crate::constant_orientation) of a hand with limits: in the hand's
 /// own frame, traced over every finger's candidate circles with [`LimitedMembership`]; the
 /// witness is the region's deepest point ([`deepest_point`], to [`DEPTH`] of the hand's size),
@@ -1114,8 +1169,10 @@ pub(crate) fn limited_region(
     tol: &Tolerance,
 ) -> (Outcome, crate::region::ArcRegion, Option<Point>) {
     let circles = limited_circles(fingers);
+    let mut tangencies = Vec::new();
+    limited_tangencies(fingers, &mut tangencies);
     let membership = LimitedMembership::new(fingers, tol);
-    let region = trace(&circles, &membership, tol);
+    let region = trace_with(&circles, &tangencies, &membership, tol);
     classify_traced(region, &circles, &membership, tol)
 }
 
