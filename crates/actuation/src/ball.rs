@@ -189,15 +189,29 @@ mod tests {
             let mut ball = || {
                 let scale = 10f64.powi(rng.random_range(-3..4));
                 let m = rng.random_range(-1.0..1.0) * scale;
-                let r = if rng.random_bool(0.5) {
-                    0.0
-                } else {
-                    rng.random_range(0.0..0.1) * m.abs()
+                // Exact points, small balls, and balls reaching past 0.
+                let r = match rng.random_range(0..3) {
+                    0 => 0.0,
+                    1 => rng.random_range(0.0..0.1) * m.abs(),
+                    _ => rng.random_range(0.0..2.0) * m.abs(),
                 };
                 Ball { m, r }
             };
             let (a, b) = (ball(), ball());
-            let mut inside = |x: Ball| x.m + x.r * rng.random_range(-1.0..=1.0);
+            // Points inside, and half of them at an end (where the radius is all used).
+            let mut inside = |x: Ball| {
+                let t: f64 = if rng.random_bool(0.5) {
+                    rng.random_range(-1.0..=1.0)
+                } else if rng.random_bool(0.5) {
+                    1.0
+                } else {
+                    -1.0
+                };
+                let p = x.m + x.r * t;
+                // (Rounded, an end can fall just outside: then the middle.)
+                let (d, e) = two_sum(p, -x.m);
+                if (d + e).abs() <= x.r { p } else { x.m }
+            };
             let (x, y) = (inside(a), inside(b));
             // Products and sums exactly: `fma` for the product's error.
             let product = (x * y, x.mul_add(y, -(x * y)));
@@ -211,27 +225,35 @@ mod tests {
                 (-3.0 * x, (-3.0f64).mul_add(x, 3.0 * x))
             ));
             assert!(holds(a.shift(0.7), two_sum(x, 0.7)));
-            // The root and the reciprocal: their residuals `s² − x`, `q·x − 1` in exact
-            // arithmetic give the exact value to first order; checked against the ball widened
-            // by that much (far below the radii they must exceed).
+            // The root and the reciprocal in double-double: the rounded value corrected by its
+            // residual (`x − s²` and `1 − q·x`, exact by `fma`), to about 2⁻¹⁰⁵.
             let s = a.sqrt();
             let root = x.max(0.0).sqrt();
-            assert!(
-                (root - s.m).abs() <= s.r,
-                "√{a:?} at {x}: {s:?} against {root}"
-            );
+            let root = if root > 0.0 {
+                (root, (-root).mul_add(root, x.max(0.0)) / (2.0 * root))
+            } else {
+                (0.0, 0.0)
+            };
+            assert!(holds(s, root), "√{a:?} at {x}: {s:?} against {root:?}");
             let q = a.recip();
             if q.r.is_finite() {
+                let r0 = 1.0 / x;
+                let reciprocal = (r0, r0 * (-r0).mul_add(x, 1.0));
                 assert!(
-                    (1.0 / x - q.m).abs() <= q.r,
-                    "1/{a:?} at {x}: {q:?} against {}",
-                    1.0 / x
+                    holds(q, reciprocal),
+                    "1/{a:?} at {x}: {q:?} against {reciprocal:?}"
                 );
+            } else {
+                assert!(a.m.abs() <= a.r, "1/{a:?}: every real only round 0");
             }
             let (sn, cs) = (a.sin(), a.cos());
             assert!((x.sin() - sn.m).abs() <= sn.r);
             assert!((x.cos() - cs.m).abs() <= cs.r);
         }
+        // The product's bound is the exact one at the ends: without its `r·s` it fails.
+        let (a, b) = (Ball { m: 1.0, r: 0.5 }, Ball { m: 2.0, r: 0.5 });
+        assert!(holds(a * b, (1.5 * 2.5, 0.0)));
+        assert!((a * b).r < 1.75 * (1.0 + 1e-12));
         // Every real stays every real, and a ball round 0 has no reciprocal.
         assert_eq!(Ball::ALL * Ball::constant(0.0), Ball::ALL);
         assert_eq!(Ball { m: 0.1, r: 0.2 }.recip(), Ball::ALL);

@@ -21,8 +21,8 @@
 use std::f64::consts::TAU;
 
 use handsynth_workspace::geometry::{Circle, Point};
-use handsynth_workspace::limits::{PROBE, probes_beside};
-use handsynth_workspace::{Arc, Membership, PlanarHand, Side, Tolerance, trace};
+use handsynth_workspace::limits::{PROBE, limited_tangencies, probes_beside};
+use handsynth_workspace::{Arc, Membership, PlanarHand, Side, Tolerance, trace_with};
 use serde::Serialize;
 use thiserror::Error;
 
@@ -454,15 +454,20 @@ fn uncleared_area(legs: &[Leg], mode: &[i8], b: [f64; 4], levels: usize) -> f64 
     }
 }
 
-/// The mode's workspace, traced exactly on every finger's candidate circles.
+/// The mode's workspace, traced exactly on every finger's candidate circles (split where a
+/// limit's circle touches the stretched or folded one by construction, as the workspace's
+/// engine does: `limited_tangencies`).
 fn mode_region(legs: &[Leg], mode: &[i8], tol: &Tolerance) -> handsynth_workspace::ArcRegion {
     let circles: Vec<Circle> = legs.iter().flat_map(|l| l.finger.circles()).collect();
+    let fingers: Vec<_> = legs.iter().map(|l| l.finger).collect();
+    let mut tangencies = Vec::new();
+    limited_tangencies(&fingers, &mut tangencies);
     let membership = ModeMembership {
         legs,
         mode,
         probe: PROBE * tol.length,
     };
-    trace(&circles, &membership, tol)
+    trace_with(&circles, &tangencies, &membership, tol)
 }
 
 /// The point at fraction `t` of `arc`, `by` into the region.

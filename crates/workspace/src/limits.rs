@@ -747,11 +747,11 @@ impl LimitedFinger {
         self.reaches_with(p, &[1.0, -1.0])
     }
 
-    /// Whether the tip reaches `P + R(φ)p` within the limits in working mode `sign` (`θ2 ≥ 0`
-    /// where positive, `θ2 ≤ 0` where negative), exactly: [`reaches`](Self::reaches)' test by
+    /// Whether the tip reaches `P + R(φ)p` within the limits in working mode `sign` (`θ2 ≤ 0`
+    /// where negative, `θ2 ≥ 0` otherwise), exactly: [`reaches`](Self::reaches)' test by
     /// directions for that elbow alone.
     pub fn reaches_in_mode(&self, p: Point, sign: i8) -> bool {
-        self.reaches_with(p, &[f64::from(sign.signum())])
+        self.reaches_with(p, &[if sign < 0 { -1.0 } else { 1.0 }])
     }
 
     /// Whether some elbow of `signs` (`±1`: the sign of `sin θ2`) reaches `p` within the limits.
