@@ -289,18 +289,14 @@ impl<'a, F: Field> Lattice<'a, F> {
         }
     }
 
-    /// The box of the sub-box at `(r, c)` of side `size` (lattice steps), widened outward.
+    /// The box of the sub-box at `(r, c)` of side `size` (lattice steps), exactly between its
+    /// lattice points (its sides pass through the points whose signs are taken).
     fn sub_box(&self, r: usize, c: usize, size: usize) -> (Interval, Interval) {
-        (
-            Interval::new(
-                self.coordinate(self.u, c),
-                self.coordinate(self.u, c + size),
-            ),
-            Interval::new(
-                self.coordinate(self.v, r),
-                self.coordinate(self.v, r + size),
-            ),
-        )
+        let span = |ends: [f64; 2], k: usize| Interval {
+            lo: self.coordinate(ends, k),
+            hi: self.coordinate(ends, k + size),
+        };
+        (span(self.u, c), span(self.v, r))
     }
 
     /// The value at lattice point `(r, c)`, of a certain sign: the enclosure there

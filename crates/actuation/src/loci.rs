@@ -631,13 +631,21 @@ impl Square {
         )
     }
 
-    /// The box of `size` cells from corner `(i, j)`, as intervals.
+    /// The box of `size` cells from corner `(i, j)`, as intervals: exactly between the points
+    /// [`corner`](Self::corner) gives (and, for fractions of a cell, `corner(0, 0)` plus them
+    /// times the cell), so that the sides a certificate bounds pass through the points whose
+    /// signs it takes. (Rounding is monotone, so a node's box holds its children's.)
     pub(crate) fn cells(&self, i: f64, j: f64, size: f64) -> (Interval, Interval) {
-        let x = self.x0 + i * self.cell;
-        let y = self.y0 + j * self.cell;
+        let at = |origin: f64, k: f64| origin + k * self.cell;
         (
-            Interval::new(x, x + size * self.cell),
-            Interval::new(y, y + size * self.cell),
+            Interval {
+                lo: at(self.x0, i),
+                hi: at(self.x0, i + size),
+            },
+            Interval {
+                lo: at(self.y0, j),
+                hi: at(self.y0, j + size),
+            },
         )
     }
 }
