@@ -890,6 +890,53 @@ fn arrange_in<C: Collector>(
                 }
                 continue;
             }
+            // A piece between two crossings with one other circle so close that the lens between
+            // the two circles' pieces is thinner than the tolerance: both pieces are decided
+            // at their arcs' middles, alike in the engine and the kernels, and where both
+            // bound the region the same way along the lens only the lower circle's counts
+            // (Green's sum would count the stretch twice).
+            let lens = (!grouped && !piece.whole)
+                .then(|| lens_partner(&piece, i, circles, tol))
+                .flatten();
+            if let Some(j) = lens {
+                let mid = lens_middle(&circle, piece.a.v, piece.b.v);
+                if !fast {
+                    collector.sample(mid);
+                }
+                let sides = membership.sides(mid, on, snapped);
+                let forward = match sides {
+                    (true, false) => true,
+                    (false, true) => false,
+                    _ => continue,
+                };
+                if j < i {
+                    let partner = circles[j];
+                    let (a, b) = (circle.center + piece.a.v, circle.center + piece.b.v);
+                    let (va, vb) = (a - partner.center, b - partner.center);
+                    let theirs = membership.sides(lens_middle(&partner, va, vb), &[j], snapped);
+                    let their_forward = match theirs {
+                        (true, false) => Some(true),
+                        (false, true) => Some(false),
+                        _ => None,
+                    };
+                    // Counter-clockwise on both runs the same way where their normals agree.
+                    let aligned = piece.a.v.dot(va) > 0.0;
+                    if their_forward.is_some_and(|f| (f == forward) == aligned) {
+                        continue;
+                    }
+                }
+                collector.arc(
+                    Found {
+                        circle,
+                        index: i,
+                        piece: &piece,
+                        forward,
+                    },
+                    circles,
+                    membership,
+                );
+                continue;
+            }
             let sides = if let Some(bits) = inside {
                 let sides = membership.counted_sides(bits, i, checks, snapped);
                 debug_assert_eq!(
@@ -924,6 +971,32 @@ fn arrange_in<C: Collector>(
             );
         }
     }
+}
+
+/// The other circle `j` whose two crossings with circle `i` are `piece`'s ends, where the piece
+/// is the short arc between them (counter-clockwise, less than a quarter turn) and the lens
+/// between the two circles' arcs there is thinner than the tolerance: `h²·(1/r_i + 1/r_j)/2`
+/// for half the chord `h` (the two sagittas), at most.
+fn lens_partner(piece: &Piece, i: usize, circles: &[Circle], tol: &Tolerance) -> Option<usize> {
+    let j = usize::from(piece.a.source);
+    if j == i || piece.b.source != piece.a.source || j >= circles.len() {
+        return None;
+    }
+    let (a, b) = (piece.a.v, piece.b.v);
+    if !(cross(a, b) > 0.0 && a.dot(b) > 0.0) {
+        return None;
+    }
+    let d = b - a;
+    let h2 = 0.25 * d.dot(d);
+    let (ri, rj) = (circles[i].radius, circles[j].radius);
+    (0.5 * h2 * (1.0 / ri + 1.0 / rj) <= tol.length).then_some(j)
+}
+
+/// The middle of the short arc of `circle` between the directions `va` and `vb` from its
+/// centre.
+fn lens_middle(circle: &Circle, va: Point, vb: Point) -> Point {
+    let s = va + vb;
+    circle.center + s * (circle.radius / s.norm())
 }
 
 /// The engine's collector: every arc as an [`Arc`], every meeting of circles and every

@@ -349,3 +349,33 @@ fn a_shared_outer_circle_moved_apart_closes_its_boundary_to_the_tolerance() {
         );
     }
 }
+
+#[test]
+fn an_annulus_inside_another_and_touching_its_outer_circle_is_counted_once() {
+    // Found by fuzzing `hand_file` (2026-12-24): finger 2's annulus (0.4 to 0.6 about
+    // (0.1, 0)) lies inside finger 1's (0.2 to 1.4 about (0.9, 0)), touching its outer circle
+    // at (−0.5, 0) and its inner one at (0.7, 0). The outer circles cross, computed, at two
+    // points 3.3e-8 apart; the pieces of both between them were accepted, and Green's sum
+    // counted the stretch twice: 2.3e-8 above the annulus's area. The core now counts the
+    // lens once (`arrangement::lens_partner`), in the engine and the kernel alike.
+    let mut hand = two_or_more(vec![
+        finger([1.0, 0.0], &[0.6, 0.8]),
+        finger([0.0, 0.0], &[0.1, 0.5]),
+    ]);
+    hand.fingers[0].contact = [0.1, 0.0];
+    hand.fingers[1].contact = [-0.1, 0.0];
+    let w = at(&hand, 0.0);
+    let annulus = PI * (0.6f64.powi(2) - 0.4f64.powi(2));
+    assert!(
+        (w.region.area - annulus).abs() <= w.tolerance.area,
+        "area {} against the annulus's {annulus}",
+        w.region.area
+    );
+    let kernel =
+        handsynth_workspace::kernel::intersection_area(&hand.annuli(0.0), &hand.tolerance());
+    assert!(
+        (kernel - w.region.area).abs() <= 1e-12,
+        "kernel {kernel}, engine {}",
+        w.region.area
+    );
+}
