@@ -898,46 +898,13 @@ fn arrange_in<C: Collector>(
             let lens = (!grouped && !piece.whole)
                 .then(|| lens_partner(&piece, i, circles, tol))
                 .flatten();
-            if let Some(j) = lens {
+            let sides = if lens.is_some() {
                 let mid = lens_middle(&circle, piece.a.v, piece.b.v);
                 if !fast {
                     collector.sample(mid);
                 }
-                let sides = membership.sides(mid, on, snapped);
-                let forward = match sides {
-                    (true, false) => true,
-                    (false, true) => false,
-                    _ => continue,
-                };
-                if j < i {
-                    let partner = circles[j];
-                    let (a, b) = (circle.center + piece.a.v, circle.center + piece.b.v);
-                    let (va, vb) = (a - partner.center, b - partner.center);
-                    let theirs = membership.sides(lens_middle(&partner, va, vb), &[j], snapped);
-                    let their_forward = match theirs {
-                        (true, false) => Some(true),
-                        (false, true) => Some(false),
-                        _ => None,
-                    };
-                    // Counter-clockwise on both runs the same way where their normals agree.
-                    let aligned = piece.a.v.dot(va) > 0.0;
-                    if their_forward.is_some_and(|f| (f == forward) == aligned) {
-                        continue;
-                    }
-                }
-                collector.arc(
-                    Found {
-                        circle,
-                        index: i,
-                        piece: &piece,
-                        forward,
-                    },
-                    circles,
-                    membership,
-                );
-                continue;
-            }
-            let sides = if let Some(bits) = inside {
+                membership.sides(mid, on, snapped)
+            } else if let Some(bits) = inside {
                 let sides = membership.counted_sides(bits, i, checks, snapped);
                 debug_assert_eq!(
                     sides,
@@ -952,13 +919,20 @@ fn arrange_in<C: Collector>(
                 collector.sample(mid);
                 sides
             };
-            // The arc with the region on its left: counter-clockwise where the region is
-            // inside the circle, clockwise where it is outside.
-            let forward = match sides {
-                (true, false) => true,
-                (false, true) => false,
-                _ => continue,
+            let Some(forward) = direction(sides) else {
+                continue;
             };
+            if let Some(j) = lens.filter(|&j| j < i) {
+                let partner = circles[j];
+                let (a, b) = (circle.center + piece.a.v, circle.center + piece.b.v);
+                let (va, vb) = (a - partner.center, b - partner.center);
+                let theirs = membership.sides(lens_middle(&partner, va, vb), &[j], snapped);
+                // Counter-clockwise on both runs the same way where their normals agree.
+                let aligned = piece.a.v.dot(va) > 0.0;
+                if direction(theirs).is_some_and(|f| (f == forward) == aligned) {
+                    continue;
+                }
+            }
             collector.arc(
                 Found {
                     circle,
@@ -970,6 +944,17 @@ fn arrange_in<C: Collector>(
                 membership,
             );
         }
+    }
+}
+
+/// The arc with the region on its left, from a piece's sides `(inside, outside)`:
+/// counter-clockwise (`true`) where the region is inside the circle, clockwise where it is
+/// outside; `None` where the piece bounds nothing.
+fn direction(sides: (bool, bool)) -> Option<bool> {
+    match sides {
+        (true, false) => Some(true),
+        (false, true) => Some(false),
+        _ => None,
     }
 }
 
