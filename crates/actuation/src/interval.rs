@@ -134,7 +134,7 @@ impl Interval {
 
 impl Interval {
     /// The least and the greatest of the four products of the ends, each rounded to nearest
-    /// and not widened (for [`Interval::dot`]); `None` if an end is infinite.
+    /// and not widened (for the product and [`Interval::dot`]); `None` if an end is infinite.
     #[inline]
     fn product_ends(self, o: Interval) -> Option<(f64, f64)> {
         if !(self.finite() && o.finite()) {
@@ -213,19 +213,8 @@ impl Mul for Interval {
     #[inline]
     fn mul(self, o: Interval) -> Interval {
         // (Infinite ends first: `f64::min` passes over the NaN of 0 · ∞.)
-        if !(self.finite() && o.finite()) {
-            return Interval::ALL;
-        }
-        let (a, b, c, d) = (
-            self.lo * o.lo,
-            self.lo * o.hi,
-            self.hi * o.lo,
-            self.hi * o.hi,
-        );
-        // (Finite operands make no NaN, so plain comparisons do for `min` and `max`.)
-        let lo = |x: f64, y: f64| if x < y { x } else { y };
-        let hi = |x: f64, y: f64| if x > y { x } else { y };
-        Interval::new(lo(lo(a, b), lo(c, d)), hi(hi(a, b), hi(c, d)))
+        self.product_ends(o)
+            .map_or(Interval::ALL, |(lo, hi)| Interval::new(lo, hi))
     }
 }
 
@@ -335,124 +324,6 @@ impl Num for Interval {
     }
 }
 
-/// A value with its partial derivatives in `x` and `y` at a point, in plain floating point:
-/// forward differentiation for following a curve (Newton's steps and tangents need the
-/// gradient, not an enclosure of it). Its value has the bits of `g` computed in `f64`.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Dual {
-    pub(crate) value: f64,
-    pub(crate) dx: f64,
-    pub(crate) dy: f64,
-}
-
-impl Dual {
-    /// The coordinates `x` and `y` themselves at `(x, y)`.
-    pub(crate) fn variables(x: f64, y: f64) -> (Dual, Dual) {
-        (
-            Dual {
-                value: x,
-                dx: 1.0,
-                dy: 0.0,
-            },
-            Dual {
-                value: y,
-                dx: 0.0,
-                dy: 1.0,
-            },
-        )
-    }
-
-    /// The value's derivative `d` carried through the chain rule.
-    fn chain(self, value: f64, d: f64) -> Dual {
-        Dual {
-            value,
-            dx: self.dx * d,
-            dy: self.dy * d,
-        }
-    }
-}
-
-impl Add for Dual {
-    type Output = Dual;
-    fn add(self, o: Dual) -> Dual {
-        Dual {
-            value: self.value + o.value,
-            dx: self.dx + o.dx,
-            dy: self.dy + o.dy,
-        }
-    }
-}
-
-impl Sub for Dual {
-    type Output = Dual;
-    fn sub(self, o: Dual) -> Dual {
-        Dual {
-            value: self.value - o.value,
-            dx: self.dx - o.dx,
-            dy: self.dy - o.dy,
-        }
-    }
-}
-
-impl Neg for Dual {
-    type Output = Dual;
-    fn neg(self) -> Dual {
-        Dual {
-            value: -self.value,
-            dx: -self.dx,
-            dy: -self.dy,
-        }
-    }
-}
-
-impl Mul for Dual {
-    type Output = Dual;
-    fn mul(self, o: Dual) -> Dual {
-        Dual {
-            value: self.value * o.value,
-            dx: self.value * o.dx + o.value * self.dx,
-            dy: self.value * o.dy + o.value * self.dy,
-        }
-    }
-}
-
-impl Num for Dual {
-    fn constant(c: f64) -> Dual {
-        Dual {
-            value: c,
-            dx: 0.0,
-            dy: 0.0,
-        }
-    }
-    fn sqrt(self) -> Dual {
-        let s = Num::sqrt(self.value);
-        self.chain(s, 0.5 / s)
-    }
-    fn recip(self) -> Dual {
-        let r = 1.0 / self.value;
-        self.chain(r, -r * r)
-    }
-    fn square(self) -> Dual {
-        self.chain(self.value * self.value, 2.0 * self.value)
-    }
-    fn outside(&self, lo: f64, hi: f64) -> bool {
-        self.value.outside(lo, hi)
-    }
-    fn scale(self, k: f64) -> Dual {
-        Dual {
-            value: k * self.value,
-            dx: k * self.dx,
-            dy: k * self.dy,
-        }
-    }
-    fn shift(self, c: f64) -> Dual {
-        Dual {
-            value: self.value + c,
-            ..self
-        }
-    }
-}
-
 /// Sine and cosine of [`Num`]s, and the interval a value lies in (for the joint coordinates of
 /// `edge.rs`).
 pub(crate) trait Trig: Num {
@@ -488,64 +359,74 @@ impl Trig for Interval {
     }
 }
 
-impl Trig for Slope {
-    fn sin(self) -> Slope {
+impl<T: Trig> Trig for Forward<T> {
+    fn sin(self) -> Forward<T> {
         let d = self.value.cos();
-        Slope {
-            value: self.value.sin(),
-            dx: self.dx * d,
-            dy: self.dy * d,
-        }
+        self.chain(self.value.sin(), d)
     }
-    fn cos(self) -> Slope {
+    fn cos(self) -> Forward<T> {
         let d = -self.value.sin();
-        Slope {
-            value: self.value.cos(),
-            dx: self.dx * d,
-            dy: self.dy * d,
-        }
+        self.chain(self.value.cos(), d)
     }
     fn hull(&self) -> Interval {
-        self.value
+        self.value.hull()
     }
 }
 
-/// An interval with intervals of its partial derivatives in `x` and `y` over a box: forward
-/// differentiation in interval arithmetic. With them `g` over the box lies in
+/// A value with its partial derivatives in `x` and `y`, each a number of kind `T`: forward
+/// differentiation. Over a box in intervals ([`Slope`]), `g` over the box lies in
 /// `g(c) + ∂g/∂x·(X − c_x) + ∂g/∂y·(Y − c_y)` (the mean-value theorem), a bound whose excess
-/// shrinks with the square of the box, not with its side as plain intervals' does.
+/// shrinks with the square of the box, not with its side as plain intervals' does; at a point
+/// in plain floating point ([`Dual`]), for following a curve (Newton's steps and tangents
+/// need the gradient, not an enclosure of it; its value has the bits of `g` in `f64`).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Slope {
-    pub(crate) value: Interval,
-    pub(crate) dx: Interval,
-    pub(crate) dy: Interval,
+pub(crate) struct Forward<T> {
+    pub(crate) value: T,
+    pub(crate) dx: T,
+    pub(crate) dy: T,
 }
 
-impl Slope {
-    /// The coordinates `x` and `y` themselves, over their intervals: the inputs of a forward
-    /// differentiation in `(x, y)`.
-    pub(crate) fn variables(x: Interval, y: Interval) -> (Slope, Slope) {
-        let (one, zero) = (Interval::point(1.0), Interval::point(0.0));
+/// Intervals with intervals of their gradient over a box.
+pub(crate) type Slope = Forward<Interval>;
+
+/// Values with their gradient at a point, in `f64`.
+pub(crate) type Dual = Forward<f64>;
+
+impl<T: Num> Forward<T> {
+    /// The coordinates `x` and `y` themselves: the inputs of a forward differentiation in
+    /// `(x, y)`.
+    pub(crate) fn variables(x: T, y: T) -> (Forward<T>, Forward<T>) {
+        let (one, zero) = (T::constant(1.0), T::constant(0.0));
         (
-            Slope {
+            Forward {
                 value: x,
                 dx: one,
                 dy: zero,
             },
-            Slope {
+            Forward {
                 value: y,
                 dx: zero,
                 dy: one,
             },
         )
     }
+
+    /// `value`, its derivative `d` times this one's carried through the chain rule.
+    #[inline]
+    fn chain(self, value: T, d: T) -> Forward<T> {
+        Forward {
+            value,
+            dx: self.dx * d,
+            dy: self.dy * d,
+        }
+    }
 }
 
-impl Add for Slope {
-    type Output = Slope;
+impl<T: Num> Add for Forward<T> {
+    type Output = Forward<T>;
     #[inline]
-    fn add(self, o: Slope) -> Slope {
-        Slope {
+    fn add(self, o: Forward<T>) -> Forward<T> {
+        Forward {
             value: self.value + o.value,
             dx: self.dx + o.dx,
             dy: self.dy + o.dy,
@@ -553,11 +434,11 @@ impl Add for Slope {
     }
 }
 
-impl Sub for Slope {
-    type Output = Slope;
+impl<T: Num> Sub for Forward<T> {
+    type Output = Forward<T>;
     #[inline]
-    fn sub(self, o: Slope) -> Slope {
-        Slope {
+    fn sub(self, o: Forward<T>) -> Forward<T> {
+        Forward {
             value: self.value - o.value,
             dx: self.dx - o.dx,
             dy: self.dy - o.dy,
@@ -565,10 +446,10 @@ impl Sub for Slope {
     }
 }
 
-impl Neg for Slope {
-    type Output = Slope;
-    fn neg(self) -> Slope {
-        Slope {
+impl<T: Num> Neg for Forward<T> {
+    type Output = Forward<T>;
+    fn neg(self) -> Forward<T> {
+        Forward {
             value: -self.value,
             dx: -self.dx,
             dy: -self.dy,
@@ -576,35 +457,36 @@ impl Neg for Slope {
     }
 }
 
-impl Mul for Slope {
-    type Output = Slope;
+impl<T: Num> Mul for Forward<T> {
+    type Output = Forward<T>;
+    /// The product rule, each derivative's sum rounded once ([`Num::dot`]).
     #[inline]
-    fn mul(self, o: Slope) -> Slope {
-        Slope {
+    fn mul(self, o: Forward<T>) -> Forward<T> {
+        Forward {
             value: self.value * o.value,
-            dx: Interval::dot([(self.value, o.dx), (o.value, self.dx)]),
-            dy: Interval::dot([(self.value, o.dy), (o.value, self.dy)]),
+            dx: T::dot([(self.value, o.dx), (o.value, self.dx)]),
+            dy: T::dot([(self.value, o.dy), (o.value, self.dy)]),
         }
     }
 }
 
-impl Num for Slope {
+impl<T: Num> Num for Forward<T> {
     /// The value rounded once, and each derivative `Σ aᵢ·b′ᵢ + a′ᵢ·bᵢ` once too.
     #[inline]
-    fn dot<const N: usize>(terms: [(Slope, Slope); N]) -> Slope {
-        let value = Interval::dot(terms.map(|(a, b)| (a.value, b.value)));
-        let (mut dx, mut dy) = (Interval::point(0.0), Interval::point(0.0));
+    fn dot<const N: usize>(terms: [(Forward<T>, Forward<T>); N]) -> Forward<T> {
+        let value = T::dot(terms.map(|(a, b)| (a.value, b.value)));
+        let (mut dx, mut dy) = (T::constant(0.0), T::constant(0.0));
         // (`N` of 2 or 3 in the loci: the derivatives' `2N` products in two fused sums.)
         match N {
             2 => {
                 let [(a, b), (c, d)] = [terms[0], terms[1]];
-                dx = Interval::dot([
+                dx = T::dot([
                     (a.value, b.dx),
                     (a.dx, b.value),
                     (c.value, d.dx),
                     (c.dx, d.value),
                 ]);
-                dy = Interval::dot([
+                dy = T::dot([
                     (a.value, b.dy),
                     (a.dy, b.value),
                     (c.value, d.dy),
@@ -613,61 +495,49 @@ impl Num for Slope {
             }
             _ => {
                 for (a, b) in terms {
-                    dx = dx + Interval::dot([(a.value, b.dx), (a.dx, b.value)]);
-                    dy = dy + Interval::dot([(a.value, b.dy), (a.dy, b.value)]);
+                    dx = dx + T::dot([(a.value, b.dx), (a.dx, b.value)]);
+                    dy = dy + T::dot([(a.value, b.dy), (a.dy, b.value)]);
                 }
             }
         }
-        Slope { value, dx, dy }
+        Forward { value, dx, dy }
     }
-    fn constant(c: f64) -> Slope {
-        let zero = Interval::point(0.0);
-        Slope {
-            value: Interval::point(c),
+    fn constant(c: f64) -> Forward<T> {
+        let zero = T::constant(0.0);
+        Forward {
+            value: T::constant(c),
             dx: zero,
             dy: zero,
         }
     }
-    fn sqrt(self) -> Slope {
+    fn sqrt(self) -> Forward<T> {
         let s = self.value.sqrt();
-        let half = (s * 2.0).recip();
-        Slope {
-            value: s,
-            dx: self.dx * half,
-            dy: self.dy * half,
-        }
+        let half = s.scale(2.0).recip();
+        self.chain(s, half)
     }
-    fn recip(self) -> Slope {
+    fn recip(self) -> Forward<T> {
         let r = self.value.recip();
         let d = -(r.square());
-        Slope {
-            value: r,
-            dx: self.dx * d,
-            dy: self.dy * d,
-        }
+        self.chain(r, d)
     }
-    fn square(self) -> Slope {
-        let two = self.value * 2.0;
-        Slope {
-            value: self.value.square(),
-            dx: self.dx * two,
-            dy: self.dy * two,
-        }
+    fn square(self) -> Forward<T> {
+        let two = self.value.scale(2.0);
+        self.chain(self.value.square(), two)
     }
     fn outside(&self, lo: f64, hi: f64) -> bool {
         self.value.outside(lo, hi)
     }
     #[inline]
-    fn scale(self, k: f64) -> Slope {
-        Slope {
+    fn scale(self, k: f64) -> Forward<T> {
+        Forward {
             value: self.value.scale(k),
             dx: self.dx.scale(k),
             dy: self.dy.scale(k),
         }
     }
     #[inline]
-    fn shift(self, c: f64) -> Slope {
-        Slope {
+    fn shift(self, c: f64) -> Forward<T> {
+        Forward {
             value: self.value.shift(c),
             ..self
         }
