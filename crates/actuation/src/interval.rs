@@ -544,6 +544,160 @@ impl<T: Num> Num for Forward<T> {
     }
 }
 
+/// Values with their gradient and Hessian in `(x, y)`: second-order forward differentiation,
+/// for the mean-value enclosure of the gradient over a box (`loci::mean_value_gradient`). Over
+/// intervals each component encloses the exact derivative at every point of the box where the
+/// function is twice differentiable (a square root at 0 makes its derivatives every real).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Second<T> {
+    pub(crate) value: T,
+    pub(crate) dx: T,
+    pub(crate) dy: T,
+    pub(crate) dxx: T,
+    pub(crate) dxy: T,
+    pub(crate) dyy: T,
+}
+
+impl<T: Num> Second<T> {
+    /// The coordinates `x` and `y` themselves.
+    pub(crate) fn variables(x: T, y: T) -> (Second<T>, Second<T>) {
+        let (one, zero) = (T::constant(1.0), T::constant(0.0));
+        let at = |value: T, dx: T, dy: T| Second {
+            value,
+            dx,
+            dy,
+            dxx: zero,
+            dxy: zero,
+            dyy: zero,
+        };
+        (at(x, one, zero), at(y, zero, one))
+    }
+
+    /// `f(self)`, given `f`, `f′` and `f″` at its value: `(f∘u)″ = f″·u′u′ᵀ + f′·u″`.
+    #[inline]
+    fn chain(self, f: T, d1: T, d2: T) -> Second<T> {
+        Second {
+            value: f,
+            dx: self.dx * d1,
+            dy: self.dy * d1,
+            dxx: T::dot([(d2, self.dx.square()), (d1, self.dxx)]),
+            dxy: T::dot([(d2, self.dx * self.dy), (d1, self.dxy)]),
+            dyy: T::dot([(d2, self.dy.square()), (d1, self.dyy)]),
+        }
+    }
+}
+
+impl<T: Num> Add for Second<T> {
+    type Output = Second<T>;
+    #[inline]
+    fn add(self, o: Second<T>) -> Second<T> {
+        Second {
+            value: self.value + o.value,
+            dx: self.dx + o.dx,
+            dy: self.dy + o.dy,
+            dxx: self.dxx + o.dxx,
+            dxy: self.dxy + o.dxy,
+            dyy: self.dyy + o.dyy,
+        }
+    }
+}
+
+impl<T: Num> Sub for Second<T> {
+    type Output = Second<T>;
+    #[inline]
+    fn sub(self, o: Second<T>) -> Second<T> {
+        self + -o
+    }
+}
+
+impl<T: Num> Neg for Second<T> {
+    type Output = Second<T>;
+    #[inline]
+    fn neg(self) -> Second<T> {
+        Second {
+            value: -self.value,
+            dx: -self.dx,
+            dy: -self.dy,
+            dxx: -self.dxx,
+            dxy: -self.dxy,
+            dyy: -self.dyy,
+        }
+    }
+}
+
+impl<T: Num> Mul for Second<T> {
+    type Output = Second<T>;
+    /// Leibniz's rule: `(ab)″ = a″b + a′b′ᵀ + b′a′ᵀ + ab″`, each sum rounded once.
+    #[inline]
+    fn mul(self, o: Second<T>) -> Second<T> {
+        let (a, b) = (self, o);
+        Second {
+            value: a.value * b.value,
+            dx: T::dot([(a.value, b.dx), (a.dx, b.value)]),
+            dy: T::dot([(a.value, b.dy), (a.dy, b.value)]),
+            dxx: T::dot([(a.value, b.dxx), (a.dx, b.dx.scale(2.0)), (a.dxx, b.value)]),
+            dxy: T::dot([
+                (a.value, b.dxy),
+                (a.dx, b.dy),
+                (a.dy, b.dx),
+                (a.dxy, b.value),
+            ]),
+            dyy: T::dot([(a.value, b.dyy), (a.dy, b.dy.scale(2.0)), (a.dyy, b.value)]),
+        }
+    }
+}
+
+impl<T: Num> Num for Second<T> {
+    fn constant(c: f64) -> Second<T> {
+        let zero = T::constant(0.0);
+        Second {
+            value: T::constant(c),
+            dx: zero,
+            dy: zero,
+            dxx: zero,
+            dxy: zero,
+            dyy: zero,
+        }
+    }
+    /// `√u`: `f′ = 1/(2√u)`, `f″ = −1/(4u^{3/2}) = −2f′³`.
+    fn sqrt(self) -> Second<T> {
+        let s = self.value.sqrt();
+        let d1 = s.scale(2.0).recip();
+        let d2 = (d1.square() * d1).scale(-2.0);
+        self.chain(s, d1, d2)
+    }
+    /// `1/u`: `f′ = −1/u²`, `f″ = 2/u³`.
+    fn recip(self) -> Second<T> {
+        let r = self.value.recip();
+        let r2 = r.square();
+        self.chain(r, -r2, (r2 * r).scale(2.0))
+    }
+    fn square(self) -> Second<T> {
+        self.chain(self.value.square(), self.value.scale(2.0), T::constant(2.0))
+    }
+    fn outside(&self, lo: f64, hi: f64) -> bool {
+        self.value.outside(lo, hi)
+    }
+    #[inline]
+    fn scale(self, k: f64) -> Second<T> {
+        Second {
+            value: self.value.scale(k),
+            dx: self.dx.scale(k),
+            dy: self.dy.scale(k),
+            dxx: self.dxx.scale(k),
+            dxy: self.dxy.scale(k),
+            dyy: self.dyy.scale(k),
+        }
+    }
+    #[inline]
+    fn shift(self, c: f64) -> Second<T> {
+        Second {
+            value: self.value.shift(c),
+            ..self
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -631,5 +785,54 @@ mod tests {
         assert_eq!(near_zero.hi, 1.0);
         assert!(near_zero.lo > 0.99);
         assert_eq!(Interval::new(-1.0, 2.0).recip(), Interval::ALL);
+    }
+
+    /// A function of two variables with every operation of [`Num`] in it.
+    fn every_operation<T: Num>(x: T, y: T) -> T {
+        let root = (x.square() + x * y.scale(0.5)).shift(3.0).sqrt();
+        let over = (y.shift(2.5)).recip();
+        T::dot([(root, over), (x.scale(2.0), x - y), (-y, y.square())])
+    }
+
+    /// Second-order derivatives at points are nested first-order ones (an independent
+    /// computation: dual numbers of dual numbers), and over boxes they hold every point's.
+    #[test]
+    fn second_order_derivatives_are_nested_first_order_ones_and_hold_them_over_boxes() {
+        let mut rng = ChaCha8Rng::seed_from_u64(15);
+        for _ in 0..2_000 {
+            let (x, y) = (rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            let (sx, sy) = Second::variables(x, y);
+            let s = every_operation(sx, sy);
+            let (ix, iy) = Forward::<f64>::variables(x, y);
+            let (nx, ny) = Forward::<Forward<f64>>::variables(ix, iy);
+            let n = every_operation(nx, ny);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + b.abs());
+            assert!(close(s.value, n.value.value));
+            assert!(close(s.dx, n.dx.value) && close(s.dy, n.dy.value));
+            assert!(close(s.dxx, n.dx.dx) && close(s.dyy, n.dy.dy));
+            assert!(
+                close(s.dxy, n.dx.dy) && close(s.dxy, n.dy.dx),
+                "{s:?} {n:?}"
+            );
+            // Over a box round the point.
+            let (w, h) = (rng.random_range(0.0..0.3), rng.random_range(0.0..0.3));
+            let (bx, by) = (
+                Interval::new(x - w * rng.random_range(0.0..1.0), x + w),
+                Interval::new(y - h, y + h * rng.random_range(0.0..1.0)),
+            );
+            let (vx, vy) = Second::variables(bx, by);
+            let b = every_operation(vx, vy);
+            let holds = |i: Interval, v: f64| i.lo <= v && v <= i.hi;
+            for (i, v) in [
+                (b.value, s.value),
+                (b.dx, s.dx),
+                (b.dy, s.dy),
+                (b.dxx, s.dxx),
+                (b.dxy, s.dxy),
+                (b.dyy, s.dyy),
+            ] {
+                assert!(holds(i, v), "{i:?} misses {v} at ({x}, {y})");
+            }
+        }
     }
 }

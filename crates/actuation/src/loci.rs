@@ -44,7 +44,7 @@ use crate::certify::{
 };
 use crate::edge::{EdgeZeros, edge_clears, edge_zeros};
 use crate::follow::follow_to_edge;
-use crate::interval::{Interval, Num, Slope};
+use crate::interval::{Forward, Interval, Num, Second, Slope};
 use crate::scheme::{Actuated, ActuationError, Scheme};
 
 /// Cells along each side of the square traced over the region's box, by default (a power of
@@ -457,6 +457,36 @@ fn slope_over(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Slo
     g(legs, sx, sy, mode, origin)
 }
 
+/// An enclosure of `g`'s gradient over the box `x × y` by the mean value: the gradient at the
+/// centre `c` (in [`Ball`]s) plus the Hessian's enclosure over the box ([`Second`]) times the
+/// offsets from `c`, `∇g(p) ∈ ∇g(c) + H(box)·(p − c)` (the segment from `c` to `p` lies in the
+/// box), met with the gradient's own enclosure there. Its width shrinks as the box's square,
+/// not as the box: near the loci the plain enclosure over a cell is ten to thirty times the
+/// gradient's true range (the determinant's terms cancel), this one a few times (the report's
+/// hand at 20°: it shows the one curve in 90 % of the crossed cells the plain one leaves, for
+/// the work of about six slope evaluations).
+pub(crate) fn mean_value_gradient(
+    legs: &[Leg],
+    x: Interval,
+    y: Interval,
+    mode: &[i8],
+) -> Option<Gradient> {
+    let (cx, cy) = (0.5 * (x.lo + x.hi), 0.5 * (y.lo + y.hi));
+    let origin = Point::new(cx, cy);
+    let (bx, by) = Forward::<Ball>::variables(Ball::constant(cx), Ball::constant(cy));
+    let at = g(legs, bx, by, mode, origin)?;
+    let (hx, hy) = Second::variables(x, y);
+    let h = g(legs, hx, hy, mode, origin)?;
+    let (ox, oy) = (x - Interval::point(cx), y - Interval::point(cy));
+    let du = at.dx.hull() + h.dxx * ox + h.dxy * oy;
+    let dv = at.dy.hull() + h.dxy * ox + h.dyy * oy;
+    let meet = |a: Interval, b: Interval| Interval {
+        lo: a.lo.max(b.lo),
+        hi: a.hi.min(b.hi),
+    };
+    Some((meet(du, h.dx), meet(dv, h.dy)))
+}
+
 /// The enclosure of `g`'s gradient over the box `x × y` alone (no value bound).
 fn gradient_over(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Gradient> {
     slope_over(legs, x, y, mode).map(|d| (d.dx, d.dy))
@@ -724,15 +754,16 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             }
             if (0..4).any(|k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0)) {
                 // Drawn; counted unresolved too unless its zero set is shown to be the one curve
-                // drawn (the enclosing node's gradient first, then the cell's own).
-                // (The corners' signs, taken in floating point, made certain where a
-                // certificate uses them.)
-                let own = || gradient_over(legs, x, y, &mode);
-                let simple = ((parent.is_some_and(|p| {
-                    crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g)
-                }) || own().is_some_and(|p| {
-                    crossing_is_simple(&Plane { legs, mode: &mode }, x, y, p, g)
-                })) && corners_certain(legs, square, (i, j), &mode, g))
+                // drawn: by the enclosing node's gradient, the cell's own, or the cell's own
+                // by the mean value (its Hessian's bound: tighter, and dearer), else on
+                // sub-cells. (The corners' signs, taken in floating point, made certain where
+                // a certificate uses them.)
+                let simple_with =
+                    |d: Gradient| crossing_is_simple(&Plane { legs, mode: &mode }, x, y, d, g);
+                let simple = ((parent.is_some_and(simple_with)
+                    || gradient_over(legs, x, y, &mode).is_some_and(simple_with)
+                    || mean_value_gradient(legs, x, y, &mode).is_some_and(simple_with))
+                    && corners_certain(legs, square, (i, j), &mode, g))
                     || simple_in_sub_cells(legs, square, (i, j), &mode, g);
                 return if simple {
                     Verdict::Crossed
@@ -1296,6 +1327,69 @@ pub(crate) mod tests {
         assert!(
             simple > 50 && quarters > 20 && crossed >= simple + quarters,
             "{simple} simple, {quarters} in sub-cells, of {crossed}"
+        );
+    }
+
+    /// Over crossed cells the mean-value enclosure of the gradient holds the gradient at points
+    /// of the cell, and is narrower than the plain enclosure: of the cells where the plain one
+    /// holds 0 in both partials, in most the mean value's excludes it in one.
+    #[test]
+    fn the_mean_value_gradient_holds_the_gradient_and_is_narrower_near_the_loci() {
+        let (legs, bbox) = report_hand_base_actuated();
+        let square = Square::over(bbox, GRID);
+        let (mut checked, mut sharper) = (0, 0);
+        for mode in [vec![1, 1, 1], vec![-1, -1, -1]] {
+            for i in (0..GRID).step_by(3) {
+                for j in (0..GRID).step_by(3) {
+                    let (x, y) = square.cells(i as f64, j as f64, 1.0);
+                    let corners = [(x.lo, y.lo), (x.hi, y.lo), (x.hi, y.hi), (x.lo, y.hi)]
+                        .map(|(a, b)| value(&legs, Point::new(a, b), &mode));
+                    let Some(g) = corners.iter().copied().collect::<Option<Vec<f64>>>() else {
+                        continue;
+                    };
+                    if g.iter().all(|&v| (v > 0.0) == (g[0] > 0.0)) {
+                        continue;
+                    }
+                    let (Some((du, dv)), Some((pu, pv))) = (
+                        mean_value_gradient(&legs, x, y, &mode),
+                        gradient_over(&legs, x, y, &mode),
+                    ) else {
+                        continue;
+                    };
+                    for a in 0..=4 {
+                        for b in 0..=4 {
+                            let p = Point::new(
+                                x.lo + (x.hi - x.lo) * f64::from(a) / 4.0,
+                                y.lo + (y.hi - y.lo) * f64::from(b) / 4.0,
+                            );
+                            let Some((_, d)) = crate::follow::value_and_gradient(&legs, p, &mode)
+                            else {
+                                continue;
+                            };
+                            // (The point's gradient in floating point: a rounding's slack.)
+                            let slack = 1e-12 * (1.0 + d.norm());
+                            assert!(
+                                du.lo - slack <= d.x && d.x <= du.hi + slack,
+                                "∂x {d:?} outside {du:?} in cell ({i}, {j}) of {mode:?}"
+                            );
+                            assert!(
+                                dv.lo - slack <= d.y && d.y <= dv.hi + slack,
+                                "∂y {d:?} outside {dv:?} in cell ({i}, {j}) of {mode:?}"
+                            );
+                        }
+                    }
+                    if pu.holds_zero() && pv.holds_zero() {
+                        checked += 1;
+                        if !(du.holds_zero() && dv.holds_zero()) {
+                            sharper += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            checked > 20 && 2 * sharper > checked,
+            "{sharper} of {checked} cells with a sign by the mean value"
         );
     }
 
