@@ -7,8 +7,11 @@
 //! within `ε·|m′|`, `ε = 2⁻⁵²`), and adds that to the radius the operands' radii give. The
 //! radius, a sum of at most six rounded non-negative terms, is then moved up by `4ε` of itself
 //! (the terms' roundings lose at most `6u`; `(1 + 8u)(1 − u) ≥ 1 + 6u`) and by the least normal
-//! number (for underflow, whose errors are below `2⁻¹⁰⁷⁴`). An operand of infinite radius, or a
-//! result that is not finite, is every real.
+//! number (for underflow, whose errors are below `2⁻¹⁰⁷⁴`). A result that is not finite is
+//! every real: a midpoint that is not finite makes the radius so too (it holds `ε·|m′|`), and
+//! a radius that is not finite (∞, or the NaN of `0·∞`) stays so through every operation, which
+//! [`Ball::hull`] and the operations that branch on a ball (`sqrt`, `recip`) take as every real
+//! (not tested at each step: that test was a tenth of the loci's time).
 
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -34,17 +37,15 @@ impl Ball {
     /// underflow; every real if either is not finite.
     #[inline]
     fn new(m: f64, r: f64) -> Ball {
-        let r = r * (1.0 + 4.0 * EPS) + f64::MIN_POSITIVE;
-        if m.is_finite() && r.is_finite() {
-            Ball { m, r }
-        } else {
-            Ball::ALL
+        Ball {
+            m,
+            r: r * (1.0 + 4.0 * EPS) + f64::MIN_POSITIVE,
         }
     }
 
     /// The interval it stands for, ends widened outward for their rounding.
     pub(crate) fn hull(self) -> Interval {
-        if self.r.is_finite() {
+        if self.m.is_finite() && self.r.is_finite() {
             Interval::new(self.m - self.r, self.m + self.r)
         } else {
             Interval::ALL
@@ -254,10 +255,36 @@ mod tests {
         let (a, b) = (Ball { m: 1.0, r: 0.5 }, Ball { m: 2.0, r: 0.5 });
         assert!(holds(a * b, (1.5 * 2.5, 0.0)));
         assert!((a * b).r < 1.75 * (1.0 + 1e-12));
-        // Every real stays every real, and a ball round 0 has no reciprocal.
-        assert_eq!(Ball::ALL * Ball::constant(0.0), Ball::ALL);
+        // Every real stays every real through every operation, and a ball round 0 has no
+        // reciprocal.
+        let all = Ball::ALL;
+        let one = Ball::constant(1.0);
+        let zero = Ball::constant(0.0);
+        let huge = Ball::constant(f64::MAX);
+        for b in [
+            all * zero,
+            zero * all,
+            all + one,
+            one - all,
+            -all,
+            all.sqrt(),
+            all.recip(),
+            all.square(),
+            all.scale(0.0),
+            all.shift(1.0),
+            all.sin(),
+            all.cos(),
+            (all * zero).recip() + one,
+            (all * zero).sqrt(),
+            huge * huge,
+            (huge + huge) - huge,
+            (huge * huge).sin(),
+            Ball::dot([(all, zero), (one, one)]),
+        ] {
+            assert_eq!(b.hull(), Interval::ALL, "{b:?}");
+            assert!(!b.outside(-1.0, 1.0));
+        }
         assert_eq!(Ball { m: 0.1, r: 0.2 }.recip(), Ball::ALL);
-        assert_eq!(Ball::ALL.hull(), Interval::ALL);
     }
 
     /// `g`'s kind of expression at points, as balls and as intervals: each holds the other's
