@@ -864,7 +864,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
     let found: Vec<Option<Point>> = wanted
         .par_iter()
         .map(|&(_, a, b, ga)| {
-            bisect(
+            zero_between(
                 legs,
                 square.corner(a.0, a.1),
                 square.corner(b.0, b.1),
@@ -1150,9 +1150,11 @@ fn cleared(
     true
 }
 
-/// A zero of `g` between `a` (where it is `ga`) and `b`, to within `close`; `None` if the
-/// segment leaves the workspace.
-fn bisect(
+/// A zero of `g` between `a` (where it is `ga`) and `b`, to within `close`: the middle of a
+/// bracket no longer than `close` across which `g` changes sign, found by the Illinois method
+/// (regula falsi, the value of an end kept twice running halved: six steps on average where
+/// bisection takes some thirty); `None` if the segment leaves the workspace.
+fn zero_between(
     legs: &[Leg],
     mut a: Point,
     mut b: Point,
@@ -1161,16 +1163,47 @@ fn bisect(
     close: f64,
 ) -> Option<Point> {
     let positive = ga > 0.0;
+    let (mut fa, mut fb) = (ga, value(legs, b, mode)?);
+    // Which end the last step moved (to halve the other's value when it moves again).
+    let mut moved_a = None;
+    // (Bisection alone after this many steps: a bound on the work however the values fall.)
+    let mut secants = 40;
     while a.distance(b) > close {
-        let m = (a + b) * 0.5;
-        if m == a || m == b {
+        // The secant's zero; the middle where the values do not bracket it (a sign of 0) or
+        // it rounds onto an end.
+        let middle = (a + b) * 0.5;
+        if middle == a || middle == b {
             break;
         }
+        let t = fa / (fa - fb);
+        let secant = a + (b - a) * t;
+        secants -= 1;
+        let m = if secants > 0
+            && (fb > 0.0) != positive
+            && t > 0.0
+            && t < 1.0
+            && secant != a
+            && secant != b
+        {
+            secant
+        } else {
+            middle
+        };
         let gm = value(legs, m, mode)?;
         if (gm > 0.0) == positive {
             a = m;
+            fa = gm;
+            if moved_a == Some(true) {
+                fb *= 0.5;
+            }
+            moved_a = Some(true);
         } else {
             b = m;
+            fb = gm;
+            if moved_a == Some(false) {
+                fa *= 0.5;
+            }
+            moved_a = Some(false);
         }
     }
     Some((a + b) * 0.5)
