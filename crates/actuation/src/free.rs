@@ -457,7 +457,11 @@ fn uncleared_area(legs: &[Leg], mode: &[i8], b: [f64; 4], levels: usize) -> f64 
 /// The mode's workspace, traced exactly on every finger's candidate circles (split where a
 /// limit's circle touches the stretched or folded one by construction, as the workspace's
 /// engine does: `limited_tangencies`).
-fn mode_region(legs: &[Leg], mode: &[i8], tol: &Tolerance) -> handsynth_workspace::ArcRegion {
+pub(crate) fn mode_region(
+    legs: &[Leg],
+    mode: &[i8],
+    tol: &Tolerance,
+) -> handsynth_workspace::ArcRegion {
     let circles: Vec<Circle> = legs.iter().flat_map(|l| l.finger.circles()).collect();
     let fingers: Vec<_> = legs.iter().map(|l| l.finger).collect();
     let mut tangencies = Vec::new();

@@ -33,7 +33,7 @@
 //! of counted cells ([`ModeLoci::missed_extent`]).
 
 use handsynth_workspace::limits::{LimitedFinger, limited_fingers};
-use handsynth_workspace::{PlanarHand, Point};
+use handsynth_workspace::{ArcRegion, PlanarHand, Point, Tolerance};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -44,6 +44,7 @@ use crate::certify::{
 };
 use crate::edge::{EdgeZeros, edge_clears, edge_zeros};
 use crate::follow::follow_to_edge;
+use crate::free::mode_region;
 use crate::interval::{Forward, Interval, Num, Second, Slope};
 use crate::scheme::{Actuated, ActuationError, Scheme};
 
@@ -583,7 +584,7 @@ pub fn trace_loci(
         return Err(ActuationError::TooManyFingers { fingers: n });
     }
     let legs = legs(hand, phi, scheme)?;
-    let scale = hand.tolerance().scale;
+    let tol = hand.tolerance();
     let square = bbox.map(|b| Square::over(b, grid));
     let redundant = scheme.redundant();
     let wanted = only.map_or_else(|| modes(n), <[Mode]>::to_vec);
@@ -591,7 +592,7 @@ pub fn trace_loci(
         // The modes on all cores.
         (Some(sq), false) => wanted
             .into_par_iter()
-            .map(|m| trace_mode(&legs, sq, m, scale))
+            .map(|m| trace_mode(&legs, sq, m, &tol))
             .collect(),
         (None, false) => wanted
             .into_iter()
@@ -689,7 +690,8 @@ pub(crate) fn in_mode(legs: &[Leg], p: Point, mode: &[i8]) -> bool {
 }
 
 /// The loci of one mode over `square`.
-fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci {
+fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> ModeLoci {
+    let scale = tol.scale;
     if singular_everywhere(legs, square, &mode) {
         return ModeLoci {
             mode,
@@ -704,6 +706,9 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
             everywhere: true,
         };
     }
+    // The mode's workspace, exactly: a cell whose corners are all outside it and which no
+    // boundary arc of it comes near holds no point of it.
+    let region = mode_region(legs, &mode, tol);
     // Cells a quadtree cannot clear, its larger nodes on all cores.
     let mut leaves = Vec::new();
     quadtree(legs, square, &mode, (0, 0, square.grid), None, &mut leaves);
@@ -740,6 +745,10 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         .map(|&(i, j, parent)| {
             let g = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
             let (x, y) = square.cells(i as f64, j as f64, 1.0);
+            if g.iter().all(|v| v.is_infinite()) && !meets_region(&region, x, y, tol) {
+                // Wholly outside the mode's workspace: no point of the loci there.
+                return Verdict::Clear;
+            }
             if g.iter().any(|v| v.is_infinite()) {
                 // Across the mode's workspace's edge: cleared only by a bound over the whole cell
                 // (the part outside does not matter, but intervals cannot leave it out).
@@ -933,6 +942,22 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, scale: f64) -> ModeLoci
         missed_extent,
         everywhere: false,
     }
+}
+
+/// How near, in lengths of the tolerance, a boundary arc of the mode's workspace must come to a
+/// cell for the cell to be taken as meeting it: 1e-6 of the hand's size, far above the arcs'
+/// errors (about 1e-8 of it near a tangency, `Tolerance`) and far below a cell.
+const NEAR_REGION: f64 = 1e3;
+
+/// Whether the cell `x × y` may meet the mode's workspace `region` through its boundary: some
+/// arc of it may come within [`NEAR_REGION`] tolerances of the cell (a cell whose corners are
+/// all outside and which no arc comes near lies wholly outside).
+fn meets_region(region: &ArcRegion, x: Interval, y: Interval, tol: &Tolerance) -> bool {
+    let cell = [x.lo, y.lo, x.hi, y.hi];
+    region
+        .arcs
+        .iter()
+        .any(|a| a.may_meet_box(cell, NEAR_REGION * tol.length))
 }
 
 /// The greatest extent, in cells (the diagonal of its box), of a group of `cells` joined by

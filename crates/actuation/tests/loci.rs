@@ -3,10 +3,11 @@
 //! on a finer grid, and the symmetric hand's concurrency at its centre, derived by symmetry.
 
 use handsynth_actuation::{
-    Actuated, ActuationError, Loci, Mode, Scheme, singularity_value, trace_loci,
+    Actuated, ActuationError, GRID, Loci, Mode, Scheme, singularity_value, trace_loci,
 };
+use handsynth_workspace::limits::limited_fingers;
 use handsynth_workspace::{
-    PlanarHand, Point, SymmetricHand, constant_orientation, forward, inverse,
+    PlanarHand, Point, SymmetricHand, SymmetricLimits, constant_orientation, forward, inverse,
 };
 
 /// The report's symmetric hand.
@@ -220,6 +221,99 @@ fn every_sign_change_on_a_finer_grid_lies_near_a_traced_curve() {
     assert!(changes > 100, "{changes} sign changes");
     assert!(
         far * 50 <= changes,
+        "{far} of {changes} sign changes far from the curves"
+    );
+}
+
+/// With every joint and contact limit set (the README's hand), every sign change of `g` on a
+/// finer grid inside the limited workspace lies near a traced curve or the workspace's edge,
+/// and the cells left at the edge are few: the cells wholly outside the limits (the quadtree,
+/// bounding `g` without them, leaves many there) are cleared by the mode's exact workspace.
+#[test]
+fn with_limits_the_cells_left_are_few_and_every_sign_change_is_near_a_curve() {
+    let hand = SymmetricLimits {
+        joints: Some([[-60.0, 120.0], [-170.0, 170.0]]),
+        contact: Some([120.0, 300.0]),
+        triangle: false,
+    }
+    .apply(report_hand())
+    .expect("valid limits");
+    let phi = 20f64.to_radians();
+    let scheme = Scheme::uniform(Actuated::Base, 3);
+    let w = constant_orientation(&hand, phi).expect("a workspace");
+    let bbox = w.region.bbox.expect("a region");
+    // The three modes with a curve, and one without (the eight take twice as long in a debug
+    // build, and the other four are like the last).
+    let all = [
+        vec![1, -1, -1],
+        vec![-1, 1, -1],
+        vec![-1, -1, 1],
+        vec![1, 1, 1],
+    ];
+    // (The default grid: at a coarser one the short curves of these modes are not seen.)
+    let loci = trace_loci(&hand, phi, &scheme, Some(bbox), GRID, Some(&all)).expect("loci");
+    let fingers = limited_fingers(&hand, phi).expect("valid");
+    let (mut changes, mut far, mut curves) = (0, 0, 0);
+    for m in &loci.modes {
+        // (Before the exact workspace cleared them: 774–959 edge cells a mode; now 0–6, a
+        // branch not drawn spanning at most 4.3 cells.)
+        assert!(
+            m.edge <= 8 && m.unresolved == 0,
+            "{:?}: {} at the edge, {} unresolved",
+            m.mode,
+            m.edge,
+            m.unresolved
+        );
+        assert!(
+            m.missed_extent <= 5.0 * loci.resolution,
+            "{:?}: {}",
+            m.mode,
+            m.missed_extent
+        );
+        curves += m.curves.len();
+        let vertices: Vec<Point> = m.curves.iter().flatten().copied().collect();
+        let n = 3 * TEST_GRID;
+        let step = (
+            (bbox[2] - bbox[0]) / n as f64,
+            (bbox[3] - bbox[1]) / n as f64,
+        );
+        // In the mode's limited workspace: every finger reaches within its limits, in the
+        // mode's sign of `θ2` (the workspace crate's test of a point).
+        let inside = |p: Point| {
+            fingers
+                .iter()
+                .zip(&m.mode)
+                .all(|(f, &s)| f.reaches_in_mode(p, s))
+        };
+        let at = |i: usize, j: usize| {
+            let p = Point::new(bbox[0] + i as f64 * step.0, bbox[1] + j as f64 * step.1);
+            (
+                p,
+                singularity_value(&hand, phi, &scheme, p, &m.mode).filter(|_| inside(p)),
+            )
+        };
+        for i in 0..n {
+            for j in 0..n {
+                let (p, g) = at(i, j);
+                for (q, h) in [at(i + 1, j), at(i, j + 1)] {
+                    if let (Some(g), Some(h)) = (g, h)
+                        && (g > 0.0) != (h > 0.0)
+                    {
+                        changes += 1;
+                        let mid = (p + q) * 0.5;
+                        let near = vertices
+                            .iter()
+                            .any(|v| v.distance(mid) <= 2.0 * loci.resolution)
+                            || w.region.distance_to_boundary(mid) <= 2.0 * loci.resolution;
+                        far += usize::from(!near);
+                    }
+                }
+            }
+        }
+    }
+    assert!(curves >= 1, "no curve traced");
+    assert_eq!(
+        far, 0,
         "{far} of {changes} sign changes far from the curves"
     );
 }

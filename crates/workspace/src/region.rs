@@ -206,6 +206,30 @@ impl Arc {
         0.5 * (r * r * self.sweep + r * c.x * (b.sin() - a.sin()) - r * c.y * (b.cos() - a.cos()))
     }
 
+    /// Whether the arc may come within `margin` of the box `b` (`[min_x, min_y, max_x,
+    /// max_y]`): `false` only where it certainly does not, its bounding box apart from the box
+    /// grown by `margin`, or its circle passing wholly inside or outside that grown box's
+    /// nearest and farthest points.
+    pub fn may_meet_box(&self, b: [f64; 4], margin: f64) -> bool {
+        let a = self.bbox();
+        let grown = [b[0] - margin, b[1] - margin, b[2] + margin, b[3] + margin];
+        if a[2] < grown[0] || a[0] > grown[2] || a[3] < grown[1] || a[1] > grown[3] {
+            return false;
+        }
+        let c = self.circle.center;
+        let near = Point::new(
+            c.x.clamp(grown[0], grown[2]) - c.x,
+            c.y.clamp(grown[1], grown[3]) - c.y,
+        )
+        .norm();
+        let far = Point::new(
+            (c.x - grown[0]).abs().max((c.x - grown[2]).abs()),
+            (c.y - grown[1]).abs().max((c.y - grown[3]).abs()),
+        )
+        .norm();
+        near <= self.circle.radius && self.circle.radius <= far
+    }
+
     /// The arc's bounding box `[min_x, min_y, max_x, max_y]`: its ends and the extreme points
     /// of the circle (angles 0, π/2, π, 3π/2) that it passes.
     pub fn bbox(&self) -> [f64; 4] {
@@ -635,6 +659,63 @@ mod tests {
             start,
             sweep,
         }
+    }
+
+    /// An arc said not to meet a box keeps every point of it (sampled densely) farther than
+    /// the margin from the box; and arcs through a box are said to meet it.
+    #[test]
+    fn an_arc_said_apart_from_a_box_is_apart_from_it() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+        let (mut apart, mut meeting) = (0, 0);
+        for _ in 0..4_000 {
+            let a = Arc {
+                circle: Circle::new(
+                    Point::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)),
+                    rng.random_range(0.05..1.0),
+                ),
+                index: 0,
+                start: rng.random_range(0.0..TAU),
+                sweep: rng.random_range(-TAU..TAU),
+            };
+            // Half the boxes near a point of the arc's circle.
+            let (x, y) = if rng.random_bool(0.5) {
+                let p = a.circle.point_at(rng.random_range(0.0..TAU));
+                (
+                    p.x - rng.random_range(0.0..0.3),
+                    p.y - rng.random_range(0.0..0.3),
+                )
+            } else {
+                (rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5))
+            };
+            let (w, h) = (rng.random_range(0.0..0.3), rng.random_range(0.0..0.3));
+            let b = [x, y, x + w, y + h];
+            let margin = 1e-3;
+            let distance = |p: Point| {
+                let dx = (b[0] - p.x).max(p.x - b[2]).max(0.0);
+                let dy = (b[1] - p.y).max(p.y - b[3]).max(0.0);
+                dx.hypot(dy)
+            };
+            let nearest = (0..=2_000)
+                .map(|k| distance(a.point_at(f64::from(k) / 2_000.0)))
+                .fold(f64::INFINITY, f64::min);
+            if a.may_meet_box(b, margin) {
+                meeting += 1;
+            } else {
+                apart += 1;
+                assert!(
+                    nearest > margin,
+                    "{a:?} said apart from {b:?}, {nearest} away"
+                );
+            }
+            if nearest == 0.0 {
+                assert!(a.may_meet_box(b, margin), "{a:?} runs through {b:?}");
+            }
+        }
+        assert!(
+            apart > 1_000 && meeting > 500,
+            "{apart} apart, {meeting} meeting"
+        );
     }
 
     #[test]
