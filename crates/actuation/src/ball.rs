@@ -17,7 +17,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 
 use crate::interval::{Interval, Num, Trig};
 
-/// `m ± r`, `r ≥ 0`; every real where `r` is infinite.
+/// `m ± r`, `r ≥ 0`; every real where `m` or `r` is not finite (∞, or the NaN of `0·∞`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Ball {
     m: f64,
@@ -34,7 +34,7 @@ impl Ball {
     };
 
     /// `m` within `r`, the radius `r` (its terms rounded) moved up for those roundings and for
-    /// underflow; every real if either is not finite.
+    /// underflow (a non-finite `m` or `r` kept: [`Ball::hull`] makes it every real).
     #[inline]
     fn new(m: f64, r: f64) -> Ball {
         Ball {
@@ -88,7 +88,7 @@ impl Mul for Ball {
     fn mul(self, o: Ball) -> Ball {
         let m = self.m * o.m;
         let r = self.m.abs() * o.r + o.m.abs() * self.r + self.r * o.r + EPS * m.abs();
-        // (`0 · ∞` is NaN, which `new` makes every real.)
+        // (`0 · ∞` is NaN, which stays NaN and `hull` makes every real.)
         Ball::new(m, r)
     }
 }

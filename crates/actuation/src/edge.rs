@@ -355,13 +355,7 @@ impl Field for InJoints<'_> {
         };
         let centred =
             at_middle + slope.dx * (u - Interval::point(um)) + slope.dy * (v - Interval::point(vm));
-        Some((
-            Interval {
-                lo: centred.lo.max(plain.lo),
-                hi: centred.hi.min(plain.hi),
-            },
-            gradient,
-        ))
+        Some((centred.meet(plain), gradient))
     }
     fn gradient(&self, u: Interval, v: Interval) -> Option<Gradient> {
         let all = (Interval::ALL, Interval::ALL);
@@ -396,10 +390,7 @@ fn bound_in_joints(
     let centred = at_middle
         + slope.dx * (alpha - Interval::point(am))
         + slope.dy * (theta2 - Interval::point(tm));
-    Some(Interval {
-        lo: centred.lo.max(plain.lo),
-        hi: centred.hi.min(plain.hi),
-    })
+    Some(centred.meet(plain))
 }
 
 /// An enclosure of `g` at the pose `α`, `θ2` of finger `k` (in [`Ball`]s, as

@@ -124,6 +124,18 @@ impl Interval {
         }
     }
 
+    /// The common part of two enclosures of one quantity; every real where they are disjoint
+    /// (which sound enclosures never are: a bug upstream certifies nothing, rather than an
+    /// empty interval, which holds no zero, certifying everything).
+    pub(crate) fn meet(self, o: Interval) -> Interval {
+        let (lo, hi) = (self.lo.max(o.lo), self.hi.min(o.hi));
+        if lo <= hi {
+            Interval { lo, hi }
+        } else {
+            Interval::ALL
+        }
+    }
+
     fn clamp_low(self, at: f64) -> Interval {
         Interval {
             lo: self.lo.max(at),
@@ -834,5 +846,18 @@ mod tests {
                 assert!(holds(i, v), "{i:?} misses {v} at ({x}, {y})");
             }
         }
+        // A root at 0 in the box, or a reciprocal of a box round 0: the derivatives are every
+        // real, never a finite enclosure.
+        let (x, y) = Second::variables(Interval::new(-0.1, 0.2), Interval::new(0.5, 0.6));
+        for f in [x.square().sqrt() * y, (x * y).recip(), x.sqrt() + y] {
+            for d in [f.dx, f.dxx, f.dxy] {
+                assert_eq!(d, Interval::ALL, "{f:?}");
+            }
+        }
+        // Disjoint enclosures meet in every real, not in an empty interval.
+        assert_eq!(
+            Interval::new(0.0, 1.0).meet(Interval::new(2.0, 3.0)),
+            Interval::ALL
+        );
     }
 }

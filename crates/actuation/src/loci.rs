@@ -25,7 +25,10 @@
 //! through one edge: it is cleared by its bound or by monotonicity (`monotone_clears`), else
 //! examined again in [`REFINE`] levels of sub-cells, and counted `unresolved` if a sub-cell
 //! still cannot be cleared. A cell with a corner outside the mode's workspace is not drawn
-//! (the curves are followed to the edge, `follow.rs`); it is cleared, or shown to hold only a
+//! (the curves are followed to the edge, `follow.rs`). One wholly outside the workspace as the
+//! arc engine traces it (every corner outside, no boundary arc near: [`meets_region`]) is
+//! cleared; with joint limits, which the bounds of `g` do not see, most are. Any other is
+//! cleared, or shown to hold only a
 //! drawn curve, in the joints' coordinates of the finger whose reach crosses it (`edge.rs`);
 //! one not is counted `edge`, or `edge_traced` where a followed curve passes through it (drawn
 //! but not certified to hold that curve alone). So every zero of `g` in the region lies in a traced cell certified to
@@ -441,13 +444,7 @@ fn bound_with_gradient(
     };
     let centred =
         at_centre + slope.dx * (x - Interval::point(cx)) + slope.dy * (y - Interval::point(cy));
-    Some((
-        Interval {
-            lo: centred.lo.max(slope.value.lo),
-            hi: centred.hi.min(slope.value.hi),
-        },
-        gradient,
-    ))
+    Some((centred.meet(slope.value), gradient))
 }
 
 /// `g` with its gradient's enclosure over the box `x × y`, moments about its centre; `None`
@@ -461,9 +458,10 @@ fn slope_over(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Option<Slo
 /// An enclosure of `g`'s gradient over the box `x × y` by the mean value: the gradient at the
 /// centre `c` (in [`Ball`]s) plus the Hessian's enclosure over the box ([`Second`]) times the
 /// offsets from `c`, `∇g(p) ∈ ∇g(c) + H(box)·(p − c)` (the segment from `c` to `p` lies in the
-/// box), met with the gradient's own enclosure there. Its width shrinks as the box's square,
-/// not as the box: near the loci the plain enclosure over a cell is ten to thirty times the
-/// gradient's true range (the determinant's terms cancel), this one a few times (the report's
+/// box), met with the gradient's own enclosure there. Its excess over the gradient's true range
+/// shrinks as the box's square, the plain enclosure's as the box: near the loci the plain one
+/// over a cell is ten to thirty times that range (the determinant's terms cancel), this one a
+/// few times (the report's
 /// hand at 20°: it shows the one curve in 90 % of the crossed cells the plain one leaves, for
 /// the work of about six slope evaluations).
 pub(crate) fn mean_value_gradient(
@@ -481,11 +479,7 @@ pub(crate) fn mean_value_gradient(
     let (ox, oy) = (x - Interval::point(cx), y - Interval::point(cy));
     let du = at.dx.hull() + h.dxx * ox + h.dxy * oy;
     let dv = at.dy.hull() + h.dxy * ox + h.dyy * oy;
-    let meet = |a: Interval, b: Interval| Interval {
-        lo: a.lo.max(b.lo),
-        hi: a.hi.min(b.hi),
-    };
-    Some((meet(du, h.dx), meet(dv, h.dy)))
+    Some((du.meet(h.dx), dv.meet(h.dy)))
 }
 
 /// The enclosure of `g`'s gradient over the box `x × y` alone (no value bound).
@@ -706,8 +700,8 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
             everywhere: true,
         };
     }
-    // The mode's workspace, exactly: a cell whose corners are all outside it and which no
-    // boundary arc of it comes near holds no point of it.
+    // The mode's workspace as the arc engine traces it: a cell whose corners are all outside
+    // it and which no boundary arc of it comes near holds no point of it.
     let region = mode_region(legs, &mode, tol);
     // Cells a quadtree cannot clear, its larger nodes on all cores.
     let mut leaves = Vec::new();
@@ -946,7 +940,9 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
 
 /// How near, in lengths of the tolerance, a boundary arc of the mode's workspace must come to a
 /// cell for the cell to be taken as meeting it: 1e-6 of the hand's size, far above the arcs'
-/// errors (about 1e-8 of it near a tangency, `Tolerance`) and far below a cell.
+/// errors (about 1e-8 of it near a tangency, `Tolerance`) and far below a cell. (It does not
+/// cover a sliver of the workspace thinner than the engine's tolerance, which the engine does
+/// not trace at all: the clearing is as good as the workspace's own answer, not better.)
 const NEAR_REGION: f64 = 1e3;
 
 /// Whether the cell `x × y` may meet the mode's workspace `region` through its boundary: some
