@@ -206,6 +206,13 @@ pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -
     true
 }
 
+/// Whether no finger's reach circle crosses the cell `x × y` and every finger reaches some of
+/// it: `g` (ignoring joint limits) is smooth over the whole cell, so a cell across the edge is
+/// across a limit's edge only.
+pub(crate) fn smooth(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> bool {
+    matches!(across(legs, x, y, mode), Across::Smooth)
+}
+
 /// What the joints' coordinates show of a cell across the edge ([`edge_zeros`]).
 pub(crate) enum EdgeZeros {
     /// No zero of `g` at its points in the mode's workspace.
@@ -283,9 +290,10 @@ impl EdgeZeros {
 /// the box of them holding every pose with the tip in the cell ([`Across::Joints`]), the zero
 /// set shown on a lattice of sub-boxes ([`zeros_on_lattice`]) to be empty or one curve between
 /// two zeros on the box's boundary. The box's poses are a superset of the cell's, so the
-/// cell's zeros are then none, or a part of that one curve (its part in the mode's workspace
-/// is connected only where no finger has limits: the box ignores them, so `OneCurve` is given
-/// only then).
+/// cell's zeros are then none, or a part of that one curve. (Its part in the mode's workspace
+/// is connected where the limits do not cut it: the box ignores them, so with limits the
+/// caller takes `OneCurve` only where no edge of a limit comes near the box's positions,
+/// `loci::limits_away`.)
 pub(crate) fn edge_zeros(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> EdgeZeros {
     let (k, alpha, theta2) = match across(legs, x, y, mode) {
         Across::Joints {
@@ -302,9 +310,7 @@ pub(crate) fn edge_zeros(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) ->
         [f64::NAN; 4],
     ) {
         Some(z) if z.empty => EdgeZeros::Clear,
-        // With limits, a curve connected in the box could leave the workspace through a limit
-        // and come back in: only the clear box is certain then.
-        Some(z) if z.ends == 2 && z.connected && !legs.iter().any(Leg::limited) => {
+        Some(z) if z.ends == 2 && z.connected => {
             let f = &legs[k].finger;
             let (l1, l2) = (f.l1, f.l2);
             let rho = theta2

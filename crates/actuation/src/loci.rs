@@ -35,17 +35,18 @@
 //! hold only the curve drawn, or in a counted one; a branch drawn nowhere lies within one group
 //! of counted cells ([`ModeLoci::missed_extent`]).
 
-use handsynth_workspace::limits::{LimitedFinger, limited_fingers};
+use handsynth_workspace::limits::{LimitCircle, LimitedFinger, limit_circle_ref, limited_fingers};
 use handsynth_workspace::{ArcRegion, PlanarHand, Point, Tolerance};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
+use std::f64::consts::TAU;
 
 use crate::ball::Ball;
 use crate::certify::{
     Field, Gradient, crossing_is_simple, monotone_clears, root, zeros_on_lattice,
 };
-use crate::edge::{EdgeZeros, edge_clears, edge_zeros};
+use crate::edge::{self, EdgeZeros, edge_clears, edge_zeros};
 use crate::follow::follow_to_edge;
 use crate::free::mode_region;
 use crate::interval::{Forward, Interval, Num, Second, Slope};
@@ -903,6 +904,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
     // others are counted, as `edge_traced` where a curve is drawn through them, as `edge`
     // where not.
     let vertices: Vec<Point> = curves.iter().flatten().copied().collect();
+    let limited = legs.iter().any(Leg::limited);
     let (drawn_across, edge): (Vec<_>, Vec<_>) = edge
         .into_par_iter()
         .filter(|&(i, j)| {
@@ -912,10 +914,26 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
             }
             match edge_zeros(legs, x, y, &mode) {
                 EdgeZeros::Clear => false,
-                EdgeZeros::Unknown => true,
-                one @ EdgeZeros::OneCurve { .. } => !vertices
-                    .iter()
-                    .any(|&p| one.holds_pose(legs, &mode, p, close)),
+                EdgeZeros::Unknown => {
+                    !(traced.contains(&(i, j))
+                        && one_piece_across_a_limit(
+                            legs,
+                            square,
+                            (i, j),
+                            &mode,
+                            &region,
+                            &vertices,
+                            tol,
+                        ))
+                }
+                // With limits, a curve connected in the box could leave the workspace through
+                // a limit and come back in: one curve counts only where no limit's edge is near.
+                one @ EdgeZeros::OneCurve { hull, .. } => {
+                    !((!limited || limits_away(&region, hull, tol))
+                        && vertices
+                            .iter()
+                            .any(|&p| one.holds_pose(legs, &mode, p, close)))
+                }
             }
         })
         .partition(|c| traced.contains(c));
@@ -954,6 +972,117 @@ fn meets_region(region: &ArcRegion, x: Interval, y: Interval, tol: &Tolerance) -
         .arcs
         .iter()
         .any(|a| a.may_meet_box(cell, NEAR_REGION * tol.length))
+}
+
+/// Whether the zeros of `g` in the mode's workspace in cell `(i, j)`, a cell across the edge
+/// of a joint or contact limit only (no reach circle crosses it: `g`, blind to the limits, is
+/// smooth over all of it), are one connected piece holding a drawn vertex, so that no branch
+/// drawn nowhere is there. Shown by:
+/// - `g`'s zero set over the whole cell is one curve `γ` between two sign changes on its
+///   boundary ([`crossing_is_simple`], the corners' signs certain);
+/// - one arc `A` of the workspace's boundary comes near the cell ([`meets_region`]), and `A`
+///   spans every direction of the cell from its circle `C`'s centre, so that in the cell the
+///   workspace is exactly the cell's part on `A`'s side of `C`;
+/// - `g` along `C` is monotone over those directions (its derivative along `C`, the gradient's
+///   enclosure over the cell times `C`'s tangent there, excludes zero), so `γ` crosses `C` at
+///   most once and its part on the workspace's side is connected;
+/// - a drawn vertex lies inside the cell by more than its error, on that part.
+fn one_piece_across_a_limit(
+    legs: &[Leg],
+    square: &Square,
+    (i, j): (usize, usize),
+    mode: &[i8],
+    region: &ArcRegion,
+    vertices: &[Point],
+    tol: &Tolerance,
+) -> bool {
+    let (x, y) = square.cells(i as f64, j as f64, 1.0);
+    let close = VERTEX * tol.scale;
+    if !edge::smooth(legs, x, y, mode)
+        || !vertices.iter().any(|p| {
+            p.x > x.lo + close && p.x < x.hi - close && p.y > y.lo + close && p.y < y.hi - close
+        })
+    {
+        return false;
+    }
+    let cell = [x.lo, y.lo, x.hi, y.hi];
+    let mut near = region
+        .arcs
+        .iter()
+        .filter(|a| a.may_meet_box(cell, NEAR_REGION * tol.length));
+    let (Some(arc), None) = (near.next(), near.next()) else {
+        return false;
+    };
+    // The cell's directions from `C`'s centre (the cell not round it), and `A` spanning them.
+    let c = arc.circle.center;
+    if (x.lo..=x.hi).contains(&c.x) && (y.lo..=y.hi).contains(&c.y) {
+        return false;
+    }
+    let mid = (0.5 * (y.lo + y.hi) - c.y).atan2(0.5 * (x.lo + x.hi) - c.x);
+    let turn = |p: (f64, f64)| {
+        let a = (p.1 - c.y).atan2(p.0 - c.x) - mid;
+        a - TAU * (a / TAU).round()
+    };
+    let offsets = [(x.lo, y.lo), (x.hi, y.lo), (x.hi, y.hi), (x.lo, y.hi)].map(turn);
+    // (Slack for the angles' rounding, which only widens the range.)
+    let slack = 1e-9;
+    let directions = Interval {
+        lo: mid + offsets.iter().copied().fold(f64::INFINITY, f64::min) - slack,
+        hi: mid + offsets.iter().copied().fold(f64::NEG_INFINITY, f64::max) + slack,
+    };
+    let (from, width) = if arc.sweep >= 0.0 {
+        (arc.start, arc.sweep)
+    } else {
+        (arc.start + arc.sweep, -arc.sweep)
+    };
+    let into = |a: f64| (a - from).rem_euclid(TAU);
+    let spans = width >= TAU - slack
+        || (into(directions.lo) <= width
+            && into(directions.lo) + (directions.hi - directions.lo) <= width);
+    if !spans {
+        return false;
+    }
+    // `g` over the whole cell: one curve.
+    let corner = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+        .map(|(a, b)| value(legs, square.corner(a, b), mode));
+    let Some(g) = corner.iter().copied().collect::<Option<Vec<f64>>>() else {
+        return false;
+    };
+    let g = [g[0], g[1], g[2], g[3]];
+    let changes = (0..4)
+        .filter(|&k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0))
+        .count();
+    if changes != 2 || !corners_certain(legs, square, (i, j), mode, g) {
+        return false;
+    }
+    let plane = Plane { legs, mode };
+    let Some((du, dv)) = [
+        gradient_over(legs, x, y, mode),
+        mean_value_gradient(legs, x, y, mode),
+    ]
+    .into_iter()
+    .flatten()
+    .find(|&d| crossing_is_simple(&plane, x, y, d, g)) else {
+        return false;
+    };
+    // Along `C`, the direction of increasing angle is `(−sin θ, cos θ)`.
+    let along = Interval::dot([(du, -directions.sin()), (dv, directions.cos())]);
+    !along.holds_zero()
+}
+
+/// Whether no arc of the mode's workspace's boundary that lies on a limit's circle (not a
+/// finger's stretched or folded one) comes near the box of positions `(hx, hy)`
+/// ([`NEAR_REGION`]): there the workspace is bounded by the reach circles alone, as without
+/// limits. A path of zeros within the box that stays where every finger reaches (the lattice
+/// of `edge_zeros` certifies only where `g` is defined) then stays in the workspace: it could
+/// leave it only across its boundary, and only a reach circle is there.
+fn limits_away(region: &ArcRegion, (hx, hy): (Interval, Interval), tol: &Tolerance) -> bool {
+    let b = [hx.lo, hy.lo, hx.hi, hy.hi];
+    region.arcs.iter().all(|a| {
+        let (_, kind) = limit_circle_ref(a.index);
+        matches!(kind, LimitCircle::Stretched | LimitCircle::Folded)
+            || !a.may_meet_box(b, NEAR_REGION * tol.length)
+    })
 }
 
 /// The greatest extent, in cells (the diagonal of its box), of a group of `cells` joined by

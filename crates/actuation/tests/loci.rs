@@ -225,47 +225,36 @@ fn every_sign_change_on_a_finer_grid_lies_near_a_traced_curve() {
     );
 }
 
-/// With every joint and contact limit set (the README's hand), every sign change of `g` on a
-/// finer grid inside the limited workspace lies near a traced curve or the workspace's edge,
-/// and the cells left at the edge are few: the cells wholly outside the limits (the quadtree,
-/// bounding `g` without them, leaves many there) are cleared by the mode's exact workspace.
-#[test]
-fn with_limits_the_cells_left_are_few_and_every_sign_change_is_near_a_curve() {
-    let hand = SymmetricLimits {
-        joints: Some([[-60.0, 120.0], [-170.0, 170.0]]),
-        contact: Some([120.0, 300.0]),
-        triangle: false,
-    }
-    .apply(report_hand())
-    .expect("valid limits");
+/// The loci of `hand` at 20° in `modes` under `scheme`, at the default grid (at a coarser one
+/// the short curves of limited hands are not seen), checked: in each mode at most `cells`
+/// cells counted at the edge or drawn across it, none unresolved, a branch not drawn spanning
+/// at most `extent` cells; and every sign change of `g` on a finer grid inside the mode's
+/// limited workspace (every finger reaching within its limits, by the workspace crate's test)
+/// lies near a traced curve or the workspace's edge.
+fn check_limited_loci(
+    hand: &PlanarHand,
+    scheme: &Scheme,
+    modes: &[Mode],
+    cells: usize,
+    extent: f64,
+) {
     let phi = 20f64.to_radians();
-    let scheme = Scheme::uniform(Actuated::Base, 3);
-    let w = constant_orientation(&hand, phi).expect("a workspace");
+    let w = constant_orientation(hand, phi).expect("a workspace");
     let bbox = w.region.bbox.expect("a region");
-    // The three modes with a curve, and one without (the eight take twice as long in a debug
-    // build, and the other four are like the last).
-    let all = [
-        vec![1, -1, -1],
-        vec![-1, 1, -1],
-        vec![-1, -1, 1],
-        vec![1, 1, 1],
-    ];
-    // (The default grid: at a coarser one the short curves of these modes are not seen.)
-    let loci = trace_loci(&hand, phi, &scheme, Some(bbox), GRID, Some(&all)).expect("loci");
-    let fingers = limited_fingers(&hand, phi).expect("valid");
+    let loci = trace_loci(hand, phi, scheme, Some(bbox), GRID, Some(modes)).expect("loci");
+    let fingers = limited_fingers(hand, phi).expect("valid");
     let (mut changes, mut far, mut curves) = (0, 0, 0);
     for m in &loci.modes {
-        // (Before the exact workspace cleared them: 774–959 edge cells a mode; now 0–6, a
-        // branch not drawn spanning at most 4.3 cells.)
         assert!(
-            m.edge <= 8 && m.unresolved == 0,
-            "{:?}: {} at the edge, {} unresolved",
+            m.edge + m.edge_traced <= cells && m.unresolved == 0,
+            "{:?}: {} at the edge, {} drawn across it, {} unresolved",
             m.mode,
             m.edge,
+            m.edge_traced,
             m.unresolved
         );
         assert!(
-            m.missed_extent <= 5.0 * loci.resolution,
+            m.missed_extent <= extent * loci.resolution,
             "{:?}: {}",
             m.mode,
             m.missed_extent
@@ -277,8 +266,6 @@ fn with_limits_the_cells_left_are_few_and_every_sign_change_is_near_a_curve() {
             (bbox[2] - bbox[0]) / n as f64,
             (bbox[3] - bbox[1]) / n as f64,
         );
-        // In the mode's limited workspace: every finger reaches within its limits, in the
-        // mode's sign of `θ2` (the workspace crate's test of a point).
         let inside = |p: Point| {
             fingers
                 .iter()
@@ -289,7 +276,7 @@ fn with_limits_the_cells_left_are_few_and_every_sign_change_is_near_a_curve() {
             let p = Point::new(bbox[0] + i as f64 * step.0, bbox[1] + j as f64 * step.1);
             (
                 p,
-                singularity_value(&hand, phi, &scheme, p, &m.mode).filter(|_| inside(p)),
+                singularity_value(hand, phi, scheme, p, &m.mode).filter(|_| inside(p)),
             )
         };
         for i in 0..n {
@@ -316,6 +303,63 @@ fn with_limits_the_cells_left_are_few_and_every_sign_change_is_near_a_curve() {
         far, 0,
         "{far} of {changes} sign changes far from the curves"
     );
+}
+
+/// With every joint and contact limit set (the README's hand): the cells wholly outside the
+/// limits (the quadtree, bounding `g` without them, leaves many there) are cleared by the
+/// mode's traced workspace (before: 774–959 cells at the edge a mode; now 0–6, a branch not
+/// drawn spanning at most 4.3 cells).
+#[test]
+fn with_every_limit_the_cells_left_are_few_and_every_sign_change_is_near_a_curve() {
+    let hand = SymmetricLimits {
+        joints: Some([[-60.0, 120.0], [-170.0, 170.0]]),
+        contact: Some([120.0, 300.0]),
+        triangle: false,
+    }
+    .apply(report_hand())
+    .expect("valid limits");
+    // The three modes with a curve, and one without (the eight take twice as long in a debug
+    // build, and the other four are like the last).
+    let modes = [
+        vec![1, -1, -1],
+        vec![-1, 1, -1],
+        vec![-1, -1, 1],
+        vec![1, 1, 1],
+    ];
+    check_limited_loci(&hand, &Scheme::uniform(Actuated::Base, 3), &modes, 8, 5.0);
+}
+
+/// One finger limited, the others not, driven base, elbow, base: a cell across an unlimited
+/// finger's reach circle holds one curve in that finger's joints' coordinates, which counts
+/// where no limit's edge comes near (before: 24–68 cells a mode drawn across the edge, a branch
+/// not drawn spanning up to 42 cells; now 1–3 and 7.3).
+#[test]
+fn with_one_finger_limited_the_cells_across_the_other_reaches_are_certified() {
+    let hand = PlanarHand::from_toml(
+        r#"
+[[finger]]
+base = [0.0, 0.0]
+links = [0.6, 0.4]
+contact = [-0.15, -0.087]
+joint_limits_deg = [[-60.0, 120.0], [-170.0, 170.0]]
+contact_limits_deg = [120.0, 300.0]
+actuated = ["base"]
+[[finger]]
+base = [1.0, 0.0]
+links = [0.6, 0.4]
+contact = [0.15, -0.087]
+actuated = ["elbow"]
+[[finger]]
+base = [0.5, 0.866]
+links = [0.6, 0.4]
+contact = [0.0, 0.173]
+actuated = ["base"]
+"#,
+    )
+    .expect("a valid hand");
+    let scheme = Scheme::of_hand(&hand).expect("an actuation");
+    let modes = [vec![1, 1, 1], vec![-1, 1, 1], vec![-1, -1, -1]];
+    check_limited_loci(&hand, &scheme, &modes, 24, 10.0);
 }
 
 /// The symmetric hand with its object at the centre `O` of the base triangle is symmetric
