@@ -36,7 +36,7 @@
 //! of counted cells ([`ModeLoci::missed_extent`]).
 
 use handsynth_workspace::limits::{LimitCircle, LimitedFinger, limit_circle_ref, limited_fingers};
-use handsynth_workspace::{ArcRegion, PlanarHand, Point, Tolerance};
+use handsynth_workspace::{Arc, ArcRegion, PlanarHand, Point, Tolerance};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -905,6 +905,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
     // where not.
     let vertices: Vec<Point> = curves.iter().flatten().copied().collect();
     let limited = legs.iter().any(Leg::limited);
+    let boundary = region.merged_arcs();
     let (drawn_across, edge): (Vec<_>, Vec<_>) = edge
         .into_par_iter()
         .filter(|&(i, j)| {
@@ -921,7 +922,7 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
                             square,
                             (i, j),
                             &mode,
-                            &region,
+                            &boundary,
                             &vertices,
                             tol,
                         ))
@@ -983,31 +984,40 @@ fn meets_region(region: &ArcRegion, x: Interval, y: Interval, tol: &Tolerance) -
 /// - one arc `A` of the workspace's boundary comes near the cell ([`meets_region`]), and `A`
 ///   spans every direction of the cell from its circle `C`'s centre, so that in the cell the
 ///   workspace is exactly the cell's part on `A`'s side of `C`;
-/// - `g` along `C` is monotone over those directions (its derivative along `C`, the gradient's
-///   enclosure over the cell times `C`'s tangent there, excludes zero), so `γ` crosses `C` at
-///   most once and its part on the workspace's side is connected;
-/// - a drawn vertex lies inside the cell by more than its error, on that part.
+/// - `g` along `C` is monotone over those directions (the gradient's enclosure over the cell
+///   times `C`'s tangent `t(θ)` there excludes zero), so `γ` meets `C` at most once, though
+///   `C` may cut the cell twice: for two points `p = C(θ1)`, `q = C(θ2)` of the cell,
+///   `q − p = r·∫t(θ)dθ` over `[θ1, θ2]`, and along the chord (in the cell, which is convex)
+///   `∇g·(q − p) = r·∫∇g·t(θ)dθ` keeps one sign, so `g(p) ≠ g(q)`. Its part on the
+///   workspace's side is then connected (the workspace's part of the cell need not be);
+/// - a drawn vertex in the workspace lies inside the cell by more than its error, on that part.
+///
+/// As [`meets_region`], it is as good as the traced workspace (to the engine's tolerance).
 fn one_piece_across_a_limit(
     legs: &[Leg],
     square: &Square,
     (i, j): (usize, usize),
     mode: &[i8],
-    region: &ArcRegion,
+    boundary: &[Arc],
     vertices: &[Point],
     tol: &Tolerance,
 ) -> bool {
     let (x, y) = square.cells(i as f64, j as f64, 1.0);
     let close = VERTEX * tol.scale;
     if !edge::smooth(legs, x, y, mode)
-        || !vertices.iter().any(|p| {
-            p.x > x.lo + close && p.x < x.hi - close && p.y > y.lo + close && p.y < y.hi - close
+        || !vertices.iter().any(|&p| {
+            p.x > x.lo + close
+                && p.x < x.hi - close
+                && p.y > y.lo + close
+                && p.y < y.hi - close
+                && in_mode(legs, p, mode)
         })
     {
         return false;
     }
     let cell = [x.lo, y.lo, x.hi, y.hi];
-    let mut near = region
-        .arcs
+    // (Each circle's pieces joined: the engine splits them at crossings that bound nothing.)
+    let mut near = boundary
         .iter()
         .filter(|a| a.may_meet_box(cell, NEAR_REGION * tol.length));
     let (Some(arc), None) = (near.next(), near.next()) else {
