@@ -6,6 +6,7 @@ use handsynth_actuation::{
     Actuated, ActuationError, GRID, Loci, Mode, Scheme, singularity_value, trace_loci,
 };
 use handsynth_workspace::limits::limited_fingers;
+use handsynth_workspace::object::segment_distance;
 use handsynth_workspace::{
     PlanarHand, Point, SymmetricHand, SymmetricLimits, constant_orientation, forward, inverse,
 };
@@ -183,7 +184,7 @@ fn every_sign_change_on_a_finer_grid_lies_near_a_traced_curve() {
     let scheme = Scheme::uniform(Actuated::Base, 3);
     let mode = vec![1, 1, 1];
     let loci = loci(&hand, phi, Actuated::Base, std::slice::from_ref(&mode));
-    let vertices: Vec<Point> = loci.modes[0].curves.iter().flatten().copied().collect();
+    let curves = &loci.modes[0].curves;
     let bbox = constant_orientation(&hand, phi)
         .expect("a workspace")
         .region
@@ -207,21 +208,22 @@ fn every_sign_change_on_a_finer_grid_lies_near_a_traced_curve() {
                     && (g > 0.0) != (h > 0.0)
                 {
                     changes += 1;
+                    // Within one cell of a drawn segment (the farthest, 2026-12-24: 0.22).
                     let mid = (p + q) * 0.5;
-                    let near = vertices
-                        .iter()
-                        .any(|v| v.distance(mid) <= 2.0 * loci.resolution);
+                    let near = curves.iter().any(|c| {
+                        c.windows(2)
+                            .any(|w| segment_distance(mid, w[0], w[1]) <= loci.resolution)
+                    });
                     far += usize::from(!near);
                 }
             }
         }
     }
-    // Those not near a curve are where it meets the workspace's boundary (a cell with a
-    // corner outside is not drawn), a few.
+    // (Since the curves are followed to the workspace's edge, none is left far from one.)
     assert!(changes > 100, "{changes} sign changes");
-    assert!(
-        far * 50 <= changes,
-        "{far} of {changes} sign changes far from the curves"
+    assert_eq!(
+        far, 0,
+        "{far} of {changes} sign changes farther than a cell from the curves"
     );
 }
 

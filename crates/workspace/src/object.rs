@@ -250,7 +250,7 @@ pub(crate) fn segments_meet(p: Point, q: Point, r: Point, s: Point) -> bool {
 }
 
 /// The distance from `p` to the segment `ab`.
-pub(crate) fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
+pub fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
     let d = b - a;
     let len2 = d.dot(d);
     let t = if len2 > 0.0 {
