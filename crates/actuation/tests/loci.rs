@@ -79,6 +79,47 @@ fn non_concurrency(lines: [(Point, Point); 3], size: f64) -> f64 {
     cross(x - q3, d3) / d3.norm() / size
 }
 
+/// The sign changes of `value` between neighbours of an `n × n` lattice over `bbox` (both
+/// defined), and how many of them, at the middle of the two, `near` rejects.
+fn sign_changes(
+    bbox: [f64; 4],
+    n: usize,
+    value: impl Fn(Point) -> Option<f64>,
+    near: impl Fn(Point) -> bool,
+) -> (usize, usize) {
+    let step = (
+        (bbox[2] - bbox[0]) / n as f64,
+        (bbox[3] - bbox[1]) / n as f64,
+    );
+    let at = |i: usize, j: usize| {
+        let p = Point::new(bbox[0] + i as f64 * step.0, bbox[1] + j as f64 * step.1);
+        (p, value(p))
+    };
+    let (mut changes, mut far) = (0, 0);
+    for i in 0..n {
+        for j in 0..n {
+            let (p, g) = at(i, j);
+            for (q, h) in [at(i + 1, j), at(i, j + 1)] {
+                if let (Some(g), Some(h)) = (g, h)
+                    && (g > 0.0) != (h > 0.0)
+                {
+                    changes += 1;
+                    far += usize::from(!near((p + q) * 0.5));
+                }
+            }
+        }
+    }
+    (changes, far)
+}
+
+/// Whether `p` lies within `within` of a segment of `curves`.
+fn near_curves(curves: &[Vec<Point>], p: Point, within: f64) -> bool {
+    curves.iter().any(|c| {
+        c.windows(2)
+            .any(|w| segment_distance(p, w[0], w[1]) <= within)
+    })
+}
+
 /// The distance from `p` to the edge of the hand's workspace at `phi`.
 fn near_edge(hand: &PlanarHand, phi: f64, p: Point) -> f64 {
     constant_orientation(hand, phi)
@@ -190,36 +231,14 @@ fn every_sign_change_on_a_finer_grid_lies_near_a_traced_curve() {
         .region
         .bbox
         .expect("a region");
-    let n = 3 * TEST_GRID;
-    let step = (
-        (bbox[2] - bbox[0]) / n as f64,
-        (bbox[3] - bbox[1]) / n as f64,
+    // Within one cell of a drawn segment (the farthest, 2026-12-24: 0.22 cells); since the
+    // curves are followed to the workspace's edge, none excepted.
+    let (changes, far) = sign_changes(
+        bbox,
+        3 * TEST_GRID,
+        |p| singularity_value(&hand, phi, &scheme, p, &mode),
+        |p| near_curves(curves, p, loci.resolution),
     );
-    let at = |i: usize, j: usize| {
-        let p = Point::new(bbox[0] + i as f64 * step.0, bbox[1] + j as f64 * step.1);
-        (p, singularity_value(&hand, phi, &scheme, p, &mode))
-    };
-    let (mut changes, mut far) = (0, 0);
-    for i in 0..n {
-        for j in 0..n {
-            let (p, g) = at(i, j);
-            for (q, h) in [at(i + 1, j), at(i, j + 1)] {
-                if let (Some(g), Some(h)) = (g, h)
-                    && (g > 0.0) != (h > 0.0)
-                {
-                    changes += 1;
-                    // Within one cell of a drawn segment (the farthest, 2026-12-24: 0.22).
-                    let mid = (p + q) * 0.5;
-                    let near = curves.iter().any(|c| {
-                        c.windows(2)
-                            .any(|w| segment_distance(mid, w[0], w[1]) <= loci.resolution)
-                    });
-                    far += usize::from(!near);
-                }
-            }
-        }
-    }
-    // (Since the curves are followed to the workspace's edge, none is left far from one.)
     assert!(changes > 100, "{changes} sign changes");
     assert_eq!(
         far, 0,
@@ -232,7 +251,7 @@ fn every_sign_change_on_a_finer_grid_lies_near_a_traced_curve() {
 /// cells counted at the edge or drawn across it, none unresolved, a branch not drawn spanning
 /// at most `extent` cells; and every sign change of `g` on a finer grid inside the mode's
 /// limited workspace (every finger reaching within its limits, by the workspace crate's test)
-/// lies near a traced curve or the workspace's edge.
+/// lies within a cell of a drawn segment or two cells of the workspace's edge.
 fn check_limited_loci(
     hand: &PlanarHand,
     scheme: &Scheme,
@@ -262,43 +281,23 @@ fn check_limited_loci(
             m.missed_extent
         );
         curves += m.curves.len();
-        let vertices: Vec<Point> = m.curves.iter().flatten().copied().collect();
-        let n = 3 * TEST_GRID;
-        let step = (
-            (bbox[2] - bbox[0]) / n as f64,
-            (bbox[3] - bbox[1]) / n as f64,
-        );
         let inside = |p: Point| {
             fingers
                 .iter()
                 .zip(&m.mode)
                 .all(|(f, &s)| f.reaches_in_mode(p, s))
         };
-        let at = |i: usize, j: usize| {
-            let p = Point::new(bbox[0] + i as f64 * step.0, bbox[1] + j as f64 * step.1);
-            (
-                p,
-                singularity_value(hand, phi, scheme, p, &m.mode).filter(|_| inside(p)),
-            )
-        };
-        for i in 0..n {
-            for j in 0..n {
-                let (p, g) = at(i, j);
-                for (q, h) in [at(i + 1, j), at(i, j + 1)] {
-                    if let (Some(g), Some(h)) = (g, h)
-                        && (g > 0.0) != (h > 0.0)
-                    {
-                        changes += 1;
-                        let mid = (p + q) * 0.5;
-                        let near = vertices
-                            .iter()
-                            .any(|v| v.distance(mid) <= 2.0 * loci.resolution)
-                            || w.region.distance_to_boundary(mid) <= 2.0 * loci.resolution;
-                        far += usize::from(!near);
-                    }
-                }
-            }
-        }
+        let (c, f) = sign_changes(
+            bbox,
+            3 * TEST_GRID,
+            |p| singularity_value(hand, phi, scheme, p, &m.mode).filter(|_| inside(p)),
+            |p| {
+                near_curves(&m.curves, p, loci.resolution)
+                    || w.region.distance_to_boundary(p) <= 2.0 * loci.resolution
+            },
+        );
+        changes += c;
+        far += f;
     }
     assert!(curves >= 1, "no curve traced");
     assert_eq!(
