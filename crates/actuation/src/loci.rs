@@ -916,16 +916,17 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
             match edge_zeros(legs, x, y, &mode) {
                 EdgeZeros::Clear => false,
                 EdgeZeros::Unknown => {
-                    !(traced.contains(&(i, j))
-                        && one_piece_across_a_limit(
-                            legs,
-                            square,
-                            (i, j),
-                            &mode,
-                            &boundary,
-                            &vertices,
-                            tol,
-                        ))
+                    !(clears_across_a_limit(legs, square, (i, j), &mode)
+                        || traced.contains(&(i, j))
+                            && one_piece_across_a_limit(
+                                legs,
+                                square,
+                                (i, j),
+                                &mode,
+                                &boundary,
+                                &vertices,
+                                tol,
+                            ))
                 }
                 // With limits, a curve connected in the box could leave the workspace through
                 // a limit and come back in: one curve counts only where no limit's edge is near.
@@ -973,6 +974,37 @@ fn meets_region(region: &ArcRegion, x: Interval, y: Interval, tol: &Tolerance) -
         .arcs
         .iter()
         .any(|a| a.may_meet_box(cell, NEAR_REGION * tol.length))
+}
+
+/// Whether `g` has no zero in cell `(i, j)`, a cell across the edge of a joint or contact limit
+/// only (`g`, blind to the limits, smooth over all of it), shown over the whole cell as for a
+/// cell inside ([`cleared`]: its corners of one sign, sub-cells bounded): the bound over the
+/// whole cell that failed before is too wide, not the cell too near a zero.
+fn clears_across_a_limit(
+    legs: &[Leg],
+    square: &Square,
+    (i, j): (usize, usize),
+    mode: &[i8],
+) -> bool {
+    let (x, y) = square.cells(i as f64, j as f64, 1.0);
+    if !edge::smooth(legs, x, y, mode) {
+        return false;
+    }
+    let corner = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+        .map(|(a, b)| value(legs, square.corner(a, b), mode));
+    let Some(g) = corner.iter().copied().collect::<Option<Vec<f64>>>() else {
+        return false;
+    };
+    let positive = g[0] > 0.0;
+    g.iter().all(|&v| v != 0.0 && (v > 0.0) == positive)
+        && cleared(
+            legs,
+            square,
+            (i, j),
+            mode,
+            positive,
+            gradient_over(legs, x, y, mode),
+        )
 }
 
 /// Whether the zeros of `g` in the mode's workspace in cell `(i, j)`, a cell across the edge

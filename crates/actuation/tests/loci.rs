@@ -308,8 +308,8 @@ fn check_limited_loci(
 
 /// With every joint and contact limit set (the README's hand): the cells wholly outside the
 /// limits (the quadtree, bounding `g` without them, leaves many there) are cleared by the
-/// mode's traced workspace (before: 774–959 cells at the edge a mode; now 0–6, a branch not
-/// drawn spanning at most 4.3 cells).
+/// mode's traced workspace, and those across a limit's edge in sub-cells (before: 774–959
+/// cells at the edge a mode; now 0–1, a branch not drawn spanning at most 1.4 cells).
 #[test]
 fn with_every_limit_the_cells_left_are_few_and_every_sign_change_is_near_a_curve() {
     let hand = SymmetricLimits {
@@ -327,13 +327,14 @@ fn with_every_limit_the_cells_left_are_few_and_every_sign_change_is_near_a_curve
         vec![-1, -1, 1],
         vec![1, 1, 1],
     ];
-    check_limited_loci(&hand, &Scheme::uniform(Actuated::Base, 3), &modes, 8, 5.0);
+    check_limited_loci(&hand, &Scheme::uniform(Actuated::Base, 3), &modes, 2, 2.5);
 }
 
 /// One finger limited, the others not, driven base, elbow, base: a cell across an unlimited
 /// finger's reach circle holds one curve in that finger's joints' coordinates, which counts
-/// where no limit's edge comes near (before: 24–68 cells a mode drawn across the edge, a branch
-/// not drawn spanning up to 42 cells; now 1–3 and 7.3).
+/// where no limit's edge comes near, and a cell across a limit's edge is bounded in sub-cells
+/// (before: 24–68 cells a mode drawn across the edge, a branch not drawn spanning up to 42
+/// cells; now 1–3 drawn across, 1–7 at the edge, and 5.4 cells).
 #[test]
 fn with_one_finger_limited_the_cells_across_the_other_reaches_are_certified() {
     let hand = PlanarHand::from_toml(
@@ -360,7 +361,7 @@ actuated = ["base"]
     .expect("a valid hand");
     let scheme = Scheme::of_hand(&hand).expect("an actuation");
     let modes = [vec![1, 1, 1], vec![-1, 1, 1], vec![-1, -1, -1]];
-    check_limited_loci(&hand, &scheme, &modes, 24, 10.0);
+    check_limited_loci(&hand, &scheme, &modes, 12, 6.5);
 }
 
 /// The symmetric hand with its object at the centre `O` of the base triangle is symmetric
