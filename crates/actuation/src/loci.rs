@@ -978,8 +978,8 @@ fn meets_region(region: &ArcRegion, x: Interval, y: Interval, tol: &Tolerance) -
 
 /// Whether `g` has no zero in cell `(i, j)`, a cell across the edge of a joint or contact limit
 /// only (`g`, blind to the limits, smooth over all of it), shown over the whole cell as for a
-/// cell inside ([`cleared`]: its corners of one sign, sub-cells bounded): the bound over the
-/// whole cell that failed before is too wide, not the cell too near a zero.
+/// cell inside ([`cleared`]: its corners of one sign, sub-cells bounded; the bound over the
+/// whole cell, tried before where no curve is drawn through it, is often too wide).
 fn clears_across_a_limit(
     legs: &[Leg],
     square: &Square,
