@@ -96,31 +96,10 @@ fn across(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> Across {
         // Folded onto its base: ρ vanishes there.
         return Across::Refused;
     }
-    // `α` over the box: its corners' directions about the box's centre's (the box does not hold
-    // the base, so the extremes are at corners and span less than a half turn).
-    let centre = (0.5 * (wy.lo + wy.hi)).atan2(0.5 * (wx.lo + wx.hi));
-    let turn = |a: f64| {
-        let mut d = a - centre;
-        while d > std::f64::consts::PI {
-            d -= std::f64::consts::TAU;
-        }
-        while d < -std::f64::consts::PI {
-            d += std::f64::consts::TAU;
-        }
-        d
-    };
-    let offsets = [
-        (wx.lo, wy.lo),
-        (wx.hi, wy.lo),
-        (wx.hi, wy.hi),
-        (wx.lo, wy.hi),
-    ]
-    .map(|(a, b)| turn(b.atan2(a)));
+    // `α` over the box (which does not hold the base), and `θ2`'s ends with the same slack
+    // for their rounding.
+    let alpha = directions(wx, wy);
     let slack = 1e-9;
-    let alpha = Interval {
-        lo: centre + offsets.iter().copied().fold(f64::INFINITY, f64::min) - slack,
-        hi: centre + offsets.iter().copied().fold(f64::NEG_INFINITY, f64::max) + slack,
-    };
     // `|θ2|` over the box: from 0 (stretched) to where `ρ` falls to the box's least distance,
     // or from where it rises to the box's greatest to π (folded).
     let cos_at = |rho: f64| ((rho * rho - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
@@ -206,11 +185,28 @@ pub(crate) fn edge_clears(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -
     true
 }
 
-/// Whether no finger's reach circle crosses the cell `x × y` and every finger reaches some of
-/// it: `g` (ignoring joint limits) is smooth over the whole cell, so a cell across the edge is
-/// across a limit's edge only.
-pub(crate) fn smooth(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) -> bool {
-    matches!(across(legs, x, y, mode), Across::Smooth)
+/// The directions from the origin of the points of the box `x × y`, which does not hold the
+/// origin (so the extremes are at corners and span less than a half turn): its corners'
+/// directions about its centre's, widened for the angles' rounding.
+pub(crate) fn directions(x: Interval, y: Interval) -> Interval {
+    let centre = (0.5 * (y.lo + y.hi)).atan2(0.5 * (x.lo + x.hi));
+    let turn = |a: f64| {
+        let mut d = a - centre;
+        while d > std::f64::consts::PI {
+            d -= std::f64::consts::TAU;
+        }
+        while d < -std::f64::consts::PI {
+            d += std::f64::consts::TAU;
+        }
+        d
+    };
+    let offsets =
+        [(x.lo, y.lo), (x.hi, y.lo), (x.hi, y.hi), (x.lo, y.hi)].map(|(a, b)| turn(b.atan2(a)));
+    let slack = 1e-9;
+    Interval {
+        lo: centre + offsets.iter().copied().fold(f64::INFINITY, f64::min) - slack,
+        hi: centre + offsets.iter().copied().fold(f64::NEG_INFINITY, f64::max) + slack,
+    }
 }
 
 /// What the joints' coordinates show of a cell across the edge ([`edge_zeros`]).
@@ -227,6 +223,10 @@ pub(crate) enum EdgeZeros {
         /// A box of the object's positions holding those poses'.
         hull: (Interval, Interval),
     },
+    /// No reach circle crosses the cell (a limit's edge does): `g`, blind to the limits, is
+    /// smooth over all of it, and the joints' coordinates add nothing (`loci.rs` bounds it in
+    /// the position).
+    Smooth,
     /// Not shown: two reach circles cross the cell, or a sub-box is not certified.
     Unknown,
 }
@@ -300,7 +300,8 @@ pub(crate) fn edge_zeros(legs: &[Leg], x: Interval, y: Interval, mode: &[i8]) ->
             k, alpha, theta2, ..
         } => (k, alpha, theta2),
         Across::Unreached => return EdgeZeros::Clear,
-        Across::Smooth | Across::Refused => return EdgeZeros::Unknown,
+        Across::Smooth => return EdgeZeros::Smooth,
+        Across::Refused => return EdgeZeros::Unknown,
     };
     let field = InJoints { legs, k, mode };
     match zeros_on_lattice(
@@ -532,7 +533,7 @@ mod tests {
                     continue;
                 };
                 let zeros = edge_zeros(&legs, x, y, &mode);
-                if matches!(zeros, EdgeZeros::Unknown) {
+                if matches!(zeros, EdgeZeros::Unknown | EdgeZeros::Smooth) {
                     continue;
                 }
                 let one_curve = matches!(zeros, EdgeZeros::OneCurve { .. });

@@ -915,7 +915,8 @@ fn trace_mode(legs: &[Leg], square: &Square, mode: Mode, tol: &Tolerance) -> Mod
             }
             match edge_zeros(legs, x, y, &mode) {
                 EdgeZeros::Clear => false,
-                EdgeZeros::Unknown => {
+                EdgeZeros::Unknown => true,
+                EdgeZeros::Smooth => {
                     !(clears_across_a_limit(legs, square, (i, j), &mode)
                         || traced.contains(&(i, j))
                             && one_piece_across_a_limit(
@@ -970,14 +971,31 @@ const NEAR_REGION: f64 = 1e3;
 /// all outside and which no arc comes near lies wholly outside).
 fn meets_region(region: &ArcRegion, x: Interval, y: Interval, tol: &Tolerance) -> bool {
     let cell = [x.lo, y.lo, x.hi, y.hi];
-    region
-        .arcs
-        .iter()
-        .any(|a| a.may_meet_box(cell, NEAR_REGION * tol.length))
+    region.arcs.iter().any(|a| near_box(a, cell, tol))
+}
+
+/// Whether the arc `a` may come within [`NEAR_REGION`] tolerances of the box `b`.
+fn near_box(a: &Arc, b: [f64; 4], tol: &Tolerance) -> bool {
+    a.may_meet_box(b, NEAR_REGION * tol.length)
+}
+
+/// `g` at the corners of cell `(i, j)` in `f64`, limits ignored (`(lo, lo)`, `(hi, lo)`,
+/// `(hi, hi)`, `(lo, hi)`, as marching squares takes them); `None` where a finger reaches one
+/// of them in no pose.
+fn corner_values(
+    legs: &[Leg],
+    square: &Square,
+    (i, j): (usize, usize),
+    mode: &[i8],
+) -> Option<[f64; 4]> {
+    let [a, b, c, d] = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+        .map(|(a, b)| value(legs, square.corner(a, b), mode));
+    Some([a?, b?, c?, d?])
 }
 
 /// Whether `g` has no zero in cell `(i, j)`, a cell across the edge of a joint or contact limit
-/// only (`g`, blind to the limits, smooth over all of it), shown over the whole cell as for a
+/// only (`g`, blind to the limits, smooth over all of it: [`EdgeZeros::Smooth`]), shown over
+/// the whole cell as for a
 /// cell inside ([`cleared`]: its corners of one sign, sub-cells bounded; the bound over the
 /// whole cell, tried before where no curve is drawn through it, is often too wide).
 fn clears_across_a_limit(
@@ -987,12 +1005,7 @@ fn clears_across_a_limit(
     mode: &[i8],
 ) -> bool {
     let (x, y) = square.cells(i as f64, j as f64, 1.0);
-    if !edge::smooth(legs, x, y, mode) {
-        return false;
-    }
-    let corner = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
-        .map(|(a, b)| value(legs, square.corner(a, b), mode));
-    let Some(g) = corner.iter().copied().collect::<Option<Vec<f64>>>() else {
+    let Some(g) = corner_values(legs, square, (i, j), mode) else {
         return false;
     };
     let positive = g[0] > 0.0;
@@ -1009,7 +1022,7 @@ fn clears_across_a_limit(
 
 /// Whether the zeros of `g` in the mode's workspace in cell `(i, j)`, a cell across the edge
 /// of a joint or contact limit only (no reach circle crosses it: `g`, blind to the limits, is
-/// smooth over all of it), are one connected piece holding a drawn vertex, so that no branch
+/// smooth over all of it, [`EdgeZeros::Smooth`]), are one connected piece holding a drawn vertex, so that no branch
 /// drawn nowhere is there. Shown by:
 /// - `g`'s zero set over the whole cell is one curve `γ` between two sign changes on its
 ///   boundary ([`crossing_is_simple`], the corners' signs certain);
@@ -1036,42 +1049,30 @@ fn one_piece_across_a_limit(
 ) -> bool {
     let (x, y) = square.cells(i as f64, j as f64, 1.0);
     let close = VERTEX * tol.scale;
-    if !edge::smooth(legs, x, y, mode)
-        || !vertices.iter().any(|&p| {
-            p.x > x.lo + close
-                && p.x < x.hi - close
-                && p.y > y.lo + close
-                && p.y < y.hi - close
-                && in_mode(legs, p, mode)
-        })
-    {
+    if !vertices.iter().any(|&p| {
+        p.x > x.lo + close
+            && p.x < x.hi - close
+            && p.y > y.lo + close
+            && p.y < y.hi - close
+            && in_mode(legs, p, mode)
+    }) {
         return false;
     }
     let cell = [x.lo, y.lo, x.hi, y.hi];
     // (Each circle's pieces joined: the engine splits them at crossings that bound nothing.)
-    let mut near = boundary
-        .iter()
-        .filter(|a| a.may_meet_box(cell, NEAR_REGION * tol.length));
+    let mut near = boundary.iter().filter(|a| near_box(a, cell, tol));
     let (Some(arc), None) = (near.next(), near.next()) else {
         return false;
     };
     // The cell's directions from `C`'s centre (the cell not round it), and `A` spanning them.
     let c = arc.circle.center;
-    if (x.lo..=x.hi).contains(&c.x) && (y.lo..=y.hi).contains(&c.y) {
+    let (wx, wy) = (x.shift(-c.x), y.shift(-c.y));
+    if wx.holds_zero() && wy.holds_zero() {
         return false;
     }
-    let mid = (0.5 * (y.lo + y.hi) - c.y).atan2(0.5 * (x.lo + x.hi) - c.x);
-    let turn = |p: (f64, f64)| {
-        let a = (p.1 - c.y).atan2(p.0 - c.x) - mid;
-        a - TAU * (a / TAU).round()
-    };
-    let offsets = [(x.lo, y.lo), (x.hi, y.lo), (x.hi, y.hi), (x.lo, y.hi)].map(turn);
-    // (Slack for the angles' rounding, which only widens the range.)
+    let directions = edge::directions(wx, wy);
+    // (Slack for the angles' rounding in the arc's span, which only rejects a cell.)
     let slack = 1e-9;
-    let directions = Interval {
-        lo: mid + offsets.iter().copied().fold(f64::INFINITY, f64::min) - slack,
-        hi: mid + offsets.iter().copied().fold(f64::NEG_INFINITY, f64::max) + slack,
-    };
     let (from, width) = if arc.sweep >= 0.0 {
         (arc.start, arc.sweep)
     } else {
@@ -1085,12 +1086,9 @@ fn one_piece_across_a_limit(
         return false;
     }
     // `g` over the whole cell: one curve.
-    let corner = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
-        .map(|(a, b)| value(legs, square.corner(a, b), mode));
-    let Some(g) = corner.iter().copied().collect::<Option<Vec<f64>>>() else {
+    let Some(g) = corner_values(legs, square, (i, j), mode) else {
         return false;
     };
-    let g = [g[0], g[1], g[2], g[3]];
     let changes = (0..4)
         .filter(|&k| (g[k] > 0.0) != (g[(k + 1) % 4] > 0.0))
         .count();
@@ -1122,8 +1120,7 @@ fn limits_away(region: &ArcRegion, (hx, hy): (Interval, Interval), tol: &Toleran
     let b = [hx.lo, hy.lo, hx.hi, hy.hi];
     region.arcs.iter().all(|a| {
         let (_, kind) = limit_circle_ref(a.index);
-        matches!(kind, LimitCircle::Stretched | LimitCircle::Folded)
-            || !a.may_meet_box(b, NEAR_REGION * tol.length)
+        matches!(kind, LimitCircle::Stretched | LimitCircle::Folded) || !near_box(a, b, tol)
     })
 }
 
