@@ -54,7 +54,7 @@
 //! - Green's term of an arc takes `cos` and `sin` of its ends from the crossings' offsets
 //!   normalised: rounding only (about 1e-16 of `scale²` an arc), never a decision.
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 use crate::geometry::{Circle, CircleIntersection, Point, intersect, normalize_angle};
 use crate::region::{Arc, ArcRegion, Membership, Tangency, arcs_bbox, interior_candidates};
@@ -211,8 +211,10 @@ const PACKED_SPLITS: usize = 256;
 /// as long as `splits`.
 ///
 /// Sorting by the pseudo-angle gives the engine's order without `atan2` wherever every gap,
-/// and the distance of every split from angle 0, is far above the tolerance (a gap in the
-/// pseudo-angle is at most the gap in angle): then the engine merges nothing. Otherwise the
+/// round the turn, is far above the tolerance (a gap in the pseudo-angle is at most the gap in
+/// angle, across angle 0 too): then the engine merges nothing. Only a split just below angle 0
+/// can sit at the other end of the engine's order, so that one's angle is taken where it is
+/// near (a hand whose limits end at 0° or 180° has such splits at every design). Otherwise the
 /// engine's angles are computed and its sort and merge done as it does them.
 pub(crate) fn order(
     splits: &[Split],
@@ -247,7 +249,16 @@ pub(crate) fn order(
             .fold(key(0) + 4.0 - key(n - 1), |m, g| {
                 if g < m || g.is_nan() { g } else { m }
             });
-        if key(0) >= gap && key(n - 1) <= 4.0 - gap && least >= gap {
+        // Near the seam only the last split's engine angle can disagree with its key: below
+        // the x-axis by a rounding, its `atan2` is a turn less a rounding, which `normalize`
+        // makes 0 — the engine's first, the key's last, so the engine's order is the keys'
+        // turned by one. (A split just above the axis has an angle of 0 or −0, the first in
+        // both orders.) Nothing merges either way.
+        if least >= gap {
+            let last = usize::from(at[n - 1]);
+            if key(n - 1) > 4.0 - gap && splits[last].angle() <= PI {
+                at[..n].rotate_right(1);
+            }
             return (n, least);
         }
     }

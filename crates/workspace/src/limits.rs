@@ -902,13 +902,15 @@ impl Membership for LimitedMembership<'_> {
     /// images of its joints' domain's edges ([`LimitedFinger::bounds_along`]). Their ends are
     /// corners of the domain, where the circle meets (or touches) another of the finger's
     /// circles, so the engine splits there and each piece lies on an arc or off it. Circles
-    /// that coincide are classified piece by piece, as before.
-    fn may_bound(&self, i: usize, on: &[usize], point: Point) -> bool {
-        if on.len() != 1 {
-            return true;
-        }
-        let (finger, kind) = limit_circle_ref(i);
-        self.fingers[finger - 1].bounds_along(kind, point)
+    /// that coincide (a finger's elbow limits `±c` give one circle twice) bound only on their
+    /// arcs' union: off every one of them no finger's reach changes across the circle. Their
+    /// arcs' ends are split too, where the one circle they are meets each member's finger's
+    /// other circles (every crossing of a circle that coincides with another splits).
+    fn may_bound(&self, _i: usize, on: &[usize], point: Point) -> bool {
+        on.iter().any(|&c| {
+            let (finger, kind) = limit_circle_ref(c);
+            self.fingers[finger - 1].bounds_along(kind, point)
+        })
     }
 
     /// A crossing with another finger's circle splits only near the arc of it that can bound
