@@ -33,10 +33,12 @@
 //! A region that knows where on its circles its boundary can lie ([`Membership::bounds_on_arcs`]:
 //! fingers with limits, whose reach is bounded by arcs of their circles, the images of the
 //! edges of the joints' domain) skips two things, in the engine and the kernels alike: the
-//! splits of a circle where it meets another circle off that circle's arcs
-//! ([`splits_at`](Membership::splits_at)), and the pieces off the circle's own arcs
-//! ([`may_bound`](Membership::may_bound)); its pieces are classified at the midpoint of their
-//! ends' directions ([`Piece::bisector`]), the point `may_bound` is asked at.
+//! splits where two circles meet off the arc of either (by more than a slack), and the pieces
+//! off a circle's own arcs ([`may_bound`](Membership::may_bound)). The arcs of a circle that
+//! stands alone are given once as ranges of the splits' keys ([`Membership::arc_keys`],
+//! [`ArcKeys`]), so both tests compare keys the core computes anyway; its pieces are
+//! classified at the midpoint of their ends' directions ([`Piece::bisector`]), the point the
+//! arcs are asked at.
 //!
 //! # Where the fast paths are safe
 //!
@@ -95,12 +97,7 @@ impl Split {
         // derivative in the angle is |sin|, at most 1, so gaps in it are at most the gaps in
         // angle (and splits near angle 0 or π look closer than they are, which costs only
         // the engine's angles for their circle; see `order`).
-        let dir = unit(v, inv_radius);
-        let key = if dir.y >= 0.0 {
-            1.0 - dir.x
-        } else {
-            3.0 + dir.x
-        };
+        let key = key_of(unit(v, inv_radius));
         Split {
             v,
             key,
@@ -111,6 +108,63 @@ impl Split {
     /// The engine's angle of this split: `normalize_angle(atan2(v))`, the same bits.
     pub(crate) fn angle(&self) -> f64 {
         normalize(self.v.angle())
+    }
+}
+
+/// The pseudo-angle of the unit vector `dir`, a split's key: `1 − cos` above the x-axis
+/// and `3 + cos` below.
+pub fn key_of(dir: Point) -> f64 {
+    if dir.y >= 0.0 {
+        1.0 - dir.x
+    } else {
+        3.0 + dir.x
+    }
+}
+
+/// An arc of a circle as the keys ([`key_of`]) of its points: counter-clockwise from `from` to
+/// `to`, past angle 0 (key 4, which is key 0) where `from > to`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KeyRange {
+    /// The key of its start.
+    pub from: f64,
+    /// The key of its end.
+    pub to: f64,
+}
+
+impl KeyRange {
+    /// The whole circle.
+    pub const ALL: KeyRange = KeyRange { from: 0.0, to: 4.0 };
+
+    /// Whether the point of key `key` lies on the arc (its ends included).
+    pub fn holds(&self, key: f64) -> bool {
+        if self.from <= self.to {
+            self.from <= key && key <= self.to
+        } else {
+            key >= self.from || key <= self.to
+        }
+    }
+}
+
+/// Where on a candidate circle a region bounded on arcs ([`Membership::arc_keys`]) can have its
+/// boundary: where both of two [`KeyRange`]s hold (`exact`), and the same widened by the
+/// region's slack (`near`), where a crossing with another circle still splits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArcKeys {
+    /// The arc: its points lie in both.
+    pub exact: [KeyRange; 2],
+    /// The arc widened at both ends.
+    pub near: [KeyRange; 2],
+}
+
+impl ArcKeys {
+    /// Whether the point of key `key` lies on the arc.
+    fn bounds(&self, key: f64) -> bool {
+        self.exact.iter().all(|r| r.holds(key))
+    }
+
+    /// Whether the point of key `key` lies on the arc widened.
+    fn near(&self, key: f64) -> bool {
+        self.near.iter().all(|r| r.holds(key))
     }
 }
 
@@ -460,6 +514,8 @@ pub(crate) struct Parts<'a> {
     fate: &'a mut [Option<u64>],
     inv_radius: &'a mut [f64],
     weakest: &'a mut [f64],
+    /// Each circle's arc, for a region bounded on arcs (`None`: the whole circle).
+    arcs: &'a mut [Option<ArcKeys>],
     /// `m` rows of `s`.
     splits: &'a mut [Split],
     count: &'a mut [usize],
@@ -486,6 +542,7 @@ pub(crate) struct Stack<const C: usize, const S: usize> {
     fate: [Option<u64>; C],
     inv_radius: [f64; C],
     weakest: [f64; C],
+    arcs: [Option<ArcKeys>; C],
     splits: [[Split; S]; C],
     count: [usize; C],
     on: [usize; C],
@@ -506,6 +563,7 @@ impl<const C: usize, const S: usize> Stack<C, S> {
             fate: [None; C],
             inv_radius: [0.0; C],
             weakest: [0.0; C],
+            arcs: [None; C],
             splits: [[Split::NONE; S]; C],
             count: [0; C],
             on: [0; C],
@@ -527,6 +585,7 @@ impl<const C: usize, const S: usize> Storage for Stack<C, S> {
             fate: &mut self.fate[..m],
             inv_radius: &mut self.inv_radius[..m],
             weakest: &mut self.weakest[..m],
+            arcs: &mut self.arcs[..m],
             splits: &mut self.splits.as_flattened_mut()[..m * S],
             count: &mut self.count[..m],
             on: &mut self.on[..m],
@@ -548,6 +607,7 @@ pub(crate) struct Heap {
     fate: Vec<Option<u64>>,
     inv_radius: Vec<f64>,
     weakest: Vec<f64>,
+    arcs: Vec<Option<ArcKeys>>,
     splits: Vec<Split>,
     count: Vec<usize>,
     on: Vec<usize>,
@@ -566,6 +626,7 @@ impl Storage for Heap {
         self.fate.resize(m, None);
         self.inv_radius.resize(m, 0.0);
         self.weakest.resize(m, 0.0);
+        self.arcs.resize(m, None);
         self.splits.resize(m * s, Split::NONE);
         self.count.resize(m, 0);
         self.on.resize(m, 0);
@@ -581,6 +642,7 @@ impl Storage for Heap {
             fate: &mut self.fate,
             inv_radius: &mut self.inv_radius,
             weakest: &mut self.weakest,
+            arcs: &mut self.arcs,
             splits: &mut self.splits,
             count: &mut self.count,
             on: &mut self.on,
@@ -659,6 +721,7 @@ fn arrange_in<C: Collector>(
         fate,
         inv_radius,
         weakest,
+        arcs,
         splits,
         count,
         on,
@@ -741,6 +804,13 @@ fn arrange_in<C: Collector>(
     }
     let fate = &*fate;
     let wanted = |k: usize| fate[k].is_some();
+    // Where on each circle standing alone a region bounded on arcs can have its boundary.
+    for (i, a) in arcs.iter_mut().enumerate() {
+        *a = (on_arcs && alone[i] && leader(i))
+            .then(|| membership.arc_keys(i))
+            .flatten();
+    }
+    let arcs = &*arcs;
 
     for (inv, c) in inv_radius.iter_mut().zip(circles) {
         *inv = 1.0 / c.radius;
@@ -749,9 +819,12 @@ fn arrange_in<C: Collector>(
     // The lightest `crossing_weight` of a crossing on each circle; 0 once a tangency splits it.
     weakest.fill(f64::INFINITY);
     let inv_size2 = 1.0 / (size * size);
-    let mut push = |k: usize, p: Point, source: usize, count: &mut [usize]| {
-        splits[k * s + count[k]] = Split::at(&circles[k], inv_radius[k], p, source);
+    let mut push_split = |k: usize, split: Split, count: &mut [usize]| {
+        splits[k * s + count[k]] = split;
         count[k] += 1;
+    };
+    let mut push = |k: usize, p: Point, source: usize, count: &mut [usize]| {
+        push_split(k, Split::at(&circles[k], inv_radius[k], p, source), count);
     };
     // A named tangency between two groups stands for every meeting of those groups.
     let touching = |t: &Tangency| {
@@ -802,16 +875,27 @@ fn arrange_in<C: Collector>(
             for &p in &points[..n] {
                 collector.vertex(p);
             }
-            for (k, other) in [(i, j), (j, i)] {
-                if wanted(k) {
-                    for &p in &points[..n] {
-                        // (Only where neither is one of a group: then each stands for itself.)
-                        if !(on_arcs && alone[k] && alone[other])
-                            || membership.splits_at(k, other, p)
-                        {
-                            push(k, p, other, count);
-                        }
+            for &p in &points[..n] {
+                let (at_i, at_j) = (
+                    Split::at(&circles[i], inv_radius[i], p, j),
+                    Split::at(&circles[j], inv_radius[j], p, i),
+                );
+                // A crossing off the arc of either circle, by more than the region's slack,
+                // changes nothing along the other: that one bounds nothing near it, and this
+                // one's pieces there are no boundary. (Only where both stand alone.)
+                if let (Some(a), Some(b)) = (arcs[i], arcs[j])
+                    && !(a.near(at_i.key) && b.near(at_j.key))
+                {
+                    continue;
+                }
+                for (k, split) in [(i, at_i), (j, at_j)] {
+                    if wanted(k) {
+                        push_split(k, split, count);
                     }
+                }
+            }
+            for k in [i, j] {
+                if wanted(k) {
                     weakest[k] = weakest[k].min(weight);
                 }
             }
@@ -867,8 +951,8 @@ fn arrange_in<C: Collector>(
             };
             // A region bounded on arcs is classified, by the engine and the kernels alike, at
             // the midpoint from the ends' directions, the point its `may_bound` is asked at.
-            let bisected =
-                on_arcs.then(|| circle.center + piece.bisector(inv_radius[i]) * circle.radius);
+            let bisector = on_arcs.then(|| piece.bisector(inv_radius[i]));
+            let bisected = bisector.map(|dir| circle.center + dir * circle.radius);
             let exact = || {
                 let mid = bisected.unwrap_or_else(|| {
                     let (a, b) = piece.angles();
@@ -892,8 +976,11 @@ fn arrange_in<C: Collector>(
                 *bits ^= 1 << piece.a.source;
             }
             // A piece the region says cannot bound it is skipped, unclassified.
-            if let Some(mid) = bisected
-                && !membership.may_bound(i, on, mid)
+            if let (Some(mid), Some(dir)) = (bisected, bisector)
+                && !arcs[i].map_or_else(
+                    || membership.may_bound(i, on, mid),
+                    |a| a.bounds(key_of(dir)),
+                )
             {
                 // (The engine still sees the piece's midpoint: a point of the candidates.)
                 if !fast {

@@ -35,7 +35,7 @@ use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
 
-use crate::arrangement::{Band, normalize};
+use crate::arrangement::{ArcKeys, Band, KeyRange, key_of, normalize};
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
 use crate::hand::{HandError, PlanarHand};
@@ -59,10 +59,10 @@ pub const PROBE: f64 = 2.0;
 /// measured, one file from 1.5 s to 153 s.)
 pub const DEPTH: f64 = 1e-6;
 
-/// How far along another finger's circle, as a fraction of the hand's size, beyond [`PROBE`]
-/// tolerances, a crossing off the arc of it that can bound that finger's reach still splits
-/// ([`LimitedMembership`]'s `splits_at`): ten times the error of a crossing computed near a
-/// tangency (the tolerance policy's 1e-8 relative), so that a crossing at a corner of that
+/// How far along a circle, as a fraction of the hand's size, beyond [`PROBE`] tolerances, a
+/// crossing off the arc of it that can bound its finger's reach still splits
+/// ([`LimitedMembership`]'s `arc_keys`): ten times the error of a crossing computed near a
+/// tangency (the tolerance policy's 1e-8 relative), so that a crossing at a corner of a
 /// finger's domain, where rounding may put it on neither of two arcs, always splits.
 const SPLIT_SLACK: f64 = 1e-7;
 
@@ -144,6 +144,8 @@ struct Sector {
     to: Point,
     /// Whether it is wider than a half turn.
     wide: bool,
+    /// Its width, radians.
+    width: f64,
 }
 
 impl Sector {
@@ -153,6 +155,7 @@ impl Sector {
             from: Point::unit(a),
             to: Point::unit(b),
             wide: range.width > PI,
+            width: range.width,
         }
     }
 
@@ -162,6 +165,7 @@ impl Sector {
             from: times(self.from, by),
             to: times(self.to, by),
             wide: self.wide,
+            width: self.width,
         }
     }
 
@@ -171,6 +175,25 @@ impl Sector {
             from: over(k, self.to),
             to: over(k, self.from),
             wide: self.wide,
+            width: self.width,
+        }
+    }
+
+    /// The range widened by `slack` radians at both ends, as the [`Split`](crate::arrangement)
+    /// keys of its directions: a range of no width is the one key; one that the widening takes
+    /// round the turn, every key.
+    fn keys(&self, slack: f64) -> KeyRange {
+        // Turning by `atan(2·slack)`, at least `slack` for a slack up to 1.
+        if slack > 1.0 || self.width + 2.0 * slack >= TAU - 1e-9 {
+            return KeyRange::ALL;
+        }
+        let turn = Point::new(1.0, 2.0 * slack) * (1.0 / (1.0 + 4.0 * slack * slack).sqrt());
+        let (from, to) = (key_of(over(self.from, turn)), key_of(times(self.to, turn)));
+        // A narrow range's ends may round to either order: it is then the keys between them.
+        if self.width < 1.0 && normalize_key(to - from) > 3.0 {
+            KeyRange { from: to, to: from }
+        } else {
+            KeyRange { from, to }
         }
     }
 
@@ -189,30 +212,11 @@ impl Sector {
                 && (after_start > 0.0 || before_end > 0.0 || v.dot(self.from) > 0.0)
         }
     }
+}
 
-    /// Whether the direction of `v` (not zero) lies in the range widened by an angle whose
-    /// sine is `slack` at either end (a little more for a range within `2·slack` of a half
-    /// turn): where a point's joint angle, computed with rounding, may still be the limit's.
-    #[cfg(test)]
-    fn holds_near(&self, v: Point, slack: f64) -> bool {
-        self.holds_near_scaled(v, slack, slack * v.norm())
-    }
-
-    /// [`holds_near`](Self::holds_near) with `s`, `slack` times the length of `v`, given.
-    fn holds_near_scaled(&self, v: Point, slack: f64, s: f64) -> bool {
-        let after_start = cross(self.from, v) >= -s;
-        let before_end = cross(v, self.to) >= -s;
-        // Within `2·slack` of a half turn the union of the two half-planes is the widened
-        // range, give or take the width's shortfall.
-        let near_half = cross(self.from, self.to) < 2.0 * slack && self.from.dot(self.to) < 0.0;
-        if self.wide || near_half {
-            after_start || before_end
-        } else {
-            // Both half-planes, on the range's side: their intersection also holds the
-            // widened opposite of a range of nearly no width.
-            after_start && before_end && v.dot(self.from + self.to) >= 0.0
-        }
-    }
+/// A difference of two keys taken into `[0, 4)`.
+fn normalize_key(d: f64) -> f64 {
+    if d < 0.0 { d + 4.0 } else { d }
 }
 
 /// `a × b`.
@@ -414,6 +418,61 @@ pub struct LimitedFinger {
     bounding: [Bounding; CIRCLES],
     /// `ψ`'s limit as the distal link's direction `u(θ1 + θ2)`: `ψ = θ1 + θ2 + π − φ`.
     distal: Option<Sector>,
+    /// A box holding every `P` the finger reaches within its limits: the union of its
+    /// bounding arcs' boxes (a compact set lies in the box of its boundary, and the reach's
+    /// boundary lies on those arcs).
+    reach_box: Bbox,
+    /// A box holding each candidate circle's bounding arc ([`Bounding::bbox`]; empty for a
+    /// circle that bounds nothing).
+    arc_boxes: [Bbox; CIRCLES],
+}
+
+/// An axis-aligned box, its least and greatest corners (empty where a least exceeds a greatest).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Bbox {
+    lo: Point,
+    hi: Point,
+}
+
+impl Bbox {
+    /// Nothing.
+    const EMPTY: Bbox = Bbox {
+        lo: Point::new(f64::INFINITY, f64::INFINITY),
+        hi: Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
+    };
+
+    /// The box also holding `p`.
+    fn with(self, p: Point) -> Bbox {
+        Bbox {
+            lo: Point::new(self.lo.x.min(p.x), self.lo.y.min(p.y)),
+            hi: Point::new(self.hi.x.max(p.x), self.hi.y.max(p.y)),
+        }
+    }
+
+    /// The box holding both.
+    fn union(self, other: Bbox) -> Bbox {
+        Bbox {
+            lo: Point::new(self.lo.x.min(other.lo.x), self.lo.y.min(other.lo.y)),
+            hi: Point::new(self.hi.x.max(other.hi.x), self.hi.y.max(other.hi.y)),
+        }
+    }
+
+    /// What both hold.
+    fn meet(self, other: Bbox) -> Bbox {
+        Bbox {
+            lo: Point::new(self.lo.x.max(other.lo.x), self.lo.y.max(other.lo.y)),
+            hi: Point::new(self.hi.x.min(other.hi.x), self.hi.y.min(other.hi.y)),
+        }
+    }
+
+    /// Whether the two lie apart by more than `margin` along an axis (an empty box lies apart
+    /// from everything; NaN never does).
+    fn apart(&self, other: &Bbox, margin: f64) -> bool {
+        other.lo.x > self.hi.x + margin
+            || other.hi.x < self.lo.x - margin
+            || other.lo.y > self.hi.y + margin
+            || other.hi.y < self.lo.y - margin
+    }
 }
 
 /// The arc of a candidate circle that can bound a finger's reach, as the directions from the
@@ -438,6 +497,35 @@ impl Bounding {
         radius: 0.0,
         sectors: [None, None],
     };
+
+    /// A box holding its arc: the circle's, met with each sector's arc's (its ends, and the
+    /// circle's extremes along the axes in directions the sector holds).
+    fn bbox(&self) -> Bbox {
+        let (c, r) = (self.centre, self.radius);
+        let circle = Bbox {
+            lo: Point::new(c.x - r, c.y - r),
+            hi: Point::new(c.x + r, c.y + r),
+        };
+        self.sectors.iter().flatten().fold(circle, |b, s| {
+            let arc = Bbox::EMPTY.with(c + s.from * r).with(c + s.to * r);
+            let axes =
+                [(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)].map(|(x, y)| Point::new(x, y));
+            let arc = axes
+                .into_iter()
+                .filter(|&d| s.holds(d))
+                .fold(arc, |a, d| a.with(c + d * r));
+            b.meet(arc)
+        })
+    }
+
+    /// Its arc as [`ArcKeys`] about its centre, widened by `along` at both ends for `near`.
+    fn keys(&self, along: f64) -> ArcKeys {
+        let [exact, near] = [0.0, along / self.radius].map(|slack| {
+            self.sectors
+                .map(|s| s.map_or(KeyRange::ALL, |s| s.keys(slack)))
+        });
+        ArcKeys { exact, near }
+    }
 
     /// Whether the direction from the centre to `p` lies in both sectors, each tested by `holds`.
     fn holds(&self, p: Point, holds: impl Fn(&Sector, Point) -> bool) -> bool {
@@ -491,6 +579,17 @@ impl LimitedFinger {
             sector(limits.psi),
         ];
         let turn = Point::unit(phi);
+        let bounding = Self::bounding(base, [l1, l2], offset, turn, sectors);
+        // The stretched and folded circles bound only where the elbow may pass them.
+        let elbow_allows = |theta2: f64| limits.theta2.is_none_or(|r| r.contains(theta2, 0.0));
+        let live = [elbow_allows(0.0), elbow_allows(PI)];
+        let mut arc_boxes = [Bbox::EMPTY; CIRCLES];
+        for (k, (a, b)) in arc_boxes.iter_mut().zip(&bounding).enumerate() {
+            if b.radius > 0.0 && live.get(k).is_none_or(|&l| l) {
+                *a = b.bbox();
+            }
+        }
+        let reach_box = arc_boxes.iter().fold(Bbox::EMPTY, |a, &b| a.union(b));
         LimitedFinger {
             base,
             l1,
@@ -500,8 +599,10 @@ impl LimitedFinger {
             limits,
             sectors,
             turn,
-            bounding: Self::bounding(base, [l1, l2], offset, turn, sectors),
+            bounding,
             distal: sectors[2].map(|s| s.rotated(-turn)),
+            reach_box,
+            arc_boxes,
         }
     }
 
@@ -793,18 +894,6 @@ impl LimitedFinger {
         self.bounds_along_by(kind, p, Sector::holds)
     }
 
-    /// [`bounds_along`](Self::bounds_along) with every limit widened by the angle that turns
-    /// the circle's points by `along`: `false` only where `p` is that far off the arc.
-    fn bounds_near(&self, kind: LimitCircle, p: Point, along: f64) -> bool {
-        let b = &self.bounding[kind as usize];
-        let v = p - b.centre;
-        let slack = along / b.radius;
-        let scaled = slack * v.norm();
-        b.sectors
-            .iter()
-            .all(|s| s.is_none_or(|s| s.holds_near_scaled(v, slack, scaled)))
-    }
-
     /// [`bounds_along`](Self::bounds_along) with each limit's test `holds`: the direction from
     /// the circle's centre in its [`Bounding`]'s sectors.
     fn bounds_along_by(
@@ -913,20 +1002,16 @@ impl Membership for LimitedMembership<'_> {
         })
     }
 
-    /// A crossing with another finger's circle splits only near the arc of it that can bound
-    /// that finger's reach: elsewhere the finger reaches the same on both sides of it. Near
-    /// means within [`PROBE`] tolerances plus [`SPLIT_SLACK`] of the hand's size along that
-    /// circle (the joint angles `bounds_along` tests turn one for one with the angle along
-    /// it, so the slack is that length over its radius); a crossing with the finger's own
-    /// circles always splits (their ends are the arcs' ends).
-    fn splits_at(&self, i: usize, source: usize, p: Point) -> bool {
-        if i / CIRCLES == source / CIRCLES {
-            return true;
-        }
-        let (finger, kind) = limit_circle_ref(source);
-        let f = &self.fingers[finger - 1];
+    /// The arc of the circle that can bound its finger's reach
+    /// (`LimitedFinger::bounds_along`), and the same widened at both ends by [`PROBE`]
+    /// tolerances plus `SPLIT_SLACK` of the hand's size along the circle: a crossing at a
+    /// corner of a finger's domain, where rounding may put it on neither of two arcs, always
+    /// splits, and one farther off either circle's arc changes nothing along the other.
+    fn arc_keys(&self, i: usize) -> Option<ArcKeys> {
+        let (finger, kind) = limit_circle_ref(i);
+        let b = &self.fingers[finger - 1].bounding[kind as usize];
         let along = PROBE * self.tol.length + SPLIT_SLACK * self.tol.scale;
-        f.bounds_near(kind, p, along)
+        Some(b.keys(along))
     }
 
     fn bounds_on_arcs(&self) -> bool {
@@ -961,13 +1046,26 @@ impl Membership for LimitedMembership<'_> {
     fn fate(&self, i: usize, on: &[usize], circles: &[Circle], e: f64) -> Option<u64> {
         let circle = circles[i];
         let by = e + PROBE * self.tol.length;
+        // The box of the circle's arc, where it stands alone (its pieces off the arc bound
+        // nothing).
+        let arc = match on {
+            &[c] => {
+                let (finger, kind) = limit_circle_ref(c);
+                self.fingers[finger - 1].arc_boxes[kind as usize]
+            }
+            _ => Bbox::EMPTY,
+        };
         for (k, f) in self.fingers.iter().enumerate() {
             if on.iter().any(|&c| c / CIRCLES == k) {
                 continue;
             }
             let d = circle.center.distance(f.reach_centre());
             let margin = 1e-12 * (d + circle.radius + f.l1 + f.l2) + by;
-            if rings_apart(d, (circle.radius, circle.radius), f.reach_ring(), margin) {
+            if rings_apart(d, (circle.radius, circle.radius), f.reach_ring(), margin)
+                || (on.len() == 1
+                    && f.reach_box
+                        .apart(&arc, margin + 1e-12 * circle.center.norm()))
+            {
                 return None;
             }
         }
@@ -981,11 +1079,18 @@ impl LimitedMembership<'_> {
     fn certainly_out_of_reach(&self, probe: Point, margin: f64) -> bool {
         // By squared distances, with the margin's share of the distance bounded by the sum of
         // the two points' coordinates: no square root.
+        let at = Bbox {
+            lo: probe,
+            hi: probe,
+        };
         self.fingers.iter().any(|f| {
             let c = f.reach_centre();
+            let far = probe.x.abs() + probe.y.abs() + c.x.abs() + c.y.abs();
+            if f.reach_box.apart(&at, margin + 1e-12 * (far + f.l1 + f.l2)) {
+                return true;
+            }
             let v = probe - c;
             let d2 = v.dot(v);
-            let far = probe.x.abs() + probe.y.abs() + c.x.abs() + c.y.abs();
             let m = margin + 1e-12 * (far + f.l1 + f.l2);
             let (inner, outer) = f.reach_ring();
             let beyond = outer + m;
@@ -1006,6 +1111,7 @@ impl LimitedMembership<'_> {
             self.fingers[..k].iter().any(|b| {
                 let d = a.reach_centre().distance(b.reach_centre());
                 rings_apart(d, a.reach_ring(), b.reach_ring(), margin(a, b))
+                    || a.reach_box.apart(&b.reach_box, margin(a, b))
             })
         })
     }
@@ -1280,10 +1386,51 @@ mod tests {
         assert!(!sector.holds(-sector.from));
     }
 
-    /// `holds_near` holds what `holds` does, and what lies within its slack of the range (by
-    /// a little more for ranges of nearly a half turn), and nothing farther.
+    /// Every point a finger reaches lies in its reach's box, and every point of a bounding
+    /// arc in that arc's box: random fingers, limits and points (the boxes decide "certainly
+    /// out of reach" in the kernel).
     #[test]
-    fn sectors_widened_hold_the_directions_near_their_ranges() {
+    fn the_boxes_hold_the_reach_and_the_arcs() {
+        let mut rng = ChaCha8Rng::seed_from_u64(21);
+        let (mut reached, mut on_arcs) = (0, 0);
+        for _ in 0..400 {
+            let f = random_finger(&mut rng);
+            for _ in 0..200 {
+                let p = f.reach_centre()
+                    + Point::unit(rng.random_range(-PI..PI))
+                        * ((f.l1 + f.l2) * rng.random_range(0.0f64..1.0).sqrt());
+                if f.reaches(p, None) {
+                    reached += 1;
+                    assert!(
+                        !f.reach_box.apart(&Bbox { lo: p, hi: p }, 1e-12),
+                        "{f:?} at {p:?}"
+                    );
+                }
+            }
+            for (b, arc) in f.bounding.iter().zip(&f.arc_boxes) {
+                if b.radius == 0.0 || *arc == Bbox::EMPTY {
+                    continue;
+                }
+                for _ in 0..50 {
+                    let p = b.centre + Point::unit(rng.random_range(-PI..PI)) * b.radius;
+                    if b.holds(p, Sector::holds) {
+                        on_arcs += 1;
+                        assert!(!arc.apart(&Bbox { lo: p, hi: p }, 1e-12), "{b:?} at {p:?}");
+                    }
+                }
+            }
+        }
+        assert!(
+            reached > 5_000 && on_arcs > 5_000,
+            "{reached} reached, {on_arcs} on arcs"
+        );
+    }
+
+    /// A sector's keys hold the keys of the directions it holds (exact: away from its ends by
+    /// a rounding), widened they hold every direction within the slack of it, and nothing
+    /// farther than twice the slack.
+    #[test]
+    fn sector_keys_hold_the_directions_of_the_range_and_near_it() {
         let mut rng = ChaCha8Rng::seed_from_u64(15);
         let mut near = 0;
         for _ in 0..20_000 {
@@ -1297,33 +1444,38 @@ mod tests {
             } else {
                 rng.random_range(-10.0..10.0)
             };
-            let v = Point::unit(theta) * rng.random_range(1e-3..1e3);
+            let key = key_of(Point::unit(theta));
             let sector = Sector::of(&range);
-            let widened = sector.holds_near(v, slack);
-            if sector.holds(v) || range.contains(theta, 0.0) {
-                assert!(widened, "{range:?} at {theta}, slack {slack}");
-            }
-            // How far outside the range, radians.
+            let (exact, widened) = (sector.keys(0.0), sector.keys(slack));
+            // How far outside the range, radians (0 inside).
             let t = normalize_angle(theta - range.start);
             let off = if t <= range.width {
                 0.0
             } else {
                 (t - range.width).min(TAU - t)
             };
-            let shortfall = if (range.width - PI).abs() < 2.5 * slack {
-                2.5 * slack
-            } else {
-                0.0
-            };
-            if off > 1.01 * slack.asin() + shortfall + 1e-12 {
-                assert!(!widened, "{range:?} at {theta}, {off} off, slack {slack}");
+            if !near_end(&Some(range), theta, 1e-9) {
+                assert_eq!(exact.holds(key), off == 0.0, "{range:?} at {theta}");
             }
-            near += usize::from(widened && off > 0.0);
+            if off <= slack {
+                assert!(widened.holds(key), "{range:?} at {theta}, slack {slack}");
+            }
+            if off > 2.0 * slack + 1e-9 {
+                assert!(
+                    !widened.holds(key),
+                    "{range:?} at {theta}, {off} off, slack {slack}"
+                );
+            }
+            near += usize::from(widened.holds(key) && off > 0.0);
         }
         assert!(
             near > 1_000,
             "only {near} directions just outside a range were held"
         );
+        // A range of no width holds its own direction's key, and not the opposite one's.
+        let point = Sector::of(&AngleRange::from_degrees([30.0, 30.0]).expect("a limit"));
+        assert!(point.keys(0.0).holds(key_of(point.from)));
+        assert!(!point.keys(0.0).holds(key_of(-point.from)));
     }
 
     /// `reaches` without a tolerance (directions) against the angles of `solutions` and

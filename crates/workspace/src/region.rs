@@ -16,7 +16,7 @@ use std::f64::consts::TAU;
 
 use serde::Serialize;
 
-use crate::arrangement::{Band, Boundary, Heap, arrange, norm_at_most};
+use crate::arrangement::{ArcKeys, Band, Boundary, Heap, arrange, norm_at_most};
 use crate::geometry::{Circle, Point, normalize_angle};
 use crate::tolerance::Tolerance;
 
@@ -88,16 +88,20 @@ pub trait Membership {
         true
     }
 
-    /// Whether candidate circle `i` must be split at `p`, where it meets candidate `source`
-    /// (neither coinciding with another): `false` only where the region knows that `source`
-    /// bounds nothing within a margin of `p`, so that which side of `i` the region lies on
-    /// cannot change there. Asked, like [`may_bound`](Self::may_bound), by the engine and the
-    /// kernels alike. The default: always.
-    fn splits_at(&self, _i: usize, _source: usize, _p: Point) -> bool {
-        true
+    /// For a region bounded on arcs ([`bounds_on_arcs`](Self::bounds_on_arcs)): where on
+    /// candidate circle `i` (standing for itself alone) the boundary can lie, as the keys of
+    /// its points — [`may_bound`](Self::may_bound) for the circle, asked of it no more — and
+    /// that arc widened by a slack: a crossing of two such circles splits them only where it
+    /// lies on both widened arcs. The widening must cover the rounding of the crossings at the
+    /// arcs' ends (corners, where two of one finger's circles meet), so that every arc's ends
+    /// are splits; off either arc no piece of the other changes sides there. Asked by the
+    /// engine and the kernels alike. `None` (the default): the whole circle, split at every
+    /// crossing.
+    fn arc_keys(&self, _i: usize) -> Option<ArcKeys> {
+        None
     }
 
-    /// Whether [`may_bound`](Self::may_bound) or [`splits_at`](Self::splits_at) ever says no:
+    /// Whether [`may_bound`](Self::may_bound) or [`arc_keys`](Self::arc_keys) ever say no:
     /// if not (the default), neither is asked, and pieces are classified at the engine's
     /// midpoint of their end angles; if so, at the midpoint of their ends' directions.
     fn bounds_on_arcs(&self) -> bool {
