@@ -269,7 +269,9 @@ const PACKED_SPLITS: usize = 256;
 /// angle, across angle 0 too): then the engine merges nothing. Only a split just below angle 0
 /// can sit at the other end of the engine's order, so that one's angle is taken where it is
 /// near (a hand whose limits end at 0° or 180° has such splits at every design). Otherwise the
-/// engine's angles are computed and its sort and merge done as it does them.
+/// engine's angles are taken where its order or merging could differ from the keys'
+/// ([`order_runs`]), or, for more than [`PACKED_SPLITS`] splits or NaN, of every split, and its
+/// sort and merge done as it does them.
 pub(crate) fn order(
     splits: &[Split],
     at: &mut [u16],
@@ -315,6 +317,9 @@ pub(crate) fn order(
             }
             return (n, least);
         }
+        if !least.is_nan() {
+            return (order_runs(splits, at, angles, gap, tol), 0.0);
+        }
     }
     for (angle, s) in angles.iter_mut().zip(splits) {
         *angle = s.angle();
@@ -335,6 +340,98 @@ pub(crate) fn order(
         kept -= 1;
     }
     (kept, 0.0)
+}
+
+/// [`order`] where some splits' keys lie within `gap` of each other (three circles through one
+/// point, by symmetry), or of the seam at angle 0: `at` holds the splits in key order, and
+/// becomes the engine's order, merged as the engine merges it; returns how many are kept.
+///
+/// Only within a run of keys closer than `gap` can the engine's order differ from the keys'
+/// or a split merge with its neighbour, and near the seam a split just below angle 0 may be
+/// the engine's first (its angle rounds to a turn, which is 0). So the angles are taken of the
+/// runs' splits and of those near the seam alone: each run is sorted by them, the last run's
+/// splits at angle 0 are moved to the front, and the engine's merge — each split against the
+/// last kept, then the last against the first across the turn — compares angles where both
+/// are known; elsewhere the two lie in different runs, at least the gap apart, and both stay.
+fn order_runs(
+    splits: &[Split],
+    at: &mut [u16],
+    angles: &mut [f64],
+    gap: f64,
+    tol: &Tolerance,
+) -> usize {
+    let n = splits.len();
+    let key = |at: &[u16], k: usize| splits[usize::from(at[k])].key;
+    // NaN: not taken.
+    for &a in &at[..n] {
+        angles[usize::from(a)] = f64::NAN;
+    }
+    let mut take = |a: u16| angles[usize::from(a)] = splits[usize::from(a)].angle();
+    for r in 1..n {
+        if key(at, r) - key(at, r - 1) < gap {
+            take(at[r - 1]);
+            take(at[r]);
+        }
+    }
+    if key(at, 0) + 4.0 - key(at, n - 1) < gap {
+        take(at[0]);
+        take(at[n - 1]);
+    }
+    // (Keys above 2 lie below the x-axis: a run reaching the seam holds none at or below 2,
+    // so its splits at angle ≤ π are exactly those whose angle rounded to a turn.)
+    let seam = key(at, n - 1) > 4.0 - gap;
+    if seam {
+        take(at[n - 1]);
+    }
+    // The first run and the last, by their keys (before any sorting).
+    let mut head = 1;
+    while head < n && key(at, head) - key(at, head - 1) < gap {
+        head += 1;
+    }
+    let mut tail = n - 1;
+    while tail > 0 && key(at, tail) - key(at, tail - 1) < gap {
+        tail -= 1;
+    }
+    let taken = |a: u16| !angles[usize::from(a)].is_nan();
+    let angle = |a: u16| angles[usize::from(a)];
+    // Each run sorted by angle (a run's sorting leaves the keys after it in place).
+    let mut k = 0;
+    while k < n {
+        let mut end = k + 1;
+        while end < n && key(at, end) - key(at, end - 1) < gap {
+            end += 1;
+        }
+        if end - k > 1 {
+            at[k..end].sort_unstable_by(|&a, &b| angle(a).total_cmp(&angle(b)));
+        }
+        k = end;
+    }
+    // The last run's splits at angle 0 (the first of it, sorted) go to the front, into the
+    // first run.
+    let wrapped = if seam {
+        at[tail..n].iter().take_while(|&&a| angle(a) <= PI).count()
+    } else {
+        0
+    };
+    if tail > 0 && wrapped > 0 {
+        at[..tail + wrapped].rotate_right(wrapped);
+        let first = (wrapped + head).min(n);
+        at[..first].sort_unstable_by(|&a, &b| angle(a).total_cmp(&angle(b)));
+    }
+    // The engine's merge.
+    let merges = |a: u16, b: u16| taken(a) && taken(b) && (angle(a) - angle(b)).abs() <= tol.angle;
+    let mut kept = 1;
+    for r in 1..n {
+        if !merges(at[r], at[kept - 1]) {
+            at[kept] = at[r];
+            kept += 1;
+        }
+    }
+    let (first, last) = (at[0], at[kept - 1]);
+    if kept > 1 && taken(first) && taken(last) && angle(first) + TAU - angle(last) <= tol.angle {
+        kept -= 1;
+    }
+    kept
 }
 
 /// How far the midpoint from [`Piece::bisector`] can be from the engine's
@@ -1320,13 +1417,15 @@ mod tests {
         let mut rng = rng(0x5EED_0000_0000_0003);
         let tol = Tolerance::for_scale(1.0);
         let circle = Circle::new(Point::new(0.3, -0.2), 0.7);
-        for _ in 0..5_000 {
-            let n = rng.random_range(1..=10);
+        for _ in 0..20_000 {
+            let n = rng.random_range(1..=12);
             let mut angles: Vec<f64> = Vec::new();
             for _ in 0..n {
-                let a = match rng.random_range(0..7) {
+                let a = match rng.random_range(0..8) {
                     // Near angle 0, either side.
                     0 => rng.random_range(-3e-9..3e-9),
+                    // Just below it, by so little that the engine's angle rounds to a turn.
+                    7 => rng.random_range(-1e-15..0.0),
                     // Near an earlier one: within, about, or beyond the tolerance.
                     1 if !angles.is_empty() => {
                         angles[angles.len() - 1] + rng.random_range(-2.0..2.0) * tol.angle

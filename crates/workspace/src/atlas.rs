@@ -10,8 +10,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::hand::{HandError, SymmetricHand, SymmetricLimits};
-use crate::kernel;
-use crate::limits::area_at;
+use crate::kernel::{self, AreaKernel};
+use crate::limits::symmetric_finger_limits;
 use crate::orientation::feasible_orientations;
 
 /// The quantity an atlas maps.
@@ -37,7 +37,11 @@ impl AtlasMetric {
     ) -> Result<f64, HandError> {
         match self {
             AtlasMetric::Area if limits.is_none() => Ok(kernel::symmetric_area(hand, phi)),
-            AtlasMetric::Area => area_at(&limits.apply(hand.hand()?)?, phi),
+            AtlasMetric::Area => Ok(AreaKernel::new().symmetric_limited_area(
+                hand,
+                &symmetric_finger_limits(hand, limits)?,
+                phi,
+            )),
             AtlasMetric::Orientation => Ok(feasible_orientations(&limits.apply(hand.hand()?)?)?
                 .total
                 .to_degrees()),
@@ -197,22 +201,31 @@ pub fn atlas_grid(
     spec.validate()?;
     let n = spec.n;
     let (xs, ys) = (grid_axis(spec.x, n), grid_axis(spec.y, n));
+    // The area with limits: each finger's limits are the same for every design (they are
+    // angles), so they are found once, and each thread keeps its kernel's arrays.
+    let limited = (spec.metric == AtlasMetric::Area && !spec.limits.is_none())
+        .then(|| symmetric_finger_limits(&spec.design(spec.x[0], spec.y[0]), &spec.limits))
+        .transpose()?;
     let columns = xs
         .par_iter()
-        .map(|&x| -> Result<Vec<f64>, HandError> {
-            let mut column = Vec::with_capacity(n);
-            for (j, &y) in ys.iter().enumerate() {
-                column.push(
-                    spec.metric
-                        .eval(&spec.design(x, y), &spec.limits, spec.phi)?,
-                );
-                if (j + 1).is_multiple_of(BATCH) {
-                    progress(BATCH);
+        .map_init(
+            AreaKernel::new,
+            |kernel, &x| -> Result<Vec<f64>, HandError> {
+                let mut column = Vec::with_capacity(n);
+                for (j, &y) in ys.iter().enumerate() {
+                    let design = spec.design(x, y);
+                    column.push(match &limited {
+                        Some(limits) => kernel.symmetric_limited_area(&design, limits, spec.phi),
+                        None => spec.metric.eval(&design, &spec.limits, spec.phi)?,
+                    });
+                    if (j + 1).is_multiple_of(BATCH) {
+                        progress(BATCH);
+                    }
                 }
-            }
-            progress(n % BATCH);
-            Ok(column)
-        })
+                progress(n % BATCH);
+                Ok(column)
+            },
+        )
         .collect::<Result<Vec<Vec<f64>>, HandError>>()?;
     Ok(AtlasGrid {
         x: xs,

@@ -28,23 +28,28 @@ pub struct HandFrame {
 impl HandFrame {
     /// The frame of `hand` (a validated hand: at least one finger, finite coordinates).
     pub fn of(hand: &PlanarHand) -> HandFrame {
+        HandFrame::around(
+            hand.fingers
+                .iter()
+                .map(|f| (f.base_point(), f.contact_vector().norm(), f.outer_radius())),
+        )
+    }
+
+    /// The frame of fingers given as their bases, their contacts' distances and their outer
+    /// radii: [`of`](Self::of) without the hand.
+    pub fn around(fingers: impl Iterator<Item = (Point, f64, f64)> + Clone) -> HandFrame {
         let (mut lo, mut hi) = (
             Point::new(f64::INFINITY, f64::INFINITY),
             Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
         );
-        for f in &hand.fingers {
-            let b = f.base_point();
+        for (b, _, _) in fingers.clone() {
             lo = Point::new(lo.x.min(b.x), lo.y.min(b.y));
             hi = Point::new(hi.x.max(b.x), hi.y.max(b.y));
         }
         // Halves first: the sum of two coordinates near 1e100 stays finite.
         let origin = Point::new(0.5 * lo.x + 0.5 * hi.x, 0.5 * lo.y + 0.5 * hi.y);
-        let size = hand
-            .fingers
-            .iter()
-            .map(|f| {
-                (f.base_point() - origin).norm() + f.contact_vector().norm() + f.outer_radius()
-            })
+        let size = fingers
+            .map(|(b, contact, outer)| (b - origin).norm() + contact + outer)
             .fold(0.0, f64::max);
         let unit = if size.is_finite() && size > 0.0 {
             2f64.powi(size.log2().ceil() as i32)

@@ -345,25 +345,32 @@ impl SymmetricHand {
     /// so that `C_i = E_i + l3·u(φ + θ_i)`: the report's coordinates of `C_1, C_2, C_3`.
     pub fn hand(&self) -> Result<PlanarHand, HandError> {
         self.validate()?;
-        let l = self.base_side;
-        let bases = [[0.0, 0.0], [l, 0.0], [l / 2.0, 3f64.sqrt() / 2.0 * l]];
-        let centre = Point::new(l / 2.0, l / (2.0 * 3f64.sqrt()));
-        let fingers = bases
+        let fingers = self
+            .bases_and_contacts()
             .iter()
-            .map(|&b| {
-                let theta = (centre - pt(b)).angle();
-                let p = Point::unit(theta) * (-self.grasp_radius);
-                PlanarFinger {
-                    base: b,
-                    links: vec![self.l1, self.l2],
-                    contact: [p.x, p.y],
-                    ..Default::default()
-                }
+            .map(|&(b, p)| PlanarFinger {
+                base: [b.x, b.y],
+                links: vec![self.l1, self.l2],
+                contact: [p.x, p.y],
+                ..Default::default()
             })
             .collect();
         Ok(PlanarHand {
             object: None,
             fingers,
+        })
+    }
+
+    /// Each finger's base and contact (in the object's frame), as [`hand`](Self::hand) places
+    /// them: the bases at the corners of the palm's triangle, each contact `l3` from the
+    /// object's centre, towards the base.
+    pub fn bases_and_contacts(&self) -> [(Point, Point); 3] {
+        let l = self.base_side;
+        let bases = [[0.0, 0.0], [l, 0.0], [l / 2.0, 3f64.sqrt() / 2.0 * l]];
+        let centre = Point::new(l / 2.0, l / (2.0 * 3f64.sqrt()));
+        bases.map(|b| {
+            let theta = (centre - pt(b)).angle();
+            (pt(b), Point::unit(theta) * (-self.grasp_radius))
         })
     }
 

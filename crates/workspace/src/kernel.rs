@@ -30,7 +30,9 @@ use crate::arrangement::{
 };
 use crate::geometry::{Circle, Point};
 use crate::hand::{Annulus, SymmetricHand};
-use crate::limits::{LimitedFinger, LimitedMembership, limited_tangencies};
+use crate::limits::{
+    FingerLimits, LimitedFinger, LimitedMembership, limited_tangencies, symmetric_limited_fingers,
+};
 use crate::region::{Membership, Side, Tangency};
 use crate::tolerance::Tolerance;
 #[cfg(test)]
@@ -126,6 +128,28 @@ impl AreaKernel {
             &mut sum,
         );
         sum.area()
+    }
+}
+
+impl AreaKernel {
+    /// The area of the constant-orientation workspace of the report's symmetric hand `design`
+    /// at orientation `phi` (radians), its fingers limited by `limits` (from
+    /// [`symmetric_finger_limits`](crate::limits::symmetric_finger_limits)): what
+    /// [`area_at`](crate::limits::area_at) gives for `limits.apply(design.hand())`, without
+    /// building the hand (the fingers from
+    /// [`symmetric_limited_fingers`](crate::limits::symmetric_limited_fingers); with no limit,
+    /// [`symmetric_area`]). An atlas's design.
+    pub fn symmetric_limited_area(
+        &mut self,
+        design: &SymmetricHand,
+        limits: &[Option<FingerLimits>; 3],
+        phi: f64,
+    ) -> f64 {
+        if limits.iter().all(Option::is_none) {
+            return symmetric_area(design, phi);
+        }
+        let (fingers, frame, tol) = symmetric_limited_fingers(design, limits, phi);
+        frame.area(self.limited_area(&fingers, &tol))
     }
 }
 

@@ -38,7 +38,7 @@ use serde::Serialize;
 use crate::arrangement::{ArcKeys, Band, KeyRange, key_of, normalize};
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
-use crate::hand::{HandError, PlanarHand};
+use crate::hand::{HandError, PlanarHand, SymmetricHand, SymmetricLimits};
 use crate::interference::settle;
 use crate::region::{Membership, Side, Tangency, deepest_point, trace_with};
 use crate::tolerance::Tolerance;
@@ -1199,6 +1199,69 @@ pub(crate) fn limited_constant_orientation(
         tolerance: frame.tolerance(tol),
         limited: true,
     })
+}
+
+/// The limits of each finger of the report's symmetric hand `design` under `limits`: what
+/// [`FingerLimits::of`] gives each finger of `limits.apply(design.hand())` in its own frame
+/// (`None`: no limit narrower than a turn). No length changes them — the joints' and the
+/// contact's limits are angles, and the grasp triangle's sides keep their directions at its
+/// corners however large it is — so a sweep over designs computes them once
+/// ([`symmetric_limited_fingers`]).
+pub fn symmetric_finger_limits(
+    design: &SymmetricHand,
+    limits: &SymmetricLimits,
+) -> Result<[Option<FingerLimits>; 3], HandError> {
+    let hand = limits.apply(design.hand()?)?;
+    let own = HandFrame::of(&hand).own(&hand);
+    let mut each = [None; 3];
+    for (n, l) in each.iter_mut().enumerate() {
+        *l = FingerLimits::of(&own, n + 1)?;
+    }
+    Ok(each)
+}
+
+/// The fingers of the report's symmetric hand `design` at orientation `phi` (radians), with
+/// each finger's `limits` (from [`symmetric_finger_limits`], not checked), in the hand's own
+/// frame, with that frame and the hand's tolerance: what [`limited_fingers`] gives for
+/// `limits.apply(design.hand())` in its own frame (the same arithmetic, so the same bits but
+/// for the object's directions, computed once for all designs), without building the hand or
+/// allocating: a design of an atlas.
+pub fn symmetric_limited_fingers(
+    design: &SymmetricHand,
+    limits: &[Option<FingerLimits>; 3],
+    phi: f64,
+) -> ([LimitedFinger; 3], HandFrame, Tolerance) {
+    let placed = design.bases_and_contacts();
+    let reach = design.l1 + design.l2;
+    let frame = HandFrame::around(placed.iter().map(|&(b, p)| (b, p.norm(), reach)));
+    // `HandFrame::own`'s arithmetic, then `PlanarHand::scale`'s.
+    let own = placed.map(|(b, p)| {
+        (
+            (b - frame.origin) * (1.0 / frame.unit),
+            Point::new(p.x / frame.unit, p.y / frame.unit),
+        )
+    });
+    let links = [design.l1 / frame.unit, design.l2 / frame.unit];
+    let scale = own
+        .iter()
+        .map(|&(b, p)| b.norm() + p.norm() + (links[0] + links[1]))
+        .fold(0.0, f64::max);
+    let free = FingerLimits {
+        theta1: None,
+        theta2: None,
+        psi: None,
+    };
+    let fingers = [0, 1, 2].map(|k| {
+        let (base, contact) = own[k];
+        LimitedFinger::of(
+            base,
+            links,
+            contact.rotated(phi),
+            phi,
+            limits[k].unwrap_or(free),
+        )
+    });
+    (fingers, frame, Tolerance::for_scale(scale))
 }
 
 /// Every finger of `hand` at orientation `phi`, with its limits.

@@ -699,6 +699,56 @@ fn the_interference_at_the_pose_shown_is_what_sampling_the_links_finds() {
 }
 
 #[test]
+fn the_symmetric_hands_area_with_limits_is_the_general_paths() {
+    // The atlas's path (the fingers built from the design and each finger's limits found once,
+    // no hand built) against `area_at` on the hand built and limited: random designs, limits,
+    // objects and orientations. The same area to rounding (the same arithmetic but for the
+    // object's directions), and a zero exactly where the other is.
+    use handsynth_workspace::kernel::AreaKernel;
+    use handsynth_workspace::limits::{area_at, symmetric_finger_limits};
+    use handsynth_workspace::{SymmetricHand, SymmetricLimits};
+    let mut rng = ChaCha8Rng::seed_from_u64(0x5EED_5359_4D4C_0001);
+    let mut kernel = AreaKernel::new();
+    let (mut compared, mut regions) = (0, 0);
+    for case in 0..300 {
+        let design = SymmetricHand {
+            base_side: rng.random_range(0.5..2.0),
+            l1: rng.random_range(0.1..1.5),
+            l2: rng.random_range(0.1..1.5),
+            grasp_radius: rng.random_range(0.05..0.6),
+        };
+        let mut limit = |width: f64| {
+            let lo = rng.random_range(-180.0..180.0);
+            [lo, lo + rng.random_range(width * 0.3..width)]
+        };
+        let limits = SymmetricLimits {
+            joints: (case % 4 != 0).then(|| [limit(300.0), limit(300.0)]),
+            contact: (case % 3 != 0).then(|| limit(300.0)),
+            triangle: case % 5 == 0,
+        };
+        let Ok(hand) = design.hand().and_then(|h| limits.apply(h)) else {
+            continue;
+        };
+        let phi = rng.random_range(-PI..PI);
+        let Ok(each) = symmetric_finger_limits(&design, &limits) else {
+            assert!(area_at(&hand, phi).is_err(), "case {case}");
+            continue;
+        };
+        let general = area_at(&hand, phi).expect("the hand is valid");
+        let fast = kernel.symmetric_limited_area(&design, &each, phi);
+        let scale2 = hand.tolerance().scale.powi(2);
+        assert!(
+            (fast - general).abs() <= 1e-12 * general.max(scale2),
+            "case {case}: {fast} against {general}, {design:?}, {limits:?}, phi {phi}"
+        );
+        assert_eq!(fast > 0.0, general > 0.0, "case {case}");
+        compared += 1;
+        regions += usize::from(general > 0.0);
+    }
+    assert!(compared >= 150 && regions >= 30, "{compared} compared, {regions} regions");
+}
+
+#[test]
 fn the_area_kernel_with_limits_decides_as_the_engine_does() {
     // The same arrangement core with its fast paths (circles outside another finger's reach
     // not split, reaches apart ending the call, the first arc proving interior) against the
