@@ -1055,7 +1055,7 @@ fn arrange_in<C: Collector>(
                     let (a, b) = piece.angles();
                     circle.point_at(0.5 * (a + b))
                 });
-                (mid, membership.sides(mid, on, snapped))
+                (mid, membership.piece_sides(mid, on, snapped))
             };
             let near = || {
                 let mid = bisected.unwrap_or_else(|| {

@@ -22,9 +22,11 @@
 //! side. A point's membership is decided by inverse kinematics: both elbow solutions, each with
 //! its three angles tested against the limits (as directions, by the signs of cross products
 //! with the limits' ends: no trigonometry, see [`LimitedFinger::reaches`]). Beside a circle the engine asks about the points
-//! just off it: they are probed at [`PROBE`] tolerances along its normal (a sliver of the
-//! workspace thinner than that is not seen: its area is below `PROBE·tol.length` times its
-//! length, inside the tolerance's allowance).
+//! just off it: the finger whose circle it is reaches them or not, probed at [`PROBE`]
+//! tolerances along its normal (a sliver of the workspace thinner than that is not seen: its
+//! area is below `PROBE·tol.length` times its length, inside the tolerance's allowance);
+//! every other finger is asked at the piece's midpoint itself, where its reach is the same on
+//! both sides (its circles split the piece where they cross it).
 //!
 //! A limit as wide as a turn is no limit; a finger with no limits keeps its two circles, so a
 //! hand whose limits are all full turns gives exactly the answers of the same hand without
@@ -35,7 +37,7 @@ use std::f64::consts::{PI, TAU};
 
 use serde::Serialize;
 
-use crate::arrangement::{ArcKeys, Band, KeyRange, key_of, normalize};
+use crate::arrangement::{ArcKeys, KeyRange, key_of, normalize};
 use crate::frame::HandFrame;
 use crate::geometry::{Circle, Point, degree_range_to_radians, normalize_angle};
 use crate::hand::{HandError, PlanarHand, SymmetricHand, SymmetricLimits};
@@ -943,16 +945,23 @@ impl<'a> LimitedMembership<'a> {
 
     /// Whether every finger reaches `probe` exactly, within its limits.
     fn all_reach(&self, probe: Point) -> bool {
+        self.all_reach_of(probe, u64::MAX)
+    }
+
+    /// Whether every finger of `which` (bits, finger `k` the `k`-th) reaches `probe` exactly.
+    fn all_reach_of(&self, probe: Point, which: u64) -> bool {
+        let asked = |k: usize| which >> k.min(63) & 1 == 1;
         let first = self.first.get();
-        if self
-            .fingers
-            .get(first)
-            .is_some_and(|f| !f.reaches(probe, None))
+        if asked(first)
+            && self
+                .fingers
+                .get(first)
+                .is_some_and(|f| !f.reaches(probe, None))
         {
             return false;
         }
         for (k, f) in self.fingers.iter().enumerate() {
-            if k != first && !f.reaches(probe, None) {
+            if k != first && asked(k) && !f.reaches(probe, None) {
                 self.first.set(k);
                 return false;
             }
@@ -979,6 +988,23 @@ impl Membership for LimitedMembership<'_> {
     fn sides(&self, point: Point, on: &[usize], circles: &[Circle]) -> (bool, bool) {
         let [inside, outside] = self.probes(point, on, circles);
         (self.all_reach(inside), self.all_reach(outside))
+    }
+
+    /// Only the fingers whose circles the piece lies on are probed on its two sides; every
+    /// other finger is asked at its midpoint, off that finger's circles by the piece's length
+    /// (they split the piece where they cross it): its reach is the same on both sides there,
+    /// and one asking, not two, settles most pieces, which lie outside some other finger's
+    /// reach.
+    fn piece_sides(&self, point: Point, on: &[usize], circles: &[Circle]) -> (bool, bool) {
+        let owners = owners(on);
+        if !self.all_reach_of(point, !owners) {
+            return (false, false);
+        }
+        let [inside, outside] = self.probes(point, on, circles);
+        (
+            self.all_reach_of(inside, owners),
+            self.all_reach_of(outside, owners),
+        )
     }
 
     fn contains(&self, point: Point) -> bool {
@@ -1018,28 +1044,6 @@ impl Membership for LimitedMembership<'_> {
         true
     }
 
-    /// The kernel's fast path, for every midpoint within `e` of `point` (and so every probe
-    /// within about `2e` of the engine's): a piece whose probes on both sides lie out of some
-    /// finger's reach is no boundary. Otherwise the engine's midpoint decides.
-    fn sides_near(
-        &self,
-        point: Point,
-        on: &[usize],
-        _fate: u64,
-        circles: &[Circle],
-        _bands: &[Band],
-    ) -> Option<(bool, bool)> {
-        let c = circles[*on.first()?];
-        let e = crate::arrangement::MIDPOINT
-            * (c.radius + c.center.x.abs() + c.center.y.abs() + PROBE * self.tol.length);
-        let out = (point - c.center) * (1.0 / c.radius);
-        let by = PROBE * self.tol.length;
-        let margin = 4.0 * e;
-        (self.certainly_out_of_reach(point - out * by, margin)
-            && self.certainly_out_of_reach(point + out * by, margin))
-        .then_some((false, false))
-    }
-
     /// The kernel's fast path: a circle every point of which, probes included, lies outside
     /// some other finger's reach (its annulus `|l1 − l2| ≤ |P − (E − R(φ)p)| ≤ l1 + l2`, by a
     /// margin for rounding) bounds nothing — inverse kinematics rejects every probe of it.
@@ -1074,31 +1078,6 @@ impl Membership for LimitedMembership<'_> {
 }
 
 impl LimitedMembership<'_> {
-    /// Whether `probe` lies outside some finger's reach by more than `margin`: then inverse
-    /// kinematics rejects it, and every point within `margin` of it.
-    fn certainly_out_of_reach(&self, probe: Point, margin: f64) -> bool {
-        // By squared distances, with the margin's share of the distance bounded by the sum of
-        // the two points' coordinates: no square root.
-        let at = Bbox {
-            lo: probe,
-            hi: probe,
-        };
-        self.fingers.iter().any(|f| {
-            let c = f.reach_centre();
-            let far = probe.x.abs() + probe.y.abs() + c.x.abs() + c.y.abs();
-            if f.reach_box.apart(&at, margin + 1e-12 * (far + f.l1 + f.l2)) {
-                return true;
-            }
-            let v = probe - c;
-            let d2 = v.dot(v);
-            let m = margin + 1e-12 * (far + f.l1 + f.l2);
-            let (inner, outer) = f.reach_ring();
-            let beyond = outer + m;
-            let within = inner - m;
-            d2 > beyond * beyond || (within > 0.0 && d2 < within * within)
-        })
-    }
-
     /// Whether two fingers' reaches lie apart by more than the probes could bridge (outer
     /// disks apart, or one inside the other's hole): then no piece of any circle bounds the
     /// workspace, and its area is 0.
@@ -1115,6 +1094,12 @@ impl LimitedMembership<'_> {
             })
         })
     }
+}
+
+/// The fingers (bits, finger `k` the `k`-th; the 64th stands for the rest) of the candidate
+/// circles `on`.
+fn owners(on: &[usize]) -> u64 {
+    on.iter().fold(0, |b, &c| b | 1 << (c / CIRCLES).min(63))
 }
 
 /// Whether two rings (annuli, given as `(inner, outer)` radii; a circle is a ring of no

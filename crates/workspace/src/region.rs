@@ -52,6 +52,14 @@ pub trait Membership {
         )
     }
 
+    /// The sides of a piece of the candidate circles `on` whose midpoint is `point`, as the
+    /// engine and the kernels classify it: [`sides`](Self::sides) (the default), or what a
+    /// region knows to be the same at a piece's midpoint. (Where two circles' pieces bound a
+    /// lens thinner than the tolerance, [`sides`](Self::sides) decides, at the lens's middle.)
+    fn piece_sides(&self, point: Point, on: &[usize], circles: &[Circle]) -> (bool, bool) {
+        self.sides(point, on, circles)
+    }
+
     /// A fast path of the area kernels (see [`arrangement`](crate::arrangement)): `None` if no
     /// piece of candidate circle `i` (which stands for the circles `on`) can bound the region,
     /// whichever its midpoint, to within `e`; otherwise bits of the region's own (passed to

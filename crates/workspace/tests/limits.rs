@@ -745,7 +745,10 @@ fn the_symmetric_hands_area_with_limits_is_the_general_paths() {
         compared += 1;
         regions += usize::from(general > 0.0);
     }
-    assert!(compared >= 150 && regions >= 30, "{compared} compared, {regions} regions");
+    assert!(
+        compared >= 150 && regions >= 30,
+        "{compared} compared, {regions} regions"
+    );
 }
 
 #[test]
