@@ -902,10 +902,12 @@ fn arrange_in<C: Collector>(
     let fate = &*fate;
     let wanted = |k: usize| fate[k].is_some();
     // Where on each circle standing alone a region bounded on arcs can have its boundary.
-    for (i, a) in arcs.iter_mut().enumerate() {
-        *a = (on_arcs && alone[i] && leader(i))
-            .then(|| membership.arc_keys(i))
-            .flatten();
+    if on_arcs {
+        for (i, a) in arcs.iter_mut().enumerate() {
+            *a = (alone[i] && leader(i))
+                .then(|| membership.arc_keys(i))
+                .flatten();
+        }
     }
     let arcs = &*arcs;
 
@@ -979,8 +981,10 @@ fn arrange_in<C: Collector>(
                 );
                 // A crossing off the arc of either circle, by more than the region's slack,
                 // changes nothing along the other: that one bounds nothing near it, and this
-                // one's pieces there are no boundary. (Only where both stand alone.)
-                if let (Some(a), Some(b)) = (arcs[i], arcs[j])
+                // one's pieces there are no boundary. (Only where both stand alone; `on_arcs`
+                // first, so that a region without arcs compiles to no test.)
+                if on_arcs
+                    && let (Some(a), Some(b)) = (&arcs[i], &arcs[j])
                     && !(a.near(at_i.key) && b.near(at_j.key))
                 {
                     continue;
