@@ -67,8 +67,8 @@ use crate::tolerance::Tolerance;
 pub(crate) struct Split {
     /// `p − centre`, exactly as the engine computes it before taking its `atan2`.
     v: Point,
-    /// A pseudo-angle of `v` in `[0, 4)`, increasing with the angle: it orders the splits
-    /// without trigonometry.
+    /// A pseudo-angle of `v` in `[0, 4]`, increasing with the angle: it orders the splits
+    /// without trigonometry ([`key_of`]).
     key: f64,
     /// The candidate circle whose crossing this is.
     source: u16,
@@ -89,15 +89,11 @@ impl Split {
         source: 0,
     };
 
-    /// The split of `circle` (`inv_radius` = 1 / its radius) at `p`, a point on it where it
+    /// The split of `circle` at `p`, a point on it where it
     /// meets candidate circle `source`.
-    pub(crate) fn at(circle: &Circle, inv_radius: f64, p: Point, source: usize) -> Split {
+    pub(crate) fn at(circle: &Circle, p: Point, source: usize) -> Split {
         let v = p - circle.center;
-        // `1 − cos` above the x-axis and `3 + cos` below: 0 at angle 0, 2 at π, 4 at 2π. Its
-        // derivative in the angle is |sin|, at most 1, so gaps in it are at most the gaps in
-        // angle (and splits near angle 0 or π look closer than they are, which costs only
-        // the engine's angles for their circle; see `order`).
-        let key = key_of(unit(v, inv_radius));
+        let key = key_of(v);
         Split {
             v,
             key,
@@ -111,14 +107,30 @@ impl Split {
     }
 }
 
-/// The pseudo-angle of the unit vector `dir`, a split's key: `1 − cos` above the x-axis
-/// and `3 + cos` below.
-pub fn key_of(dir: Point) -> f64 {
-    if dir.y >= 0.0 {
-        1.0 - dir.x
+/// The pseudo-angle of the direction of `v` (not zero), a split's key: the "diamond angle",
+/// `y / (|x| + |y|)` turned into each quadrant, 0 at angle 0, 1 at π/2, 2 at π, 3 at 3π/2
+/// and 4 at 2π, in `[0, 4]` by construction (and +0, never −0, at angle 0). Its derivative
+/// in the angle lies between 1/2 and 1: gaps in it are at most the gaps in angle (what
+/// [`order`] needs), and at least half of them, so that it tells directions apart to a few
+/// roundings everywhere. (The first key, `1 − cos` and `3 + cos` of the unit vector, turned
+/// as slowly as `|sin|`: near angle 0 and π it told directions apart only to 1.5e-8 rad, and
+/// a unit vector a hair longer than 1 gave a key a hair below 0, which sorted last; a review
+/// found both.) NaN for `v` zero or not finite.
+pub fn key_of(v: Point) -> f64 {
+    let (x, y) = (v.x, v.y);
+    let key = if y >= 0.0 {
+        if x >= 0.0 {
+            y / (x + y)
+        } else {
+            1.0 + -x / (y - x)
+        }
+    } else if x <= 0.0 {
+        2.0 + -y / (-x - y)
     } else {
-        3.0 + dir.x
-    }
+        3.0 + x / (x - y)
+    };
+    // (−0, at angle 0 below the axis by a signed zero, would sort last by its bits.)
+    key + 0.0
 }
 
 /// An arc of a circle as the keys ([`key_of`]) of its points: counter-clockwise from `from` to
@@ -285,9 +297,9 @@ pub(crate) fn order(
     }
     if n <= PACKED_SPLITS {
         // Sorted as integers: a key in [0, 4) orders as its bits do, and its last eight bits
-        // (a few 1e-14 of a turn) carry the split's index instead. Keys that close, and a
-        // key of −0 (whose bits sort last), leave a gap far below the one asked for below, so
-        // the engine's angles decide those circles.
+        // (a few 1e-14 of a turn) carry the split's index instead. Keys that close leave a
+        // gap far below the one asked for below, so the engine's angles decide their runs.
+        // (No key is negative, not even −0, whose bits would sort last: see `key_of`.)
         let packed = &mut packed[..n];
         for (k, (p, s)) in packed.iter_mut().zip(splits).enumerate() {
             *p = (s.key.to_bits() & !0xFF) | k as u64;
@@ -923,7 +935,7 @@ fn arrange_in<C: Collector>(
         count[k] += 1;
     };
     let mut push = |k: usize, p: Point, source: usize, count: &mut [usize]| {
-        push_split(k, Split::at(&circles[k], inv_radius[k], p, source), count);
+        push_split(k, Split::at(&circles[k], p, source), count);
     };
     // A named tangency between two groups stands for every meeting of those groups.
     let touching = |t: &Tangency| {
@@ -975,10 +987,7 @@ fn arrange_in<C: Collector>(
                 collector.vertex(p);
             }
             for &p in &points[..n] {
-                let (at_i, at_j) = (
-                    Split::at(&circles[i], inv_radius[i], p, j),
-                    Split::at(&circles[j], inv_radius[j], p, i),
-                );
+                let (at_i, at_j) = (Split::at(&circles[i], p, j), Split::at(&circles[j], p, i));
                 // A crossing off the arc of either circle, by more than the region's slack,
                 // changes nothing along the other: that one bounds nothing near it, and this
                 // one's pieces there are no boundary. (Only where both stand alone; `on_arcs`
@@ -1420,8 +1429,29 @@ mod tests {
     fn order_is_the_engines_with_clusters_and_near_zero() {
         let mut rng = rng(0x5EED_0000_0000_0003);
         let tol = Tolerance::for_scale(1.0);
-        let circle = Circle::new(Point::new(0.3, -0.2), 0.7);
-        for _ in 0..20_000 {
+        // A review's case: on this circle a split at angle 0 has `v·(1/r)` a hair above 1,
+        // whose key, unclamped, was a hair below 0 and sorted last.
+        let circle = Circle::new(
+            Point::new(-0.48785370230679925, -0.5977842688646011),
+            0.18917779088913808,
+        );
+        let splits: Vec<Split> = [0.0, 0.5 * PI, 1.5 * PI]
+            .iter()
+            .map(|&a| Split::at(&circle, circle.point_at(a), 0))
+            .collect();
+        let (mut at, mut packed, mut scratch) = ([0u16; 16], [0u64; 16], [0.0; 16]);
+        let (kept, _) = order(&splits, &mut at, &mut packed, &mut scratch, &tol);
+        assert_eq!(&at[..kept], &[0, 1, 2]);
+        for case in 0..20_000 {
+            // Circles of every size and place, so that `v·(1/r)` rounds either way.
+            let circle = if case % 2 == 0 {
+                Circle::new(Point::new(0.3, -0.2), 0.7)
+            } else {
+                Circle::new(
+                    Point::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0)),
+                    rng.random_range(0.01..2.0),
+                )
+            };
             let n = rng.random_range(1..=12);
             let mut angles: Vec<f64> = Vec::new();
             for _ in 0..n {
@@ -1440,15 +1470,15 @@ mod tests {
                         let earlier = angles[rng.random_range(0..angles.len())];
                         earlier * (1.0 + rng.random_range(-8.0f64..8.0).round() * f64::EPSILON)
                     }
-                    // Angle 0 itself.
-                    3 => 0.0,
+                    // Angle 0 itself, or a quarter turn's multiple.
+                    3 => [0.0, 0.5 * PI, PI, 1.5 * PI][rng.random_range(0..4)],
                     _ => rng.random_range(-PI..PI),
                 };
                 angles.push(a);
             }
             let splits: Vec<Split> = angles
                 .iter()
-                .map(|&a| Split::at(&circle, 1.0 / circle.radius, circle.point_at(a), 0))
+                .map(|&a| Split::at(&circle, circle.point_at(a), 0))
                 .collect();
             let engine = engine_order(splits.iter().map(Split::angle).collect(), &tol);
             let (mut at, mut packed, mut scratch) = ([0u16; 16], [0u64; 16], [0.0; 16]);

@@ -137,8 +137,10 @@ impl AreaKernel {
     /// [`symmetric_finger_limits`](crate::limits::symmetric_finger_limits)): what
     /// [`area_at`](crate::limits::area_at) gives for `limits.apply(design.hand())`, without
     /// building the hand (the fingers from
-    /// [`symmetric_limited_fingers`](crate::limits::symmetric_limited_fingers); with no limit,
-    /// [`symmetric_area`]). An atlas's design.
+    /// [`symmetric_limited_fingers`](crate::limits::symmetric_limited_fingers), the same
+    /// arithmetic; where no limit is narrower than a turn, [`symmetric_area`], the kernel of
+    /// the engine `area_at` then runs: the same decisions, the area to rounding). An atlas's
+    /// design.
     pub fn symmetric_limited_area(
         &mut self,
         design: &SymmetricHand,

@@ -25,8 +25,9 @@
 //! just off it: the finger whose circle it is reaches them or not, probed at [`PROBE`]
 //! tolerances along its normal (a sliver of the workspace thinner than that is not seen: its
 //! area is below `PROBE·tol.length` times its length, inside the tolerance's allowance);
-//! every other finger is asked at the piece's midpoint itself, where its reach is the same on
-//! both sides (its circles split the piece where they cross it).
+//! every other finger is asked at the piece's midpoint itself (its circles split the piece
+//! where they cross it), which differs from probing only where one of its circles passes
+//! within the probes' distance of the piece without crossing it: a sliver again.
 //!
 //! A limit as wide as a turn is no limit; a finger with no limits keeps its two circles, so a
 //! hand whose limits are all full turns gives exactly the answers of the same hand without
@@ -181,19 +182,26 @@ impl Sector {
         }
     }
 
-    /// The range widened by `slack` radians at both ends, as the [`Split`](crate::arrangement)
-    /// keys of its directions: a range of no width is the one key; one that the widening takes
-    /// round the turn, every key.
+    /// The range widened at both ends by at least `slack` radians (and at most twice it), as
+    /// the [`Split`](crate::arrangement) keys of its directions: a range of no width is the one
+    /// key; one that the widening may take round the turn, every key.
     fn keys(&self, slack: f64) -> KeyRange {
-        // Turning by `atan(2·slack)`, at least `slack` for a slack up to 1.
-        if slack > 1.0 || self.width + 2.0 * slack >= TAU - 1e-9 {
+        // Turning by `atan(2·slack)`: between `slack` and `2·slack` for a slack up to 1.
+        if slack > 1.0 || self.width + 4.0 * slack >= TAU - 1e-9 {
             return KeyRange::ALL;
         }
         let turn = Point::new(1.0, 2.0 * slack) * (1.0 / (1.0 + 4.0 * slack * slack).sqrt());
         let (from, to) = (key_of(over(self.from, turn)), key_of(times(self.to, turn)));
-        // A narrow range's ends may round to either order: it is then the keys between them.
-        if self.width < 1.0 && normalize_key(to - from) > 3.0 {
+        // The keys' span is at most the range's width and their gap at most the width left
+        // out (a key turns no faster than its angle). Where the ends' keys lie closer than
+        // their rounding — a range of nearly no width, or of nearly a turn, with its ends near
+        // angle 0 or π, where keys turn slowly — they may come out in either order: the range
+        // is then the keys between them, or every key.
+        let span = normalize_key(to - from);
+        if span > self.width + 4.0 * slack + 1e-12 {
             KeyRange { from: to, to: from }
+        } else if 4.0 - span > TAU - self.width - 2.0 * slack + 1e-12 {
+            KeyRange::ALL
         } else {
             KeyRange { from, to }
         }
@@ -991,10 +999,11 @@ impl Membership for LimitedMembership<'_> {
     }
 
     /// Only the fingers whose circles the piece lies on are probed on its two sides; every
-    /// other finger is asked at its midpoint, off that finger's circles by the piece's length
-    /// (they split the piece where they cross it): its reach is the same on both sides there,
-    /// and one asking, not two, settles most pieces, which lie outside some other finger's
-    /// reach.
+    /// other finger is asked at its midpoint (its circles split the piece where they cross
+    /// it, so along the piece its reach changes nowhere), and one asking, not two, settles
+    /// most pieces, which lie outside some other finger's reach. Probes would see that
+    /// finger's reach change only where one of its circles passes within [`PROBE`]
+    /// tolerances of the piece without crossing it: a sliver the tolerance allows for.
     fn piece_sides(&self, point: Point, on: &[usize], circles: &[Circle]) -> (bool, bool) {
         let owners = owners(on);
         if !self.all_reach_of(point, !owners) {
@@ -1029,8 +1038,8 @@ impl Membership for LimitedMembership<'_> {
     }
 
     /// The arc of the circle that can bound its finger's reach
-    /// (`LimitedFinger::bounds_along`), and the same widened at both ends by [`PROBE`]
-    /// tolerances plus `SPLIT_SLACK` of the hand's size along the circle: a crossing at a
+    /// (`LimitedFinger::bounds_along`), and the same widened at both ends by at least
+    /// [`PROBE`] tolerances plus `SPLIT_SLACK` of the hand's size along the circle: a crossing at a
     /// corner of a finger's domain, where rounding may put it on neither of two arcs, always
     /// splits, and one farther off either circle's arc changes nothing along the other.
     fn arc_keys(&self, i: usize) -> Option<ArcKeys> {
@@ -1481,11 +1490,24 @@ mod tests {
     fn sector_keys_hold_the_directions_of_the_range_and_near_it() {
         let mut rng = ChaCha8Rng::seed_from_u64(15);
         let mut near = 0;
-        for _ in 0..20_000 {
-            let Some(range) = random_range(&mut rng) else {
+        for case in 0..40_000 {
+            // A random range; or one of nearly no width, or of nearly a turn, with its ends
+            // near angle 0 or π, where the keys turn slowest (a review's case).
+            let range = if case % 2 == 0 {
+                random_range(&mut rng)
+            } else {
+                let end = [0.0, 180.0][rng.random_range(0..2)] + rng.random_range(-1e-6..1e-6);
+                let width = if rng.random_bool(0.5) {
+                    rng.random_range(0.0..1e-6)
+                } else {
+                    360.0 - rng.random_range(1e-7..1e-2)
+                };
+                AngleRange::from_degrees([end, end + width])
+            };
+            let Some(range) = range else {
                 continue;
             };
-            let slack: f64 = [1e-12, 1e-6, 1e-3][rng.random_range(0..3)];
+            let slack: f64 = [1e-12, 1e-6, 1e-3, 2e-2][rng.random_range(0..4)];
             let theta = if rng.random_bool(0.5) {
                 // Close to an end, inside or outside.
                 range.ends()[rng.random_range(0..2)] + rng.random_range(-3.0..3.0) * slack
