@@ -296,7 +296,7 @@ pub(crate) fn order(
         return (0, 0.0);
     }
     if n <= PACKED_SPLITS {
-        // Sorted as integers: a key in [0, 4) orders as its bits do, and its last eight bits
+        // Sorted as integers: a key in [0, 4] orders as its bits do, and its last eight bits
         // (a few 1e-14 of a turn) carry the split's index instead. Keys that close leave a
         // gap far below the one asked for below, so the engine's angles decide their runs.
         // (No key is negative, not even −0, whose bits would sort last: see `key_of`.)

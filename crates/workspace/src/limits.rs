@@ -192,16 +192,13 @@ impl Sector {
         }
         let turn = Point::new(1.0, 2.0 * slack) * (1.0 / (1.0 + 4.0 * slack * slack).sqrt());
         let (from, to) = (key_of(over(self.from, turn)), key_of(times(self.to, turn)));
-        // The keys' span is at most the range's width and their gap at most the width left
-        // out (a key turns no faster than its angle). Where the ends' keys lie closer than
-        // their rounding — a range of nearly no width, or of nearly a turn, with its ends near
-        // angle 0 or π, where keys turn slowly — they may come out in either order: the range
-        // is then the keys between them, or every key.
-        let span = normalize_key(to - from);
-        if span > self.width + 4.0 * slack + 1e-12 {
+        // The keys' span is at most the range's width (a key turns no faster than its angle).
+        // Ends closer than their keys' rounding — a range of a few roundings' width — may come
+        // out in either order: the range is then the keys between them. (The gap left out of
+        // a range that reaches this far is over 1e-9 rad, and so over 5e-10 in keys, which
+        // turn at least half as fast as their angle: its ends never change places.)
+        if normalize_key(to - from) > self.width + 4.0 * slack + 1e-12 {
             KeyRange { from: to, to: from }
-        } else if 4.0 - span > TAU - self.width - 2.0 * slack + 1e-12 {
-            KeyRange::ALL
         } else {
             KeyRange { from, to }
         }
@@ -224,7 +221,8 @@ impl Sector {
     }
 }
 
-/// A difference of two keys taken into `[0, 4)`.
+/// A difference of two keys in `[0, 4]` taken into `[0, 4]`: counter-clockwise from the
+/// second to the first.
 fn normalize_key(d: f64) -> f64 {
     if d < 0.0 { d + 4.0 } else { d }
 }
@@ -1492,7 +1490,7 @@ mod tests {
         let mut near = 0;
         for case in 0..40_000 {
             // A random range; or one of nearly no width, or of nearly a turn, with its ends
-            // near angle 0 or π, where the keys turn slowest (a review's case).
+            // near angle 0 or π (where the first keys turned slowest: a review's case).
             let range = if case % 2 == 0 {
                 random_range(&mut rng)
             } else {
@@ -1542,6 +1540,30 @@ mod tests {
             near > 1_000,
             "only {near} directions just outside a range were held"
         );
+        // A range a few units in the last place wide, whose ends' keys may come out in either
+        // order (a review counted 188 in 220,000 such steps), holds its ends' keys and not
+        // the opposite direction's (an inverted range would hold nearly every key).
+        let mut inverted = 0;
+        for _ in 0..100_000 {
+            let start: f64 = rng.random_range(0.0..TAU);
+            let ulps = rng.random_range(1..4);
+            let range = AngleRange {
+                start,
+                width: f64::from_bits(start.to_bits() + ulps) - start,
+            };
+            let sector = Sector::of(&range);
+            let (a, b) = (key_of(sector.from), key_of(sector.to));
+            inverted += usize::from(a > b && a - b < 1.0);
+            for slack in [0.0, 1e-12] {
+                let keys = sector.keys(slack);
+                assert!(keys.holds(a) && keys.holds(b), "{range:?}");
+                assert!(
+                    !keys.holds(key_of(-sector.from)),
+                    "{range:?}, slack {slack}"
+                );
+            }
+        }
+        assert!(inverted > 0, "no range's ends came out of order");
         // A range of no width holds its own direction's key, and not the opposite one's.
         let point = Sector::of(&AngleRange::from_degrees([30.0, 30.0]).expect("a limit"));
         assert!(point.keys(0.0).holds(key_of(point.from)));
