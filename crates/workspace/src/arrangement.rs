@@ -89,8 +89,7 @@ impl Split {
         source: 0,
     };
 
-    /// The split of `circle` at `p`, a point on it where it
-    /// meets candidate circle `source`.
+    /// The split of `circle` at `p`, a point on it where it meets candidate circle `source`.
     pub(crate) fn at(circle: &Circle, p: Point, source: usize) -> Split {
         let v = p - circle.center;
         let key = key_of(v);
@@ -374,28 +373,10 @@ fn order_runs(
 ) -> usize {
     let n = splits.len();
     let key = |at: &[u16], k: usize| splits[usize::from(at[k])].key;
-    // NaN: not taken.
-    for &a in &at[..n] {
-        angles[usize::from(a)] = f64::NAN;
-    }
-    let mut take = |a: u16| angles[usize::from(a)] = splits[usize::from(a)].angle();
-    for r in 1..n {
-        if key(at, r) - key(at, r - 1) < gap {
-            take(at[r - 1]);
-            take(at[r]);
-        }
-    }
-    if key(at, 0) + 4.0 - key(at, n - 1) < gap {
-        take(at[0]);
-        take(at[n - 1]);
-    }
-    // (Keys above 2 lie below the x-axis: a run reaching the seam holds none at or below 2,
-    // so its splits at angle ≤ π are exactly those whose angle rounded to a turn.)
-    let seam = key(at, n - 1) > 4.0 - gap;
-    if seam {
-        take(at[n - 1]);
-    }
-    // The first run and the last, by their keys (before any sorting).
+    // What the keys say before any sorting: the first run and the last, whether the ends lie
+    // close across the seam, and whether the last lies near it. (Keys above 2 lie below the
+    // x-axis: a run reaching the seam holds none at or below 2, so its splits at angle ≤ π
+    // are exactly those whose angle rounded to a turn.)
     let mut head = 1;
     while head < n && key(at, head) - key(at, head - 1) < gap {
         head += 1;
@@ -404,9 +385,17 @@ fn order_runs(
     while tail > 0 && key(at, tail) - key(at, tail - 1) < gap {
         tail -= 1;
     }
-    let taken = |a: u16| !angles[usize::from(a)].is_nan();
-    let angle = |a: u16| angles[usize::from(a)];
-    // Each run sorted by angle (a run's sorting leaves the keys after it in place).
+    let across = key(at, 0) + 4.0 - key(at, n - 1) < gap;
+    let seam = key(at, n - 1) > 4.0 - gap;
+    // NaN: not taken.
+    for &a in &at[..n] {
+        angles[usize::from(a)] = f64::NAN;
+    }
+    let take = |a: u16, angles: &mut [f64]| {
+        angles[usize::from(a)] = splits[usize::from(a)].angle();
+    };
+    // Each run's angles taken and the run sorted by them (a run's sorting leaves the keys
+    // after it in place).
     let mut k = 0;
     while k < n {
         let mut end = k + 1;
@@ -414,10 +403,25 @@ fn order_runs(
             end += 1;
         }
         if end - k > 1 {
-            at[k..end].sort_unstable_by(|&a, &b| angle(a).total_cmp(&angle(b)));
+            for &a in &at[k..end] {
+                take(a, angles);
+            }
+            at[k..end].sort_unstable_by(|&a, &b| {
+                angles[usize::from(a)].total_cmp(&angles[usize::from(b)])
+            });
         }
         k = end;
     }
+    // (A split alone at either end keeps its place in the sorting above.)
+    if across {
+        take(at[0], angles);
+        take(at[n - 1], angles);
+    }
+    if seam {
+        take(at[n - 1], angles);
+    }
+    let taken = |a: u16| !angles[usize::from(a)].is_nan();
+    let angle = |a: u16| angles[usize::from(a)];
     // The last run's splits at angle 0 (the first of it, sorted) go to the front, into the
     // first run.
     let wrapped = if seam {
@@ -1430,7 +1434,7 @@ mod tests {
         let mut rng = rng(0x5EED_0000_0000_0003);
         let tol = Tolerance::for_scale(1.0);
         // A review's case: on this circle a split at angle 0 has `v·(1/r)` a hair above 1,
-        // whose key, unclamped, was a hair below 0 and sorted last.
+        // whose key as `1 − cos` of that unit vector was a hair below 0 and sorted last.
         let circle = Circle::new(
             Point::new(-0.48785370230679925, -0.5977842688646011),
             0.18917779088913808,

@@ -254,6 +254,12 @@ pub struct FingerLimits {
 }
 
 impl FingerLimits {
+    /// Whether the elbow may take angle `theta2` (radians): where the finger stretched (0) or
+    /// folded (π) is one of its candidate circles.
+    pub fn elbow_allows(&self, theta2: f64) -> bool {
+        self.theta2.is_none_or(|r| r.contains(theta2, 0.0))
+    }
+
     /// The limits of finger `n` (1-based) of `hand`: `None` if it has none narrower than a
     /// turn. The contact's are its own cut by the directions that do not enter the object, if
     /// the hand has one ([`ObjectShape::free_directions`](crate::object::ObjectShape::free_directions));
@@ -589,8 +595,7 @@ impl LimitedFinger {
         let turn = Point::unit(phi);
         let bounding = Self::bounding(base, [l1, l2], offset, turn, sectors);
         // The stretched and folded circles bound only where the elbow may pass them.
-        let elbow_allows = |theta2: f64| limits.theta2.is_none_or(|r| r.contains(theta2, 0.0));
-        let live = [elbow_allows(0.0), elbow_allows(PI)];
+        let live = [limits.elbow_allows(0.0), limits.elbow_allows(PI)];
         let mut arc_boxes = [Bbox::EMPTY; CIRCLES];
         for (k, (a, b)) in arc_boxes.iter_mut().zip(&bounding).enumerate() {
             if b.radius > 0.0 && live.get(k).is_none_or(|&l| l) {
@@ -715,7 +720,6 @@ impl LimitedFinger {
         let l = &self.limits;
         let moved = |c: Point, r: f64| Circle::new(c - self.offset, r);
         let none = Circle::new(self.base - self.offset, 0.0);
-        let elbow_allows = |theta2: f64| l.theta2.is_none_or(|r| r.contains(theta2, 0.0));
         let [e0, e1] = l.theta2.map_or([none; 2], |r| {
             r.ends().map(|c| moved(self.base, self.reach_at(c)))
         });
@@ -728,12 +732,12 @@ impl LimitedFinger {
                 .map(|c| moved(self.base - Point::unit(c + self.phi) * self.l2, self.l1))
         });
         [
-            if elbow_allows(0.0) {
+            if l.elbow_allows(0.0) {
                 moved(self.base, self.l1 + self.l2)
             } else {
                 none
             },
-            if elbow_allows(PI) {
+            if l.elbow_allows(PI) {
                 moved(self.base, (self.l1 - self.l2).abs())
             } else {
                 none
@@ -1058,14 +1062,15 @@ impl Membership for LimitedMembership<'_> {
         let circle = circles[i];
         let by = e + PROBE * self.tol.length;
         // The box of the circle's arc, where it stands alone (its pieces off the arc bound
-        // nothing).
+        // nothing), and the rounding of its coordinates.
         let arc = match on {
             &[c] => {
                 let (finger, kind) = limit_circle_ref(c);
-                self.fingers[finger - 1].arc_boxes[kind as usize]
+                Some(self.fingers[finger - 1].arc_boxes[kind as usize])
             }
-            _ => Bbox::EMPTY,
+            _ => None,
         };
+        let far = 1e-12 * circle.center.norm();
         for (k, f) in self.fingers.iter().enumerate() {
             if on.iter().any(|&c| c / CIRCLES == k) {
                 continue;
@@ -1073,9 +1078,7 @@ impl Membership for LimitedMembership<'_> {
             let d = circle.center.distance(f.reach_centre());
             let margin = 1e-12 * (d + circle.radius + f.l1 + f.l2) + by;
             if rings_apart(d, (circle.radius, circle.radius), f.reach_ring(), margin)
-                || (on.len() == 1
-                    && f.reach_box
-                        .apart(&arc, margin + 1e-12 * circle.center.norm()))
+                || arc.is_some_and(|a| f.reach_box.apart(&a, margin + far))
             {
                 return None;
             }
@@ -1296,12 +1299,11 @@ pub(crate) fn moving_parts(
     let f = LimitedFinger::new(hand, n, 0.0)?;
     let (e, p) = (f.base, hand.fingers[n - 1].contact_vector());
     let l = &f.limits;
-    let elbow_allows = |theta2: f64| l.theta2.is_none_or(|r| r.contains(theta2, 0.0));
     let mut out = Vec::with_capacity(CIRCLES);
-    if elbow_allows(0.0) {
+    if l.elbow_allows(0.0) {
         out.push((e, p, f.l1 + f.l2));
     }
-    if elbow_allows(PI) {
+    if l.elbow_allows(PI) {
         out.push((e, p, (f.l1 - f.l2).abs()));
     }
     for c in l.theta2.iter().flat_map(AngleRange::ends) {
