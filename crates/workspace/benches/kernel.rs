@@ -137,8 +137,8 @@ fn bench_orientation(c: &mut Criterion) {
 
 /// The area of a hand with limits (issue 13): three two-link fingers with every limit set, and
 /// the same hand with the grasp triangle as its object — by the area kernel, by the engine it
-/// reproduces, and from the hand (`area_at`, what `atlas` calls) — and the unlimited kernel on
-/// the same hand beside them.
+/// reproduces, and from the hand (`area_at`), and from the design (what `atlas` calls) — and
+/// the unlimited kernel on the same hand beside them.
 fn bench_limits(c: &mut Criterion) {
     use handsynth_workspace::SymmetricLimits;
     use handsynth_workspace::kernel::AreaKernel;
@@ -177,6 +177,13 @@ fn bench_limits(c: &mut Criterion) {
             b.iter(|| area_at(black_box(hand), phi))
         });
     }
+    // The atlas's path for the same hand: the fingers built from the design, then the kernel
+    // along finger 1's circles (a third of the boundary, by the hand's symmetry).
+    let each = handsynth_workspace::limits::symmetric_finger_limits(&s, &limits).expect("valid");
+    let mut kernel = AreaKernel::new();
+    group.bench_function("symmetric_kernel_area/all_limits", |b| {
+        b.iter(|| kernel.symmetric_limited_area(black_box(&s), &each, phi))
+    });
     group.bench_function("kernel_area/no_limits", |b| {
         b.iter(|| handsynth_workspace::kernel::symmetric_area(black_box(&s), phi))
     });

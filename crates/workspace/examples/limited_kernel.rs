@@ -3,10 +3,15 @@
 //! φ = 20°): for counting its instructions under valgrind, a figure that does not drift with
 //! the machine's load (`bench/run`; the README's speed table).
 //!
+//! With `symmetric` after the count, the atlas's path for the same hand instead: the fingers
+//! built from the design each time, then the kernel along finger 1's circles (a third of the
+//! boundary, by the hand's symmetry).
+//!
 //!     cargo run --release -p handsynth-workspace --example limited_kernel -- 1000
+//!     cargo run --release -p handsynth-workspace --example limited_kernel -- 1000 symmetric
 
 use handsynth_workspace::kernel::AreaKernel;
-use handsynth_workspace::limits::limited_fingers;
+use handsynth_workspace::limits::{limited_fingers, symmetric_finger_limits};
 use handsynth_workspace::{SymmetricHand, SymmetricLimits};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -17,7 +22,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }),
         None => 1000,
     };
-    let hand = SymmetricHand {
+    let symmetric = match std::env::args().nth(2).as_deref() {
+        None => false,
+        Some("symmetric") => true,
+        Some(other) => {
+            eprintln!("error: the path '{other}' is not 'symmetric' (or nothing, the kernel)");
+            std::process::exit(2)
+        }
+    };
+    let design = SymmetricHand {
         base_side: 1.0,
         l1: 0.6,
         l2: 0.4,
@@ -28,13 +41,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         contact: Some([120.0, 300.0]),
         triangle: false,
     };
-    let hand = limits.apply(hand.hand()?)?;
-    let fingers = limited_fingers(&hand, 20f64.to_radians())?;
+    let phi = 20f64.to_radians();
+    let hand = limits.apply(design.hand()?)?;
+    let fingers = limited_fingers(&hand, phi)?;
+    let each = symmetric_finger_limits(&design, &limits)?;
     let tol = hand.tolerance();
     let mut kernel = AreaKernel::new();
     let mut area = 0.0;
     for _ in 0..evaluations {
-        area = kernel.limited_area(std::hint::black_box(&fingers), &tol);
+        area = if symmetric {
+            kernel.symmetric_limited_area(std::hint::black_box(&design), &each, phi)
+        } else {
+            kernel.limited_area(std::hint::black_box(&fingers), &tol)
+        };
     }
     println!("{evaluations} evaluations, area {area}");
     Ok(())

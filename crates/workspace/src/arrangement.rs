@@ -790,6 +790,10 @@ pub(crate) trait Collector {
 
     /// A boundary arc.
     fn arc(&mut self, found: Found<'_>, circles: &[Circle], membership: &impl Membership);
+
+    /// A piece of candidate circle `i` that bounds the region along a lens thinner than the
+    /// tolerance with circle `j`, before the rule of lenses keeps one of the two.
+    fn lens(&mut self, _i: usize, _j: usize) {}
 }
 
 /// Traces the region of `membership` bounded by pieces of `circles` (and split at
@@ -1134,6 +1138,9 @@ fn arrange_in<C: Collector>(
             let Some(forward) = direction(sides) else {
                 continue;
             };
+            if let Some(j) = lens {
+                collector.lens(i, j);
+            }
             if let Some(j) = lens.filter(|&j| j < i) {
                 let partner = circles[j];
                 let (a, b) = (circle.center + piece.a.v, circle.center + piece.b.v);
@@ -1278,6 +1285,11 @@ impl AreaSum {
         } else {
             0.0
         }
+    }
+
+    /// Green's sum over the arcs so far, and whether one of them proved interior.
+    pub(crate) fn sum(&self) -> (f64, bool) {
+        (self.area, self.has_interior)
     }
 }
 

@@ -367,11 +367,18 @@ impl SymmetricHand {
     pub fn bases_and_contacts(&self) -> [(Point, Point); 3] {
         let l = self.base_side;
         let bases = [[0.0, 0.0], [l, 0.0], [l / 2.0, 3f64.sqrt() / 2.0 * l]];
-        let centre = Point::new(l / 2.0, l / (2.0 * 3f64.sqrt()));
+        let centre = self.palm_centre();
         bases.map(|b| {
             let theta = (centre - pt(b)).angle();
             (pt(b), Point::unit(theta) * (-self.grasp_radius))
         })
+    }
+
+    /// The centre of the palm's triangle, about which a third of a turn carries each base onto
+    /// the next (and each contact, with the object there, onto the next).
+    pub fn palm_centre(&self) -> Point {
+        let l = self.base_side;
+        Point::new(l / 2.0, l / (2.0 * 3f64.sqrt()))
     }
 
     /// The report's Eq. 20: the circumradius of `C_1C_2C_3`,

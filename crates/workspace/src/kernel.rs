@@ -26,12 +26,13 @@
 //! area to 1e-12 relative, or to 1e-12·scale² where the area is near zero.
 
 use crate::arrangement::{
-    AreaSum, Band, Heap, Stack, Storage, arrange, norm_at_least, norm_at_most,
+    AreaSum, Band, Collector, Found, Heap, Stack, Storage, arrange, norm_at_least, norm_at_most,
 };
 use crate::geometry::{Circle, Point};
 use crate::hand::{Annulus, SymmetricHand};
 use crate::limits::{
-    FingerLimits, LimitedFinger, LimitedMembership, limited_tangencies, symmetric_limited_fingers,
+    CIRCLES, LimitedFinger, LimitedMembership, SymmetricFingerLimits, limited_tangencies,
+    symmetric_limited_fingers,
 };
 use crate::region::{Membership, Side, Tangency};
 use crate::tolerance::Tolerance;
@@ -109,25 +110,44 @@ impl AreaKernel {
     /// and the first arc that proves interior ends the search for it.
     pub fn limited_area(&mut self, fingers: &[LimitedFinger], tol: &Tolerance) -> f64 {
         let membership = LimitedMembership::new(fingers, tol);
-        if membership.reaches_apart() {
+        // The engine's origin: the first circle's centre, the first finger's `E − R(φ)p`.
+        let origin = fingers
+            .first()
+            .map_or(Point::default(), LimitedFinger::reach_centre);
+        let mut sum = AreaSum::new(origin, tol);
+        if !self.arrange_fingers(fingers, &membership, tol, &mut sum) {
             return 0.0;
+        }
+        sum.area()
+    }
+
+    /// The arrangement core over the candidate circles of `fingers` with `membership`, into
+    /// `collector`; `false`, and nothing collected, where two fingers' reaches lie apart (the
+    /// area is 0).
+    fn arrange_fingers(
+        &mut self,
+        fingers: &[LimitedFinger],
+        membership: &LimitedMembership<'_>,
+        tol: &Tolerance,
+        collector: &mut impl Collector,
+    ) -> bool {
+        if membership.reaches_apart() {
+            return false;
         }
         self.circles.clear();
         self.circles
             .extend(fingers.iter().flat_map(LimitedFinger::circles));
         self.tangencies.clear();
         limited_tangencies(fingers, &mut self.tangencies);
-        let origin = self.circles.first().map_or(Point::default(), |c| c.center);
-        let mut sum = AreaSum::new(origin, tol);
         arrange(
             &self.circles,
             &self.tangencies,
-            &membership,
+            membership,
             tol,
             &mut self.heap,
-            &mut sum,
+            collector,
         );
-        sum.area()
+        true
     }
 }
 
@@ -144,14 +164,73 @@ impl AreaKernel {
     pub fn symmetric_limited_area(
         &mut self,
         design: &SymmetricHand,
-        limits: &[Option<FingerLimits>; 3],
+        limits: &SymmetricFingerLimits,
         phi: f64,
     ) -> f64 {
-        if limits.iter().all(Option::is_none) {
+        if limits.each().iter().all(Option::is_none) {
             return symmetric_area(design, phi);
         }
         let (fingers, frame, tol) = symmetric_limited_fingers(design, limits, phi);
-        frame.area(self.limited_area(&fingers, &tol))
+        // The hand turns onto itself by a third of a turn about the palm's centre, finger 1
+        // onto finger 2 onto finger 3, and so does its workspace: a third of its boundary
+        // lies on each finger's circles, and Green's sum from that centre is three times the
+        // sum along finger 1's. Where that share cannot be trusted to the engine's decisions,
+        // the whole arrangement is traced.
+        let centre = (design.palm_centre() - frame.origin) * (1.0 / frame.unit);
+        let area = self
+            .one_third_area(&fingers, centre, &tol)
+            .unwrap_or_else(|| self.limited_area(&fingers, &tol));
+        frame.area(area)
+    }
+
+    /// The area of the workspace of the symmetric hand's `fingers`, from the boundary along
+    /// finger 1's circles alone, three times Green's sum from `centre`, the centre of the
+    /// hand's turn; `None` where the full arrangement must decide:
+    ///
+    /// - a circle of one finger coincides with another finger's (the engine's one curve for
+    ///   both is counted once, on the finger that comes first, not once a finger);
+    /// - a lens thinner than the tolerance joins finger 1's circle to another finger's (the
+    ///   rule of lenses keeps the piece of the circle that comes first);
+    /// - arcs were found but none of finger 1's proved interior (another finger's arc might,
+    ///   by rounding).
+    fn one_third_area(
+        &mut self,
+        fingers: &[LimitedFinger; 3],
+        centre: Point,
+        tol: &Tolerance,
+    ) -> Option<f64> {
+        let membership = LimitedMembership::along(fingers, tol, 0);
+        let mut share = OneFinger {
+            sum: AreaSum::new(centre, tol),
+            across: false,
+        };
+        if !self.arrange_fingers(fingers, &membership, tol, &mut share) {
+            return Some(0.0);
+        }
+        let (sum, proven) = share.sum.sum();
+        if share.across || membership.coincided() || (sum != 0.0 && !proven) {
+            return None;
+        }
+        Some(if proven { (3.0 * sum).max(0.0) } else { 0.0 })
+    }
+}
+
+/// The kernels' collector along one finger's circles: [`AreaSum`], and whether a boundary
+/// piece lay on a lens with another finger's circle.
+struct OneFinger {
+    sum: AreaSum,
+    across: bool,
+}
+
+impl Collector for OneFinger {
+    const EVERY_PIECE: bool = false;
+
+    fn arc(&mut self, found: Found<'_>, circles: &[Circle], membership: &impl Membership) {
+        self.sum.arc(found, circles, membership);
+    }
+
+    fn lens(&mut self, i: usize, j: usize) {
+        self.across |= i / CIRCLES != j / CIRCLES;
     }
 }
 
@@ -545,6 +624,53 @@ mod tests {
             region.area
         );
         area
+    }
+
+    #[test]
+    fn one_fingers_share_gives_way_where_fingers_circles_coincide() {
+        // With the contacts on the bases (`l3 = L/√3`) at φ = 0 the three fingers' annuli are
+        // one, and here their outer circle bounds the workspace: the engine's one curve for
+        // them is finger 1's circle, so the share along finger 1's circles holds all of that
+        // curve's boundary, not a third (without the test of coincidence it gives 0.3596 for
+        // 0.1814), and the whole arrangement decides. Elsewhere the share stands, three times,
+        // to rounding of the whole.
+        use crate::hand::SymmetricLimits;
+        use crate::limits::symmetric_finger_limits;
+        let limits = SymmetricLimits {
+            joints: Some([[-180.0, 180.0], [-170.0, 170.0]]),
+            contact: Some([0.0, 300.0]),
+            triangle: false,
+        };
+        let mut kernel = AreaKernel::new();
+        for (grasp_radius, phi, shared) in [
+            (1.0 / 3f64.sqrt(), 0.0, false),
+            (0.3, 0.0, true),
+            (0.3, 0.35, true),
+        ] {
+            let design = SymmetricHand {
+                base_side: 1.0,
+                l1: 0.6,
+                l2: 0.4,
+                grasp_radius,
+            };
+            let each = symmetric_finger_limits(&design, &limits).expect("valid limits");
+            let (fingers, frame, tol) = symmetric_limited_fingers(&design, &each, phi);
+            let centre = (design.palm_centre() - frame.origin) * (1.0 / frame.unit);
+            let whole = kernel.limited_area(&fingers, &tol);
+            let share = kernel.one_third_area(&fingers, centre, &tol);
+            assert_eq!(share.is_some(), shared, "l3 {grasp_radius}, φ {phi}");
+            assert!(whole > 0.0, "l3 {grasp_radius}, φ {phi}: no region to test");
+            let fast = kernel.symmetric_limited_area(&design, &each, phi);
+            match share {
+                None => assert_eq!(fast, frame.area(whole)),
+                Some(share) => {
+                    assert!(
+                        (share - whole).abs() <= 1e-13 * whole,
+                        "{share} against {whole}"
+                    )
+                }
+            }
+        }
     }
 
     #[test]

@@ -941,6 +941,9 @@ pub struct LimitedMembership<'a> {
     /// mostly lie in the same cells; every finger must accept a probe, in any order, so the
     /// answer is the same).
     first: Cell<usize>,
+    /// The one finger along whose circles alone the boundary is sought (`None`: every
+    /// finger's), and whether one of its circles was found to coincide with another finger's.
+    along: Option<(usize, Cell<bool>)>,
 }
 
 impl<'a> LimitedMembership<'a> {
@@ -950,7 +953,27 @@ impl<'a> LimitedMembership<'a> {
             fingers,
             tol: *tol,
             first: Cell::new(0),
+            along: None,
         }
+    }
+
+    /// The same membership, for the area kernels, with the boundary sought only along the
+    /// circles of finger `k` (the first is 0): [`fate`](Membership::fate) gives up every other
+    /// finger's circles, whose crossings still split finger `k`'s. The arcs found are the
+    /// region's boundary arcs on finger `k`'s circles, all of them, but for where one of its
+    /// circles coincides with another finger's ([`coincided`](Self::coincided)).
+    pub(crate) fn along(fingers: &'a [LimitedFinger], tol: &Tolerance, k: usize) -> Self {
+        LimitedMembership {
+            along: Some((k, Cell::new(false))),
+            ..LimitedMembership::new(fingers, tol)
+        }
+    }
+
+    /// Whether, with the boundary sought along one finger's circles, a circle of another
+    /// finger coincided with one of its own or of a third (then the engine's one boundary curve
+    /// for the two was kept or given up whole, by which finger came first).
+    pub(crate) fn coincided(&self) -> bool {
+        self.along.as_ref().is_some_and(|(_, c)| c.get())
     }
 
     /// Whether every finger reaches `probe` exactly, within its limits.
@@ -1058,7 +1081,18 @@ impl Membership for LimitedMembership<'_> {
     /// The kernel's fast path: a circle every point of which, probes included, lies outside
     /// some other finger's reach (its annulus `|l1 − l2| ≤ |P − (E − R(φ)p)| ≤ l1 + l2`, by a
     /// margin for rounding) bounds nothing — inverse kinematics rejects every probe of it.
+    /// With the boundary sought along one finger's circles ([`along`](Self::along)), every
+    /// other finger's circle is given up here, and circles of two fingers found to coincide
+    /// are noted.
     fn fate(&self, i: usize, on: &[usize], circles: &[Circle], e: f64) -> Option<u64> {
+        if let Some((k, coincided)) = &self.along {
+            if owners(on).count_ones() > 1 {
+                coincided.set(true);
+            }
+            if i / CIRCLES != *k {
+                return None;
+            }
+        }
         let circle = circles[i];
         let by = e + PROBE * self.tol.length;
         // The box of the circle's arc, where it stands alone (its pieces off the arc bound
@@ -1205,25 +1239,40 @@ pub(crate) fn limited_constant_orientation(
 pub fn symmetric_finger_limits(
     design: &SymmetricHand,
     limits: &SymmetricLimits,
-) -> Result<[Option<FingerLimits>; 3], HandError> {
+) -> Result<SymmetricFingerLimits, HandError> {
     let hand = limits.apply(design.hand()?)?;
     let own = HandFrame::of(&hand).own(&hand);
     let mut each = [None; 3];
     for (n, l) in each.iter_mut().enumerate() {
         *l = FingerLimits::of(&own, n + 1)?;
     }
-    Ok(each)
+    Ok(SymmetricFingerLimits(each))
+}
+
+/// The limits of the three fingers of the report's symmetric hand, as
+/// [`symmetric_finger_limits`] finds them (the only way to make one): each finger's are finger
+/// 1's turned by `(i − 1)·120°`, so the hand with them turns onto itself by a third of a turn
+/// about the palm's centre, which
+/// [`symmetric_limited_area`](crate::kernel::AreaKernel::symmetric_limited_area) relies on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SymmetricFingerLimits([Option<FingerLimits>; 3]);
+
+impl SymmetricFingerLimits {
+    /// Each finger's limits (`None`: no limit narrower than a turn).
+    pub fn each(&self) -> &[Option<FingerLimits>; 3] {
+        &self.0
+    }
 }
 
 /// The fingers of the report's symmetric hand `design` at orientation `phi` (radians), with
-/// each finger's `limits` (from [`symmetric_finger_limits`], not checked), in the hand's own
+/// each finger's `limits` (from [`symmetric_finger_limits`]), in the hand's own
 /// frame, with that frame and the hand's tolerance: what [`limited_fingers`] gives for
 /// `limits.apply(design.hand())` in its own frame (the same arithmetic, so the same bits but
 /// for the object's directions, computed once for all designs), without building the hand or
 /// allocating: a design of an atlas.
 pub fn symmetric_limited_fingers(
     design: &SymmetricHand,
-    limits: &[Option<FingerLimits>; 3],
+    limits: &SymmetricFingerLimits,
     phi: f64,
 ) -> ([LimitedFinger; 3], HandFrame, Tolerance) {
     let placed = design.bases_and_contacts();
@@ -1253,7 +1302,7 @@ pub fn symmetric_limited_fingers(
             links,
             contact.rotated(phi),
             phi,
-            limits[k].unwrap_or(free),
+            limits.0[k].unwrap_or(free),
         )
     });
     (fingers, frame, Tolerance::for_scale(scale))

@@ -703,7 +703,10 @@ fn the_symmetric_hands_area_with_limits_is_the_general_paths() {
     // The atlas's path (the fingers built from the design and each finger's limits found once,
     // no hand built) against `area_at` on the hand built and limited: random designs, limits,
     // objects and orientations. The same area to rounding (the same arithmetic but for the
-    // object's directions), and a zero exactly where the other is.
+    // object's directions, and Green's sum along finger 1's circles alone, three times, where
+    // `area_at` sums every finger's), and a zero exactly where the other is. A quarter of
+    // the cases at φ = 0, the atlas's, where the hand's tangencies meet; some with the
+    // contacts on the bases there (`l3 = L/√3`), where the three fingers' annuli coincide.
     use handsynth_workspace::kernel::AreaKernel;
     use handsynth_workspace::limits::{area_at, symmetric_finger_limits};
     use handsynth_workspace::{SymmetricHand, SymmetricLimits};
@@ -717,6 +720,14 @@ fn the_symmetric_hands_area_with_limits_is_the_general_paths() {
             l2: rng.random_range(0.1..1.5),
             grasp_radius: rng.random_range(0.05..0.6),
         };
+        let design = if case % 8 == 5 {
+            SymmetricHand {
+                grasp_radius: design.base_side / 3f64.sqrt(),
+                ..design
+            }
+        } else {
+            design
+        };
         let mut limit = |width: f64| {
             let lo = rng.random_range(-180.0..180.0);
             [lo, lo + rng.random_range(width * 0.3..width)]
@@ -729,7 +740,11 @@ fn the_symmetric_hands_area_with_limits_is_the_general_paths() {
         let Ok(hand) = design.hand().and_then(|h| limits.apply(h)) else {
             continue;
         };
-        let phi = rng.random_range(-PI..PI);
+        let phi = if case % 4 == 1 {
+            0.0
+        } else {
+            rng.random_range(-PI..PI)
+        };
         let Ok(each) = symmetric_finger_limits(&design, &limits) else {
             assert!(area_at(&hand, phi).is_err(), "case {case}");
             continue;
