@@ -858,8 +858,14 @@ fn arrange_in<C: Collector>(
     }
     let mut grouped = false;
     alone.fill(true);
+    // The live circles, in order (`on` is scratch until the pieces are classified).
+    let mut n_live = 0;
     for i in (0..m).filter(|&i| live(i)) {
-        for j in (0..i).filter(|&j| live(j)) {
+        on[n_live] = i;
+        n_live += 1;
+    }
+    for (a, &i) in on[..n_live].iter().enumerate() {
+        for &j in &on[..a] {
             if coincident(&circles[i], &circles[j], tol) {
                 grouped = true;
                 alone[i] = false;
@@ -882,7 +888,7 @@ fn arrange_in<C: Collector>(
     let leader = |i: usize| live(i) && group[i] == i;
     // The circles group `i` stands for, written into `on`.
     let members = |i: usize, on: &mut [usize]| {
-        if !grouped {
+        if !grouped || alone[i] {
             on[0] = i;
             return 1;
         }

@@ -115,18 +115,21 @@ impl AreaKernel {
             .first()
             .map_or(Point::default(), LimitedFinger::reach_centre);
         let mut sum = AreaSum::new(origin, tol);
-        if !self.arrange_fingers(fingers, &membership, tol, &mut sum) {
+        if !self.arrange_fingers(fingers, fingers.len(), &membership, tol, &mut sum) {
             return 0.0;
         }
         sum.area()
     }
 
     /// The arrangement core over the candidate circles of `fingers` with `membership`, into
-    /// `collector`; `false`, and nothing collected, where two fingers' reaches lie apart (the
-    /// area is 0).
+    /// `collector`, with the named tangencies of the first `named` fingers (those of a finger
+    /// whose circles `membership` gives up change nothing: a named tangency splits only a
+    /// circle that is kept, and pairs its finger's circles, no other); `false`, and nothing
+    /// collected, where two fingers' reaches lie apart (the area is 0).
     fn arrange_fingers(
         &mut self,
         fingers: &[LimitedFinger],
+        named: usize,
         membership: &LimitedMembership<'_>,
         tol: &Tolerance,
         collector: &mut impl Collector,
@@ -138,7 +141,7 @@ impl AreaKernel {
         self.circles
             .extend(fingers.iter().flat_map(LimitedFinger::circles));
         self.tangencies.clear();
-        limited_tangencies(fingers, &mut self.tangencies);
+        limited_tangencies(&fingers[..named.min(fingers.len())], &mut self.tangencies);
         arrange(
             &self.circles,
             &self.tangencies,
@@ -177,8 +180,10 @@ impl AreaKernel {
         // sum along finger 1's. Where that share cannot be trusted to the engine's decisions,
         // the whole arrangement is traced.
         let centre = (design.palm_centre() - frame.origin) * (1.0 / frame.unit);
-        let area = self
-            .one_third_area(&fingers, centre, &tol)
+        let area = limits
+            .turned()
+            .then(|| self.one_third_area(&fingers, centre, &tol))
+            .flatten()
             .unwrap_or_else(|| self.limited_area(&fingers, &tol));
         frame.area(area)
     }
@@ -204,7 +209,7 @@ impl AreaKernel {
             sum: AreaSum::new(centre, tol),
             across: false,
         };
-        if !self.arrange_fingers(fingers, &membership, tol, &mut share) {
+        if !self.arrange_fingers(fingers, 1, &membership, tol, &mut share) {
             return Some(0.0);
         }
         let (sum, proven) = share.sum.sum();
@@ -627,13 +632,15 @@ mod tests {
     }
 
     #[test]
-    fn one_fingers_share_gives_way_where_fingers_circles_coincide() {
+    fn one_fingers_share_gives_way_where_circles_coincide_or_rounding_breaks_the_turn() {
         // With the contacts on the bases (`l3 = L/√3`) at φ = 0 the three fingers' annuli are
         // one, and here their outer circle bounds the workspace: the engine's one curve for
         // them is finger 1's circle, so the share along finger 1's circles holds all of that
-        // curve's boundary, not a third (without the test of coincidence it gives 0.3596 for
-        // 0.1814), and the whole arrangement decides. Elsewhere the share stands, three times,
-        // to rounding of the whole.
+        // curve's boundary, not a third (without the test of coincidence it counts that curve's
+        // Green term three times, not once: 0.3596 for 0.1814), and the whole arrangement
+        // decides. Elsewhere the share stands, three times, to rounding of the whole. And a
+        // full-turn limit that turning makes a rounding narrower for one finger alone
+        // (−87.7..272.3) breaks the symmetry: the whole arrangement decides.
         use crate::hand::SymmetricLimits;
         use crate::limits::symmetric_finger_limits;
         let limits = SymmetricLimits {
@@ -661,16 +668,35 @@ mod tests {
             assert_eq!(share.is_some(), shared, "l3 {grasp_radius}, φ {phi}");
             assert!(whole > 0.0, "l3 {grasp_radius}, φ {phi}: no region to test");
             let fast = kernel.symmetric_limited_area(&design, &each, phi);
+            assert!(each.turned());
             match share {
                 None => assert_eq!(fast, frame.area(whole)),
                 Some(share) => {
                     assert!(
                         (share - whole).abs() <= 1e-13 * whole,
                         "{share} against {whole}"
-                    )
+                    );
+                    assert_eq!(fast, frame.area(share));
                 }
             }
         }
+        let rounded = SymmetricLimits {
+            joints: Some([[-87.7, 272.3], [-170.0, 170.0]]),
+            ..limits
+        };
+        let design = SymmetricHand {
+            base_side: 1.0,
+            l1: 0.6,
+            l2: 0.4,
+            grasp_radius: 0.3,
+        };
+        let each = symmetric_finger_limits(&design, &rounded).expect("valid limits");
+        assert!(!each.turned(), "{each:?}");
+        let (fingers, frame, tol) = symmetric_limited_fingers(&design, &each, 0.35);
+        assert_eq!(
+            kernel.symmetric_limited_area(&design, &each, 0.35),
+            frame.area(kernel.limited_area(&fingers, &tol))
+        );
     }
 
     #[test]

@@ -152,6 +152,11 @@ struct Sector {
 }
 
 impl Sector {
+    /// The sectors of `limits`' ranges, `θ1`, `θ2`, `ψ`.
+    fn all(limits: &FingerLimits) -> [Option<Sector>; 3] {
+        [limits.theta1, limits.theta2, limits.psi].map(|r| r.as_ref().map(Sector::of))
+    }
+
     fn of(range: &AngleRange) -> Sector {
         let [a, b] = range.ends();
         Sector {
@@ -581,18 +586,32 @@ impl LimitedFinger {
     /// The finger of base `base`, links `l1, l2`, tip `offset` from `P`, at orientation `phi`.
     fn of(
         base: Point,
-        [l1, l2]: [f64; 2],
+        links: [f64; 2],
         offset: Point,
         phi: f64,
         limits: FingerLimits,
     ) -> LimitedFinger {
-        let sector = |r: Option<AngleRange>| r.as_ref().map(Sector::of);
-        let sectors = [
-            sector(limits.theta1),
-            sector(limits.theta2),
-            sector(limits.psi),
-        ];
         let turn = Point::unit(phi);
+        Self::with_sectors(
+            base,
+            links,
+            offset,
+            (phi, turn),
+            limits,
+            Sector::all(&limits),
+        )
+    }
+
+    /// [`of`](Self::of) with `u(φ)` and the limits' sectors given (a sweep over designs
+    /// finds them once).
+    fn with_sectors(
+        base: Point,
+        [l1, l2]: [f64; 2],
+        offset: Point,
+        (phi, turn): (f64, Point),
+        limits: FingerLimits,
+        sectors: [Option<Sector>; 3],
+    ) -> LimitedFinger {
         let bounding = Self::bounding(base, [l1, l2], offset, turn, sectors);
         // The stretched and folded circles bound only where the elbow may pass them.
         let live = [limits.elbow_allows(0.0), limits.elbow_allows(PI)];
@@ -723,9 +742,9 @@ impl LimitedFinger {
         let [e0, e1] = l.theta2.map_or([none; 2], |r| {
             r.ends().map(|c| moved(self.base, self.reach_at(c)))
         });
-        let [p0, p1] = l.theta1.map_or([none; 2], |r| {
-            r.ends()
-                .map(|c| moved(self.base + Point::unit(c) * self.l1, self.l2))
+        // (The sector's ends are `Point::unit` of the range's: no trigonometry again.)
+        let [p0, p1] = self.sectors[0].map_or([none; 2], |s| {
+            [s.from, s.to].map(|c| moved(self.base + c * self.l1, self.l2))
         });
         let [c0, c1] = l.psi.map_or([none; 2], |r| {
             r.ends()
@@ -751,6 +770,23 @@ impl LimitedFinger {
         ]
     }
 
+    /// Whether its candidate circle `kind` applies: has a radius in [`circles`](Self::circles)
+    /// (which this answers without computing them).
+    pub fn has_circle(&self, kind: LimitCircle) -> bool {
+        let (l, a, b) = (&self.limits, self.l1, self.l2);
+        match kind {
+            LimitCircle::Stretched => l.elbow_allows(0.0) && a + b > 0.0,
+            LimitCircle::Folded => l.elbow_allows(PI) && (a - b).abs() > 0.0,
+            LimitCircle::ElbowAtStart | LimitCircle::ElbowAtEnd => l.theta2.is_some_and(|r| {
+                self.reach_at(r.ends()[usize::from(kind == LimitCircle::ElbowAtEnd)]) > 0.0
+            }),
+            LimitCircle::ProximalAtStart | LimitCircle::ProximalAtEnd => {
+                l.theta1.is_some() && b > 0.0
+            }
+            LimitCircle::ContactAtStart | LimitCircle::ContactAtEnd => l.psi.is_some() && a > 0.0,
+        }
+    }
+
     /// The pairs of its candidate circles that touch by construction, and where: a proximal or
     /// contact limit's circle touches the stretched one (`θ2 = 0`) and the folded one
     /// (`θ2 = π`) at the corner of the joints' domain where that edge meets them. The proximal
@@ -761,8 +797,7 @@ impl LimitedFinger {
     /// points a root of rounding apart or not at all; named, the engine splits both at the
     /// corner (see [`Tangency`]).
     pub fn tangencies(&self, mut each: impl FnMut(LimitCircle, LimitCircle, Point)) {
-        let circles = self.circles();
-        let live = |kind: LimitCircle| circles[kind as usize].radius > 0.0;
+        let live = |kind: LimitCircle| self.has_circle(kind);
         let (a, b) = (self.l1, self.l2);
         let at = |direction: Point, r: f64| self.base + direction * r - self.offset;
         let [theta1, _, psi] = self.sectors;
@@ -1246,21 +1281,44 @@ pub fn symmetric_finger_limits(
     for (n, l) in each.iter_mut().enumerate() {
         *l = FingerLimits::of(&own, n + 1)?;
     }
-    Ok(SymmetricFingerLimits(each))
+    // Which joints have a limit: the same for every finger, unless turning a range of a full
+    // turn by 120° or 240° made it a rounding narrower for one finger (−87.7..272.3 does).
+    let limited = |l: &Option<FingerLimits>| {
+        l.map(|l| [l.theta1.is_some(), l.theta2.is_some(), l.psi.is_some()])
+    };
+    Ok(SymmetricFingerLimits {
+        each,
+        sectors: each.map(|l| l.as_ref().map_or([None; 3], Sector::all)),
+        turned: each.iter().all(|l| limited(l) == limited(&each[0])),
+    })
 }
 
 /// The limits of the three fingers of the report's symmetric hand, as
 /// [`symmetric_finger_limits`] finds them (the only way to make one): each finger's are finger
 /// 1's turned by `(i − 1)·120°`, so the hand with them turns onto itself by a third of a turn
 /// about the palm's centre, which
-/// [`symmetric_limited_area`](crate::kernel::AreaKernel::symmetric_limited_area) relies on.
+/// [`symmetric_limited_area`](crate::kernel::AreaKernel::symmetric_limited_area) relies on
+/// where [`turned`](Self::turned) says so.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SymmetricFingerLimits([Option<FingerLimits>; 3]);
+pub struct SymmetricFingerLimits {
+    each: [Option<FingerLimits>; 3],
+    /// Each finger's limits as sectors, found once for every design.
+    sectors: [[Option<Sector>; 3]; 3],
+    /// Whether every finger limits the same joints (else rounding broke the turn's symmetry).
+    turned: bool,
+}
 
 impl SymmetricFingerLimits {
     /// Each finger's limits (`None`: no limit narrower than a turn).
     pub fn each(&self) -> &[Option<FingerLimits>; 3] {
-        &self.0
+        &self.each
+    }
+
+    /// Whether each finger's limits are finger 1's turned, to rounding: every finger limits
+    /// the same joints. (Not so where a limit of a full turn, turned by 120° or 240°, comes
+    /// out a rounding narrower than a turn for one finger alone.)
+    pub fn turned(&self) -> bool {
+        self.turned
     }
 }
 
@@ -1295,14 +1353,17 @@ pub fn symmetric_limited_fingers(
         theta2: None,
         psi: None,
     };
+    let turn = Point::unit(phi);
     let fingers = [0, 1, 2].map(|k| {
         let (base, contact) = own[k];
-        LimitedFinger::of(
+        LimitedFinger::with_sectors(
             base,
             links,
-            contact.rotated(phi),
-            phi,
-            limits.0[k].unwrap_or(free),
+            // (`contact.rotated(phi)`, the same products.)
+            times(contact, turn),
+            (phi, turn),
+            limits.each[k].unwrap_or(free),
+            limits.sectors[k],
         )
     });
     (fingers, frame, Tolerance::for_scale(scale))
@@ -1678,6 +1739,7 @@ mod tests {
             let f = random_finger(&mut rng);
             let l = f.limits;
             for (k, kind) in LimitCircle::ALL.into_iter().enumerate() {
+                assert_eq!(f.has_circle(kind), f.circles()[k].radius > 0.0, "{kind:?}");
                 if f.circles()[k].radius == 0.0 {
                     continue;
                 }
