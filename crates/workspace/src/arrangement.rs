@@ -633,6 +633,8 @@ pub(crate) struct Parts<'a> {
     splits: &'a mut [Split],
     count: &'a mut [usize],
     on: &'a mut [usize],
+    /// The groups' leaders, in order (the first `n` of them).
+    leaders: &'a mut [usize],
     /// For at most 64 circles, each one's partners in named tangencies, as bits.
     partners: &'a mut [u64],
     at: &'a mut [u16],
@@ -659,6 +661,7 @@ pub(crate) struct Stack<const C: usize, const S: usize> {
     splits: [[Split; S]; C],
     count: [usize; C],
     on: [usize; C],
+    leaders: [usize; C],
     partners: [u64; C],
     at: [u16; S],
     packed: [u64; S],
@@ -680,6 +683,7 @@ impl<const C: usize, const S: usize> Stack<C, S> {
             splits: [[Split::NONE; S]; C],
             count: [0; C],
             on: [0; C],
+            leaders: [0; C],
             partners: [0; C],
             at: [0; S],
             packed: [0; S],
@@ -702,6 +706,7 @@ impl<const C: usize, const S: usize> Storage for Stack<C, S> {
             splits: &mut self.splits.as_flattened_mut()[..m * S],
             count: &mut self.count[..m],
             on: &mut self.on[..m],
+            leaders: &mut self.leaders[..m],
             partners: &mut self.partners[..m],
             at: &mut self.at[..],
             packed: &mut self.packed[..],
@@ -724,6 +729,7 @@ pub(crate) struct Heap {
     splits: Vec<Split>,
     count: Vec<usize>,
     on: Vec<usize>,
+    leaders: Vec<usize>,
     partners: Vec<u64>,
     at: Vec<u16>,
     packed: Vec<u64>,
@@ -743,6 +749,7 @@ impl Storage for Heap {
         self.splits.resize(m * s, Split::NONE);
         self.count.resize(m, 0);
         self.on.resize(m, 0);
+        self.leaders.resize(m, 0);
         self.partners.resize(m, 0);
         self.at.resize(s, 0);
         self.packed.resize(s, 0);
@@ -759,6 +766,7 @@ impl Storage for Heap {
             splits: &mut self.splits,
             count: &mut self.count,
             on: &mut self.on,
+            leaders: &mut self.leaders,
             partners: &mut self.partners,
             at: &mut self.at,
             packed: &mut self.packed,
@@ -842,6 +850,7 @@ fn arrange_in<C: Collector>(
         splits,
         count,
         on,
+        leaders,
         partners,
         at,
         packed,
@@ -886,6 +895,12 @@ fn arrange_in<C: Collector>(
     }
     let snapped = &*snapped;
     let leader = |i: usize| live(i) && group[i] == i;
+    let mut n_leaders = 0;
+    for i in (0..m).filter(|&i| leader(i)) {
+        leaders[n_leaders] = i;
+        n_leaders += 1;
+    }
+    let leaders = &leaders[..n_leaders];
     // The circles group `i` stands for, written into `on`.
     let members = |i: usize, on: &mut [usize]| {
         if !grouped || alone[i] {
@@ -931,7 +946,7 @@ fn arrange_in<C: Collector>(
     if on_arcs {
         for (i, a) in arcs.iter_mut().enumerate() {
             *a = (alone[i] && leader(i))
-                .then(|| membership.arc_keys(i))
+                .then(|| membership.arc_keys(i, wanted(i)))
                 .flatten();
         }
     }
@@ -973,8 +988,8 @@ fn arrange_in<C: Collector>(
             }
         }
     }
-    for i in (0..m).filter(|&i| leader(i)) {
-        for j in (0..i).filter(|&j| leader(j)) {
+    for (a, &i) in leaders.iter().enumerate() {
+        for &j in &leaders[..a] {
             let named = || {
                 if bits {
                     partners[i] >> j & 1 == 1

@@ -537,13 +537,17 @@ impl Bounding {
         })
     }
 
-    /// Its arc as [`ArcKeys`] about its centre, widened by `along` at both ends for `near`.
-    fn keys(&self, along: f64) -> ArcKeys {
-        let [exact, near] = [0.0, along / self.radius].map(|slack| {
+    /// Its arc as [`ArcKeys`] about its centre, widened by `along` at both ends for `near`
+    /// (the arc itself the whole circle unless `exact`: see [`Membership::arc_keys`]).
+    fn keys(&self, along: f64, exact: bool) -> ArcKeys {
+        let keys = |slack: f64| {
             self.sectors
                 .map(|s| s.map_or(KeyRange::ALL, |s| s.keys(slack)))
-        });
-        ArcKeys { exact, near }
+        };
+        ArcKeys {
+            exact: if exact { keys(0.0) } else { [KeyRange::ALL; 2] },
+            near: keys(along / self.radius),
+        }
     }
 
     /// Whether the direction from the centre to `p` lies in both sectors, each tested by `holds`.
@@ -1102,11 +1106,11 @@ impl Membership for LimitedMembership<'_> {
     /// [`PROBE`] tolerances plus `SPLIT_SLACK` of the hand's size along the circle: a crossing at a
     /// corner of a finger's domain, where rounding may put it on neither of two arcs, always
     /// splits, and one farther off either circle's arc changes nothing along the other.
-    fn arc_keys(&self, i: usize) -> Option<ArcKeys> {
+    fn arc_keys(&self, i: usize, pieces: bool) -> Option<ArcKeys> {
         let (finger, kind) = limit_circle_ref(i);
         let b = &self.fingers[finger - 1].bounding[kind as usize];
         let along = PROBE * self.tol.length + SPLIT_SLACK * self.tol.scale;
-        Some(b.keys(along))
+        Some(b.keys(along, pieces))
     }
 
     fn bounds_on_arcs(&self) -> bool {
@@ -1354,7 +1358,7 @@ pub fn symmetric_limited_fingers(
         psi: None,
     };
     let turn = Point::unit(phi);
-    let fingers = [0, 1, 2].map(|k| {
+    let finger = |k: usize| {
         let (base, contact) = own[k];
         LimitedFinger::with_sectors(
             base,
@@ -1365,7 +1369,9 @@ pub fn symmetric_limited_fingers(
             limits.each[k].unwrap_or(free),
             limits.sectors[k],
         )
-    });
+    };
+    // (Built in place: `[0, 1, 2].map` copies each finger, 1.7 KB, several times.)
+    let fingers = [finger(0), finger(1), finger(2)];
     (fingers, frame, Tolerance::for_scale(scale))
 }
 

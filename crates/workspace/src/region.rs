@@ -104,8 +104,10 @@ pub trait Membership {
     /// arcs' ends (corners, where two of one finger's circles meet), so that every arc's ends
     /// are splits; off either arc no piece of the other changes sides there. Asked by the
     /// engine and the kernels alike. `None` (the default): the whole circle, split at every
-    /// crossing.
-    fn arc_keys(&self, _i: usize) -> Option<ArcKeys> {
+    /// crossing. With `pieces` false no piece of the circle is classified (its
+    /// [`fate`](Self::fate) gave it up), and only the widened arc is asked: the arc itself
+    /// may be left the whole circle.
+    fn arc_keys(&self, _i: usize, _pieces: bool) -> Option<ArcKeys> {
         None
     }
 
