@@ -276,7 +276,7 @@ const PACKED_SPLITS: usize = 256;
 /// as long as `splits`.
 ///
 /// Sorting by the pseudo-angle gives the engine's order without `atan2` wherever every gap,
-/// round the turn, is far above the tolerance (a gap in the pseudo-angle is at most the gap in
+/// round the turn, is above four tolerances (a gap in the pseudo-angle is at most the gap in
 /// angle, across angle 0 too): then the engine merges nothing. Only a split just below angle 0
 /// can sit at the other end of the engine's order, so that one's angle is taken where it is
 /// near (a hand whose limits end at 0° or 180° has such splits at every design). Otherwise the
@@ -308,7 +308,11 @@ pub(crate) fn order(
             *a = (p & 0xFF) as u16;
         }
         let key = |k: usize| splits[usize::from(at[k])].key;
-        let gap = 1e-6f64.max(2.0 * tol.angle);
+        // Keys a gap apart lie at least as far apart in angle (a key turns no faster than
+        // its angle), and their rounding — the key's, the eight bits the index takes, the
+        // engine's `atan2` — is below 1e-12: past four tolerances the engine merges nothing
+        // and orders as the keys do, with three tolerances to spare.
+        let gap = 1e-11f64.max(4.0 * tol.angle);
         // The least gap between neighbours, round the turn (a lone split's is the whole
         // turn). (NaN, not `f64::min`'s silence, if any gap is NaN.)
         let least = (1..n)
@@ -1497,9 +1501,10 @@ mod tests {
                     0 => rng.random_range(-3e-9..3e-9),
                     // Just below it, by so little that the engine's angle rounds to a turn.
                     7 => rng.random_range(-1e-15..0.0),
-                    // Near an earlier one: within, about, or beyond the tolerance.
+                    // Near an earlier one: within, about, or beyond the tolerance, and about
+                    // the gap past which the keys alone decide (four tolerances).
                     1 if !angles.is_empty() => {
-                        angles[angles.len() - 1] + rng.random_range(-2.0..2.0) * tol.angle
+                        angles[angles.len() - 1] + rng.random_range(-6.0..6.0) * tol.angle
                     }
                     // An earlier one again, or a few units in the last place from it (the
                     // same key, or keys that differ only in the bits the sort gives the index).
