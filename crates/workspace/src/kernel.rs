@@ -138,8 +138,9 @@ impl AreaKernel {
             return false;
         }
         self.circles.clear();
-        self.circles
-            .extend(fingers.iter().flat_map(LimitedFinger::circles));
+        for f in fingers {
+            self.circles.extend_from_slice(&f.circles());
+        }
         self.tangencies.clear();
         limited_tangencies(&fingers[..named.min(fingers.len())], &mut self.tangencies);
         arrange(

@@ -213,15 +213,32 @@ impl Sector {
     /// start and clockwise of its end, both within a half turn (or either, for a range wider
     /// than one).
     fn holds(&self, v: Point) -> bool {
-        let after_start = cross(self.from, v);
-        let before_end = cross(v, self.to);
+        self.holds_by(cross(self.from, v), cross(v, self.to), || v.dot(self.from))
+    }
+
+    /// [`holds`](Self::holds) of the axes' directions `+x`, `+y`, `−x`, `−y`: the cross
+    /// products and the dot product read off the ends' coordinates (the same signs, zeros
+    /// included, for the ends' finite coordinates).
+    fn holds_axes(&self) -> [bool; 4] {
+        let (f, t) = (self.from, self.to);
+        [
+            self.holds_by(-f.y, t.y, || f.x),
+            self.holds_by(f.x, -t.x, || f.y),
+            self.holds_by(f.y, -t.y, || -f.x),
+            self.holds_by(-f.x, t.x, || -f.y),
+        ]
+    }
+
+    /// [`holds`](Self::holds) from `from × v`, `v × to` and (asked only where both are zero)
+    /// `v · from`.
+    fn holds_by(&self, after_start: f64, before_end: f64, along: impl Fn() -> f64) -> bool {
         if self.wide {
             after_start >= 0.0 || before_end >= 0.0
         } else {
             // Both zero only along the ends of a range of no width, or opposite them.
             after_start >= 0.0
                 && before_end >= 0.0
-                && (after_start > 0.0 || before_end > 0.0 || v.dot(self.from) > 0.0)
+                && (after_start > 0.0 || before_end > 0.0 || along() > 0.0)
         }
     }
 }
@@ -531,8 +548,9 @@ impl Bounding {
                 [(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)].map(|(x, y)| Point::new(x, y));
             let arc = axes
                 .into_iter()
-                .filter(|&d| s.holds(d))
-                .fold(arc, |a, d| a.with(c + d * r));
+                .zip(s.holds_axes())
+                .filter(|&(_, holds)| holds)
+                .fold(arc, |a, (d, _)| a.with(c + d * r));
             b.meet(arc)
         })
     }
@@ -1550,6 +1568,28 @@ mod tests {
                 Sector::of(&range).holds(v),
                 range.contains(theta, 0.0),
                 "{range:?} at {theta}"
+            );
+        }
+        // The axes, read off the ends' coordinates, as `holds` decides them: random ranges
+        // and ranges with an end on an axis (a zero coordinate, of either sign).
+        let axes =
+            [(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)].map(|(x, y)| Point::new(x, y));
+        for case in 0..20_000 {
+            let range = if case % 2 == 0 {
+                random_range(&mut rng)
+            } else {
+                let end = |rng: &mut ChaCha8Rng| f64::from(rng.random_range(-8..=8)) * 45.0;
+                let lo = end(&mut rng);
+                AngleRange::from_degrees([lo, lo + end(&mut rng).abs()])
+            };
+            let Some(range) = range else {
+                continue;
+            };
+            let sector = Sector::of(&range);
+            assert_eq!(
+                sector.holds_axes(),
+                axes.map(|d| sector.holds(d)),
+                "{range:?}"
             );
         }
         // A range of no width holds its own direction, and not the opposite one.
