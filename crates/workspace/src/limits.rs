@@ -477,11 +477,20 @@ impl Bbox {
         hi: Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
     };
 
-    /// The box also holding `p`.
+    /// The box also holding `p`. (Plain comparisons, not `f64::min`'s care for NaN: a NaN
+    /// coordinate can only make the box NaN there, which [`apart`](Self::apart) never calls
+    /// apart.)
     fn with(self, p: Point) -> Bbox {
+        let (lo, hi) = (self.lo, self.hi);
         Bbox {
-            lo: Point::new(self.lo.x.min(p.x), self.lo.y.min(p.y)),
-            hi: Point::new(self.hi.x.max(p.x), self.hi.y.max(p.y)),
+            lo: Point::new(
+                if p.x < lo.x { p.x } else { lo.x },
+                if p.y < lo.y { p.y } else { lo.y },
+            ),
+            hi: Point::new(
+                if p.x > hi.x { p.x } else { hi.x },
+                if p.y > hi.y { p.y } else { hi.y },
+            ),
         }
     }
 
@@ -1350,6 +1359,7 @@ impl SymmetricFingerLimits {
 /// `limits.apply(design.hand())` in its own frame (the same arithmetic, so the same bits but
 /// for the object's directions, computed once for all designs), without building the hand or
 /// allocating: a design of an atlas.
+#[inline(always)]
 pub fn symmetric_limited_fingers(
     design: &SymmetricHand,
     limits: &SymmetricFingerLimits,
