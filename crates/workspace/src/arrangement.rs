@@ -992,8 +992,24 @@ fn arrange_in<C: Collector>(
             }
         }
     }
+    // The leaders whose pieces are classified, in order (`on` is scratch again until then): a
+    // pair of which neither is split adds nothing, so each leader meets every one below it if
+    // it is split itself, and only those split otherwise.
+    let mut n_wanted = 0;
+    for &i in leaders {
+        if wanted(i) {
+            on[n_wanted] = i;
+            n_wanted += 1;
+        }
+    }
+    let split = &on[..n_wanted];
     for (a, &i) in leaders.iter().enumerate() {
-        for &j in &leaders[..a] {
+        let below = if wanted(i) {
+            &leaders[..a]
+        } else {
+            &split[..split.partition_point(|&j| j < i)]
+        };
+        for &j in below {
             let named = || {
                 if bits {
                     partners[i] >> j & 1 == 1
@@ -1004,7 +1020,7 @@ fn arrange_in<C: Collector>(
                         .any(|(a, b, _)| (a, b) == (i, j) || (a, b) == (j, i))
                 }
             };
-            if !(wanted(i) || wanted(j)) || !may_meet(&circles[i], &circles[j], tol) || named() {
+            if !may_meet(&circles[i], &circles[j], tol) || named() {
                 continue;
             }
             let (points, n, weight) = match intersect(&circles[i], &circles[j], tol) {
