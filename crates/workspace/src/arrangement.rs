@@ -1003,11 +1003,14 @@ fn arrange_in<C: Collector>(
         }
     }
     let split = &on[..n_wanted];
+    // How many of `split` lie below the current leader.
+    let mut split_below = 0;
     for (a, &i) in leaders.iter().enumerate() {
         let below = if wanted(i) {
+            split_below += 1;
             &leaders[..a]
         } else {
-            &split[..split.partition_point(|&j| j < i)]
+            &split[..split_below]
         };
         for &j in below {
             let named = || {
