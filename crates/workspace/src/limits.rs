@@ -195,8 +195,14 @@ impl Sector {
         if slack > 1.0 || self.width + 4.0 * slack >= TAU - 1e-9 {
             return KeyRange::ALL;
         }
-        let turn = Point::new(1.0, 2.0 * slack) * (1.0 / (1.0 + 4.0 * slack * slack).sqrt());
-        let (from, to) = (key_of(over(self.from, turn)), key_of(times(self.to, turn)));
+        // (No slack: the ends' own keys, which turning by `(1, 0)` would give, to the sign of a
+        // zero that `key_of` does not see.)
+        let (from, to) = if slack == 0.0 {
+            (key_of(self.from), key_of(self.to))
+        } else {
+            let turn = Point::new(1.0, 2.0 * slack) * (1.0 / (1.0 + 4.0 * slack * slack).sqrt());
+            (key_of(over(self.from, turn)), key_of(times(self.to, turn)))
+        };
         // The keys' span is at most the range's width (a key turns no faster than its angle).
         // Ends closer than their keys' rounding — a range of a few roundings' width — may come
         // out in either order: the range is then the keys between them. (The gap left out of
