@@ -163,8 +163,10 @@ impl AreaKernel {
     /// building the hand (the fingers from
     /// [`symmetric_limited_fingers`](crate::limits::symmetric_limited_fingers), the same
     /// arithmetic; where no limit is narrower than a turn, [`symmetric_area`], the kernel of
-    /// the engine `area_at` then runs: the same decisions, the area to rounding). An atlas's
-    /// design.
+    /// the engine `area_at` then runs: the same decisions, the area to rounding), and from a
+    /// third of the boundary, by the hand's symmetry, wherever that share holds the engine's
+    /// decisions (ARCHITECTURE.md, "A third of the symmetric hand's boundary"; the area to
+    /// rounding). An atlas's design.
     pub fn symmetric_limited_area(
         &mut self,
         design: &SymmetricHand,
