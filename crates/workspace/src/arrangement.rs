@@ -872,13 +872,9 @@ fn arrange_in<C: Collector>(
     let mut grouped = false;
     alone.fill(true);
     // The live circles, in order (`on` is scratch until the pieces are classified).
-    let mut n_live = 0;
-    for i in (0..m).filter(|&i| live(i)) {
-        on[n_live] = i;
-        n_live += 1;
-    }
-    for (a, &i) in on[..n_live].iter().enumerate() {
-        for &j in &on[..a] {
+    let lives = listed(on, (0..m).filter(|&i| live(i)));
+    for (a, &i) in lives.iter().enumerate() {
+        for &j in &lives[..a] {
             if coincident(&circles[i], &circles[j], tol) {
                 grouped = true;
                 alone[i] = false;
@@ -899,15 +895,10 @@ fn arrange_in<C: Collector>(
     }
     let snapped = &*snapped;
     let leader = |i: usize| live(i) && group[i] == i;
-    let mut n_leaders = 0;
-    for i in (0..m).filter(|&i| leader(i)) {
-        leaders[n_leaders] = i;
-        n_leaders += 1;
-    }
-    let leaders = &leaders[..n_leaders];
+    let leaders = listed(leaders, (0..m).filter(|&i| leader(i)));
     // The circles group `i` stands for, written into `on`.
     let members = |i: usize, on: &mut [usize]| {
-        if !grouped || alone[i] {
+        if alone[i] {
             on[0] = i;
             return 1;
         }
@@ -995,14 +986,7 @@ fn arrange_in<C: Collector>(
     // The leaders whose pieces are classified, in order (`on` is scratch again until then): a
     // pair of which neither is split adds nothing, so each leader meets every one below it if
     // it is split itself, and only those split otherwise.
-    let mut n_wanted = 0;
-    for &i in leaders {
-        if wanted(i) {
-            on[n_wanted] = i;
-            n_wanted += 1;
-        }
-    }
-    let split = &on[..n_wanted];
+    let split = listed(on, leaders.iter().copied().filter(|&i| wanted(i)));
     // How many of `split` lie below the current leader.
     let mut split_below = 0;
     for (a, &i) in leaders.iter().enumerate() {
@@ -1208,6 +1192,16 @@ fn arrange_in<C: Collector>(
             );
         }
     }
+}
+
+/// The indices `items` gives, written in order to the front of `out`, which holds them all.
+fn listed(out: &mut [usize], items: impl Iterator<Item = usize>) -> &[usize] {
+    let mut n = 0;
+    for i in items {
+        out[n] = i;
+        n += 1;
+    }
+    &out[..n]
 }
 
 /// The arc with the region on its left, from a piece's sides `(inside, outside)`:
